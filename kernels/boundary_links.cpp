@@ -1,0 +1,71 @@
+#include "boundary_links.hpp"
+
+#include "d3q19.hpp"
+
+namespace cloglb::kernels {
+
+using namespace d3q19;
+
+template <class Real>
+void apply_bounce_links(Real* g, const BounceLink* links, std::int64_t n) {
+#pragma omp parallel for schedule(static) if (n > 4096)
+  for (std::int64_t i = 0; i < n; ++i) {
+    g[links[i].dst] = static_cast<Real>(static_cast<double>(g[links[i].src]) + links[i].add);
+  }
+}
+
+template <class Real>
+void apply_pressure_links(Real* g, std::int64_t ncell, const PressureLink* links, std::int64_t n) {
+#pragma omp parallel for schedule(static) if (n > 4096)
+  for (std::int64_t i = 0; i < n; ++i) {
+    const PressureLink& l = links[i];
+    double rho = 1.0, jx = 0, jy = 0, jz = 0;  // sum_q w_q = 1, sum_q w_q c_q = 0
+    for (int q = 0; q < Q; ++q) {
+      const double gq = static_cast<double>(g[q * ncell + l.cell]);
+      rho += gq;
+      jx += gq * cx[q];
+      jy += gq * cy[q];
+      jz += gq * cz[q];
+    }
+    const double ux = jx / rho, uy = jy / rho, uz = jz / rho;
+    const int q = l.q, qbar = opposite(q);
+    const double cu = cx[q] * ux + cy[q] * uy + cz[q] * uz;
+    const double usq = ux * ux + uy * uy + uz * uz;
+    const double f_in = -(w[qbar] + static_cast<double>(g[qbar * ncell + l.cell])) +
+                        2.0 * w[q] * l.rho_b * (1.0 + 4.5 * cu * cu - 1.5 * usq);
+    g[q * ncell + l.ghost] = static_cast<Real>(f_in - w[q]);
+  }
+}
+
+template <class Real>
+void wrap_periodic(Real* g, const std::int64_t n[3], int axis) {
+  const std::int64_t p[3] = {n[0] + 2, n[1] + 2, n[2] + 2};
+  const std::int64_t stride[3] = {1, p[0], p[0] * p[1]};
+  const std::int64_t ncell = p[0] * p[1] * p[2];
+  const int a1 = (axis + 1) % 3, a2 = (axis + 2) % 3;
+  for (int q = 1; q < Q; ++q) {
+    const int c = axis == 0 ? cx[q] : (axis == 1 ? cy[q] : cz[q]);
+    if (c == 0) continue;
+    // c > 0: pulled from the low ghost (index 0), an image of the last interior layer n.
+    // c < 0: pulled from the high ghost (index n+1), an image of the first interior layer 1.
+    const std::int64_t ghost = c > 0 ? 0 : n[axis] + 1;
+    const std::int64_t image = c > 0 ? n[axis] : 1;
+    Real* gq = g + q * ncell;
+#pragma omp parallel for collapse(2) schedule(static) if (p[a1] * p[a2] > 4096)
+    for (std::int64_t j = 0; j < p[a2]; ++j) {
+      for (std::int64_t i = 0; i < p[a1]; ++i) {
+        const std::int64_t base = i * stride[a1] + j * stride[a2];
+        gq[base + ghost * stride[axis]] = gq[base + image * stride[axis]];
+      }
+    }
+  }
+}
+
+template void apply_bounce_links<double>(double*, const BounceLink*, std::int64_t);
+template void apply_bounce_links<float>(float*, const BounceLink*, std::int64_t);
+template void apply_pressure_links<double>(double*, std::int64_t, const PressureLink*, std::int64_t);
+template void apply_pressure_links<float>(float*, std::int64_t, const PressureLink*, std::int64_t);
+template void wrap_periodic<double>(double*, const std::int64_t*, int);
+template void wrap_periodic<float>(float*, const std::int64_t*, int);
+
+}  // namespace cloglb::kernels

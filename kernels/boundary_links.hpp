@@ -1,0 +1,43 @@
+#pragma once
+// Boundary conditions as writes into the ghost / solid slots that the pull sweep reads.
+//
+// A fluid cell x pulls population q from s = x - c_q. When s is not fluid, the value it must
+// receive depends only on post-collision populations of x itself, so it can be written into slot
+// (q, s) before the sweep. Each slot (q, s) is read by exactly one fluid cell, so the writes never
+// collide. All values are deviations g = f - w (see stream_collide.hpp).
+#include <cstdint>
+
+namespace cloglb::kernels {
+
+// Halfway bounce-back (Ladd 1994), with an optional moving-wall / velocity-inlet term:
+//   f_q(x, t+1) = f*_qbar(x, t) + 6 w_q rho_0 (c_q . u_b)        (rho_0 = 1)
+// so that g[dst] = g[src] + add, with add precomputed.
+struct BounceLink {
+  std::int64_t dst;  // q * ncell + s
+  std::int64_t src;  // qbar * ncell + x
+  double add;
+};
+
+// Anti-bounce-back pressure boundary (Ginzburg 2008, Bouzidi et al. 2001):
+//   f_q(x, t+1) = -f*_qbar(x, t) + 2 w_q rho_b [1 + 4.5 (c_q.u)^2 - 1.5 u^2],
+// with u the velocity of cell x from its post-collision populations.
+struct PressureLink {
+  std::int64_t cell;  // x
+  std::int64_t ghost; // s
+  std::int32_t q;     // direction from s into x
+  double rho_b;
+};
+
+template <class Real>
+void apply_bounce_links(Real* g, const BounceLink* links, std::int64_t n);
+
+template <class Real>
+void apply_pressure_links(Real* g, std::int64_t ncell, const PressureLink* links, std::int64_t n);
+
+// Periodic wrap of the ghost layer along one axis (0 = x, 1 = y, 2 = z) of a padded grid with
+// interior size n[3] (padded size n + 2). Only the populations that the interior pulls from the
+// ghost are copied. Calling it for x, then y, then z fills edges and corners as well.
+template <class Real>
+void wrap_periodic(Real* g, const std::int64_t n[3], int axis);
+
+}  // namespace cloglb::kernels

@@ -1,0 +1,7 @@
+add_library(cloglb_app STATIC case_checks.cpp simulation.cpp bench.cpp)
+target_include_directories(cloglb_app PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(cloglb_app PUBLIC cloglb_io cloglb_lbm PRIVATE cloglb_warnings)
+
+add_executable(cloglb main.cpp)
+target_link_libraries(cloglb PRIVATE cloglb_app cloglb_warnings)
+set_target_properties(cloglb PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -1,0 +1,11 @@
+#pragma once
+#include <string>
+#include <vector>
+
+namespace cloglb::app {
+
+// `cloglb bench lbm [--size N] [--steps S]`: MLUPS of the fluid sweep against the machine's
+// measured memory bandwidth (roofline = bandwidth / bytes moved per cell update).
+int bench_command(const std::vector<std::string>& args);
+
+}  // namespace cloglb::app

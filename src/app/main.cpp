@@ -1,0 +1,126 @@
+// cloglb command-line tool: run, check, bench. Errors are caught here once and turned into the
+// exit codes of core/error.hpp (STYLE.md rule 8).
+#include <omp.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "app/bench.hpp"
+#include "app/case_checks.hpp"
+#include "app/progress.hpp"
+#include "app/simulation.hpp"
+#include "core/error.hpp"
+#include "io/case.hpp"
+#include "io/output_files.hpp"
+
+namespace cloglb::app {
+namespace {
+
+const char* kUsage =
+    "usage: cloglb <command> [options]\n"
+    "  run CASE [--set key=value ...] [--out DIR] [--threads N]   run a case\n"
+    "  check CASE [--set key=value ...]                           print derived numbers, judge safety\n"
+    "  bench lbm [--size N] [--steps S]                            fluid sweep speed vs memory roofline\n"
+    "exit codes: 0 ok, 1 internal, 2 usage, 3 bad case, 4 unsafe numerics, 5 i/o, 6 unstable run\n";
+
+struct CaseArgs {
+  std::string path;
+  std::vector<std::string> sets;
+  std::string out;
+  int threads = 0;
+};
+
+CaseArgs parse_case_args(const std::vector<std::string>& a, bool allow_run_options) {
+  CaseArgs c;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    auto value = [&](const std::string& opt) {
+      if (i + 1 >= a.size()) throw UsageError(opt + " needs a value");
+      return a[++i];
+    };
+    if (a[i] == "--set") c.sets.push_back(value("--set"));
+    else if (a[i].rfind("--set=", 0) == 0) c.sets.push_back(a[i].substr(6));
+    else if (allow_run_options && a[i] == "--out") c.out = value("--out");
+    else if (allow_run_options && a[i] == "--threads") {
+      const std::string v = value("--threads");
+      try {
+        c.threads = std::stoi(v);
+      } catch (...) {
+        c.threads = -1;
+      }
+      if (c.threads < 1) throw UsageError("--threads " + v + ": expected a positive integer");
+    } else if (!a[i].empty() && a[i][0] == '-') throw UsageError("unknown option '" + a[i] + "'\n" + kUsage);
+    else if (c.path.empty()) c.path = a[i];
+    else throw UsageError("more than one case file given ('" + c.path + "', '" + a[i] + "')");
+  }
+  if (c.path.empty()) throw UsageError(std::string("no case file given\n") + kUsage);
+  return c;
+}
+
+int check_command(const std::vector<std::string>& args) {
+  const CaseArgs a = parse_case_args(args, false);
+  const io::Case c = io::load_case(a.path, a.sets);
+  const CaseReport r = assess(c);
+  print_report(std::cout, c, r);
+  if (r.has_error()) {
+    std::cout << "check: FAILED (errors above)\n";
+    return int(ExitCode::unsafe);
+  }
+  std::cout << "check: ok\n";
+  return 0;
+}
+
+int run_command(const std::vector<std::string>& args) {
+  const CaseArgs a = parse_case_args(args, true);
+  io::Case c = io::load_case(a.path, a.sets);
+  if (!a.out.empty()) c.output.directory = a.out;
+  if (a.threads > 0) omp_set_num_threads(a.threads);
+  const CaseReport r = assess(c);
+  print_report(std::cerr, c, r);
+  if (r.has_error()) throw UnsafeError(r.first_error());
+  io::prepare_output_directory(c.output.directory);
+  std::fprintf(stderr, "running on %d thread(s), output in %s\n", omp_get_max_threads(), c.output.directory.c_str());
+  Simulation sim(c, *r.derived);
+  RunSummary s;
+  try {
+    s = sim.run();
+  } catch (const InstabilityError&) {
+    throw;  // no checkpoint exists yet to fall back on: the diagnosis is the message
+  }
+  const std::string csv = (std::filesystem::path(c.output.directory) / "diagnostics.csv").string();
+  io::write_csv(csv, s.diagnostics);
+  std::fprintf(stderr, "done: %lld steps in %s, %.1f MLUPS; diagnostics in %s\n", (long long)s.steps,
+               Progress::format_duration(s.wall_seconds).c_str(), s.mlups, csv.c_str());
+  const auto& last = s.diagnostics.rows.back();
+  for (std::size_t i = 0; i < last.size(); ++i)
+    std::printf("%-18s %.6g\n", s.diagnostics.columns[i].c_str(), last[i]);
+  return 0;
+}
+
+}  // namespace
+}  // namespace cloglb::app
+
+int main(int argc, char** argv) {
+  using namespace cloglb;
+  std::vector<std::string> args(argv + 1, argv + argc);
+  try {
+    if (args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
+      std::cout << app::kUsage;
+      return args.empty() ? int(ExitCode::usage) : 0;
+    }
+    const std::string cmd = args[0];
+    args.erase(args.begin());
+    if (cmd == "run") return app::run_command(args);
+    if (cmd == "check") return app::check_command(args);
+    if (cmd == "bench") return app::bench_command(args);
+    throw UsageError("unknown command '" + cmd + "'\n" + app::kUsage);
+  } catch (const Error& e) {
+    std::cerr << "cloglb: error: " << e.what() << "\n";
+    return int(e.code());
+  } catch (const std::exception& e) {
+    std::cerr << "cloglb: internal error: " << e.what() << " (please report this)\n";
+    return int(ExitCode::internal);
+  }
+}

@@ -1,0 +1,157 @@
+#include "io/case.hpp"
+
+#include <fstream>
+#include <sstream>
+
+#include "core/error.hpp"
+#include "io/case_reader.hpp"
+
+namespace cloglb::io {
+
+namespace {
+
+const std::vector<std::string> kFaceKinds = {"periodic", "wall", "velocity_inlet", "pressure_outlet"};
+const char* kFaceKeys[6] = {"x_min", "x_max", "y_min", "y_max", "z_min", "z_max"};
+
+lbm::FaceKind face_kind(const std::string& s) {
+  if (s == "periodic") return lbm::FaceKind::periodic;
+  if (s == "wall") return lbm::FaceKind::wall;
+  if (s == "velocity_inlet") return lbm::FaceKind::velocity_inlet;
+  return lbm::FaceKind::pressure_outlet;
+}
+
+void read_fluid(CaseReader& r, Case& c) {
+  r.require_section("fluid", "density and kinematic_viscosity or dynamic_viscosity");
+  c.fluid.density = r.quantity("fluid.density", dim::density, Range::positive());
+  const bool kin = r.has("fluid.kinematic_viscosity"), dyn = r.has("fluid.dynamic_viscosity");
+  if (kin && dyn)
+    r.fail("fluid.dynamic_viscosity", "both kinematic_viscosity and dynamic_viscosity are given",
+           "exactly one of them");
+  if (dyn) {
+    c.fluid.kinematic_viscosity =
+        r.quantity("fluid.dynamic_viscosity", dim::dynamic_viscosity, Range::positive()) / c.fluid.density;
+    r.quantity("fluid.kinematic_viscosity", dim::kinematic_viscosity, Range::positive(), 0.0);
+  } else {
+    r.quantity("fluid.dynamic_viscosity", dim::dynamic_viscosity, Range::positive(), 0.0);
+    c.fluid.kinematic_viscosity = r.quantity("fluid.kinematic_viscosity", dim::kinematic_viscosity, Range::positive());
+  }
+  c.fluid.body_force_density =
+      r.quantity3("fluid.body_force_density", dim::force_density, Range::any(), std::array<double, 3>{0, 0, 0});
+  c.fluid.reference_velocity = r.quantity("fluid.reference_velocity", dim::velocity, Range::non_negative(), 0.0);
+}
+
+void read_domain(CaseReader& r, Case& c) {
+  r.require_section("domain", "cells and dx");
+  c.domain.cells = r.integer3("domain.cells", 1, 1 << 20);
+  c.domain.dx = r.quantity("domain.dx", dim::length, Range::positive());
+  r.require_section("boundaries", "x_min, x_max, y_min, y_max, z_min, z_max");
+  for (int f = 0; f < 6; ++f)
+    c.domain.faces[f] = face_kind(r.choice(std::string("boundaries.") + kFaceKeys[f], kFaceKinds));
+  for (int a = 0; a < 3; ++a) {
+    const bool lo = c.domain.faces[2 * a] == lbm::FaceKind::periodic;
+    const bool hi = c.domain.faces[2 * a + 1] == lbm::FaceKind::periodic;
+    if (lo != hi)
+      r.fail(std::string("boundaries.") + kFaceKeys[2 * a + (lo ? 1 : 0)],
+             std::string("face ") + kFaceKeys[2 * a + (lo ? 0 : 1)] + " is periodic but its partner is not",
+             "both faces of an axis periodic, or neither");
+  }
+  int inlets = 0, outlets = 0;
+  for (auto k : c.domain.faces) {
+    inlets += k == lbm::FaceKind::velocity_inlet;
+    outlets += k == lbm::FaceKind::pressure_outlet;
+  }
+  if (inlets > 1) r.fail("boundaries", "more than one velocity_inlet", "at most one inlet face");
+  if (outlets > 1) r.fail("boundaries", "more than one pressure_outlet", "at most one outlet face");
+}
+
+void read_open_boundaries(CaseReader& r, Case& c) {
+  if (has_face(c, lbm::FaceKind::velocity_inlet)) {
+    r.require_section("inlet", "mean_velocity and profile, for the velocity_inlet face");
+    c.inlet.mean_velocity = r.quantity("inlet.mean_velocity", dim::velocity, Range::any());
+    c.inlet.profile = r.choice("inlet.profile", {"plug", "parabolic"}, "parabolic") == "plug"
+                          ? lbm::InletProfile::plug
+                          : lbm::InletProfile::parabolic;
+  } else if (r.has("inlet")) {
+    r.fail("inlet", "an [inlet] section but no face is a velocity_inlet", "set one face in [boundaries] to \"velocity_inlet\"");
+  }
+  if (has_face(c, lbm::FaceKind::pressure_outlet)) {
+    c.outlet.pressure = r.quantity("outlet.pressure", dim::pressure, Range::any(), 0.0);
+  } else if (r.has("outlet")) {
+    r.fail("outlet", "an [outlet] section but no face is a pressure_outlet", "set one face in [boundaries] to \"pressure_outlet\"");
+  }
+}
+
+void read_lbm(CaseReader& r, Case& c) {
+  r.require_section("lbm", "collision and tau or dt");
+  const std::string model = r.choice("lbm.collision", {"bgk", "trt", "mrt"}, "trt");
+  auto& col = c.lbm.collision;
+  col.model = model == "bgk" ? lbm::CollisionModel::bgk
+                             : (model == "mrt" ? lbm::CollisionModel::mrt : lbm::CollisionModel::trt);
+  const bool tau = r.has("lbm.tau"), dt = r.has("lbm.dt");
+  if (tau == dt)
+    r.fail(tau ? "lbm.dt" : "lbm.tau", tau ? "both tau and dt are given" : "neither tau nor dt is given",
+           "exactly one: tau (relaxation time, > 0.5) or dt (fluid time step, s)");
+  c.lbm.tau_given = tau;
+  col.tau = r.number("lbm.tau", Range::any(), 0.0);
+  c.lbm.dt = r.quantity("lbm.dt", dim::time, Range::positive(), 0.0);
+  col.magic = r.number("lbm.magic", Range::positive(), 3.0 / 16.0);
+  const Range rate{0, 2, true, true};
+  col.mrt.bulk = r.number("lbm.mrt.bulk_rate", rate, col.mrt.bulk);
+  col.mrt.even_ghost = r.number("lbm.mrt.even_ghost_rate", rate, col.mrt.even_ghost);
+  col.mrt.q = r.number("lbm.mrt.energy_flux_rate", rate, -1.0);
+  col.mrt.m = r.number("lbm.mrt.third_order_rate", rate, -1.0);
+  if (model != "mrt" && r.has("lbm.mrt"))
+    r.fail("lbm.mrt", "MRT rates given but lbm.collision is \"" + model + "\"", "set lbm.collision = \"mrt\" or remove [lbm.mrt]");
+  c.lbm.precision = r.choice("lbm.precision", {"double", "single"}, "double") == "single" ? lbm::Precision::float32
+                                                                                        : lbm::Precision::float64;
+}
+
+void read_run(CaseReader& r, Case& c) {
+  r.require_section("run", "end_time or steps");
+  const bool t = r.has("run.end_time"), s = r.has("run.steps");
+  if (t == s)
+    r.fail(t ? "run.steps" : "run.end_time", t ? "both end_time and steps are given" : "neither end_time nor steps is given",
+           "exactly one: end_time (simulated time, s) or steps (fluid steps)");
+  c.run.end_time = r.quantity("run.end_time", dim::time, Range::positive(), 0.0);
+  c.run.steps = r.integer("run.steps", 1, std::int64_t(1) << 50, 0);
+  c.run.diagnostics_every = r.integer("run.diagnostics_every", 1, std::int64_t(1) << 40, 100);
+  c.run.progress_every_s = r.quantity("run.progress_every", dim::time, Range::positive(), 2.0);
+  c.run.max_mach = r.number("run.max_mach", {0, 1.5, true, false}, 0.5);
+}
+
+}  // namespace
+
+bool has_face(const Case& c, lbm::FaceKind kind) {
+  for (auto k : c.domain.faces)
+    if (k == kind) return true;
+  return false;
+}
+
+Case parse_case(const std::string& text, const std::string& file_label, const std::vector<std::string>& overrides) {
+  CaseReader r(text, file_label);
+  r.apply_overrides(overrides);
+  Case c;
+  c.file = file_label;
+  r.require_section("case", "name and description");
+  c.name = r.text("case.name");
+  c.description = r.text("case.description", "");
+  read_fluid(r, c);
+  read_domain(r, c);
+  read_open_boundaries(r, c);
+  read_lbm(r, c);
+  c.initial.velocity = r.quantity3("initial.velocity", dim::velocity, Range::any(), std::array<double, 3>{0, 0, 0});
+  read_run(r, c);
+  c.output.directory = r.text("output.directory", "out/" + c.name);
+  r.finish();
+  return c;
+}
+
+Case load_case(const std::string& path, const std::vector<std::string>& overrides) {
+  std::ifstream in(path);
+  if (!in) throw IoError(path + ": cannot open the case file for reading");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return parse_case(ss.str(), path, overrides);
+}
+
+}  // namespace cloglb::io

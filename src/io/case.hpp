@@ -1,0 +1,73 @@
+#pragma once
+// A case: one scene in SI units, as read from cases/<name>.toml (DESIGN.md section 1).
+// The reader checks meaning (types, units, ranges, consistency); numerical safety of the derived
+// lattice parameters (tau, Mach) is judged by app/case_checks.
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "lbm/fluid.hpp"
+
+namespace cloglb::io {
+
+struct Case {
+  std::string file;
+  std::string name;
+  std::string description;
+
+  struct Fluid {
+    double density = 0;              // kg/m^3
+    double kinematic_viscosity = 0;  // m^2/s
+    std::array<double, 3> body_force_density{0, 0, 0};  // N/m^3
+    double reference_velocity = 0;   // m/s; 0: estimated from the boundary conditions
+  } fluid;
+
+  struct Domain {
+    std::array<int, 3> cells{};
+    double dx = 0;  // m
+    std::array<lbm::FaceKind, 6> faces{};
+  } domain;
+
+  struct Inlet {
+    double mean_velocity = 0;  // m/s, along the inward normal
+    lbm::InletProfile profile = lbm::InletProfile::parabolic;
+  } inlet;
+
+  struct Outlet {
+    double pressure = 0;  // Pa, relative to the reference pressure
+  } outlet;
+
+  struct Lbm {
+    lbm::CollisionParams collision;  // tau filled in from tau or dt
+    bool tau_given = false;          // else dt was given
+    double dt = 0;                   // s, when given
+    lbm::Precision precision = lbm::Precision::float64;
+  } lbm;
+
+  struct Initial {
+    std::array<double, 3> velocity{0, 0, 0};  // m/s
+  } initial;
+
+  struct Run {
+    double end_time = 0;          // s (0 when steps is given)
+    std::int64_t steps = 0;       // fluid steps (0 when end_time is given)
+    std::int64_t diagnostics_every = 100;
+    double progress_every_s = 2.0;  // wall-clock seconds between progress lines
+    double max_mach = 0.5;          // a lattice speed above max_mach * c_s stops the run
+  } run;
+
+  struct Output {
+    std::string directory = "out";
+  } output;
+};
+
+// Reads and validates a case file; `overrides` are `--set key=value` assignments applied first.
+// Throws CaseError (or IoError when the file cannot be read).
+Case load_case(const std::string& path, const std::vector<std::string>& overrides = {});
+Case parse_case(const std::string& text, const std::string& file_label,
+                const std::vector<std::string>& overrides = {});
+
+bool has_face(const Case& c, lbm::FaceKind kind);
+
+}  // namespace cloglb::io

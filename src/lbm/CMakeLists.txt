@@ -1,0 +1,3 @@
+add_library(cloglb_lbm STATIC collision.cpp fluid.cpp diagnostics.cpp)
+target_include_directories(cloglb_lbm PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(cloglb_lbm PUBLIC cloglb_kernels cloglb_core PRIVATE cloglb_warnings)

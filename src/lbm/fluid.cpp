@@ -1,0 +1,306 @@
+#include "lbm/fluid.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "kernels/d3q19.hpp"
+
+namespace cloglb::lbm {
+
+using namespace d3q19;
+
+std::string to_string(Face f) {
+  static const char* names[6] = {"x_min", "x_max", "y_min", "y_max", "z_min", "z_max"};
+  return names[int(f)];
+}
+
+std::string to_string(FaceKind k) {
+  switch (k) {
+    case FaceKind::periodic: return "periodic";
+    case FaceKind::wall: return "wall";
+    case FaceKind::velocity_inlet: return "velocity_inlet";
+    case FaceKind::pressure_outlet: return "pressure_outlet";
+  }
+  return "?";
+}
+
+void validate(const FluidConfig& c) {
+  for (int a = 0; a < 3; ++a) {
+    if (c.cells[a] < 1) throw std::invalid_argument("the grid needs at least one cell along each axis");
+    const bool lo = c.faces[2 * a] == FaceKind::periodic, hi = c.faces[2 * a + 1] == FaceKind::periodic;
+    if (lo != hi)
+      throw std::invalid_argument("face " + to_string(Face(2 * a)) + " and " + to_string(Face(2 * a + 1)) +
+                                  ": a periodic face needs a periodic partner");
+  }
+  int inlets = 0, outlets = 0;
+  for (FaceKind k : c.faces) {
+    inlets += k == FaceKind::velocity_inlet;
+    outlets += k == FaceKind::pressure_outlet;
+  }
+  if (inlets > 1) throw std::invalid_argument("at most one face can be a velocity_inlet");
+  if (outlets > 1) throw std::invalid_argument("at most one face can be a pressure_outlet");
+  if (!(c.collision.tau > 0.5)) throw std::invalid_argument("tau must exceed 1/2");
+  if (!(c.collision.magic > 0)) throw std::invalid_argument("the TRT magic parameter must be positive");
+  if (!(c.outlet_density > 0)) throw std::invalid_argument("the outlet density must be positive");
+}
+
+Fluid::Fluid(const FluidConfig& config) : config_(config), grid_(config.cells) {
+  validate(config_);
+  flags_.assign(grid_.ncell, std::uint8_t(CellType::fluid));
+  if (config_.collision.model == CollisionModel::mrt) mrt_ = mrt_matrices(config_.collision);
+  const std::size_t n = std::size_t(Q) * grid_.ncell;
+  if (config_.precision == Precision::float64) {
+    f64_[0].assign(n, 0.0);
+    f64_[1].assign(n, 0.0);
+  } else {
+    f32_[0].assign(n, 0.0f);
+    f32_[1].assign(n, 0.0f);
+  }
+}
+
+void Fluid::set_solid(int i, int j, int k, bool solid) {
+  flags_[grid_.interior(i, j, k)] = std::uint8_t(solid ? CellType::solid : CellType::fluid);
+  prepared_ = false;
+}
+
+std::int64_t Fluid::fluid_cells() const {
+  std::int64_t n = 0;
+  for (int k = 1; k <= grid_.n[2]; ++k)
+    for (int j = 1; j <= grid_.n[1]; ++j)
+      for (int i = 1; i <= grid_.n[0]; ++i) n += flags_[grid_.padded(i, j, k)] == 0;
+  return n;
+}
+
+// Ghost-layer cell types from the face kinds: open faces first, then walls (a wall wins at an
+// edge), then periodic images copied axis by axis so that edges and corners are images too.
+void Fluid::build_flags() {
+  const auto& n = grid_.n;
+  auto for_face = [&](Face f, auto&& fn) {
+    const int a = axis_of(f), a1 = (a + 1) % 3, a2 = (a + 2) % 3;
+    std::array<int, 3> p{};
+    p[a] = is_high(f) ? n[a] + 1 : 0;
+    for (p[a2] = 0; p[a2] <= n[a2] + 1; ++p[a2])
+      for (p[a1] = 0; p[a1] <= n[a1] + 1; ++p[a1]) fn(grid_.padded(p[0], p[1], p[2]));
+  };
+  for (int f = 0; f < 6; ++f) {
+    const FaceKind k = config_.faces[f];
+    if (k == FaceKind::velocity_inlet || k == FaceKind::pressure_outlet) {
+      const auto t = std::uint8_t(k == FaceKind::velocity_inlet ? CellType::inlet : CellType::outlet);
+      for_face(Face(f), [&](std::int64_t idx) { flags_[idx] = t; });
+    }
+  }
+  for (int f = 0; f < 6; ++f)
+    if (config_.faces[f] == FaceKind::wall)
+      for_face(Face(f), [&](std::int64_t idx) { flags_[idx] = std::uint8_t(CellType::solid); });
+  for (int a = 0; a < 3; ++a) {
+    if (config_.faces[2 * a] != FaceKind::periodic) continue;
+    const int a1 = (a + 1) % 3, a2 = (a + 2) % 3;
+    std::array<int, 3> p{}, lo{}, hi{};
+    for (p[a2] = 0; p[a2] <= n[a2] + 1; ++p[a2])
+      for (p[a1] = 0; p[a1] <= n[a1] + 1; ++p[a1]) {
+        lo = p, hi = p;
+        lo[a] = 0, hi[a] = n[a] + 1;
+        std::array<int, 3> img_lo = p, img_hi = p;
+        img_lo[a] = n[a], img_hi[a] = 1;
+        flags_[grid_.padded(lo[0], lo[1], lo[2])] = flags_[grid_.padded(img_lo[0], img_lo[1], img_lo[2])];
+        flags_[grid_.padded(hi[0], hi[1], hi[2])] = flags_[grid_.padded(img_hi[0], img_hi[1], img_hi[2])];
+      }
+  }
+}
+
+// Inlet term of the link from ghost cell s along q: the profile shape at the ghost's transverse
+// position (wrapped for periodic transverse axes); the flux is normalised afterwards.
+double Fluid::inlet_velocity_at(std::int64_t s, int q) const {
+  int inlet = -1;
+  for (int f = 0; f < 6; ++f)
+    if (config_.faces[f] == FaceKind::velocity_inlet) inlet = f;
+  const int a = axis_of(Face(inlet));
+  const auto& n = grid_.n;
+  auto shape = [&](const std::array<int, 3>& p) {
+    double v = 1.0;
+    if (config_.inlet_profile == InletProfile::plug) return v;
+    for (int t = 0; t < 3; ++t) {
+      if (t == a) continue;
+      if (config_.faces[2 * t] != FaceKind::wall || config_.faces[2 * t + 1] != FaceKind::wall) continue;
+      const double x = (p[t] - 0.5) / n[t];  // walls at padded positions 0.5 and n + 0.5
+      v *= 4.0 * x * (1.0 - x);
+    }
+    return v;
+  };
+  std::array<int, 3> ps = grid_.coords(s);
+  for (int t = 0; t < 3; ++t) {
+    if (t == a || config_.faces[2 * t] != FaceKind::periodic) continue;
+    if (ps[t] == 0) ps[t] = n[t];
+    if (ps[t] == n[t] + 1) ps[t] = 1;
+  }
+  const double speed = config_.inlet_mean_velocity * shape(ps);  // normalised in normalise_inlet_flux
+  const double inward = is_high(Face(inlet)) ? -1.0 : 1.0;
+  const int c = a == 0 ? cx[q] : (a == 1 ? cy[q] : cz[q]);
+  return 6.0 * w[q] * c * inward * speed;  // 6 w_q rho_0 (c_q . u_b), rho_0 = 1
+}
+
+void Fluid::prepare() {
+  build_flags();
+  segments_.clear();
+  bounce_.clear();
+  pressure_.clear();
+  const auto& n = grid_.n;
+  for (int k = 1; k <= n[2]; ++k)
+    for (int j = 1; j <= n[1]; ++j) {
+      int i = 1;
+      while (i <= n[0]) {
+        while (i <= n[0] && flags_[grid_.padded(i, j, k)] != 0) ++i;
+        const int start = i;
+        while (i <= n[0] && flags_[grid_.padded(i, j, k)] == 0) ++i;
+        if (i > start) segments_.push_back({grid_.padded(start, j, k), i - start});
+      }
+    }
+  const std::int64_t N = grid_.ncell;
+  std::vector<std::size_t> inlet_links;
+  for (const auto& seg : segments_)
+    for (std::int64_t x = seg.first; x < seg.first + seg.count; ++x)
+      for (int q = 1; q < Q; ++q) {
+        const std::int64_t s = x - offset(q, grid_.sx, grid_.sxy);
+        switch (CellType(flags_[s])) {
+          case CellType::fluid: break;
+          case CellType::solid: bounce_.push_back({q * N + s, opposite(q) * N + x, 0.0}); break;
+          case CellType::inlet:
+            inlet_links.push_back(bounce_.size());
+            bounce_.push_back({q * N + s, opposite(q) * N + x, inlet_velocity_at(s, q)});
+            break;
+          case CellType::outlet: pressure_.push_back({x, s, q, config_.outlet_density}); break;
+        }
+      }
+  normalise_inlet_flux(inlet_links);
+  prepared_ = true;
+}
+
+// In steady state the net mass entering through an inlet link is exactly its `add` term, so the
+// inflow is the sum of the adds. Links of edge cells whose diagonal source is a wall corner carry
+// none, which would lose up to 1/6 of an edge cell's flux; rescaling the adds makes the delivered
+// flux equal to U_mean * A exactly, whatever the profile and the corners.
+void Fluid::normalise_inlet_flux(const std::vector<std::size_t>& inlet_links) {
+  if (inlet_links.empty() || config_.inlet_mean_velocity == 0) return;
+  int inlet = 0;
+  for (int f = 0; f < 6; ++f)
+    if (config_.faces[f] == FaceKind::velocity_inlet) inlet = f;
+  const int a = axis_of(Face(inlet)), a1 = (a + 1) % 3, a2 = (a + 2) % 3;
+  std::array<int, 3> p{};
+  p[a] = is_high(Face(inlet)) ? grid_.n[a] : 1;
+  double area = 0;
+  for (p[a2] = 1; p[a2] <= grid_.n[a2]; ++p[a2])
+    for (p[a1] = 1; p[a1] <= grid_.n[a1]; ++p[a1]) area += flags_[grid_.padded(p[0], p[1], p[2])] == 0;
+  double delivered = 0;
+  for (std::size_t i : inlet_links) delivered += bounce_[i].add;
+  const double scale = config_.inlet_mean_velocity * area / delivered;
+  for (std::size_t i : inlet_links) bounce_[i].add *= scale;
+}
+
+template <class Real>
+void Fluid::fill_equilibrium(std::vector<Real>& f, const InitialState& state) {
+  const std::int64_t N = grid_.ncell;
+  rho_.assign(N, 1.0);
+  u_.assign(3 * N, 0.0);
+  for (int k = 0; k < grid_.n[2]; ++k)
+    for (int j = 0; j < grid_.n[1]; ++j)
+      for (int i = 0; i < grid_.n[0]; ++i) {
+        const std::int64_t x = grid_.interior(i, j, k);
+        if (flags_[x] != 0) continue;
+        double rho = 1.0, u[3] = {0, 0, 0};
+        state(i, j, k, rho, u);
+        const double usq = u[0] * u[0] + u[1] * u[1] + u[2] * u[2];
+        for (int q = 0; q < Q; ++q) {
+          const double cu = cx[q] * u[0] + cy[q] * u[1] + cz[q] * u[2];
+          const double feq = w[q] * rho * (1.0 + 3.0 * cu + 4.5 * cu * cu - 1.5 * usq);
+          f[q * N + x] = static_cast<Real>(feq - w[q]);
+        }
+        rho_[x] = rho;
+        for (int d = 0; d < 3; ++d) u_[d * N + x] = u[d];
+      }
+}
+
+void Fluid::initialize(const InitialState& state) {
+  if (config_.precision == Precision::float64) fill_equilibrium(f64_[current_], state);
+  else fill_equilibrium(f32_[current_], state);
+}
+
+double* Fluid::force_density() {
+  if (force_.empty()) force_.assign(3 * grid_.ncell, 0.0);
+  return force_.data();
+}
+
+template <class Real>
+void Fluid::step_impl(std::vector<Real>* f, bool want_moments) {
+  if (!prepared_) prepare();
+  Real* g = f[current_].data();
+  const std::int64_t n[3] = {grid_.n[0], grid_.n[1], grid_.n[2]};
+  for (int a = 0; a < 3; ++a)
+    if (config_.faces[2 * a] == FaceKind::periodic) kernels::wrap_periodic(g, n, a);
+  kernels::apply_bounce_links(g, bounce_.data(), std::int64_t(bounce_.size()));
+  kernels::apply_pressure_links(g, grid_.ncell, pressure_.data(), std::int64_t(pressure_.size()));
+  if (want_moments && rho_.empty()) {
+    rho_.assign(grid_.ncell, 1.0);
+    u_.assign(3 * grid_.ncell, 0.0);
+  }
+  kernels::SweepArrays<Real> a{g,
+                               f[1 - current_].data(),
+                               grid_.ncell,
+                               grid_.sx,
+                               grid_.sxy,
+                               segments_.data(),
+                               std::int64_t(segments_.size()),
+                               {config_.body_force[0], config_.body_force[1], config_.body_force[2]},
+                               force_.empty() ? nullptr : force_.data(),
+                               want_moments ? rho_.data() : nullptr,
+                               want_moments ? u_.data() : nullptr};
+  if (config_.collision.model == CollisionModel::mrt) kernels::stream_collide_mrt(a, mrt_.K.data(), mrt_.P.data());
+  else kernels::stream_collide_trt(a, trt_rates(config_.collision));
+  current_ = 1 - current_;
+  ++steps_;
+}
+
+void Fluid::step(bool want_moments) {
+  if (config_.precision == Precision::float64) step_impl(f64_, want_moments);
+  else step_impl(f32_, want_moments);
+}
+
+double Fluid::population(int q, std::int64_t idx) const {
+  const std::size_t at = std::size_t(q) * grid_.ncell + idx;
+  const double g = config_.precision == Precision::float64 ? f64_[current_][at] : double(f32_[current_][at]);
+  return w[q] + g;
+}
+
+double Fluid::total_mass() const {
+  // Kahan summation of the deviations: the O(1) part is the exact cell count.
+  double sum = 0, comp = 0;
+  std::int64_t cells = 0;
+  for (int k = 1; k <= grid_.n[2]; ++k)
+    for (int j = 1; j <= grid_.n[1]; ++j)
+      for (int i = 1; i <= grid_.n[0]; ++i) {
+        const std::int64_t x = grid_.padded(i, j, k);
+        if (flags_[x] != 0) continue;
+        ++cells;
+        for (int q = 0; q < Q; ++q) {
+          const double y = (population(q, x) - w[q]) - comp;
+          const double t = sum + y;
+          comp = (t - sum) - y;
+          sum = t;
+        }
+      }
+  return double(cells) + sum;
+}
+
+double Fluid::sweep_bytes_per_cell() const {
+  const double real = config_.precision == Precision::float64 ? 8.0 : 4.0;
+  return 2.0 * Q * real + (force_.empty() ? 0.0 : 24.0);
+}
+
+double Fluid::memory_bytes() const {
+  const double real = config_.precision == Precision::float64 ? 8.0 : 4.0;
+  return double(grid_.ncell) * (2.0 * Q * real + 1.0) +
+         8.0 * double(rho_.size() + u_.size() + force_.size()) +
+         double(bounce_.size() * sizeof(kernels::BounceLink) + pressure_.size() * sizeof(kernels::PressureLink) +
+                segments_.size() * sizeof(kernels::Segment));
+}
+
+}  // namespace cloglb::lbm

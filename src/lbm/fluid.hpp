@@ -1,0 +1,114 @@
+#pragma once
+// The lattice-Boltzmann fluid: D3Q19 populations on a padded grid, boundary conditions on the six
+// faces and on solid cells, and the time step (periodic wrap -> boundary writes -> fused
+// stream-collide). Everything here is in lattice units; SI lives in core/units.hpp.
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "kernels/boundary_links.hpp"
+#include "kernels/stream_collide.hpp"
+#include "lbm/collision.hpp"
+#include "lbm/grid.hpp"
+
+namespace cloglb::lbm {
+
+enum class Face { x_min = 0, x_max, y_min, y_max, z_min, z_max };
+enum class FaceKind { periodic, wall, velocity_inlet, pressure_outlet };
+enum class InletProfile { plug, parabolic };
+enum class Precision { float64, float32 };
+enum class CellType : std::uint8_t { fluid = 0, solid = 1, inlet = 2, outlet = 3 };
+
+inline int axis_of(Face f) { return int(f) / 2; }
+inline bool is_high(Face f) { return int(f) % 2 == 1; }
+std::string to_string(Face f);
+std::string to_string(FaceKind k);
+
+struct FluidConfig {
+  std::array<int, 3> cells{1, 1, 1};
+  CollisionParams collision;
+  Precision precision = Precision::float64;
+  std::array<FaceKind, 6> faces{FaceKind::periodic, FaceKind::periodic, FaceKind::periodic,
+                                FaceKind::periodic, FaceKind::periodic, FaceKind::periodic};
+  std::array<double, 3> body_force{0, 0, 0};  // uniform force density
+  double inlet_mean_velocity = 0;             // along the inward normal of the inlet face
+  InletProfile inlet_profile = InletProfile::parabolic;
+  double outlet_density = 1.0;                // density imposed by the pressure outlet
+};
+
+// Checks a configuration and throws std::invalid_argument naming what is inconsistent (unpaired
+// periodic faces, two inlets, zero cells, tau <= 1/2, ...).
+void validate(const FluidConfig& c);
+
+class Fluid {
+ public:
+  explicit Fluid(const FluidConfig& config);
+
+  const FluidConfig& config() const { return config_; }
+  const PaddedGrid& grid() const { return grid_; }
+
+  // Geometry (interior coordinates 0..n-1). Changing it after a step rebuilds the boundary lists.
+  void set_solid(int i, int j, int k, bool solid = true);
+  CellType cell_type(std::int64_t padded_index) const { return CellType(flags_[padded_index]); }
+  std::int64_t fluid_cells() const;
+
+  // Sets every fluid cell to the equilibrium of the given density and velocity.
+  using InitialState = std::function<void(int i, int j, int k, double& rho, double u[3])>;
+  void initialize(const InitialState& state);
+
+  // Optional force density field [3][ncell] added to the body force (filled by the IBM coupling).
+  // Allocated on first call; absent otherwise, so a scene without it pays nothing.
+  double* force_density();
+  void set_body_force(std::array<double, 3> f) { config_.body_force = f; }
+
+  // One time step. With want_moments, density() and velocity() hold the state at the new time.
+  void step(bool want_moments = false);
+  std::int64_t steps_done() const { return steps_; }
+
+  // Density [ncell] and velocity [3][ncell] (SoA) of the last step that asked for moments, or of
+  // the initial state.
+  const std::vector<double>& density() const { return rho_; }
+  const std::vector<double>& velocity() const { return u_; }
+
+  // Total mass in the fluid cells, from the stored populations (exact up to round-off).
+  double total_mass() const;
+  // Population q of a padded cell (deviation from w_q added back).
+  double population(int q, std::int64_t padded_index) const;
+
+  // Bytes per cell update moved by the sweep (reads + writes of the populations) and bytes of
+  // memory held per padded cell, for the roofline and the memory report.
+  double sweep_bytes_per_cell() const;
+  double memory_bytes() const;
+
+  std::size_t bounce_link_count() const { return bounce_.size(); }
+  std::size_t pressure_link_count() const { return pressure_.size(); }
+  std::size_t segment_count() const { return segments_.size(); }
+
+ private:
+  void build_flags();
+  void prepare();  // segments and boundary links from the flags
+  double inlet_velocity_at(std::int64_t ghost_index, int q) const;
+  void normalise_inlet_flux(const std::vector<std::size_t>& inlet_links);
+  template <class Real>
+  void step_impl(std::vector<Real>* f, bool want_moments);
+  template <class Real>
+  void fill_equilibrium(std::vector<Real>& f, const InitialState& state);
+
+  FluidConfig config_;
+  PaddedGrid grid_;
+  std::vector<std::uint8_t> flags_;
+  std::vector<double> f64_[2];
+  std::vector<float> f32_[2];
+  int current_ = 0;  // which of the two population arrays holds the state
+  std::vector<double> rho_, u_, force_;
+  std::vector<kernels::Segment> segments_;
+  std::vector<kernels::BounceLink> bounce_;
+  std::vector<kernels::PressureLink> pressure_;
+  MrtMatrices mrt_;
+  bool prepared_ = false;
+  std::int64_t steps_ = 0;
+};
+
+}  // namespace cloglb::lbm

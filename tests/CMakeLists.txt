@@ -1,0 +1,12 @@
+include(GoogleTest)
+
+# cloglb_test(<name> <label> <sources...>): one gtest binary, registered with ctest under a label
+# ("unit": seconds; "validation": coarse but real physics, minutes).
+function(cloglb_test name label)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE ${CLOGLB_TEST_LIBS} GTest::gtest_main cloglb_warnings)
+  gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+add_subdirectory(core)
+add_subdirectory(lbm)

@@ -1,0 +1,7 @@
+set(CLOGLB_TEST_LIBS cloglb_lbm)
+cloglb_test(test_collision unit test_collision.cpp)
+cloglb_test(test_poiseuille validation test_poiseuille.cpp)
+cloglb_test(test_duct validation test_duct.cpp)
+cloglb_test(test_taylor_green validation test_taylor_green.cpp)
+cloglb_test(test_mass_conservation validation test_mass_conservation.cpp)
+cloglb_test(test_inlet_outlet validation test_inlet_outlet.cpp)
