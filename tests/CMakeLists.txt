@@ -9,4 +9,6 @@ function(cloglb_test name label)
 endfunction()
 
 add_subdirectory(core)
+add_subdirectory(io)
 add_subdirectory(lbm)
+add_subdirectory(app)

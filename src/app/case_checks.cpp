@@ -42,7 +42,7 @@ CaseReport assess(const io::Case& c) {
   r.tau = c.lbm.tau_given ? c.lbm.collision.tau : Units::tau_for(dx, c.lbm.dt, nu);
   const std::string tau_key = c.lbm.tau_given ? "lbm.tau" : "lbm.dt";
   if (!(r.tau > 0.5)) {
-    add(Severity::error, c.file + ": " + tau_key + ": tau = " + num(r.tau, 6) +
+    add(Severity::error, io::origin(c, tau_key) + ": " + tau_key + ": tau = " + num(r.tau, 6) +
                              " <= 0.5 gives a zero or negative lattice viscosity; valid: tau > 0.5 "
                              "(0.55 .. 2 is the accurate range)" +
                              (c.lbm.tau_given ? "" : "; increase dt or dx"));
@@ -57,7 +57,7 @@ CaseReport assess(const io::Case& c) {
     add(Severity::warning, tau_key + ": tau = " + num(r.tau) + " > 10: transients are poorly resolved in time");
 
   const Units u = c.lbm.tau_given ? Units::from_tau(dx, nu, r.tau, c.fluid.density) : Units(dx, c.lbm.dt, c.fluid.density);
-  Derived d{u, r.tau, (r.tau - 0.5) / 3.0, 0, 0, "", 0, 0, 0, 0, 0};
+  Derived d{u, r.tau, (r.tau - 0.5) / 3.0, 0, 0, "", 0, 0, 0, 0, 0, 0};
 
   // characteristic length: the narrowest wall-bounded width, else the smallest side
   double walled = 0, smallest = 1e300;
@@ -104,6 +104,21 @@ CaseReport assess(const io::Case& c) {
   else if (d.mach > 0.1)
     add(Severity::warning, mach + " > 0.1: compressibility error ~ Mach^2; lower dt/tau for accuracy");
 
+  // Weak compressibility: the pressure drop along an inlet-outlet channel becomes a density
+  // variation 3 dp (lattice units); estimated from plane Poiseuille flow, dp = 12 mu U L / H^2.
+  if (io::has_face(c, lbm::FaceKind::velocity_inlet) && walled > 0) {
+    int axis = 0;
+    for (int f = 0; f < 6; ++f)
+      if (c.domain.faces[f] == lbm::FaceKind::velocity_inlet) axis = f / 2;
+    const double length = c.domain.cells[axis] * dx;
+    const double dp = 12.0 * c.fluid.density * nu * std::abs(c.inlet.mean_velocity) * length / (walled * walled);
+    d.density_variation = 3.0 * u.pressure_to_lattice(dp);
+    if (d.density_variation > 0.01)
+      add(Severity::warning, "the estimated pressure drop " + num(dp) + " Pa makes the lattice density vary by " +
+                                 num(100 * d.density_variation) +
+                                 "% along the flow (weak compressibility); lower lbm.dt (or tau) to reduce it");
+  }
+
   d.steps = c.run.steps > 0 ? c.run.steps : std::int64_t(std::ceil(c.run.end_time / u.dt() - 1e-9));
   const double cells = double(c.domain.cells[0] + 2) * (c.domain.cells[1] + 2) * (c.domain.cells[2] + 2);
   const double real = c.lbm.precision == lbm::Precision::float64 ? 8.0 : 4.0;
@@ -138,6 +153,7 @@ void print_report(std::ostream& os, const io::Case& c, const CaseReport& r) {
     row("lattice velocity", num(d.u_lattice) + " dx/dt");
     row("lattice Mach", num(d.mach));
     row("Reynolds", num(d.reynolds) + " (length " + num(d.char_length_m) + " m)");
+    if (d.density_variation > 0) row("density variation", num(100 * d.density_variation) + " % (estimated)");
     row("steps", std::to_string(d.steps) + " (" + num(d.steps * d.units.dt()) + " s simulated)");
     row("memory", num(d.memory_bytes / 1e6) + " MB");
   }

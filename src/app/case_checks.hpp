@@ -28,6 +28,7 @@ struct Derived {
   double u_lattice;
   double mach;
   double reynolds;
+  double density_variation;  // estimated relative density change along an inlet-outlet flow
   std::int64_t steps;
   double memory_bytes;
 };

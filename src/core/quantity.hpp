@@ -37,7 +37,7 @@ inline constexpr Dimension voltage{{2, 1, -3, 0, 0, -1}};
 }  // namespace dim
 
 struct Quantity {
-  double si_value;
+  double value_si;
   Dimension dimension;
 };
 

@@ -127,11 +127,18 @@ bool has_face(const Case& c, lbm::FaceKind kind) {
   return false;
 }
 
+std::string origin(const Case& c, const std::string& key) {
+  for (auto it = c.overrides.rbegin(); it != c.overrides.rend(); ++it)
+    if (it->rfind(key + "=", 0) == 0) return "--set " + *it;
+  return c.file;
+}
+
 Case parse_case(const std::string& text, const std::string& file_label, const std::vector<std::string>& overrides) {
   CaseReader r(text, file_label);
   r.apply_overrides(overrides);
   Case c;
   c.file = file_label;
+  c.overrides = overrides;
   r.require_section("case", "name and description");
   c.name = r.text("case.name");
   c.description = r.text("case.description", "");

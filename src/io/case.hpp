@@ -13,6 +13,7 @@ namespace cloglb::io {
 
 struct Case {
   std::string file;
+  std::vector<std::string> overrides;  // --set assignments applied on top of the file
   std::string name;
   std::string description;
 
@@ -69,5 +70,8 @@ Case parse_case(const std::string& text, const std::string& file_label,
                 const std::vector<std::string>& overrides = {});
 
 bool has_face(const Case& c, lbm::FaceKind kind);
+
+// Where a key's value came from, for messages: "--set key=value" or the case file.
+std::string origin(const Case& c, const std::string& key);
 
 }  // namespace cloglb::io

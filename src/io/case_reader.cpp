@@ -1,5 +1,6 @@
 #include "io/case_reader.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <sstream>
@@ -19,6 +20,27 @@ std::string fmt(double v) {
 std::string parent_of(const std::string& path) {
   const auto dot = path.rfind('.');
   return dot == std::string::npos ? "" : path.substr(0, dot);
+}
+
+// Levenshtein distance, for "did you mean" hints on misspelt keys.
+std::size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> d(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) d[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t prev = d[0];
+    d[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t cur = d[j];
+      d[j] = std::min({d[j] + 1, d[j - 1] + 1, prev + (a[i - 1] != b[j - 1])});
+      prev = cur;
+    }
+  }
+  return d[b.size()];
+}
+
+std::string last_part(const std::string& path) {
+  const auto dot = path.rfind('.');
+  return dot == std::string::npos ? path : path.substr(dot + 1);
 }
 
 std::string type_name(const toml::node& n) {
@@ -95,6 +117,18 @@ const toml::node* CaseReader::lookup(const std::string& path) {
 
 bool CaseReader::has(const std::string& path) const { return find(path) != nullptr; }
 
+std::string CaseReader::misspelling_of(const std::string& path) const {
+  const std::string section = parent_of(path), name = last_part(path);
+  const toml::node* parent = section.empty() ? &root_ : find(section);
+  if (!parent || !parent->is_table()) return "";
+  for (auto&& [key, node] : *parent->as_table()) {
+    const std::string k(key.str());
+    (void)node;
+    if (k != name && edit_distance(k, name) <= 2) return section.empty() ? k : section + "." + k;
+  }
+  return "";
+}
+
 std::string CaseReader::where(const std::string& path) const {
   if (auto it = overridden_.find(path); it != overridden_.end()) return it->second;
   const toml::node* n = find(path);
@@ -105,6 +139,10 @@ std::string CaseReader::where(const std::string& path) const {
 
 void CaseReader::fail(const std::string& path, const std::string& what, const std::string& valid) const {
   std::string m = where(path) + ": key '" + path + "': " + what;
+  if (what == "missing required key") {
+    const std::string near = misspelling_of(path);
+    if (!near.empty()) m += " (found '" + near + "': a misspelling?)";
+  }
   if (!valid.empty()) m += ". Valid: " + valid;
   throw CaseError(m);
 }
@@ -122,7 +160,7 @@ double CaseReader::to_quantity(const toml::node& n, const std::string& path, con
     }
     if (!(q.dimension == d))
       fail(path, "wrong units: \"" + n.as_string()->get() + "\" is " + describe(q.dimension), describe(d));
-    v = q.si_value;
+    v = q.value_si;
   } else {
     fail(path, "expected " + describe(d) + ", got " + type_name(n), "a number (SI) or a string with units");
   }
@@ -229,7 +267,11 @@ std::string CaseReader::choice(const std::string& path, const std::vector<std::s
 
 void CaseReader::require_section(const std::string& section, const std::string& what_it_holds) {
   const toml::node* n = find(section);
-  if (!n) throw CaseError(file_ + ": missing section [" + section + "] (" + what_it_holds + ")");
+  if (!n) {
+    const std::string near = misspelling_of(section);
+    throw CaseError(file_ + ": missing section [" + section + "] (" + what_it_holds + ")" +
+                    (near.empty() ? "" : "; found [" + near + "]: a misspelling?"));
+  }
   if (!n->is_table()) fail(section, "expected a section (table), got " + type_name(*n), "[" + section + "] with " + what_it_holds);
 }
 
@@ -263,7 +305,11 @@ void CaseReader::finish() const {
         walk(*node.as_table(), path);
       } else if (!known_.count(path)) {
         const std::string v = valid_in(prefix);
-        fail(path, "unknown key", v.empty() ? "no keys here" : "keys in [" + prefix + "]: " + v);
+        std::string hint;
+        for (const auto& k : known_)
+          if (parent_of(k) == prefix && edit_distance(last_part(k), std::string(key.str())) <= 2)
+            hint = " (did you mean '" + last_part(k) + "'?)";
+        fail(path, "unknown key" + hint, v.empty() ? "no keys here" : "keys in [" + prefix + "]: " + v);
       }
     }
   };

@@ -65,6 +65,8 @@ class CaseReader {
   const toml::node* find(const std::string& path) const;
   const toml::node* lookup(const std::string& path);  // marks the key as known
   std::string where(const std::string& path) const;
+  // A key beside `path` spelt within two edits of it, or "".
+  std::string misspelling_of(const std::string& path) const;
   double to_quantity(const toml::node& n, const std::string& path, const Dimension& d, Range r);
 
   std::string file_;

@@ -1,0 +1,38 @@
+# End-to-end tests of the command-line tool: each bad case must fail with its own message (file,
+# line, key, what is valid) and exit code (core/error.hpp: 3 bad case, 4 unsafe, 5 i/o).
+set(BAD ${CMAKE_CURRENT_SOURCE_DIR}/bad_cases)
+set(GOOD ${CMAKE_CURRENT_SOURCE_DIR}/good.toml)
+
+function(cloglb_expect name code regex)
+  add_test(NAME app.${name}
+           COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:cloglb>;${ARGN}" -DCODE=${code} "-DMATCH=${regex}"
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+  set_tests_properties(app.${name} PROPERTIES LABELS unit)
+endfunction()
+
+cloglb_expect(good_case_checks 0 "check: ok" check ${GOOD})
+cloglb_expect(good_case_runs 0 "diagnostics in .*diagnostics.csv" run ${GOOD} --out ${CMAKE_CURRENT_BINARY_DIR}/out-good)
+cloglb_expect(unknown_key 3 "unknown_key.toml:8:21: key 'fluid.reference_velocty': unknown key \\(did you mean 'reference_velocity'\\?\\). Valid: keys in \\[fluid\\]: .*kinematic_viscosity" check ${BAD}/unknown_key.toml)
+cloglb_expect(misspelt_required_key 3 "key 'fluid.kinematic_viscosity': missing required key \\(found 'fluid.kinematic_viscositty': a misspelling\\?\\)" check ${BAD}/misspelt_required_key.toml)
+cloglb_expect(unknown_section 3 "unknown_section.toml:3[0-9]:1: key 'particles': unknown section. Valid: .*\\[run\\]" check ${BAD}/unknown_section.toml)
+cloglb_expect(misspelt_section 3 "missing section \\[run\\] \\(end_time or steps\\); found \\[runn\\]: a misspelling\\?" check ${BAD}/misspelt_section.toml)
+cloglb_expect(tau_half 4 "lbm.tau: tau = 0.5 <= 0.5 .*valid: tau > 0.5" check ${BAD}/tau_half.toml)
+cloglb_expect(tau_half_run 4 "tau = 0.5 <= 0.5" run ${BAD}/tau_half.toml --out ${CMAKE_CURRENT_BINARY_DIR}/out-bad)
+cloglb_expect(negative_viscosity 3 "negative_viscosity.toml:7:23: key 'fluid.kinematic_viscosity': value -1e-06 \\(SI\\) is out of range. Valid: > 0" check ${BAD}/negative_viscosity.toml)
+cloglb_expect(zero_cells 3 "key 'domain.cells': component 0 = 0 is out of range. Valid: \\[nx, ny, nz\\], integers in \\[1," check ${BAD}/zero_cells.toml)
+cloglb_expect(wrong_units 3 "key 'inlet.mean_velocity': wrong units: \"4.5 mm\" is a length \\(m\\). Valid: a velocity \\(m/s\\)" check ${BAD}/wrong_units.toml)
+cloglb_expect(unknown_unit 3 "key 'inlet.mean_velocity': unknown unit 'furlong'" check ${BAD}/unknown_unit.toml)
+cloglb_expect(wrong_type 3 "key 'domain.cells': expected an array of three integers, got a string" check ${BAD}/wrong_type.toml)
+cloglb_expect(syntax_error 3 "syntax_error.toml:25:[0-9]+: TOML syntax error" check ${BAD}/syntax_error.toml)
+cloglb_expect(bad_choice 3 "key 'boundaries.x_min': \"slip\" is not an option. Valid: one of \"periodic\", \"wall\"" check ${BAD}/bad_choice.toml)
+cloglb_expect(unpaired_periodic 3 "key 'boundaries.z_max': face z_min is periodic but its partner is not" check ${BAD}/unpaired_periodic.toml)
+cloglb_expect(both_tau_and_dt 3 "both tau and dt are given. Valid: exactly one" check ${BAD}/both_tau_and_dt.toml)
+cloglb_expect(mach_too_high 4 "lattice Mach 0.5[0-9]* .* > 0.3" check ${BAD}/mach_too_high.toml)
+cloglb_expect(inlet_without_face 3 "an \\[inlet\\] section but no face is a velocity_inlet" check ${BAD}/inlet_without_face.toml)
+cloglb_expect(missing_section 3 "missing_section.toml: missing section \\[fluid\\]" check ${BAD}/missing_section.toml)
+cloglb_expect(missing_run 3 "missing section \\[run\\] \\(end_time or steps\\)" check ${BAD}/missing_run.toml)
+cloglb_expect(missing_file 5 "no_such_case.toml: cannot open" check ${BAD}/no_such_case.toml)
+cloglb_expect(unwritable_output 5 "output directory '/proc/cloglb-out' cannot be created" run ${GOOD} --out /proc/cloglb-out)
+cloglb_expect(set_override 4 "--set lbm.tau=0.45: .*tau = 0.45" check ${GOOD} --set lbm.tau=0.45)
+cloglb_expect(set_unknown_key 3 "--set lbm.tua=0.9: key 'lbm.tua': unknown key" check ${GOOD} --set lbm.tua=0.9)
+cloglb_expect(usage 2 "unknown command 'frobnicate'" frobnicate)
