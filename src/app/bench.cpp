@@ -53,7 +53,7 @@ LbmResult lbm_mlups(int threads, int size, int steps, bool walls, lbm::Precision
   fluid.step();  // builds boundary lists, touches memory
   fluid.step();
   double best = 1e300;
-  for (int r = 0; r < 3; ++r) {
+  for (int r = 0; r < 5; ++r) {
     const auto t = Clock::now();
     for (int s = 0; s < steps; ++s) fluid.step();
     best = std::min(best, seconds_since(t));
@@ -85,20 +85,32 @@ int bench_command(const std::vector<std::string>& args) {
     bandwidth.push_back(triad_bandwidth(t, triad_n, 10));
     std::printf("  threads %2d: %.1f GB/s\n", t, bandwidth.back() / 1e9);
   }
-  std::printf("\nD3Q19 TRT fused pull stream-collide, %d^3 cells, best of 3 x %d steps\n", size, steps);
-  std::printf("  %-18s %-7s %7s %8s %10s %12s %9s\n", "domain", "storage", "threads", "MLUPS", "bytes/cell",
-              "roofline", "fraction");
+  // The machine is shared and noisy (ENVIRONMENT.md: +-25%): the triad runs again after the LBM
+  // sweeps and the higher bandwidth is kept, so noise cannot inflate the roofline fraction.
+  std::vector<std::vector<double>> rows;  // threads index, walls, precision, mlups, bytes
   for (bool walls : {false, true})
     for (auto prec : {lbm::Precision::float64, lbm::Precision::float32})
       for (std::size_t k = 0; k < thread_counts.size(); ++k) {
         const LbmResult r = lbm_mlups(thread_counts[k], size, steps, walls, prec);
-        const double roof = bandwidth[k] / r.bytes_per_cell / 1e6;
-        std::printf("  %-18s %-7s %7d %8.1f %10.0f %12.1f %8.0f%%\n", walls ? "channel (4 walls)" : "periodic cube",
-                    prec == lbm::Precision::float64 ? "double" : "single", thread_counts[k], r.mlups,
-                    r.bytes_per_cell, roof, 100.0 * r.mlups / roof);
+        rows.push_back({double(k), double(walls), double(prec == lbm::Precision::float32), r.mlups, r.bytes_per_cell});
       }
-  std::printf("\nbytes/cell: 19 populations read + 19 written per cell update; roofline = triad "
-              "bandwidth / bytes/cell.\n");
+  std::printf("triad again after the sweeps:\n");
+  for (std::size_t k = 0; k < thread_counts.size(); ++k) {
+    const double again = triad_bandwidth(thread_counts[k], triad_n, 10);
+    std::printf("  threads %2d: %.1f GB/s\n", thread_counts[k], again / 1e9);
+    bandwidth[k] = std::max(bandwidth[k], again);
+  }
+  std::printf("\nD3Q19 TRT fused pull stream-collide, %d^3 cells, best of 5 x %d steps\n", size, steps);
+  std::printf("  %-18s %-7s %7s %8s %10s %12s %9s\n", "domain", "storage", "threads", "MLUPS", "bytes/cell",
+              "roofline", "fraction");
+  for (const auto& row : rows) {
+    const std::size_t k = std::size_t(row[0]);
+    const double roof = bandwidth[k] / row[4] / 1e6;
+    std::printf("  %-18s %-7s %7d %8.1f %10.0f %12.1f %8.0f%%\n", row[1] > 0 ? "channel (4 walls)" : "periodic cube",
+                row[2] > 0 ? "single" : "double", thread_counts[k], row[3], row[4], roof, 100.0 * row[3] / roof);
+  }
+  std::printf("\nbytes/cell: 19 populations read + 19 written per cell update; roofline = the higher "
+              "triad bandwidth / bytes/cell.\n");
   return 0;
 }
 
