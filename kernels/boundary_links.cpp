@@ -63,7 +63,8 @@ void wrap_periodic(Real* g, const std::int64_t n[3], int axis) {
 
 template void apply_bounce_links<double>(double*, const BounceLink*, std::int64_t);
 template void apply_bounce_links<float>(float*, const BounceLink*, std::int64_t);
-template void apply_pressure_links<double>(double*, std::int64_t, const PressureLink*, std::int64_t);
+template void apply_pressure_links<double>(double*, std::int64_t, const PressureLink*,
+                                           std::int64_t);
 template void apply_pressure_links<float>(float*, std::int64_t, const PressureLink*, std::int64_t);
 template void wrap_periodic<double>(double*, const std::int64_t*, int);
 template void wrap_periodic<float>(float*, const std::int64_t*, int);

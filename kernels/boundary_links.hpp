@@ -22,9 +22,9 @@ struct BounceLink {
 //   f_q(x, t+1) = -f*_qbar(x, t) + 2 w_q rho_b [1 + 4.5 (c_q.u)^2 - 1.5 u^2],
 // with u the velocity of cell x from its post-collision populations.
 struct PressureLink {
-  std::int64_t cell;  // x
-  std::int64_t ghost; // s
-  std::int32_t q;     // direction from s into x
+  std::int64_t cell;   // x
+  std::int64_t ghost;  // s
+  std::int32_t q;      // direction from s into x
   double rho_b;
 };
 

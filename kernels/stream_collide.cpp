@@ -29,7 +29,8 @@ inline Macro macroscopic(const double* f, double Fx, double Fy, double Fz) {
 // the L lanes of small arrays, which compilers turn into SIMD reliably (one vector per statement);
 // the q loops are unrolled so the lattice constants become immediates.
 template <class Real, bool kForceField, bool kMoments, int L>
-inline void trt_cells(const SweepArrays<Real>& a, TrtRates r, std::int64_t first, const std::int64_t* off) {
+inline void trt_cells(const SweepArrays<Real>& a, TrtRates r, std::int64_t first,
+                      const std::int64_t* off) {
   const std::int64_t N = a.ncell;
   double f[Q][L];
 #pragma GCC unroll 19
@@ -89,7 +90,8 @@ inline void trt_cells(const SweepArrays<Real>& a, TrtRates r, std::int64_t first
       const double feq_odd = w[q] * rho[l] * 3.0 * cu;
       const double f_even = 0.5 * (f[q][l] + f[p][l]);
       const double f_odd = 0.5 * (f[q][l] - f[p][l]);
-      const double n_even = f_even - le * (f_even - feq_even) + ge * w[q] * (9.0 * cu * cF - 3.0 * uF[l]);
+      const double n_even =
+          f_even - le * (f_even - feq_even) + ge * w[q] * (9.0 * cu * cF - 3.0 * uF[l]);
       const double n_odd = f_odd - lo * (f_odd - feq_odd) + go * w[q] * 3.0 * cF;
       dq[l] = static_cast<Real>(n_even + n_odd - w[q]);
       dp[l] = static_cast<Real>(n_even - n_odd - w[q]);
@@ -111,7 +113,8 @@ void trt_segment(const SweepArrays<Real>& a, TrtRates r, const Segment& s) {
   std::int64_t off[Q];
   for (int q = 0; q < Q; ++q) off[q] = offset(q, a.sx, a.sxy);
   std::int32_t k = 0;
-  for (; k + kLanes <= s.count; k += kLanes) trt_cells<Real, kForceField, kMoments, kLanes>(a, r, s.first + k, off);
+  for (; k + kLanes <= s.count; k += kLanes)
+    trt_cells<Real, kForceField, kMoments, kLanes>(a, r, s.first + k, off);
   for (; k < s.count; ++k) trt_cells<Real, kForceField, kMoments, 1>(a, r, s.first + k, off);
 }
 
@@ -120,7 +123,8 @@ void mrt_segment(const SweepArrays<Real>& a, const double* K, const double* P, c
   for (std::int32_t k = 0; k < s.count; ++k) {
     const std::int64_t i = s.first + k;
     double f[Q];
-    for (int q = 0; q < Q; ++q) f[q] = w[q] + static_cast<double>(a.f_src[q * a.ncell + i - offset(q, a.sx, a.sxy)]);
+    for (int q = 0; q < Q; ++q)
+      f[q] = w[q] + static_cast<double>(a.f_src[q * a.ncell + i - offset(q, a.sx, a.sxy)]);
     double Fx = a.body_force[0], Fy = a.body_force[1], Fz = a.body_force[2];
     if constexpr (kForceField) {
       Fx += a.force_density[i];
@@ -162,10 +166,14 @@ void for_all_segments(const SweepArrays<Real>& a, Args... args) {
 #pragma omp parallel for schedule(static) if (a.nsegments >= 16)
   for (std::int64_t n = 0; n < a.nsegments; ++n) {
     const Segment& s = a.segments[n];
-    if (ff && mo) Fn<true, true>::run(a, args..., s);
-    else if (ff) Fn<true, false>::run(a, args..., s);
-    else if (mo) Fn<false, true>::run(a, args..., s);
-    else Fn<false, false>::run(a, args..., s);
+    if (ff && mo)
+      Fn<true, true>::run(a, args..., s);
+    else if (ff)
+      Fn<true, false>::run(a, args..., s);
+    else if (mo)
+      Fn<false, true>::run(a, args..., s);
+    else
+      Fn<false, false>::run(a, args..., s);
   }
 }
 
@@ -183,7 +191,8 @@ template <class Real>
 struct Mrt {
   template <bool F, bool M>
   struct Fn {
-    static void run(const SweepArrays<Real>& a, const double* K, const double* P, const Segment& s) {
+    static void run(const SweepArrays<Real>& a, const double* K, const double* P,
+                    const Segment& s) {
       mrt_segment<Real, F, M>(a, K, P, s);
     }
   };

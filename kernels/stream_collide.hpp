@@ -21,16 +21,16 @@ struct Segment {
 
 template <class Real>
 struct SweepArrays {
-  const Real* f_src;             // [19][ncell] post-collision deviations at time t
-  Real* f_dst;                   // [19][ncell] post-collision deviations at time t+1
-  std::int64_t ncell;            // cells in the padded grid (stride between populations)
-  std::int64_t sx, sxy;          // strides of the padded grid along y and z
+  const Real* f_src;     // [19][ncell] post-collision deviations at time t
+  Real* f_dst;           // [19][ncell] post-collision deviations at time t+1
+  std::int64_t ncell;    // cells in the padded grid (stride between populations)
+  std::int64_t sx, sxy;  // strides of the padded grid along y and z
   const Segment* segments;
   std::int64_t nsegments;
-  double body_force[3];          // uniform force density (lattice units)
-  const double* force_density;   // optional [3][ncell] extra force density (IBM), else nullptr
-  double* rho_out;               // optional [ncell] density at t+1, else nullptr
-  double* u_out;                 // optional [3][ncell] velocity at t+1 (with the F/2 shift)
+  double body_force[3];         // uniform force density (lattice units)
+  const double* force_density;  // optional [3][ncell] extra force density (IBM), else nullptr
+  double* rho_out;              // optional [ncell] density at t+1, else nullptr
+  double* u_out;                // optional [3][ncell] velocity at t+1 (with the F/2 shift)
 };
 
 // Two-relaxation-time rates (Ginzburg 2008): even moments relax at `even` (= 1/tau, sets the

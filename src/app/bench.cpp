@@ -17,7 +17,9 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+double seconds_since(Clock::time_point t) {
+  return std::chrono::duration<double>(Clock::now() - t).count();
+}
 
 // Best-of-`repeats` triad bandwidth in bytes/s, counting 24 bytes per element as STREAM does.
 double triad_bandwidth(int threads, std::int64_t n, int repeats) {
@@ -64,12 +66,16 @@ LbmResult lbm_mlups(int threads, int size, int steps, bool walls, lbm::Precision
 }  // namespace
 
 int bench_command(const std::vector<std::string>& args) {
-  if (args.empty() || args[0] != "lbm") throw UsageError("usage: cloglb bench lbm [--size N] [--steps S]");
+  if (args.empty() || args[0] != "lbm")
+    throw UsageError("usage: cloglb bench lbm [--size N] [--steps S]");
   int size = 128, steps = 10;
   for (std::size_t i = 1; i < args.size(); ++i) {
-    if (args[i] == "--size" && i + 1 < args.size()) size = std::stoi(args[++i]);
-    else if (args[i] == "--steps" && i + 1 < args.size()) steps = std::stoi(args[++i]);
-    else throw UsageError("bench lbm: unknown option '" + args[i] + "'; valid: --size N, --steps S");
+    if (args[i] == "--size" && i + 1 < args.size())
+      size = std::stoi(args[++i]);
+    else if (args[i] == "--steps" && i + 1 < args.size())
+      steps = std::stoi(args[++i]);
+    else
+      throw UsageError("bench lbm: unknown option '" + args[i] + "'; valid: --size N, --steps S");
   }
   if (size < 4 || steps < 1) throw UsageError("bench lbm: --size must be >= 4 and --steps >= 1");
   const int max_threads = omp_get_max_threads();
@@ -92,7 +98,8 @@ int bench_command(const std::vector<std::string>& args) {
     for (auto prec : {lbm::Precision::float64, lbm::Precision::float32})
       for (std::size_t k = 0; k < thread_counts.size(); ++k) {
         const LbmResult r = lbm_mlups(thread_counts[k], size, steps, walls, prec);
-        rows.push_back({double(k), double(walls), double(prec == lbm::Precision::float32), r.mlups, r.bytes_per_cell});
+        rows.push_back({double(k), double(walls), double(prec == lbm::Precision::float32), r.mlups,
+                        r.bytes_per_cell});
       }
   std::printf("triad again after the sweeps:\n");
   for (std::size_t k = 0; k < thread_counts.size(); ++k) {
@@ -100,17 +107,21 @@ int bench_command(const std::vector<std::string>& args) {
     std::printf("  threads %2d: %.1f GB/s\n", thread_counts[k], again / 1e9);
     bandwidth[k] = std::max(bandwidth[k], again);
   }
-  std::printf("\nD3Q19 TRT fused pull stream-collide, %d^3 cells, best of 5 x %d steps\n", size, steps);
-  std::printf("  %-18s %-7s %7s %8s %10s %12s %9s\n", "domain", "storage", "threads", "MLUPS", "bytes/cell",
-              "roofline", "fraction");
+  std::printf("\nD3Q19 TRT fused pull stream-collide, %d^3 cells, best of 5 x %d steps\n", size,
+              steps);
+  std::printf("  %-18s %-7s %7s %8s %10s %12s %9s\n", "domain", "storage", "threads", "MLUPS",
+              "bytes/cell", "roofline", "fraction");
   for (const auto& row : rows) {
     const std::size_t k = std::size_t(row[0]);
     const double roof = bandwidth[k] / row[4] / 1e6;
-    std::printf("  %-18s %-7s %7d %8.1f %10.0f %12.1f %8.0f%%\n", row[1] > 0 ? "channel (4 walls)" : "periodic cube",
-                row[2] > 0 ? "single" : "double", thread_counts[k], row[3], row[4], roof, 100.0 * row[3] / roof);
+    std::printf("  %-18s %-7s %7d %8.1f %10.0f %12.1f %8.0f%%\n",
+                row[1] > 0 ? "channel (4 walls)" : "periodic cube",
+                row[2] > 0 ? "single" : "double", thread_counts[k], row[3], row[4], roof,
+                100.0 * row[3] / roof);
   }
-  std::printf("\nbytes/cell: 19 populations read + 19 written per cell update; roofline = the higher "
-              "triad bandwidth / bytes/cell.\n");
+  std::printf(
+      "\nbytes/cell: 19 populations read + 19 written per cell update; roofline = the higher "
+      "triad bandwidth / bytes/cell.\n");
   return 0;
 }
 

@@ -26,7 +26,8 @@ double physical_memory_bytes() {
 }  // namespace
 
 bool CaseReport::has_error() const {
-  return std::any_of(findings.begin(), findings.end(), [](const Finding& f) { return f.severity == Severity::error; });
+  return std::any_of(findings.begin(), findings.end(),
+                     [](const Finding& f) { return f.severity == Severity::error; });
 }
 
 std::string CaseReport::first_error() const {
@@ -49,14 +50,18 @@ CaseReport assess(const io::Case& c) {
     return r;
   }
   if (r.tau < 0.51)
-    add(Severity::warning, tau_key + ": tau = " + num(r.tau, 6) + " is within 0.01 of the stability limit 0.5");
+    add(Severity::warning,
+        tau_key + ": tau = " + num(r.tau, 6) + " is within 0.01 of the stability limit 0.5");
   if (c.lbm.collision.model == lbm::CollisionModel::bgk && r.tau > 1.5)
-    add(Severity::warning, tau_key + ": BGK at tau = " + num(r.tau) +
-                               " moves halfway bounce-back walls by O((tau-1/2)^2); use collision = \"trt\"");
+    add(Severity::warning,
+        tau_key + ": BGK at tau = " + num(r.tau) +
+            " moves halfway bounce-back walls by O((tau-1/2)^2); use collision = \"trt\"");
   if (r.tau > 10)
-    add(Severity::warning, tau_key + ": tau = " + num(r.tau) + " > 10: transients are poorly resolved in time");
+    add(Severity::warning,
+        tau_key + ": tau = " + num(r.tau) + " > 10: transients are poorly resolved in time");
 
-  const Units u = c.lbm.tau_given ? Units::from_tau(dx, nu, r.tau, c.fluid.density) : Units(dx, c.lbm.dt, c.fluid.density);
+  const Units u = c.lbm.tau_given ? Units::from_tau(dx, nu, r.tau, c.fluid.density)
+                                  : Units(dx, c.lbm.dt, c.fluid.density);
   Derived d{u, r.tau, (r.tau - 0.5) / 3.0, 0, 0, "", 0, 0, 0, 0, 0, 0};
 
   // characteristic length: the narrowest wall-bounded width, else the smallest side
@@ -64,7 +69,8 @@ CaseReport assess(const io::Case& c) {
   for (int a = 0; a < 3; ++a) {
     const double len = c.domain.cells[a] * dx;
     smallest = std::min(smallest, len);
-    if (c.domain.faces[2 * a] == lbm::FaceKind::wall && c.domain.faces[2 * a + 1] == lbm::FaceKind::wall)
+    if (c.domain.faces[2 * a] == lbm::FaceKind::wall &&
+        c.domain.faces[2 * a + 1] == lbm::FaceKind::wall)
       walled = walled > 0 ? std::min(walled, len) : len;
   }
   d.char_length_m = walled > 0 ? walled : smallest;
@@ -80,29 +86,38 @@ CaseReport assess(const io::Case& c) {
     double peak = 1.0;
     if (c.inlet.profile == lbm::InletProfile::parabolic)
       for (int a = 0; a < 3; ++a)
-        if (c.domain.faces[2 * a] == lbm::FaceKind::wall && c.domain.faces[2 * a + 1] == lbm::FaceKind::wall) peak *= 1.5;
+        if (c.domain.faces[2 * a] == lbm::FaceKind::wall &&
+            c.domain.faces[2 * a + 1] == lbm::FaceKind::wall)
+          peak *= 1.5;
     consider(std::abs(c.inlet.mean_velocity) * peak, "inlet.mean_velocity (peak of the profile)");
   }
   const auto& G = c.fluid.body_force_density;
   const double g = std::sqrt(G[0] * G[0] + G[1] * G[1] + G[2] * G[2]);
   if (g > 0) {
-    if (walled > 0) consider(g * walled * walled / (8.0 * c.fluid.density * nu), "body force (Poiseuille peak)");
-    else add(Severity::warning, "fluid.body_force_density: no walls bound the flow, so its speed cannot be "
-                                "estimated; set fluid.reference_velocity for the Mach check");
+    if (walled > 0)
+      consider(g * walled * walled / (8.0 * c.fluid.density * nu), "body force (Poiseuille peak)");
+    else
+      add(Severity::warning,
+          "fluid.body_force_density: no walls bound the flow, so its speed cannot be "
+          "estimated; set fluid.reference_velocity for the Mach check");
   }
-  if (c.fluid.reference_velocity > 0) U = c.fluid.reference_velocity, d.velocity_source = "fluid.reference_velocity";
+  if (c.fluid.reference_velocity > 0)
+    U = c.fluid.reference_velocity, d.velocity_source = "fluid.reference_velocity";
   d.char_velocity_m_s = U;
   d.u_lattice = u.velocity_to_lattice(U);
   d.mach = d.u_lattice * std::sqrt(3.0);
   d.reynolds = U * d.char_length_m / nu;
   if (U == 0) add(Severity::info, "no flow is driven (no inlet, body force or initial velocity)");
-  const std::string mach = "lattice Mach " + num(d.mach) + " (u = " + num(d.u_lattice) + " dx/dt from " +
-                           d.velocity_source + ")";
+  const std::string mach = "lattice Mach " + num(d.mach) + " (u = " + num(d.u_lattice) +
+                           " dx/dt from " + d.velocity_source + ")";
   if (d.mach > 0.3)
-    add(Severity::error, mach + " > 0.3: compressibility errors dominate; valid: Mach <= 0.3 (<= 0.1 for "
-                                "accuracy) — lower lbm.dt or tau, or refine dx");
+    add(Severity::error,
+        mach +
+            " > 0.3: compressibility errors dominate; valid: Mach <= 0.3 (<= 0.1 for "
+            "accuracy) — lower lbm.dt or tau, or refine dx");
   else if (d.mach > 0.1)
-    add(Severity::warning, mach + " > 0.1: compressibility error ~ Mach^2; lower dt/tau for accuracy");
+    add(Severity::warning,
+        mach + " > 0.1: compressibility error ~ Mach^2; lower dt/tau for accuracy");
 
   // Weak compressibility: the pressure drop along an inlet-outlet channel becomes a density
   // variation 3 dp (lattice units); estimated from plane Poiseuille flow, dp = 12 mu U L / H^2.
@@ -111,37 +126,46 @@ CaseReport assess(const io::Case& c) {
     for (int f = 0; f < 6; ++f)
       if (c.domain.faces[f] == lbm::FaceKind::velocity_inlet) axis = f / 2;
     const double length = c.domain.cells[axis] * dx;
-    const double dp = 12.0 * c.fluid.density * nu * std::abs(c.inlet.mean_velocity) * length / (walled * walled);
+    const double dp =
+        12.0 * c.fluid.density * nu * std::abs(c.inlet.mean_velocity) * length / (walled * walled);
     d.density_variation = 3.0 * u.pressure_to_lattice(dp);
     if (d.density_variation > 0.01)
-      add(Severity::warning, "the estimated pressure drop " + num(dp) + " Pa makes the lattice density vary by " +
-                                 num(100 * d.density_variation) +
-                                 "% along the flow (weak compressibility); lower lbm.dt (or tau) to reduce it");
+      add(Severity::warning,
+          "the estimated pressure drop " + num(dp) + " Pa makes the lattice density vary by " +
+              num(100 * d.density_variation) +
+              "% along the flow (weak compressibility); lower lbm.dt (or tau) to reduce it");
   }
 
   d.steps = c.run.steps > 0 ? c.run.steps : std::int64_t(std::ceil(c.run.end_time / u.dt() - 1e-9));
-  const double cells = double(c.domain.cells[0] + 2) * (c.domain.cells[1] + 2) * (c.domain.cells[2] + 2);
+  const double cells =
+      double(c.domain.cells[0] + 2) * (c.domain.cells[1] + 2) * (c.domain.cells[2] + 2);
   const double real = c.lbm.precision == lbm::Precision::float64 ? 8.0 : 4.0;
   d.memory_bytes = cells * (2 * 19 * real + 1 + 4 * 8);  // populations, flags, density + velocity
   const double ram = physical_memory_bytes();
   if (ram > 0 && d.memory_bytes > 0.9 * ram)
-    add(Severity::error, "memory " + num(d.memory_bytes / 1e9) + " GB exceeds 90% of this machine's " +
-                             num(ram / 1e9) + " GB; reduce domain.cells or use lbm.precision = \"single\"");
+    add(Severity::error, "memory " + num(d.memory_bytes / 1e9) +
+                             " GB exceeds 90% of this machine's " + num(ram / 1e9) +
+                             " GB; reduce domain.cells or use lbm.precision = \"single\"");
   else if (ram > 0 && d.memory_bytes > 0.5 * ram)
-    add(Severity::warning, "memory " + num(d.memory_bytes / 1e9) + " GB is over half of this machine's RAM");
+    add(Severity::warning,
+        "memory " + num(d.memory_bytes / 1e9) + " GB is over half of this machine's RAM");
   r.derived = d;
   return r;
 }
 
 void print_report(std::ostream& os, const io::Case& c, const CaseReport& r) {
-  auto row = [&](const std::string& k, const std::string& v) { os << "  " << std::left << std::setw(20) << k << v << "\n"; };
+  auto row = [&](const std::string& k, const std::string& v) {
+    os << "  " << std::left << std::setw(20) << k << v << "\n";
+  };
   os << "case " << c.name << " (" << c.file << ")\n";
   const auto& n = c.domain.cells;
-  row("grid", std::to_string(n[0]) + " x " + std::to_string(n[1]) + " x " + std::to_string(n[2]) + " = " +
-                  num(double(n[0]) * n[1] * n[2], 6) + " cells");
+  row("grid", std::to_string(n[0]) + " x " + std::to_string(n[1]) + " x " + std::to_string(n[2]) +
+                  " = " + num(double(n[0]) * n[1] * n[2], 6) + " cells");
   row("dx", num(c.domain.dx) + " m");
   row("collision", lbm::to_string(c.lbm.collision.model) +
-                       (c.lbm.collision.model == lbm::CollisionModel::bgk ? "" : ", magic " + num(c.lbm.collision.magic)) +
+                       (c.lbm.collision.model == lbm::CollisionModel::bgk
+                            ? ""
+                            : ", magic " + num(c.lbm.collision.magic)) +
                        (c.lbm.precision == lbm::Precision::float64 ? ", double" : ", single"));
   row("tau", num(r.tau, 6));
   row("nu", num(c.fluid.kinematic_viscosity) + " m^2/s");
@@ -149,16 +173,20 @@ void print_report(std::ostream& os, const io::Case& c, const CaseReport& r) {
     const Derived& d = *r.derived;
     row("nu (lattice)", num(d.nu_lattice));
     row("dt", num(d.units.dt()) + " s");
-    row("velocity", num(d.char_velocity_m_s) + " m/s (" + (d.velocity_source.empty() ? "none" : d.velocity_source) + ")");
+    row("velocity", num(d.char_velocity_m_s) + " m/s (" +
+                        (d.velocity_source.empty() ? "none" : d.velocity_source) + ")");
     row("lattice velocity", num(d.u_lattice) + " dx/dt");
     row("lattice Mach", num(d.mach));
     row("Reynolds", num(d.reynolds) + " (length " + num(d.char_length_m) + " m)");
-    if (d.density_variation > 0) row("density variation", num(100 * d.density_variation) + " % (estimated)");
+    if (d.density_variation > 0)
+      row("density variation", num(100 * d.density_variation) + " % (estimated)");
     row("steps", std::to_string(d.steps) + " (" + num(d.steps * d.units.dt()) + " s simulated)");
     row("memory", num(d.memory_bytes / 1e6) + " MB");
   }
   for (const auto& f : r.findings) {
-    const char* tag = f.severity == Severity::error ? "error" : (f.severity == Severity::warning ? "warning" : "info");
+    const char* tag = f.severity == Severity::error
+                          ? "error"
+                          : (f.severity == Severity::warning ? "warning" : "info");
     os << "  [" << tag << "] " << f.message << "\n";
   }
 }

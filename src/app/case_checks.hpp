@@ -22,7 +22,7 @@ struct Derived {
   Units units;
   double tau;
   double nu_lattice;
-  double char_length_m;    // smallest wall-to-wall width, else smallest box side
+  double char_length_m;  // smallest wall-to-wall width, else smallest box side
   double char_velocity_m_s;
   std::string velocity_source;  // where the characteristic velocity came from
   double u_lattice;

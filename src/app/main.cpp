@@ -22,8 +22,10 @@ namespace {
 const char* kUsage =
     "usage: cloglb <command> [options]\n"
     "  run CASE [--set key=value ...] [--out DIR] [--threads N]   run a case\n"
-    "  check CASE [--set key=value ...]                           print derived numbers, judge safety\n"
-    "  bench lbm [--size N] [--steps S]                            fluid sweep speed vs memory roofline\n"
+    "  check CASE [--set key=value ...]                           print derived numbers, judge "
+    "safety\n"
+    "  bench lbm [--size N] [--steps S]                            fluid sweep speed vs memory "
+    "roofline\n"
     "exit codes: 0 ok, 1 internal, 2 usage, 3 bad case, 4 unsafe numerics, 5 i/o, 6 unstable run\n";
 
 struct CaseArgs {
@@ -40,9 +42,12 @@ CaseArgs parse_case_args(const std::vector<std::string>& a, bool allow_run_optio
       if (i + 1 >= a.size()) throw UsageError(opt + " needs a value");
       return a[++i];
     };
-    if (a[i] == "--set") c.sets.push_back(value("--set"));
-    else if (a[i].rfind("--set=", 0) == 0) c.sets.push_back(a[i].substr(6));
-    else if (allow_run_options && a[i] == "--out") c.out = value("--out");
+    if (a[i] == "--set")
+      c.sets.push_back(value("--set"));
+    else if (a[i].rfind("--set=", 0) == 0)
+      c.sets.push_back(a[i].substr(6));
+    else if (allow_run_options && a[i] == "--out")
+      c.out = value("--out");
     else if (allow_run_options && a[i] == "--threads") {
       const std::string v = value("--threads");
       try {
@@ -51,9 +56,12 @@ CaseArgs parse_case_args(const std::vector<std::string>& a, bool allow_run_optio
         c.threads = -1;
       }
       if (c.threads < 1) throw UsageError("--threads " + v + ": expected a positive integer");
-    } else if (!a[i].empty() && a[i][0] == '-') throw UsageError("unknown option '" + a[i] + "'\n" + kUsage);
-    else if (c.path.empty()) c.path = a[i];
-    else throw UsageError("more than one case file given ('" + c.path + "', '" + a[i] + "')");
+    } else if (!a[i].empty() && a[i][0] == '-')
+      throw UsageError("unknown option '" + a[i] + "'\n" + kUsage);
+    else if (c.path.empty())
+      c.path = a[i];
+    else
+      throw UsageError("more than one case file given ('" + c.path + "', '" + a[i] + "')");
   }
   if (c.path.empty()) throw UsageError(std::string("no case file given\n") + kUsage);
   return c;
@@ -81,18 +89,16 @@ int run_command(const std::vector<std::string>& args) {
   print_report(std::cerr, c, r);
   if (r.has_error()) throw UnsafeError(r.first_error());
   io::prepare_output_directory(c.output.directory);
-  std::fprintf(stderr, "running on %d thread(s), output in %s\n", omp_get_max_threads(), c.output.directory.c_str());
+  std::fprintf(stderr, "running on %d thread(s), output in %s\n", omp_get_max_threads(),
+               c.output.directory.c_str());
   Simulation sim(c, *r.derived);
-  RunSummary s;
-  try {
-    s = sim.run();
-  } catch (const InstabilityError&) {
-    throw;  // no checkpoint exists yet to fall back on: the diagnosis is the message
-  }
+  // No checkpoint exists yet to fall back on: an InstabilityError's message is the diagnosis.
+  const RunSummary s = sim.run();
   const std::string csv = (std::filesystem::path(c.output.directory) / "diagnostics.csv").string();
   io::write_csv(csv, s.diagnostics);
-  std::fprintf(stderr, "done: %lld steps in %s, %.1f MLUPS; diagnostics in %s\n", (long long)s.steps,
-               Progress::format_duration(s.wall_seconds).c_str(), s.mlups, csv.c_str());
+  std::fprintf(stderr, "done: %lld steps in %s, %.1f MLUPS; diagnostics in %s\n",
+               (long long)s.steps, Progress::format_duration(s.wall_seconds).c_str(), s.mlups,
+               csv.c_str());
   const auto& last = s.diagnostics.rows.back();
   for (std::size_t i = 0; i < last.size(); ++i)
     std::printf("%-18s %.6g\n", s.diagnostics.columns[i].c_str(), last[i]);

@@ -10,8 +10,12 @@ namespace cloglb::app {
 class Progress {
  public:
   Progress(std::int64_t total_steps, double dt_s, double cells_per_step, double every_s)
-      : total_(total_steps), dt_(dt_s), cells_(cells_per_step), every_(every_s),
-        start_(Clock::now()), last_(start_) {}
+      : total_(total_steps),
+        dt_(dt_s),
+        cells_(cells_per_step),
+        every_(every_s),
+        start_(Clock::now()),
+        last_(start_) {}
 
   // Call once per step; prints when `every_s` of wall time has passed, and at the last step.
   void update(std::int64_t step) {
@@ -21,18 +25,21 @@ class Progress {
     const double wall = seconds(start_, now);
     const double mlups = wall > 0 ? cells_ * double(step) / wall / 1e6 : 0.0;
     const double eta = step > 0 ? wall * double(total_ - step) / double(step) : 0.0;
-    std::fprintf(stderr, "step %lld/%lld (%3.0f%%)  t = %.4g s  %.1f MLUPS  ETA %s\n", (long long)step,
-                 (long long)total_, 100.0 * double(step) / double(total_), double(step) * dt_, mlups,
-                 format_duration(eta).c_str());
+    std::fprintf(stderr, "step %lld/%lld (%3.0f%%)  t = %.4g s  %.1f MLUPS  ETA %s\n",
+                 (long long)step, (long long)total_, 100.0 * double(step) / double(total_),
+                 double(step) * dt_, mlups, format_duration(eta).c_str());
   }
 
   double wall_seconds() const { return seconds(start_, Clock::now()); }
 
   static std::string format_duration(double s) {
     char buf[32];
-    if (s < 120) std::snprintf(buf, sizeof buf, "%.0f s", s);
-    else if (s < 7200) std::snprintf(buf, sizeof buf, "%.1f min", s / 60);
-    else std::snprintf(buf, sizeof buf, "%.1f h", s / 3600);
+    if (s < 120)
+      std::snprintf(buf, sizeof buf, "%.0f s", s);
+    else if (s < 7200)
+      std::snprintf(buf, sizeof buf, "%.1f min", s / 60);
+    else
+      std::snprintf(buf, sizeof buf, "%.1f h", s / 3600);
     return buf;
   }
 

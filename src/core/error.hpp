@@ -9,12 +9,12 @@ namespace cloglb {
 // Exit codes of the command-line tool, one per kind of failure, so scripts can tell them apart.
 enum class ExitCode : int {
   ok = 0,
-  internal = 1,     // a bug: please report
-  usage = 2,        // bad command line
-  bad_case = 3,     // the case file is malformed: syntax, unknown/missing key, type, range, units
-  unsafe = 4,       // the case is well-formed but numerically unsafe (tau <= 0.5, Mach > 0.3, ...)
-  io = 5,           // a file could not be read or written
-  unstable = 6,     // the run went unstable (NaN, runaway velocity)
+  internal = 1,  // a bug: please report
+  usage = 2,     // bad command line
+  bad_case = 3,  // the case file is malformed: syntax, unknown/missing key, type, range, units
+  unsafe = 4,    // the case is well-formed but numerically unsafe (tau <= 0.5, Mach > 0.3, ...)
+  io = 5,        // a file could not be read or written
+  unstable = 6,  // the run went unstable (NaN, runaway velocity)
 };
 
 class Error : public std::runtime_error {

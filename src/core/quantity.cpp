@@ -28,7 +28,10 @@ std::string Dimension::str() const {
     if (e[i] == 0) continue;
     if (!out.empty()) out += ' ';
     out += base[i];
-    if (e[i] != 1) out += "^" + std::to_string(e[i]);
+    if (e[i] != 1) {
+      out += '^';  // two appends: "^" + to_string trips GCC 12's false -Wrestrict (PR 105329)
+      out += std::to_string(e[i]);
+    }
   }
   return out.empty() ? "1" : out;
 }
@@ -49,17 +52,37 @@ const std::vector<UnitSymbol>& unit_table() {
   static const Dimension energy_d = energy;
   static const Dimension charge{{0, 0, 1, 0, 0, 1}};
   static const std::vector<UnitSymbol> table = {
-      {"m", 1.0, length},         {"cm", 1e-2, length},       {"mm", 1e-3, length},
-      {"um", 1e-6, length},       {"µm", 1e-6, length},       {"nm", 1e-9, length},
-      {"s", 1.0, time},           {"ms", 1e-3, time},         {"us", 1e-6, time},
-      {"µs", 1e-6, time},         {"ns", 1e-9, time},         {"kg", 1.0, mass},
-      {"g", 1e-3, mass},          {"mg", 1e-6, mass},         {"K", 1.0, temperature},
-      {"mol", 1.0, dim::concentration * length.pow(3)},       {"mmol", 1e-3, dim::concentration * length.pow(3)},
-      {"L", 1e-3, volume},        {"mL", 1e-6, volume},       {"M", 1e3, concentration},
-      {"mM", 1.0, concentration}, {"N", 1.0, force},          {"Pa", 1.0, pressure},
-      {"kPa", 1e3, pressure},     {"mPa", 1e-3, pressure},    {"J", 1.0, energy_d},
-      {"W", 1.0, energy_d * time.pow(-1)},                    {"A", 1.0, Dimension{{0, 0, 0, 0, 0, 1}}},
-      {"C", 1.0, charge},         {"V", 1.0, voltage},        {"mV", 1e-3, voltage},
+      {"m", 1.0, length},
+      {"cm", 1e-2, length},
+      {"mm", 1e-3, length},
+      {"um", 1e-6, length},
+      {"µm", 1e-6, length},
+      {"nm", 1e-9, length},
+      {"s", 1.0, time},
+      {"ms", 1e-3, time},
+      {"us", 1e-6, time},
+      {"µs", 1e-6, time},
+      {"ns", 1e-9, time},
+      {"kg", 1.0, mass},
+      {"g", 1e-3, mass},
+      {"mg", 1e-6, mass},
+      {"K", 1.0, temperature},
+      {"mol", 1.0, dim::concentration * length.pow(3)},
+      {"mmol", 1e-3, dim::concentration * length.pow(3)},
+      {"L", 1e-3, volume},
+      {"mL", 1e-6, volume},
+      {"M", 1e3, concentration},
+      {"mM", 1.0, concentration},
+      {"N", 1.0, force},
+      {"Pa", 1.0, pressure},
+      {"kPa", 1e3, pressure},
+      {"mPa", 1e-3, pressure},
+      {"J", 1.0, energy_d},
+      {"W", 1.0, energy_d * time.pow(-1)},
+      {"A", 1.0, Dimension{{0, 0, 0, 0, 0, 1}}},
+      {"C", 1.0, charge},
+      {"V", 1.0, voltage},
+      {"mV", 1e-3, voltage},
   };
   return table;
 }
@@ -85,7 +108,8 @@ Quantity parse_quantity(std::string_view text) {
   const auto [ptr, ec] = std::from_chars(begin, text.data() + text.size(), value);
   if (ec != std::errc() || ptr == begin)
     throw std::invalid_argument("'" + std::string(text) + "' does not start with a number");
-  if (!std::isfinite(value)) throw std::invalid_argument("'" + std::string(text) + "' is not finite");
+  if (!std::isfinite(value))
+    throw std::invalid_argument("'" + std::string(text) + "' is not finite");
   i = static_cast<std::size_t>(ptr - text.data());
 
   double factor = 1.0;
@@ -96,7 +120,9 @@ Quantity parse_quantity(std::string_view text) {
     skip_space();
     if (i >= text.size()) break;
     if (text[i] == '*' || text[i] == '/') {
-      if (first) throw std::invalid_argument("'" + std::string(text) + "': unit expression starts with an operator");
+      if (first)
+        throw std::invalid_argument("'" + std::string(text) +
+                                    "': unit expression starts with an operator");
       sign = text[i] == '/' ? -1 : +1;
       ++i;
       skip_space();
@@ -111,16 +137,18 @@ Quantity parse_quantity(std::string_view text) {
                                   std::string(text.substr(start)) + "'");
     const UnitSymbol* u = find_unit(symbol);
     if (!u)
-      throw std::invalid_argument("unknown unit '" + std::string(symbol) +
-                                  "' (known: m cm mm um nm s ms us ns kg g mg K mol mmol L mL M mM N "
-                                  "Pa kPa mPa J W A C V mV, combined with * / ^)");
+      throw std::invalid_argument(
+          "unknown unit '" + std::string(symbol) +
+          "' (known: m cm mm um nm s ms us ns kg g mg K mol mmol L mL M mM N "
+          "Pa kPa mPa J W A C V mV, combined with * / ^)");
     int power = 1;
     if (i < text.size() && text[i] == '^') {
       ++i;
       int p = 0;
       const auto [pend, pec] = std::from_chars(text.data() + i, text.data() + text.size(), p);
       if (pec != std::errc())
-        throw std::invalid_argument("'" + std::string(text) + "': '^' must be followed by an integer");
+        throw std::invalid_argument("'" + std::string(text) +
+                                    "': '^' must be followed by an integer");
       power = p;
       i = static_cast<std::size_t>(pend - text.data());
     }

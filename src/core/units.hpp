@@ -26,14 +26,20 @@ class Units {
   double velocity_to_lattice(double m_s) const { return m_s * dt_s_ / dx_m_; }
   double velocity_to_si(double v) const { return v * dx_m_ / dt_s_; }
   double viscosity_to_lattice(double m2_s) const { return m2_s * dt_s_ / (dx_m_ * dx_m_); }
-  double pressure_to_lattice(double pa) const { return pa * dt_s_ * dt_s_ / (rho_ * dx_m_ * dx_m_); }
+  double pressure_to_lattice(double pa) const {
+    return pa * dt_s_ * dt_s_ / (rho_ * dx_m_ * dx_m_);
+  }
   double pressure_to_si(double p) const { return p * rho_ * dx_m_ * dx_m_ / (dt_s_ * dt_s_); }
   // Force per volume (N/m^3), as the fluid's body force or the IBM force density.
-  double force_density_to_lattice(double n_m3) const { return n_m3 * dt_s_ * dt_s_ / (rho_ * dx_m_); }
+  double force_density_to_lattice(double n_m3) const {
+    return n_m3 * dt_s_ * dt_s_ / (rho_ * dx_m_);
+  }
   double force_to_lattice(double n) const {
     return n * dt_s_ * dt_s_ / (rho_ * dx_m_ * dx_m_ * dx_m_ * dx_m_);
   }
-  double force_to_si(double f) const { return f * rho_ * dx_m_ * dx_m_ * dx_m_ * dx_m_ / (dt_s_ * dt_s_); }
+  double force_to_si(double f) const {
+    return f * rho_ * dx_m_ * dx_m_ * dx_m_ * dx_m_ / (dt_s_ * dt_s_);
+  }
 
   // Lattice density deviation for a pressure deviation: p = c_s^2 (rho - rho_0).
   double density_for_pressure(double pa) const { return 1.0 + 3.0 * pressure_to_lattice(pa); }

@@ -10,7 +10,8 @@ namespace cloglb::io {
 
 namespace {
 
-const std::vector<std::string> kFaceKinds = {"periodic", "wall", "velocity_inlet", "pressure_outlet"};
+const std::vector<std::string> kFaceKinds = {"periodic", "wall", "velocity_inlet",
+                                             "pressure_outlet"};
 const char* kFaceKeys[6] = {"x_min", "x_max", "y_min", "y_max", "z_min", "z_max"};
 
 lbm::FaceKind face_kind(const std::string& s) {
@@ -29,15 +30,18 @@ void read_fluid(CaseReader& r, Case& c) {
            "exactly one of them");
   if (dyn) {
     c.fluid.kinematic_viscosity =
-        r.quantity("fluid.dynamic_viscosity", dim::dynamic_viscosity, Range::positive()) / c.fluid.density;
+        r.quantity("fluid.dynamic_viscosity", dim::dynamic_viscosity, Range::positive()) /
+        c.fluid.density;
     r.quantity("fluid.kinematic_viscosity", dim::kinematic_viscosity, Range::positive(), 0.0);
   } else {
     r.quantity("fluid.dynamic_viscosity", dim::dynamic_viscosity, Range::positive(), 0.0);
-    c.fluid.kinematic_viscosity = r.quantity("fluid.kinematic_viscosity", dim::kinematic_viscosity, Range::positive());
+    c.fluid.kinematic_viscosity =
+        r.quantity("fluid.kinematic_viscosity", dim::kinematic_viscosity, Range::positive());
   }
-  c.fluid.body_force_density =
-      r.quantity3("fluid.body_force_density", dim::force_density, Range::any(), std::array<double, 3>{0, 0, 0});
-  c.fluid.reference_velocity = r.quantity("fluid.reference_velocity", dim::velocity, Range::non_negative(), 0.0);
+  c.fluid.body_force_density = r.quantity3("fluid.body_force_density", dim::force_density,
+                                           Range::any(), std::array<double, 3>{0, 0, 0});
+  c.fluid.reference_velocity =
+      r.quantity("fluid.reference_velocity", dim::velocity, Range::non_negative(), 0.0);
 }
 
 void read_domain(CaseReader& r, Case& c) {
@@ -52,7 +56,8 @@ void read_domain(CaseReader& r, Case& c) {
     const bool hi = c.domain.faces[2 * a + 1] == lbm::FaceKind::periodic;
     if (lo != hi)
       r.fail(std::string("boundaries.") + kFaceKeys[2 * a + (lo ? 1 : 0)],
-             std::string("face ") + kFaceKeys[2 * a + (lo ? 0 : 1)] + " is periodic but its partner is not",
+             std::string("face ") + kFaceKeys[2 * a + (lo ? 0 : 1)] +
+                 " is periodic but its partner is not",
              "both faces of an axis periodic, or neither");
   }
   int inlets = 0, outlets = 0;
@@ -72,12 +77,14 @@ void read_open_boundaries(CaseReader& r, Case& c) {
                           ? lbm::InletProfile::plug
                           : lbm::InletProfile::parabolic;
   } else if (r.has("inlet")) {
-    r.fail("inlet", "an [inlet] section but no face is a velocity_inlet", "set one face in [boundaries] to \"velocity_inlet\"");
+    r.fail("inlet", "an [inlet] section but no face is a velocity_inlet",
+           "set one face in [boundaries] to \"velocity_inlet\"");
   }
   if (has_face(c, lbm::FaceKind::pressure_outlet)) {
     c.outlet.pressure = r.quantity("outlet.pressure", dim::pressure, Range::any(), 0.0);
   } else if (r.has("outlet")) {
-    r.fail("outlet", "an [outlet] section but no face is a pressure_outlet", "set one face in [boundaries] to \"pressure_outlet\"");
+    r.fail("outlet", "an [outlet] section but no face is a pressure_outlet",
+           "set one face in [boundaries] to \"pressure_outlet\"");
   }
 }
 
@@ -85,11 +92,13 @@ void read_lbm(CaseReader& r, Case& c) {
   r.require_section("lbm", "collision and tau or dt");
   const std::string model = r.choice("lbm.collision", {"bgk", "trt", "mrt"}, "trt");
   auto& col = c.lbm.collision;
-  col.model = model == "bgk" ? lbm::CollisionModel::bgk
-                             : (model == "mrt" ? lbm::CollisionModel::mrt : lbm::CollisionModel::trt);
+  col.model = model == "bgk"
+                  ? lbm::CollisionModel::bgk
+                  : (model == "mrt" ? lbm::CollisionModel::mrt : lbm::CollisionModel::trt);
   const bool tau = r.has("lbm.tau"), dt = r.has("lbm.dt");
   if (tau == dt)
-    r.fail(tau ? "lbm.dt" : "lbm.tau", tau ? "both tau and dt are given" : "neither tau nor dt is given",
+    r.fail(tau ? "lbm.dt" : "lbm.tau",
+           tau ? "both tau and dt are given" : "neither tau nor dt is given",
            "exactly one: tau (relaxation time, > 0.5) or dt (fluid time step, s)");
   c.lbm.tau_given = tau;
   col.tau = r.number("lbm.tau", Range::any(), 0.0);
@@ -101,16 +110,19 @@ void read_lbm(CaseReader& r, Case& c) {
   col.mrt.q = r.number("lbm.mrt.energy_flux_rate", rate, -1.0);
   col.mrt.m = r.number("lbm.mrt.third_order_rate", rate, -1.0);
   if (model != "mrt" && r.has("lbm.mrt"))
-    r.fail("lbm.mrt", "MRT rates given but lbm.collision is \"" + model + "\"", "set lbm.collision = \"mrt\" or remove [lbm.mrt]");
-  c.lbm.precision = r.choice("lbm.precision", {"double", "single"}, "double") == "single" ? lbm::Precision::float32
-                                                                                        : lbm::Precision::float64;
+    r.fail("lbm.mrt", "MRT rates given but lbm.collision is \"" + model + "\"",
+           "set lbm.collision = \"mrt\" or remove [lbm.mrt]");
+  c.lbm.precision = r.choice("lbm.precision", {"double", "single"}, "double") == "single"
+                        ? lbm::Precision::float32
+                        : lbm::Precision::float64;
 }
 
 void read_run(CaseReader& r, Case& c) {
   r.require_section("run", "end_time or steps");
   const bool t = r.has("run.end_time"), s = r.has("run.steps");
   if (t == s)
-    r.fail(t ? "run.steps" : "run.end_time", t ? "both end_time and steps are given" : "neither end_time nor steps is given",
+    r.fail(t ? "run.steps" : "run.end_time",
+           t ? "both end_time and steps are given" : "neither end_time nor steps is given",
            "exactly one: end_time (simulated time, s) or steps (fluid steps)");
   c.run.end_time = r.quantity("run.end_time", dim::time, Range::positive(), 0.0);
   c.run.steps = r.integer("run.steps", 1, std::int64_t(1) << 50, 0);
@@ -133,7 +145,8 @@ std::string origin(const Case& c, const std::string& key) {
   return c.file;
 }
 
-Case parse_case(const std::string& text, const std::string& file_label, const std::vector<std::string>& overrides) {
+Case parse_case(const std::string& text, const std::string& file_label,
+                const std::vector<std::string>& overrides) {
   CaseReader r(text, file_label);
   r.apply_overrides(overrides);
   Case c;
@@ -146,7 +159,8 @@ Case parse_case(const std::string& text, const std::string& file_label, const st
   read_domain(r, c);
   read_open_boundaries(r, c);
   read_lbm(r, c);
-  c.initial.velocity = r.quantity3("initial.velocity", dim::velocity, Range::any(), std::array<double, 3>{0, 0, 0});
+  c.initial.velocity =
+      r.quantity3("initial.velocity", dim::velocity, Range::any(), std::array<double, 3>{0, 0, 0});
   read_run(r, c);
   c.output.directory = r.text("output.directory", "out/" + c.name);
   r.finish();

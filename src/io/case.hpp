@@ -18,10 +18,10 @@ struct Case {
   std::string description;
 
   struct Fluid {
-    double density = 0;              // kg/m^3
-    double kinematic_viscosity = 0;  // m^2/s
+    double density = 0;                                 // kg/m^3
+    double kinematic_viscosity = 0;                     // m^2/s
     std::array<double, 3> body_force_density{0, 0, 0};  // N/m^3
-    double reference_velocity = 0;   // m/s; 0: estimated from the boundary conditions
+    double reference_velocity = 0;  // m/s; 0: estimated from the boundary conditions
   } fluid;
 
   struct Domain {
@@ -51,8 +51,8 @@ struct Case {
   } initial;
 
   struct Run {
-    double end_time = 0;          // s (0 when steps is given)
-    std::int64_t steps = 0;       // fluid steps (0 when end_time is given)
+    double end_time = 0;     // s (0 when steps is given)
+    std::int64_t steps = 0;  // fluid steps (0 when end_time is given)
     std::int64_t diagnostics_every = 100;
     double progress_every_s = 2.0;  // wall-clock seconds between progress lines
     double max_mach = 0.5;          // a lattice speed above max_mach * c_s stops the run

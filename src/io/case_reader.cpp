@@ -45,13 +45,20 @@ std::string last_part(const std::string& path) {
 
 std::string type_name(const toml::node& n) {
   switch (n.type()) {
-    case toml::node_type::string: return "a string";
-    case toml::node_type::integer: return "an integer";
-    case toml::node_type::floating_point: return "a floating-point number";
-    case toml::node_type::boolean: return "a boolean";
-    case toml::node_type::array: return "an array";
-    case toml::node_type::table: return "a table";
-    default: return "a date/time";
+    case toml::node_type::string:
+      return "a string";
+    case toml::node_type::integer:
+      return "an integer";
+    case toml::node_type::floating_point:
+      return "a floating-point number";
+    case toml::node_type::boolean:
+      return "a boolean";
+    case toml::node_type::array:
+      return "an array";
+    case toml::node_type::table:
+      return "a table";
+    default:
+      return "a date/time";
   }
 }
 
@@ -108,7 +115,9 @@ void CaseReader::apply_overrides(const std::vector<std::string>& assignments) {
   }
 }
 
-const toml::node* CaseReader::find(const std::string& path) const { return root_.at_path(path).node(); }
+const toml::node* CaseReader::find(const std::string& path) const {
+  return root_.at_path(path).node();
+}
 
 const toml::node* CaseReader::lookup(const std::string& path) {
   known_.insert(path);
@@ -137,7 +146,8 @@ std::string CaseReader::where(const std::string& path) const {
   return file_ + ":" + std::to_string(b.line) + ":" + std::to_string(b.column);
 }
 
-void CaseReader::fail(const std::string& path, const std::string& what, const std::string& valid) const {
+void CaseReader::fail(const std::string& path, const std::string& what,
+                      const std::string& valid) const {
   std::string m = where(path) + ": key '" + path + "': " + what;
   if (what == "missing required key") {
     const std::string near = misspelling_of(path);
@@ -147,7 +157,8 @@ void CaseReader::fail(const std::string& path, const std::string& what, const st
   throw CaseError(m);
 }
 
-double CaseReader::to_quantity(const toml::node& n, const std::string& path, const Dimension& d, Range r) {
+double CaseReader::to_quantity(const toml::node& n, const std::string& path, const Dimension& d,
+                               Range r) {
   double v = 0;
   if (n.is_number()) {
     v = *n.value<double>();
@@ -156,19 +167,24 @@ double CaseReader::to_quantity(const toml::node& n, const std::string& path, con
     try {
       q = parse_quantity(n.as_string()->get());
     } catch (const std::invalid_argument& e) {
-      fail(path, e.what(), describe(d) + ", e.g. a number in SI units or a string such as \"4.5 mm/s\"");
+      fail(path, e.what(),
+           describe(d) + ", e.g. a number in SI units or a string such as \"4.5 mm/s\"");
     }
     if (!(q.dimension == d))
-      fail(path, "wrong units: \"" + n.as_string()->get() + "\" is " + describe(q.dimension), describe(d));
+      fail(path, "wrong units: \"" + n.as_string()->get() + "\" is " + describe(q.dimension),
+           describe(d));
     v = q.value_si;
   } else {
-    fail(path, "expected " + describe(d) + ", got " + type_name(n), "a number (SI) or a string with units");
+    fail(path, "expected " + describe(d) + ", got " + type_name(n),
+         "a number (SI) or a string with units");
   }
-  if (!r.contains(v)) fail(path, "value " + fmt(v) + " (SI) is out of range", r.str() + " in SI units");
+  if (!r.contains(v))
+    fail(path, "value " + fmt(v) + " (SI) is out of range", r.str() + " in SI units");
   return v;
 }
 
-double CaseReader::quantity(const std::string& path, const Dimension& d, Range r, std::optional<double> fallback) {
+double CaseReader::quantity(const std::string& path, const Dimension& d, Range r,
+                            std::optional<double> fallback) {
   const toml::node* n = lookup(path);
   if (!n) {
     if (fallback) return *fallback;
@@ -186,8 +202,9 @@ std::array<double, 3> CaseReader::quantity3(const std::string& path, const Dimen
   }
   const toml::array* a = n->as_array();
   if (!a || a->size() != 3)
-    fail(path, "expected an array of three components, got " + type_name(*n) +
-                   (a ? " of " + std::to_string(a->size()) : ""),
+    fail(path,
+         "expected an array of three components, got " + type_name(*n) +
+             (a ? " of " + std::to_string(a->size()) : ""),
          "[x, y, z], each " + describe(d));
   std::array<double, 3> out{};
   for (int i = 0; i < 3; ++i) out[i] = to_quantity(*a->get(i), path, d, r);
@@ -201,7 +218,8 @@ double CaseReader::number(const std::string& path, Range r, std::optional<double
 std::int64_t CaseReader::integer(const std::string& path, std::int64_t lo, std::int64_t hi,
                                  std::optional<std::int64_t> fallback) {
   const toml::node* n = lookup(path);
-  const std::string valid = "an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
+  const std::string valid =
+      "an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
   if (!n) {
     if (fallback) return *fallback;
     fail(path, "missing required key", valid);
@@ -214,16 +232,21 @@ std::int64_t CaseReader::integer(const std::string& path, std::int64_t lo, std::
 
 std::array<int, 3> CaseReader::integer3(const std::string& path, int lo, int hi) {
   const toml::node* n = lookup(path);
-  const std::string valid = "[nx, ny, nz], integers in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
+  const std::string valid =
+      "[nx, ny, nz], integers in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
   if (!n) fail(path, "missing required key", valid);
   const toml::array* a = n->as_array();
-  if (!a || a->size() != 3) fail(path, "expected an array of three integers, got " + type_name(*n), valid);
+  if (!a || a->size() != 3)
+    fail(path, "expected an array of three integers, got " + type_name(*n), valid);
   std::array<int, 3> out{};
   for (int i = 0; i < 3; ++i) {
     const toml::node& e = *a->get(i);
-    if (!e.is_integer()) fail(path, "component " + std::to_string(i) + " is " + type_name(e), valid);
+    if (!e.is_integer())
+      fail(path, "component " + std::to_string(i) + " is " + type_name(e), valid);
     const std::int64_t v = *e.value<std::int64_t>();
-    if (v < lo || v > hi) fail(path, "component " + std::to_string(i) + " = " + std::to_string(v) + " is out of range", valid);
+    if (v < lo || v > hi)
+      fail(path, "component " + std::to_string(i) + " = " + std::to_string(v) + " is out of range",
+           valid);
     out[i] = int(v);
   }
   return out;
@@ -272,7 +295,9 @@ void CaseReader::require_section(const std::string& section, const std::string& 
     throw CaseError(file_ + ": missing section [" + section + "] (" + what_it_holds + ")" +
                     (near.empty() ? "" : "; found [" + near + "]: a misspelling?"));
   }
-  if (!n->is_table()) fail(section, "expected a section (table), got " + type_name(*n), "[" + section + "] with " + what_it_holds);
+  if (!n->is_table())
+    fail(section, "expected a section (table), got " + type_name(*n),
+         "[" + section + "] with " + what_it_holds);
 }
 
 void CaseReader::finish() const {
@@ -280,7 +305,8 @@ void CaseReader::finish() const {
   auto valid_in = [&](const std::string& section) {
     std::string list;
     for (const auto& k : known_)
-      if (parent_of(k) == section) list += (list.empty() ? "" : ", ") + k.substr(section.empty() ? 0 : section.size() + 1);
+      if (parent_of(k) == section)
+        list += (list.empty() ? "" : ", ") + k.substr(section.empty() ? 0 : section.size() + 1);
     return list;
   };
   auto section_known = [&](const std::string& s) {
@@ -288,31 +314,35 @@ void CaseReader::finish() const {
       if (k.rfind(s + ".", 0) == 0) return true;
     return false;
   };
-  std::function<void(const toml::table&, const std::string&)> walk = [&](const toml::table& t, const std::string& prefix) {
-    for (auto&& [key, node] : t) {
-      const std::string path = prefix.empty() ? std::string(key.str()) : prefix + "." + std::string(key.str());
-      if (node.is_table() && !known_.count(path)) {
-        if (!section_known(path)) {
-          std::string sections;
-          std::set<std::string> seen;
-          for (const auto& k : known_) {
-            const std::string p = parent_of(k);
-            if (parent_of(p) == prefix && !p.empty() && seen.insert(p).second)
-              sections += (sections.empty() ? "" : ", ") + ("[" + p + "]");
+  std::function<void(const toml::table&, const std::string&)> walk =
+      [&](const toml::table& t, const std::string& prefix) {
+        for (auto&& [key, node] : t) {
+          const std::string path =
+              prefix.empty() ? std::string(key.str()) : prefix + "." + std::string(key.str());
+          if (node.is_table() && !known_.count(path)) {
+            if (!section_known(path)) {
+              std::string sections;
+              std::set<std::string> seen;
+              for (const auto& k : known_) {
+                const std::string p = parent_of(k);
+                if (parent_of(p) == prefix && !p.empty() && seen.insert(p).second)
+                  sections += (sections.empty() ? "" : ", ") + ("[" + p + "]");
+              }
+              fail(path, "unknown section", sections.empty() ? "no sub-sections here" : sections);
+            }
+            walk(*node.as_table(), path);
+          } else if (!known_.count(path)) {
+            const std::string v = valid_in(prefix);
+            std::string hint;
+            for (const auto& k : known_)
+              if (parent_of(k) == prefix &&
+                  edit_distance(last_part(k), std::string(key.str())) <= 2)
+                hint = " (did you mean '" + last_part(k) + "'?)";
+            fail(path, "unknown key" + hint,
+                 v.empty() ? "no keys here" : "keys in [" + prefix + "]: " + v);
           }
-          fail(path, "unknown section", sections.empty() ? "no sub-sections here" : sections);
         }
-        walk(*node.as_table(), path);
-      } else if (!known_.count(path)) {
-        const std::string v = valid_in(prefix);
-        std::string hint;
-        for (const auto& k : known_)
-          if (parent_of(k) == prefix && edit_distance(last_part(k), std::string(key.str())) <= 2)
-            hint = " (did you mean '" + last_part(k) + "'?)";
-        fail(path, "unknown key" + hint, v.empty() ? "no keys here" : "keys in [" + prefix + "]: " + v);
-      }
-    }
-  };
+      };
   walk(root_, "");
 }
 

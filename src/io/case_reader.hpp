@@ -3,14 +3,14 @@
 // that states its dimension and valid range; finish() then rejects every key that no accessor
 // asked for, listing the valid ones. Errors name file:line:column, the key, what is wrong and what
 // would be valid (DEVELOPERS.md, "Bad input").
+#include <toml++/toml.h>
+
 #include <array>
 #include <map>
 #include <optional>
 #include <set>
 #include <string>
 #include <vector>
-
-#include <toml++/toml.h>
 
 #include "core/quantity.hpp"
 

@@ -77,9 +77,12 @@ MrtMatrices mrt_matrices(const CollisionParams& p) {
 
 std::string to_string(CollisionModel m) {
   switch (m) {
-    case CollisionModel::bgk: return "bgk";
-    case CollisionModel::trt: return "trt";
-    case CollisionModel::mrt: return "mrt";
+    case CollisionModel::bgk:
+      return "bgk";
+    case CollisionModel::trt:
+      return "trt";
+    case CollisionModel::mrt:
+      return "mrt";
   }
   return "?";
 }

@@ -21,8 +21,8 @@ struct MrtRates {
 
 struct CollisionParams {
   CollisionModel model = CollisionModel::trt;
-  double tau = 1.0;          // shear relaxation time (lattice), nu = (tau - 1/2) / 3
-  double magic = 3.0 / 16;   // TRT Lambda = (1/lambda_e - 1/2)(1/lambda_o - 1/2)
+  double tau = 1.0;         // shear relaxation time (lattice), nu = (tau - 1/2) / 3
+  double magic = 3.0 / 16;  // TRT Lambda = (1/lambda_e - 1/2)(1/lambda_o - 1/2)
   MrtRates mrt;
 };
 

@@ -4,41 +4,44 @@
 
 namespace cloglb::lbm {
 
-PlaneFlux plane_flux(const Fluid& fluid, int axis, int index) {
+namespace {
+
+// Calls fn(padded index) for every fluid cell of the interior plane `index` normal to `axis`.
+template <class Fn>
+void for_fluid_cells_in_plane(const Fluid& fluid, int axis, int index, Fn&& fn) {
   const auto& g = fluid.grid();
-  const auto& rho = fluid.density();
-  const auto& u = fluid.velocity();
   const int a1 = (axis + 1) % 3, a2 = (axis + 2) % 3;
-  PlaneFlux out{0, 0, 0};
   std::array<int, 3> p{};
   p[axis] = index;
   for (p[a2] = 0; p[a2] < g.n[a2]; ++p[a2])
     for (p[a1] = 0; p[a1] < g.n[a1]; ++p[a1]) {
       const std::int64_t x = g.interior(p[0], p[1], p[2]);
-      if (fluid.cell_type(x) != CellType::fluid) continue;
-      const double un = u[axis * g.ncell + x];
-      out.mass += rho[x] * un;
-      out.volume += un;
-      ++out.cells;
+      if (fluid.cell_type(x) == CellType::fluid) fn(x);
     }
+}
+
+}  // namespace
+
+PlaneFlux plane_flux(const Fluid& fluid, int axis, int index) {
+  const auto& rho = fluid.density();
+  const double* un = fluid.velocity().data() + axis * fluid.grid().ncell;
+  PlaneFlux out{0, 0, 0};
+  for_fluid_cells_in_plane(fluid, axis, index, [&](std::int64_t x) {
+    out.mass += rho[x] * un[x];
+    out.volume += un[x];
+    ++out.cells;
+  });
   return out;
 }
 
 double plane_mean_density(const Fluid& fluid, int axis, int index) {
-  const auto& g = fluid.grid();
   const auto& rho = fluid.density();
-  const int a1 = (axis + 1) % 3, a2 = (axis + 2) % 3;
   double sum = 0;
   std::int64_t n = 0;
-  std::array<int, 3> p{};
-  p[axis] = index;
-  for (p[a2] = 0; p[a2] < g.n[a2]; ++p[a2])
-    for (p[a1] = 0; p[a1] < g.n[a1]; ++p[a1]) {
-      const std::int64_t x = g.interior(p[0], p[1], p[2]);
-      if (fluid.cell_type(x) != CellType::fluid) continue;
-      sum += rho[x];
-      ++n;
-    }
+  for_fluid_cells_in_plane(fluid, axis, index, [&](std::int64_t x) {
+    sum += rho[x];
+    ++n;
+  });
   return n > 0 ? sum / double(n) : 1.0;
 }
 

@@ -16,20 +16,27 @@ std::string to_string(Face f) {
 
 std::string to_string(FaceKind k) {
   switch (k) {
-    case FaceKind::periodic: return "periodic";
-    case FaceKind::wall: return "wall";
-    case FaceKind::velocity_inlet: return "velocity_inlet";
-    case FaceKind::pressure_outlet: return "pressure_outlet";
+    case FaceKind::periodic:
+      return "periodic";
+    case FaceKind::wall:
+      return "wall";
+    case FaceKind::velocity_inlet:
+      return "velocity_inlet";
+    case FaceKind::pressure_outlet:
+      return "pressure_outlet";
   }
   return "?";
 }
 
 void validate(const FluidConfig& c) {
   for (int a = 0; a < 3; ++a) {
-    if (c.cells[a] < 1) throw std::invalid_argument("the grid needs at least one cell along each axis");
-    const bool lo = c.faces[2 * a] == FaceKind::periodic, hi = c.faces[2 * a + 1] == FaceKind::periodic;
+    if (c.cells[a] < 1)
+      throw std::invalid_argument("the grid needs at least one cell along each axis");
+    const bool lo = c.faces[2 * a] == FaceKind::periodic,
+               hi = c.faces[2 * a + 1] == FaceKind::periodic;
     if (lo != hi)
-      throw std::invalid_argument("face " + to_string(Face(2 * a)) + " and " + to_string(Face(2 * a + 1)) +
+      throw std::invalid_argument("face " + to_string(Face(2 * a)) + " and " +
+                                  to_string(Face(2 * a + 1)) +
                                   ": a periodic face needs a periodic partner");
   }
   int inlets = 0, outlets = 0;
@@ -40,7 +47,8 @@ void validate(const FluidConfig& c) {
   if (inlets > 1) throw std::invalid_argument("at most one face can be a velocity_inlet");
   if (outlets > 1) throw std::invalid_argument("at most one face can be a pressure_outlet");
   if (!(c.collision.tau > 0.5)) throw std::invalid_argument("tau must exceed 1/2");
-  if (!(c.collision.magic > 0)) throw std::invalid_argument("the TRT magic parameter must be positive");
+  if (!(c.collision.magic > 0))
+    throw std::invalid_argument("the TRT magic parameter must be positive");
   if (!(c.outlet_density > 0)) throw std::invalid_argument("the outlet density must be positive");
 }
 
@@ -85,7 +93,8 @@ void Fluid::build_flags() {
   for (int f = 0; f < 6; ++f) {
     const FaceKind k = config_.faces[f];
     if (k == FaceKind::velocity_inlet || k == FaceKind::pressure_outlet) {
-      const auto t = std::uint8_t(k == FaceKind::velocity_inlet ? CellType::inlet : CellType::outlet);
+      const auto t =
+          std::uint8_t(k == FaceKind::velocity_inlet ? CellType::inlet : CellType::outlet);
       for_face(Face(f), [&](std::int64_t idx) { flags_[idx] = t; });
     }
   }
@@ -102,8 +111,10 @@ void Fluid::build_flags() {
         lo[a] = 0, hi[a] = n[a] + 1;
         std::array<int, 3> img_lo = p, img_hi = p;
         img_lo[a] = n[a], img_hi[a] = 1;
-        flags_[grid_.padded(lo[0], lo[1], lo[2])] = flags_[grid_.padded(img_lo[0], img_lo[1], img_lo[2])];
-        flags_[grid_.padded(hi[0], hi[1], hi[2])] = flags_[grid_.padded(img_hi[0], img_hi[1], img_hi[2])];
+        flags_[grid_.padded(lo[0], lo[1], lo[2])] =
+            flags_[grid_.padded(img_lo[0], img_lo[1], img_lo[2])];
+        flags_[grid_.padded(hi[0], hi[1], hi[2])] =
+            flags_[grid_.padded(img_hi[0], img_hi[1], img_hi[2])];
       }
   }
 }
@@ -121,7 +132,8 @@ double Fluid::inlet_velocity_at(std::int64_t s, int q) const {
     if (config_.inlet_profile == InletProfile::plug) return v;
     for (int t = 0; t < 3; ++t) {
       if (t == a) continue;
-      if (config_.faces[2 * t] != FaceKind::wall || config_.faces[2 * t + 1] != FaceKind::wall) continue;
+      if (config_.faces[2 * t] != FaceKind::wall || config_.faces[2 * t + 1] != FaceKind::wall)
+        continue;
       const double x = (p[t] - 0.5) / n[t];  // walls at padded positions 0.5 and n + 0.5
       v *= 4.0 * x * (1.0 - x);
     }
@@ -133,7 +145,8 @@ double Fluid::inlet_velocity_at(std::int64_t s, int q) const {
     if (ps[t] == 0) ps[t] = n[t];
     if (ps[t] == n[t] + 1) ps[t] = 1;
   }
-  const double speed = config_.inlet_mean_velocity * shape(ps);  // normalised in normalise_inlet_flux
+  const double speed =
+      config_.inlet_mean_velocity * shape(ps);  // normalised in normalise_inlet_flux
   const double inward = is_high(Face(inlet)) ? -1.0 : 1.0;
   const int c = a == 0 ? cx[q] : (a == 1 ? cy[q] : cz[q]);
   return 6.0 * w[q] * c * inward * speed;  // 6 w_q rho_0 (c_q . u_b), rho_0 = 1
@@ -162,13 +175,18 @@ void Fluid::prepare() {
       for (int q = 1; q < Q; ++q) {
         const std::int64_t s = x - offset(q, grid_.sx, grid_.sxy);
         switch (CellType(flags_[s])) {
-          case CellType::fluid: break;
-          case CellType::solid: bounce_.push_back({q * N + s, opposite(q) * N + x, 0.0}); break;
+          case CellType::fluid:
+            break;
+          case CellType::solid:
+            bounce_.push_back({q * N + s, opposite(q) * N + x, 0.0});
+            break;
           case CellType::inlet:
             inlet_links.push_back(bounce_.size());
             bounce_.push_back({q * N + s, opposite(q) * N + x, inlet_velocity_at(s, q)});
             break;
-          case CellType::outlet: pressure_.push_back({x, s, q, config_.outlet_density}); break;
+          case CellType::outlet:
+            pressure_.push_back({x, s, q, config_.outlet_density});
+            break;
         }
       }
   normalise_inlet_flux(inlet_links);
@@ -189,7 +207,8 @@ void Fluid::normalise_inlet_flux(const std::vector<std::size_t>& inlet_links) {
   p[a] = is_high(Face(inlet)) ? grid_.n[a] : 1;
   double area = 0;
   for (p[a2] = 1; p[a2] <= grid_.n[a2]; ++p[a2])
-    for (p[a1] = 1; p[a1] <= grid_.n[a1]; ++p[a1]) area += flags_[grid_.padded(p[0], p[1], p[2])] == 0;
+    for (p[a1] = 1; p[a1] <= grid_.n[a1]; ++p[a1])
+      area += flags_[grid_.padded(p[0], p[1], p[2])] == 0;
   double delivered = 0;
   for (std::size_t i : inlet_links) delivered += bounce_[i].add;
   const double scale = config_.inlet_mean_velocity * area / delivered;
@@ -220,8 +239,10 @@ void Fluid::fill_equilibrium(std::vector<Real>& f, const InitialState& state) {
 }
 
 void Fluid::initialize(const InitialState& state) {
-  if (config_.precision == Precision::float64) fill_equilibrium(f64_[current_], state);
-  else fill_equilibrium(f32_[current_], state);
+  if (config_.precision == Precision::float64)
+    fill_equilibrium(f64_[current_], state);
+  else
+    fill_equilibrium(f32_[current_], state);
 }
 
 double* Fluid::force_density() {
@@ -242,31 +263,37 @@ void Fluid::step_impl(std::vector<Real>* f, bool want_moments) {
     rho_.assign(grid_.ncell, 1.0);
     u_.assign(3 * grid_.ncell, 0.0);
   }
-  kernels::SweepArrays<Real> a{g,
-                               f[1 - current_].data(),
-                               grid_.ncell,
-                               grid_.sx,
-                               grid_.sxy,
-                               segments_.data(),
-                               std::int64_t(segments_.size()),
-                               {config_.body_force[0], config_.body_force[1], config_.body_force[2]},
-                               force_.empty() ? nullptr : force_.data(),
-                               want_moments ? rho_.data() : nullptr,
-                               want_moments ? u_.data() : nullptr};
-  if (config_.collision.model == CollisionModel::mrt) kernels::stream_collide_mrt(a, mrt_.K.data(), mrt_.P.data());
-  else kernels::stream_collide_trt(a, trt_rates(config_.collision));
+  kernels::SweepArrays<Real> a{
+      g,
+      f[1 - current_].data(),
+      grid_.ncell,
+      grid_.sx,
+      grid_.sxy,
+      segments_.data(),
+      std::int64_t(segments_.size()),
+      {config_.body_force[0], config_.body_force[1], config_.body_force[2]},
+      force_.empty() ? nullptr : force_.data(),
+      want_moments ? rho_.data() : nullptr,
+      want_moments ? u_.data() : nullptr};
+  if (config_.collision.model == CollisionModel::mrt)
+    kernels::stream_collide_mrt(a, mrt_.K.data(), mrt_.P.data());
+  else
+    kernels::stream_collide_trt(a, trt_rates(config_.collision));
   current_ = 1 - current_;
   ++steps_;
 }
 
 void Fluid::step(bool want_moments) {
-  if (config_.precision == Precision::float64) step_impl(f64_, want_moments);
-  else step_impl(f32_, want_moments);
+  if (config_.precision == Precision::float64)
+    step_impl(f64_, want_moments);
+  else
+    step_impl(f32_, want_moments);
 }
 
 double Fluid::population(int q, std::int64_t idx) const {
   const std::size_t at = std::size_t(q) * grid_.ncell + idx;
-  const double g = config_.precision == Precision::float64 ? f64_[current_][at] : double(f32_[current_][at]);
+  const double g =
+      config_.precision == Precision::float64 ? f64_[current_][at] : double(f32_[current_][at]);
   return w[q] + g;
 }
 
@@ -299,7 +326,8 @@ double Fluid::memory_bytes() const {
   const double real = config_.precision == Precision::float64 ? 8.0 : 4.0;
   return double(grid_.ncell) * (2.0 * Q * real + 1.0) +
          8.0 * double(rho_.size() + u_.size() + force_.size()) +
-         double(bounce_.size() * sizeof(kernels::BounceLink) + pressure_.size() * sizeof(kernels::PressureLink) +
+         double(bounce_.size() * sizeof(kernels::BounceLink) +
+                pressure_.size() * sizeof(kernels::PressureLink) +
                 segments_.size() * sizeof(kernels::Segment));
 }
 

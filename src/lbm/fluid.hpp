@@ -35,7 +35,7 @@ struct FluidConfig {
   std::array<double, 3> body_force{0, 0, 0};  // uniform force density
   double inlet_mean_velocity = 0;             // along the inward normal of the inlet face
   InletProfile inlet_profile = InletProfile::parabolic;
-  double outlet_density = 1.0;                // density imposed by the pressure outlet
+  double outlet_density = 1.0;  // density imposed by the pressure outlet
 };
 
 // Checks a configuration and throws std::invalid_argument naming what is inconsistent (unpaired

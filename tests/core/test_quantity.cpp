@@ -15,13 +15,20 @@ TEST(Quantity, ParsesCommonUnits) {
     Dimension d;
   };
   const Case cases[] = {
-      {"4.5 mm/s", 4.5e-3, dim::velocity},           {"1e-6 m^2/s", 1e-6, dim::kinematic_viscosity},
-      {"1000 kg/m^3", 1000, dim::density},            {"0.1 M", 100, dim::concentration},
-      {"-37 mV", -0.037, dim::voltage},               {"1.4e-20 J", 1.4e-20, dim::energy},
-      {"1 mPa*s", 1e-3, dim::dynamic_viscosity},      {"5um", 5e-6, dim::length},
-      {"2 m s^-1", 2, dim::velocity},                 {"3 Pa/m", 3, dim::force_density},
-      {"0.25 us", 0.25e-6, dim::time},                {"298.15 K", 298.15, dim::temperature},
-      {"7", 7, dim::none},                            {"1 g/mL", 1000, dim::density},
+      {"4.5 mm/s", 4.5e-3, dim::velocity},
+      {"1e-6 m^2/s", 1e-6, dim::kinematic_viscosity},
+      {"1000 kg/m^3", 1000, dim::density},
+      {"0.1 M", 100, dim::concentration},
+      {"-37 mV", -0.037, dim::voltage},
+      {"1.4e-20 J", 1.4e-20, dim::energy},
+      {"1 mPa*s", 1e-3, dim::dynamic_viscosity},
+      {"5um", 5e-6, dim::length},
+      {"2 m s^-1", 2, dim::velocity},
+      {"3 Pa/m", 3, dim::force_density},
+      {"0.25 us", 0.25e-6, dim::time},
+      {"298.15 K", 298.15, dim::temperature},
+      {"7", 7, dim::none},
+      {"1 g/mL", 1000, dim::density},
   };
   for (const auto& c : cases) {
     const Quantity q = parse_quantity(c.text);

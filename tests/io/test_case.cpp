@@ -64,24 +64,31 @@ std::string error_of(const std::string& text, const std::vector<std::string>& se
 TEST(Case, ErrorsNameFileLineKeyAndValidRange) {
   std::string bad = kCase;
   bad.replace(bad.find("cells = [8, 4, 2]"), 17, "cells = [8, -4, 2]");
-  EXPECT_EQ(error_of(bad), "t.toml:9:9: key 'domain.cells': component 1 = -4 is out of range. Valid: [nx, ny, nz], "
-                           "integers in [1, 1048576]");
+  EXPECT_EQ(
+      error_of(bad),
+      "t.toml:9:9: key 'domain.cells': component 1 = -4 is out of range. Valid: [nx, ny, nz], "
+      "integers in [1, 1048576]");
 }
 
 TEST(Case, OverridesApplyAndAreNamedInErrors) {
-  const io::Case c = io::parse_case(kCase, "t.toml", {"domain.cells=[16, 8, 4]", "lbm.collision=mrt"});
+  const io::Case c =
+      io::parse_case(kCase, "t.toml", {"domain.cells=[16, 8, 4]", "lbm.collision=mrt"});
   EXPECT_EQ(c.domain.cells[0], 16);
   EXPECT_EQ(io::origin(c, "domain.cells"), "--set domain.cells=[16, 8, 4]");
   // MRT rates with a non-MRT collision are inconsistent
-  EXPECT_NE(error_of(kCase, {"lbm.collision=trt"}).find("MRT rates given but lbm.collision is \"trt\""),
-            std::string::npos);
-  EXPECT_EQ(error_of(kCase, {"domain.dx=-1"}).rfind("--set domain.dx=-1: key 'domain.dx': value -1", 0), 0u);
+  EXPECT_NE(
+      error_of(kCase, {"lbm.collision=trt"}).find("MRT rates given but lbm.collision is \"trt\""),
+      std::string::npos);
+  EXPECT_EQ(
+      error_of(kCase, {"domain.dx=-1"}).rfind("--set domain.dx=-1: key 'domain.dx': value -1", 0),
+      0u);
 }
 
 TEST(Case, RejectsBothViscosities) {
   std::string bad = kCase;
   bad.replace(bad.find("density = 998.2"), 15, "density = 998.2\nkinematic_viscosity = 1e-6");
-  EXPECT_NE(error_of(bad).find("both kinematic_viscosity and dynamic_viscosity"), std::string::npos);
+  EXPECT_NE(error_of(bad).find("both kinematic_viscosity and dynamic_viscosity"),
+            std::string::npos);
 }
 
 }  // namespace

@@ -9,7 +9,8 @@
 namespace cloglb::testing {
 
 // Steps until max|u(t) - u(t - every)| <= tol * max|u| (or max_steps); returns the steps taken.
-inline long run_to_steady(lbm::Fluid& fluid, double tol, int every = 500, long max_steps = 2000000) {
+inline long run_to_steady(lbm::Fluid& fluid, double tol, int every = 500,
+                          long max_steps = 2000000) {
   std::vector<double> previous;
   long steps = 0;
   while (steps < max_steps) {

@@ -32,7 +32,8 @@ TEST(D3Q19, MomentsAreIsotropicToFourthOrder) {
         for (int d = 0; d < 3; ++d) {
           double m4 = 0;
           for (int q = 0; q < Q; ++q) m4 += w[q] * c[a][q] * c[b][q] * c[g][q] * c[d][q];
-          const double iso = ((a == b) * (g == d) + (a == g) * (b == d) + (a == d) * (b == g)) / 9.0;
+          const double iso =
+              ((a == b) * (g == d) + (a == g) * (b == d) + (a == d) * (b == g)) / 9.0;
           EXPECT_NEAR(m4, iso, 1e-15);
         }
     }
@@ -49,8 +50,10 @@ TEST(Mrt, BasisRowsAreOrthogonal) {
     for (int b = 0; b < 19; ++b) {
       double dot = 0;
       for (int q = 0; q < 19; ++q) dot += M[a][q] * M[b][q];
-      if (a != b) EXPECT_NEAR(dot, 0.0, 1e-12) << a << "," << b;
-      else EXPECT_GT(dot, 0.0);
+      if (a != b)
+        EXPECT_NEAR(dot, 0.0, 1e-12) << a << "," << b;
+      else
+        EXPECT_GT(dot, 0.0);
     }
 }
 
@@ -71,7 +74,8 @@ lbm::Fluid random_box(lbm::CollisionParams col, lbm::Precision p = lbm::Precisio
 }
 
 TEST(Collision, EquilibriumIsAFixedPoint) {
-  for (auto model : {lbm::CollisionModel::bgk, lbm::CollisionModel::trt, lbm::CollisionModel::mrt}) {
+  for (auto model :
+       {lbm::CollisionModel::bgk, lbm::CollisionModel::trt, lbm::CollisionModel::mrt}) {
     lbm::FluidConfig c;
     c.cells = {4, 4, 4};
     c.collision.model = model;
@@ -82,7 +86,8 @@ TEST(Collision, EquilibriumIsAFixedPoint) {
     });
     const double before = f.population(7, f.grid().interior(1, 2, 3));
     for (int s = 0; s < 10; ++s) f.step(true);
-    EXPECT_NEAR(f.population(7, f.grid().interior(1, 2, 3)), before, 1e-15) << lbm::to_string(model);
+    EXPECT_NEAR(f.population(7, f.grid().interior(1, 2, 3)), before, 1e-15)
+        << lbm::to_string(model);
     EXPECT_NEAR(f.velocity()[f.grid().interior(0, 0, 0)], 0.05, 1e-15);
   }
 }
@@ -126,7 +131,8 @@ TEST(Collision, MrtWithTrtRatesEqualsTrt) {
   double diff = 0;
   for (int q = 0; q < Q; ++q)
     for (std::int64_t x = 0; x < a.grid().ncell; ++x)
-      if (a.cell_type(x) == lbm::CellType::fluid) diff = std::max(diff, std::abs(a.population(q, x) - b.population(q, x)));
+      if (a.cell_type(x) == lbm::CellType::fluid)
+        diff = std::max(diff, std::abs(a.population(q, x) - b.population(q, x)));
   EXPECT_LT(diff, 1e-13);
 }
 
@@ -138,7 +144,8 @@ TEST(Collision, SinglePrecisionStorageTracksDouble) {
     b.step(true);
   }
   double diff = 0;
-  for (std::size_t i = 0; i < a.velocity().size(); ++i) diff = std::max(diff, std::abs(a.velocity()[i] - b.velocity()[i]));
+  for (std::size_t i = 0; i < a.velocity().size(); ++i)
+    diff = std::max(diff, std::abs(a.velocity()[i] - b.velocity()[i]));
   // deviations from w_q are O(1e-2) here, so float's 6e-8 relative precision gives ~1e-9 absolute
   EXPECT_LT(diff, 1e-7);
   EXPECT_GT(diff, 0.0);

@@ -59,8 +59,8 @@ TEST(SquareDuct, SecondOrderConvergence) {
   for (int i = 0; i < 3; ++i) e[i] = duct_error(n[i]);
   const double p1 = std::log2(e[0] / e[1]), p2 = std::log2(e[1] / e[2]);
   const double fit = std::log2(e[0] / e[2]) / 2.0;
-  std::printf("duct L2 errors: n=8 %.3e  n=16 %.3e  n=32 %.3e; orders %.3f %.3f, fit %.3f\n", e[0], e[1], e[2], p1,
-              p2, fit);
+  std::printf("duct L2 errors: n=8 %.3e  n=16 %.3e  n=32 %.3e; orders %.3f %.3f, fit %.3f\n", e[0],
+              e[1], e[2], p1, p2, fit);
   EXPECT_LT(e[0], 0.05);
   EXPECT_GE(fit, 1.8);
   EXPECT_GE(p2, 1.8);

@@ -19,7 +19,7 @@ void check_channel(lbm::InletProfile profile) {
   lbm::FluidConfig c;
   c.cells = {12, 48, 8};
   c.collision.tau = 0.8;
-  c.faces = {lbm::FaceKind::wall, lbm::FaceKind::wall, lbm::FaceKind::pressure_outlet,
+  c.faces = {lbm::FaceKind::wall,           lbm::FaceKind::wall, lbm::FaceKind::pressure_outlet,
              lbm::FaceKind::velocity_inlet, lbm::FaceKind::wall, lbm::FaceKind::wall};
   const double U = 0.005;
   c.inlet_mean_velocity = U;
@@ -37,7 +37,8 @@ void check_channel(lbm::InletProfile profile) {
   }
   // the outlet imposes its density at the face (extrapolated from the last two planes) to within
   // half a cell of the pressure gradient (anti-bounce-back is located at the half-way face)
-  const double rho_out = lbm::plane_mean_density(fluid, 1, 0), rho_next = lbm::plane_mean_density(fluid, 1, 1);
+  const double rho_out = lbm::plane_mean_density(fluid, 1, 0),
+               rho_next = lbm::plane_mean_density(fluid, 1, 1);
   const double gradient = std::abs(rho_next - rho_out);
   EXPECT_GT(gradient, 1e-5);
   EXPECT_NEAR(rho_out - 0.5 * (rho_next - rho_out), 1.0, 0.5 * gradient);

@@ -27,8 +27,12 @@ double relative_mass_drift(lbm::CollisionModel model) {
   return std::abs(fluid.total_mass() / m0 - 1.0);
 }
 
-TEST(MassConservation, ClosedBoxTrt) { EXPECT_LT(relative_mass_drift(lbm::CollisionModel::trt), 1e-12); }
-TEST(MassConservation, ClosedBoxMrt) { EXPECT_LT(relative_mass_drift(lbm::CollisionModel::mrt), 1e-12); }
+TEST(MassConservation, ClosedBoxTrt) {
+  EXPECT_LT(relative_mass_drift(lbm::CollisionModel::trt), 1e-12);
+}
+TEST(MassConservation, ClosedBoxMrt) {
+  EXPECT_LT(relative_mass_drift(lbm::CollisionModel::mrt), 1e-12);
+}
 
 }  // namespace
 }  // namespace cloglb

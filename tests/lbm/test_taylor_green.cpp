@@ -35,7 +35,8 @@ double decay_rate_error(lbm::CollisionModel model) {
   fluid.initialize([&](int i, int j, int, double& rho, double* u) {
     u[0] = -U * std::cos(k * i) * std::sin(k * j);
     u[1] = U * std::sin(k * i) * std::cos(k * j);
-    rho = 1.0 - 3.0 * U * U / 4.0 * (std::cos(2 * k * i) + std::cos(2 * k * j));  // p = c_s^2 (rho - 1)
+    rho = 1.0 -
+          3.0 * U * U / 4.0 * (std::cos(2 * k * i) + std::cos(2 * k * j));  // p = c_s^2 (rho - 1)
   });
   const int t1 = 200, t2 = 1200;
   for (int s = 1; s <= t2; ++s) {
@@ -47,17 +48,23 @@ double decay_rate_error(lbm::CollisionModel model) {
       const double e2 = kinetic_energy(fluid);
       const double rate = -std::log(e2 / e1) / (2.0 * (t2 - t1));
       const double expected = nu * 2 * k * k;
-      std::printf("%s: decay rate %.6e, expected %.6e, error %.3e\n", lbm::to_string(model).c_str(), rate,
-                  expected, rate / expected - 1);
+      std::printf("%s: decay rate %.6e, expected %.6e, error %.3e\n", lbm::to_string(model).c_str(),
+                  rate, expected, rate / expected - 1);
       return rate / expected - 1;
     }
   }
   return 1.0;
 }
 
-TEST(TaylorGreen, DecayRateTrt) { EXPECT_LT(std::abs(decay_rate_error(lbm::CollisionModel::trt)), 0.01); }
-TEST(TaylorGreen, DecayRateBgk) { EXPECT_LT(std::abs(decay_rate_error(lbm::CollisionModel::bgk)), 0.01); }
-TEST(TaylorGreen, DecayRateMrt) { EXPECT_LT(std::abs(decay_rate_error(lbm::CollisionModel::mrt)), 0.01); }
+TEST(TaylorGreen, DecayRateTrt) {
+  EXPECT_LT(std::abs(decay_rate_error(lbm::CollisionModel::trt)), 0.01);
+}
+TEST(TaylorGreen, DecayRateBgk) {
+  EXPECT_LT(std::abs(decay_rate_error(lbm::CollisionModel::bgk)), 0.01);
+}
+TEST(TaylorGreen, DecayRateMrt) {
+  EXPECT_LT(std::abs(decay_rate_error(lbm::CollisionModel::mrt)), 0.01);
+}
 
 }  // namespace
 }  // namespace cloglb
