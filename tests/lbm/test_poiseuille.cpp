@@ -19,7 +19,8 @@ constexpr int kHeight = 8;
 constexpr double kPeakVelocity = 0.01;
 
 // Maximum deviation from the parabola, relative to the peak velocity.
-double poiseuille_error(CollisionModel model, double tau, double mrt_bulk_rate = -1) {
+double poiseuille_error(CollisionModel model, double tau, double mrt_bulk_rate = -1,
+                        bool force_field = false) {
   lbm::FluidConfig c;
   c.cells = {1, 1, kHeight};
   c.collision.model = model;
@@ -28,8 +29,12 @@ double poiseuille_error(CollisionModel model, double tau, double mrt_bulk_rate =
   c.faces[4] = c.faces[5] = FaceKind::wall;
   const double nu = (tau - 0.5) / 3.0;
   const double G = 8.0 * nu * kPeakVelocity / (kHeight * kHeight);
-  c.body_force = {G, 0, 0};
+  c.body_force = {force_field ? 0.0 : G, 0, 0};
   lbm::Fluid fluid(c);
+  if (force_field) {  // the same drive through the force-density field the IBM coupling fills
+    double* F = fluid.force_density();
+    for (int k = 0; k < kHeight; ++k) F[fluid.grid().interior(0, 0, k)] = G;
+  }
   fluid.initialize([](int, int, int, double&, double*) {});
   testing::run_to_steady(fluid, 1e-13, 200);
   const auto& u = fluid.velocity();
@@ -51,6 +56,11 @@ TEST_P(TrtPoiseuille, MatchesParabolaToRoundoff) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Tau, TrtPoiseuille, ::testing::Values(0.6, 1.0, 3.0));
+
+TEST(ForceField, DrivesLikeTheBodyForce) {
+  for (auto model : {CollisionModel::trt, CollisionModel::mrt})
+    EXPECT_LT(poiseuille_error(model, 0.8, 1.0 / 0.8, true), 1e-9) << lbm::to_string(model);
+}
 
 TEST(BgkPoiseuille, ErrorGrowsAwayFromTheExactTau) {
   const double exact_tau = 0.5 + std::sqrt(3.0 / 16.0);
