@@ -36,3 +36,4 @@ cloglb_expect(unwritable_output 5 "output directory '/proc/cloglb-out' cannot be
 cloglb_expect(set_override 4 "--set lbm.tau=0.45: .*tau = 0.45" check ${GOOD} --set lbm.tau=0.45)
 cloglb_expect(set_unknown_key 3 "--set lbm.tua=0.9: key 'lbm.tua': unknown key" check ${GOOD} --set lbm.tua=0.9)
 cloglb_expect(usage 2 "unknown command 'frobnicate'" frobnicate)
+cloglb_expect(runaway_velocity_stops 6 "the run went unstable: lattice speed .* in cell \\([0-9]+, [0-9]+, [0-9]+\\) at step 10 exceeds run.max_mach" run ${GOOD} --set run.max_mach=0.0001 --out ${CMAKE_CURRENT_BINARY_DIR}/out-unstable)
