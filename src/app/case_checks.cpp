@@ -69,9 +69,7 @@ CaseReport assess(const io::Case& c) {
   for (int a = 0; a < 3; ++a) {
     const double len = c.domain.cells[a] * dx;
     smallest = std::min(smallest, len);
-    if (c.domain.faces[2 * a] == lbm::FaceKind::wall &&
-        c.domain.faces[2 * a + 1] == lbm::FaceKind::wall)
-      walled = walled > 0 ? std::min(walled, len) : len;
+    if (lbm::walled_axis(c.domain.faces, a)) walled = walled > 0 ? std::min(walled, len) : len;
   }
   d.char_length_m = walled > 0 ? walled : smallest;
 
@@ -82,13 +80,12 @@ CaseReport assess(const io::Case& c) {
   };
   const auto& u0 = c.initial.velocity;
   consider(std::sqrt(u0[0] * u0[0] + u0[1] * u0[1] + u0[2] * u0[2]), "initial.velocity");
-  if (io::has_face(c, lbm::FaceKind::velocity_inlet)) {
+  const int inlet = lbm::find_face(c.domain.faces, lbm::FaceKind::velocity_inlet);
+  if (inlet >= 0) {
     double peak = 1.0;
     if (c.inlet.profile == lbm::InletProfile::parabolic)
       for (int a = 0; a < 3; ++a)
-        if (c.domain.faces[2 * a] == lbm::FaceKind::wall &&
-            c.domain.faces[2 * a + 1] == lbm::FaceKind::wall)
-          peak *= 1.5;
+        if (lbm::walled_axis(c.domain.faces, a)) peak *= 1.5;
     consider(std::abs(c.inlet.mean_velocity) * peak, "inlet.mean_velocity (peak of the profile)");
   }
   const auto& G = c.fluid.body_force_density;
@@ -121,11 +118,8 @@ CaseReport assess(const io::Case& c) {
 
   // Weak compressibility: the pressure drop along an inlet-outlet channel becomes a density
   // variation 3 dp (lattice units); estimated from plane Poiseuille flow, dp = 12 mu U L / H^2.
-  if (io::has_face(c, lbm::FaceKind::velocity_inlet) && walled > 0) {
-    int axis = 0;
-    for (int f = 0; f < 6; ++f)
-      if (c.domain.faces[f] == lbm::FaceKind::velocity_inlet) axis = f / 2;
-    const double length = c.domain.cells[axis] * dx;
+  if (inlet >= 0 && walled > 0) {
+    const double length = c.domain.cells[inlet / 2] * dx;
     const double dp =
         12.0 * c.fluid.density * nu * std::abs(c.inlet.mean_velocity) * length / (walled * walled);
     d.density_variation = 3.0 * u.pressure_to_lattice(dp);
@@ -139,8 +133,8 @@ CaseReport assess(const io::Case& c) {
   d.steps = c.run.steps > 0 ? c.run.steps : std::int64_t(std::ceil(c.run.end_time / u.dt() - 1e-9));
   const double cells =
       double(c.domain.cells[0] + 2) * (c.domain.cells[1] + 2) * (c.domain.cells[2] + 2);
-  const double real = c.lbm.precision == lbm::Precision::float64 ? 8.0 : 4.0;
-  d.memory_bytes = cells * (2 * 19 * real + 1 + 4 * 8);  // populations, flags, density + velocity
+  d.memory_bytes =
+      cells * lbm::bytes_per_cell(c.lbm.precision, /*moments=*/true, /*force_field=*/false);
   const double ram = physical_memory_bytes();
   if (ram > 0 && d.memory_bytes > 0.9 * ram)
     add(Severity::error, "memory " + num(d.memory_bytes / 1e9) +

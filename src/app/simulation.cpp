@@ -24,14 +24,6 @@ lbm::FluidConfig fluid_config(const io::Case& c, const Units& u) {
   return f;
 }
 
-namespace {
-int face_of(const io::Case& c, lbm::FaceKind k) {
-  for (int f = 0; f < 6; ++f)
-    if (c.domain.faces[f] == k) return f;
-  return -1;
-}
-}  // namespace
-
 Simulation::Simulation(const io::Case& c, const Derived& d) : case_(c), derived_(d) {
   fluid_ = std::make_unique<lbm::Fluid>(fluid_config(c, d.units));
   double u0[3];
@@ -53,8 +45,8 @@ std::vector<double> Simulation::diagnostics_row() {
                              u.velocity_to_si(mean[2]),
                              u.velocity_to_si(health.max_speed),
                              fluid_->total_mass() / initial_mass_ - 1.0};
-  const int in = face_of(case_, lbm::FaceKind::velocity_inlet),
-            out = face_of(case_, lbm::FaceKind::pressure_outlet);
+  const int in = lbm::find_face(case_.domain.faces, lbm::FaceKind::velocity_inlet),
+            out = lbm::find_face(case_.domain.faces, lbm::FaceKind::pressure_outlet);
   if (in >= 0 && out >= 0) {
     const int a_in = in / 2, a_out = out / 2;
     const int i_in = in % 2 ? case_.domain.cells[a_in] - 1 : 0;
@@ -90,8 +82,8 @@ RunSummary Simulation::run() {
   RunSummary s;
   s.diagnostics.columns = {"step",        "time_s",        "mean_ux_m_s", "mean_uy_m_s",
                            "mean_uz_m_s", "max_speed_m_s", "mass_change"};
-  if (face_of(case_, lbm::FaceKind::velocity_inlet) >= 0 &&
-      face_of(case_, lbm::FaceKind::pressure_outlet) >= 0) {
+  if (lbm::find_face(case_.domain.faces, lbm::FaceKind::velocity_inlet) >= 0 &&
+      lbm::find_face(case_.domain.faces, lbm::FaceKind::pressure_outlet) >= 0) {
     s.diagnostics.columns.push_back("pressure_drop_Pa");
     s.diagnostics.columns.push_back("outlet_flux_m3_s");
   }

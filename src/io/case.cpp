@@ -70,7 +70,7 @@ void read_domain(CaseReader& r, Case& c) {
 }
 
 void read_open_boundaries(CaseReader& r, Case& c) {
-  if (has_face(c, lbm::FaceKind::velocity_inlet)) {
+  if (lbm::find_face(c.domain.faces, lbm::FaceKind::velocity_inlet) >= 0) {
     r.require_section("inlet", "mean_velocity and profile, for the velocity_inlet face");
     c.inlet.mean_velocity = r.quantity("inlet.mean_velocity", dim::velocity, Range::any());
     c.inlet.profile = r.choice("inlet.profile", {"plug", "parabolic"}, "parabolic") == "plug"
@@ -80,7 +80,7 @@ void read_open_boundaries(CaseReader& r, Case& c) {
     r.fail("inlet", "an [inlet] section but no face is a velocity_inlet",
            "set one face in [boundaries] to \"velocity_inlet\"");
   }
-  if (has_face(c, lbm::FaceKind::pressure_outlet)) {
+  if (lbm::find_face(c.domain.faces, lbm::FaceKind::pressure_outlet) >= 0) {
     c.outlet.pressure = r.quantity("outlet.pressure", dim::pressure, Range::any(), 0.0);
   } else if (r.has("outlet")) {
     r.fail("outlet", "an [outlet] section but no face is a pressure_outlet",
@@ -132,12 +132,6 @@ void read_run(CaseReader& r, Case& c) {
 }
 
 }  // namespace
-
-bool has_face(const Case& c, lbm::FaceKind kind) {
-  for (auto k : c.domain.faces)
-    if (k == kind) return true;
-  return false;
-}
 
 std::string origin(const Case& c, const std::string& key) {
   for (auto it = c.overrides.rbegin(); it != c.overrides.rend(); ++it)

@@ -27,7 +27,7 @@ struct Case {
   struct Domain {
     std::array<int, 3> cells{};
     double dx = 0;  // m
-    std::array<lbm::FaceKind, 6> faces{};
+    lbm::Faces faces{};
   } domain;
 
   struct Inlet {
@@ -68,8 +68,6 @@ struct Case {
 Case load_case(const std::string& path, const std::vector<std::string>& overrides = {});
 Case parse_case(const std::string& text, const std::string& file_label,
                 const std::vector<std::string>& overrides = {});
-
-bool has_face(const Case& c, lbm::FaceKind kind);
 
 // Where a key's value came from, for messages: "--set key=value" or the case file.
 std::string origin(const Case& c, const std::string& key);

@@ -28,6 +28,17 @@ std::string to_string(FaceKind k) {
   return "?";
 }
 
+int find_face(const Faces& faces, FaceKind kind) {
+  for (int f = 0; f < 6; ++f)
+    if (faces[f] == kind) return f;
+  return -1;
+}
+
+double bytes_per_cell(Precision p, bool moments, bool force_field) {
+  const double real = p == Precision::float64 ? 8.0 : 4.0;
+  return 2.0 * Q * real + 1.0 + (moments ? 4 * 8.0 : 0.0) + (force_field ? 3 * 8.0 : 0.0);
+}
+
 void validate(const FluidConfig& c) {
   for (int a = 0; a < 3; ++a) {
     if (c.cells[a] < 1)
@@ -122,9 +133,7 @@ void Fluid::build_flags() {
 // Inlet term of the link from ghost cell s along q: the profile shape at the ghost's transverse
 // position (wrapped for periodic transverse axes); the flux is normalised afterwards.
 double Fluid::inlet_velocity_at(std::int64_t s, int q) const {
-  int inlet = -1;
-  for (int f = 0; f < 6; ++f)
-    if (config_.faces[f] == FaceKind::velocity_inlet) inlet = f;
+  const int inlet = find_face(config_.faces, FaceKind::velocity_inlet);
   const int a = axis_of(Face(inlet));
   const auto& n = grid_.n;
   auto shape = [&](const std::array<int, 3>& p) {
@@ -132,8 +141,7 @@ double Fluid::inlet_velocity_at(std::int64_t s, int q) const {
     if (config_.inlet_profile == InletProfile::plug) return v;
     for (int t = 0; t < 3; ++t) {
       if (t == a) continue;
-      if (config_.faces[2 * t] != FaceKind::wall || config_.faces[2 * t + 1] != FaceKind::wall)
-        continue;
+      if (!walled_axis(config_.faces, t)) continue;
       const double x = (p[t] - 0.5) / n[t];  // walls at padded positions 0.5 and n + 0.5
       v *= 4.0 * x * (1.0 - x);
     }
@@ -199,9 +207,7 @@ void Fluid::prepare() {
 // flux equal to U_mean * A exactly, whatever the profile and the corners.
 void Fluid::normalise_inlet_flux(const std::vector<std::size_t>& inlet_links) {
   if (inlet_links.empty() || config_.inlet_mean_velocity == 0) return;
-  int inlet = 0;
-  for (int f = 0; f < 6; ++f)
-    if (config_.faces[f] == FaceKind::velocity_inlet) inlet = f;
+  const int inlet = find_face(config_.faces, FaceKind::velocity_inlet);
   const int a = axis_of(Face(inlet)), a1 = (a + 1) % 3, a2 = (a + 2) % 3;
   std::array<int, 3> p{};
   p[a] = is_high(Face(inlet)) ? grid_.n[a] : 1;
@@ -323,12 +329,11 @@ double Fluid::sweep_bytes_per_cell() const {
 }
 
 double Fluid::memory_bytes() const {
-  const double real = config_.precision == Precision::float64 ? 8.0 : 4.0;
-  return double(grid_.ncell) * (2.0 * Q * real + 1.0) +
-         8.0 * double(rho_.size() + u_.size() + force_.size()) +
-         double(bounce_.size() * sizeof(kernels::BounceLink) +
-                pressure_.size() * sizeof(kernels::PressureLink) +
-                segments_.size() * sizeof(kernels::Segment));
+  const double links = double(bounce_.size() * sizeof(kernels::BounceLink) +
+                              pressure_.size() * sizeof(kernels::PressureLink) +
+                              segments_.size() * sizeof(kernels::Segment));
+  return double(grid_.ncell) * bytes_per_cell(config_.precision, !rho_.empty(), !force_.empty()) +
+         links;
 }
 
 }  // namespace cloglb::lbm

@@ -26,12 +26,23 @@ inline bool is_high(Face f) { return int(f) % 2 == 1; }
 std::string to_string(Face f);
 std::string to_string(FaceKind k);
 
+using Faces = std::array<FaceKind, 6>;  // indexed by Face
+// Index of the first face of this kind, or -1.
+int find_face(const Faces& faces, FaceKind kind);
+// Both faces of the axis are walls: a wall-bounded direction.
+inline bool walled_axis(const Faces& faces, int axis) {
+  return faces[2 * axis] == FaceKind::wall && faces[2 * axis + 1] == FaceKind::wall;
+}
+// Memory per padded cell: two population arrays, the flags, and the optional moment fields
+// (density + velocity) and force-density field.
+double bytes_per_cell(Precision p, bool moments, bool force_field);
+
 struct FluidConfig {
   std::array<int, 3> cells{1, 1, 1};
   CollisionParams collision;
   Precision precision = Precision::float64;
-  std::array<FaceKind, 6> faces{FaceKind::periodic, FaceKind::periodic, FaceKind::periodic,
-                                FaceKind::periodic, FaceKind::periodic, FaceKind::periodic};
+  Faces faces{FaceKind::periodic, FaceKind::periodic, FaceKind::periodic,
+              FaceKind::periodic, FaceKind::periodic, FaceKind::periodic};
   std::array<double, 3> body_force{0, 0, 0};  // uniform force density
   double inlet_mean_velocity = 0;             // along the inward normal of the inlet face
   InletProfile inlet_profile = InletProfile::parabolic;

@@ -7,7 +7,8 @@
 
 namespace {
 
-void sweep(benchmark::State& state, cloglb::lbm::CollisionModel model, cloglb::lbm::Precision precision) {
+void sweep(benchmark::State& state, cloglb::lbm::CollisionModel model,
+           cloglb::lbm::Precision precision) {
   const int n = int(state.range(0));
   cloglb::lbm::FluidConfig c;
   c.cells = {n, n, n};
@@ -17,16 +18,23 @@ void sweep(benchmark::State& state, cloglb::lbm::CollisionModel model, cloglb::l
   fluid.initialize([](int, int, int, double&, double* u) { u[0] = 0.01; });
   fluid.step();
   for (auto _ : state) fluid.step();
-  state.counters["MLUPS"] = benchmark::Counter(double(fluid.fluid_cells()) * double(state.iterations()) / 1e6,
-                                               benchmark::Counter::kIsRate);
+  state.counters["MLUPS"] = benchmark::Counter(
+      double(fluid.fluid_cells()) * double(state.iterations()) / 1e6, benchmark::Counter::kIsRate);
   state.counters["bytes_per_cell"] = fluid.sweep_bytes_per_cell();
 }
 
 using cloglb::lbm::CollisionModel;
 using cloglb::lbm::Precision;
-BENCHMARK_CAPTURE(sweep, trt_double, CollisionModel::trt, Precision::float64)->Arg(32)->Arg(64)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(sweep, trt_single, CollisionModel::trt, Precision::float32)->Arg(64)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(sweep, mrt_double, CollisionModel::mrt, Precision::float64)->Arg(64)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(sweep, trt_double, CollisionModel::trt, Precision::float64)
+    ->Arg(32)
+    ->Arg(64)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(sweep, trt_single, CollisionModel::trt, Precision::float32)
+    ->Arg(64)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(sweep, mrt_double, CollisionModel::mrt, Precision::float64)
+    ->Arg(64)
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
