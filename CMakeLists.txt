@@ -34,6 +34,7 @@ find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel IOXML)
 
 add_subdirectory(kernels)
 add_subdirectory(src/core)
+add_subdirectory(src/geometry)
 add_subdirectory(src/lbm)
 add_subdirectory(src/io)
 add_subdirectory(src/app)

@@ -9,6 +9,7 @@ function(cloglb_test name label)
 endfunction()
 
 add_subdirectory(core)
+add_subdirectory(geometry)
 add_subdirectory(io)
 add_subdirectory(lbm)
 add_subdirectory(app)
