@@ -21,7 +21,8 @@ namespace {
 
 const char* kUsage =
     "usage: cloglb <command> [options]\n"
-    "  run CASE [--set key=value ...] [--out DIR] [--threads N]   run a case\n"
+    "  run CASE [--set key=value ...] [--out DIR] [--threads N] [--restart CHECKPOINT]\n"
+    "                                                             run a case (or continue one)\n"
     "  check CASE [--set key=value ...]                           print derived numbers, judge "
     "safety\n"
     "  bench lbm [--size N] [--steps S]                            fluid sweep speed vs memory "
@@ -32,6 +33,7 @@ struct CaseArgs {
   std::string path;
   std::vector<std::string> sets;
   std::string out;
+  std::string restart;
   int threads = 0;
 };
 
@@ -92,16 +94,18 @@ int run_command(const std::vector<std::string>& args) {
   std::fprintf(stderr, "running on %d thread(s), output in %s\n", omp_get_max_threads(),
                c.output.directory.c_str());
   Simulation sim(c, *r.derived);
-  // No checkpoint exists yet to fall back on: an InstabilityError's message is the diagnosis.
+  if (!a.restart.empty()) {
+    sim.restore(a.restart);
+    std::fprintf(stderr, "restarted from %s at step %lld\n", a.restart.c_str(), (long long)sim.fluid().steps_done());
+  }
   const RunSummary s = sim.run();
-  const std::string csv = (std::filesystem::path(c.output.directory) / "diagnostics.csv").string();
-  io::write_csv(csv, s.diagnostics);
-  std::fprintf(stderr, "done: %lld steps in %s, %.1f MLUPS; diagnostics in %s\n",
+  std::fprintf(stderr, "done: %lld steps in %s, %.1f MLUPS; data in %s (run.h5, diagnostics.csv)\n",
                (long long)s.steps, Progress::format_duration(s.wall_seconds).c_str(), s.mlups,
-               csv.c_str());
-  const auto& last = s.diagnostics.rows.back();
+               c.output.directory.c_str());
+  const auto& d = sim.diagnostics();
+  const auto& last = d.rows.back();
   for (std::size_t i = 0; i < last.size(); ++i)
-    std::printf("%-18s %.6g\n", s.diagnostics.columns[i].c_str(), last[i]);
+    std::printf("%-24s %.6g %s\n", d.columns[i].c_str(), last[i], d.units[i].c_str());
   return 0;
 }
 

@@ -1,10 +1,13 @@
 #include "app/simulation.hpp"
 
 #include <cmath>
-#include <iostream>
+#include <cstdio>
+#include <filesystem>
 
 #include "app/progress.hpp"
 #include "core/error.hpp"
+#include "geometry/voxelize.hpp"
+#include "io/hdf5_output.hpp"
 #include "lbm/diagnostics.hpp"
 
 namespace cloglb::app {
@@ -16,93 +19,200 @@ lbm::FluidConfig fluid_config(const io::Case& c, const Units& u) {
   f.collision.tau = Units::tau_for(u.dx(), u.dt(), c.fluid.kinematic_viscosity);
   f.precision = c.lbm.precision;
   f.faces = c.domain.faces;
-  for (int d = 0; d < 3; ++d)
-    f.body_force[d] = u.force_density_to_lattice(c.fluid.body_force_density[d]);
+  for (int d = 0; d < 3; ++d) f.body_force[d] = u.force_density_to_lattice(c.fluid.body_force_density[d]);
   f.inlet_mean_velocity = u.velocity_to_lattice(c.inlet.mean_velocity);
   f.inlet_profile = c.inlet.profile;
   f.outlet_density = u.density_for_pressure(c.outlet.pressure);
   return f;
 }
 
+std::vector<Gate> find_gates(const lbm::Fluid& fluid, const geometry::Device& device, double dx) {
+  std::vector<Gate> gates;
+  const auto& g = fluid.grid();
+  for (std::size_t r = 0; r < device.gate_y.size(); ++r) {
+    const int y = int(std::floor(device.gate_y[r] / dx));
+    int gap = 0;
+    for (int i = 0; i < g.n[0];) {
+      while (i < g.n[0] && fluid.cell_type(g.interior(i, y, 0)) != lbm::CellType::fluid) ++i;
+      const int start = i;
+      while (i < g.n[0] && fluid.cell_type(g.interior(i, y, 0)) == lbm::CellType::fluid) ++i;
+      if (i > start)
+        gates.push_back({"flux_row" + std::to_string(r) + "_gap" + std::to_string(gap), int(r), gap++, y, start, i});
+    }
+  }
+  return gates;
+}
+
 Simulation::Simulation(const io::Case& c, const Derived& d) : case_(c), derived_(d) {
-  fluid_ = std::make_unique<lbm::Fluid>(fluid_config(c, d.units));
+  const Units& u = d.units;
+  fluid_ = std::make_unique<lbm::Fluid>(fluid_config(c, u));
+  if (c.device) {
+    device_ = geometry::build_device(*c.device);
+    const auto mask = geometry::voxelize(device_->solids, c.domain.cells, u.dx());
+    const auto& n = c.domain.cells;
+    for (int k = 0; k < n[2]; ++k)
+      for (int j = 0; j < n[1]; ++j)
+        for (int i = 0; i < n[0]; ++i)
+          if (mask[(std::size_t(k) * n[1] + j) * n[0] + i]) fluid_->set_solid(i, j, k);
+    gates_ = find_gates(*fluid_, *device_, u.dx());
+  }
   double u0[3];
-  for (int i = 0; i < 3; ++i) u0[i] = d.units.velocity_to_lattice(c.initial.velocity[i]);
-  fluid_->initialize([&](int, int, int, double&, double* u) {
-    for (int i = 0; i < 3; ++i) u[i] = u0[i];
+  for (int i = 0; i < 3; ++i) u0[i] = u.velocity_to_lattice(c.initial.velocity[i]);
+  fluid_->initialize([&](int, int, int, double&, double* v) {
+    for (int i = 0; i < 3; ++i) v[i] = u0[i];
   });
   initial_mass_ = fluid_->total_mass();
+
+  diagnostics_.columns = {"step", "time_s", "mean_ux_m_s", "mean_uy_m_s", "mean_uz_m_s", "max_speed_m_s", "mass_change"};
+  diagnostics_.units = {"1", "s", "m/s", "m/s", "m/s", "m/s", "1"};
+  if (lbm::find_face(c.domain.faces, lbm::FaceKind::velocity_inlet) >= 0 &&
+      lbm::find_face(c.domain.faces, lbm::FaceKind::pressure_outlet) >= 0) {
+    diagnostics_.columns.insert(diagnostics_.columns.end(), {"pressure_drop_Pa", "outlet_flux_m3_s"});
+    diagnostics_.units.insert(diagnostics_.units.end(), {"Pa", "m^3/s"});
+  }
+  for (const Gate& gate : gates_) {
+    diagnostics_.columns.push_back(gate.name + "_m3_s");
+    diagnostics_.units.push_back("m^3/s");
+  }
+  auto steps_for = [&](double interval) {
+    return interval > 0 ? std::max<std::int64_t>(1, std::llround(interval / u.dt())) : 0;
+  };
+  vtk_every_ = steps_for(c.output.vtk_interval);
+  checkpoint_every_ = steps_for(c.output.checkpoint_interval);
+  diagnostics_.add(diagnostics_row());
+}
+
+std::string Simulation::output_path(const std::string& name) const {
+  return (std::filesystem::path(case_.output.directory) / name).string();
+}
+
+void Simulation::restore(const std::string& path) {
+  const io::CheckpointData cp = io::read_checkpoint(path);
+  const Units& u = derived_.units;
+  auto mismatch = [&](const std::string& what) {
+    throw CaseError("--restart " + path + ": the checkpoint does not belong to this case: " + what);
+  };
+  if (cp.cells != case_.domain.cells) mismatch("its grid differs");
+  if (std::abs(cp.attrs.dx_m / u.dx() - 1) > 1e-12) mismatch("its dx differs");
+  if (std::abs(cp.attrs.dt_s / u.dt() - 1) > 1e-12) mismatch("its dt differs");
+  if (cp.single_precision != (case_.lbm.precision == lbm::Precision::float32)) mismatch("its precision differs");
+  if (cp.diagnostics.columns != diagnostics_.columns) mismatch("its diagnostics columns differ");
+  if (cp.step > derived_.steps) mismatch("it is at step " + std::to_string(cp.step) + ", past the end of the run");
+  if (cp.single_precision) fluid_->restore(cp.populations32, cp.step);
+  else fluid_->restore(cp.populations64, cp.step);
+  diagnostics_ = cp.diagnostics;
+  last_checkpoint_step_ = cp.step;
 }
 
 std::vector<double> Simulation::diagnostics_row() {
   const Units& u = derived_.units;
   const auto mean = lbm::mean_velocity(*fluid_);
   const auto health = lbm::check_health(*fluid_);
-  std::vector<double> row = {double(fluid_->steps_done()),
-                             fluid_->steps_done() * u.dt(),
-                             u.velocity_to_si(mean[0]),
-                             u.velocity_to_si(mean[1]),
-                             u.velocity_to_si(mean[2]),
-                             u.velocity_to_si(health.max_speed),
+  const double t = double(fluid_->steps_done()) * u.dt();
+  std::vector<double> row = {double(fluid_->steps_done()),  t,
+                             u.velocity_to_si(mean[0]),     u.velocity_to_si(mean[1]),
+                             u.velocity_to_si(mean[2]),     u.velocity_to_si(health.max_speed),
                              fluid_->total_mass() / initial_mass_ - 1.0};
-  const int in = lbm::find_face(case_.domain.faces, lbm::FaceKind::velocity_inlet),
-            out = lbm::find_face(case_.domain.faces, lbm::FaceKind::pressure_outlet);
+  const double flux_si = u.dx() * u.dx() * u.dx() / u.dt();  // lattice volume flux -> m^3/s
+  const int in = lbm::find_face(case_.domain.faces, lbm::FaceKind::velocity_inlet);
+  const int out = lbm::find_face(case_.domain.faces, lbm::FaceKind::pressure_outlet);
   if (in >= 0 && out >= 0) {
-    const int a_in = in / 2, a_out = out / 2;
-    const int i_in = in % 2 ? case_.domain.cells[a_in] - 1 : 0;
-    const int i_out = out % 2 ? case_.domain.cells[a_out] - 1 : 0;
-    const double drho = lbm::plane_mean_density(*fluid_, a_in, i_in) -
-                        lbm::plane_mean_density(*fluid_, a_out, i_out);
-    const auto flux = lbm::plane_flux(*fluid_, a_out, i_out);
+    const int i_in = in % 2 ? case_.domain.cells[in / 2] - 1 : 0;
+    const int i_out = out % 2 ? case_.domain.cells[out / 2] - 1 : 0;
+    const double drho =
+        lbm::plane_mean_density(*fluid_, in / 2, i_in) - lbm::plane_mean_density(*fluid_, out / 2, i_out);
     row.push_back(u.pressure_to_si(drho / 3.0));
-    row.push_back(std::abs(flux.mass) * u.dx() * u.dx() * u.dx() / u.dt());
+    row.push_back(std::abs(lbm::plane_flux(*fluid_, out / 2, i_out).mass) * flux_si);
+  }
+  for (const Gate& g : gates_) {
+    // flow runs along -y: report the downstream flux as positive
+    const auto f = lbm::window_flux(*fluid_, 1, {g.x0, g.y, 0}, {g.x1, g.y + 1, case_.domain.cells[2]});
+    row.push_back(-f.mass * flux_si);
   }
   return row;
 }
 
 void Simulation::check_health() const {
   const auto h = lbm::check_health(*fluid_);
-  const std::string at = "cell (" + std::to_string(h.where[0]) + ", " + std::to_string(h.where[1]) +
-                         ", " + std::to_string(h.where[2]) + ") at step " +
-                         std::to_string(fluid_->steps_done());
+  const std::string at = "cell (" + std::to_string(h.where[0]) + ", " + std::to_string(h.where[1]) + ", " +
+                         std::to_string(h.where[2]) + ") at step " + std::to_string(fluid_->steps_done());
+  const std::string keep = last_checkpoint_step_ >= 0
+                               ? " The last good checkpoint is " + output_path("checkpoint.h5") + " (step " +
+                                     std::to_string(last_checkpoint_step_) + ")."
+                               : " No checkpoint was written (set output.checkpoint_interval to keep one).";
   if (!h.finite)
-    throw InstabilityError(
-        "the run went unstable: non-finite " + h.field + " in " + at +
-        ". Likely causes: tau too close to 0.5, Mach too high, or a force too strong; "
-        "run `cloglb check` on the case");
+    throw InstabilityError("the run went unstable: non-finite " + h.field + " in " + at +
+                           ". Likely causes: tau too close to 0.5, Mach too high, or a force too strong; "
+                           "run `cloglb check` on the case." + keep);
   const double limit = case_.run.max_mach / std::sqrt(3.0);
   if (h.max_speed > limit)
-    throw InstabilityError("the run went unstable: lattice speed " + std::to_string(h.max_speed) +
-                           " (Mach " + std::to_string(h.max_speed * std::sqrt(3.0)) + ") in " + at +
+    throw InstabilityError("the run went unstable: lattice speed " + std::to_string(h.max_speed) + " (Mach " +
+                           std::to_string(h.max_speed * std::sqrt(3.0)) + ") in " + at +
                            " exceeds run.max_mach = " + std::to_string(case_.run.max_mach) +
-                           ". Lower the velocity or dt, or refine dx");
+                           ". Lower the velocity or dt, or refine dx." + keep);
+}
+
+void Simulation::write_vtk() {
+  const double t = double(fluid_->steps_done()) * derived_.units.dt();
+  if (!fluid_series_) {
+    fluid_series_ = std::make_unique<io::PvdSeries>(case_.output.directory, "fluid");
+    particle_series_ = std::make_unique<io::PvdSeries>(case_.output.directory, "particles");
+    if (device_) io::write_boxes_vtp(output_path("geometry.vtp"), device_->pillars);
+  }
+  char name[64];
+  std::snprintf(name, sizeof name, "fluid_%08lld.vti", (long long)fluid_->steps_done());
+  io::write_fluid_vti(output_path(name), *fluid_, derived_.units,
+                      {case_.output.vtk_velocity, case_.output.vtk_pressure, case_.output.vtk_flags}, t);
+  fluid_series_->add(t, name);
+  std::snprintf(name, sizeof name, "particles_%08lld.vtp", (long long)fluid_->steps_done());
+  io::write_particles_vtp(output_path(name), t);
+  particle_series_->add(t, name);
+}
+
+void Simulation::write_data_files() {
+  io::write_run_data(output_path("run.h5"), diagnostics_, {case_.name, derived_.units.dx(), derived_.units.dt()});
+  io::write_csv(output_path("diagnostics.csv"), diagnostics_);
+}
+
+void Simulation::write_checkpoint() {
+  io::CheckpointData cp;
+  cp.attrs = {case_.name, derived_.units.dx(), derived_.units.dt()};
+  cp.step = fluid_->steps_done();
+  cp.cells = case_.domain.cells;
+  cp.single_precision = case_.lbm.precision == lbm::Precision::float32;
+  if (cp.single_precision) cp.populations32 = fluid_->state32();
+  else cp.populations64 = fluid_->state64();
+  cp.diagnostics = diagnostics_;
+  io::write_checkpoint(output_path("checkpoint.h5"), cp);
+  last_checkpoint_step_ = cp.step;
 }
 
 RunSummary Simulation::run() {
-  RunSummary s;
-  s.diagnostics.columns = {"step",        "time_s",        "mean_ux_m_s", "mean_uy_m_s",
-                           "mean_uz_m_s", "max_speed_m_s", "mass_change"};
-  if (lbm::find_face(case_.domain.faces, lbm::FaceKind::velocity_inlet) >= 0 &&
-      lbm::find_face(case_.domain.faces, lbm::FaceKind::pressure_outlet) >= 0) {
-    s.diagnostics.columns.push_back("pressure_drop_Pa");
-    s.diagnostics.columns.push_back("outlet_flux_m3_s");
-  }
-  s.diagnostics.add(diagnostics_row());
-  const std::int64_t total = derived_.steps;
+  const std::int64_t total = derived_.steps, first = fluid_->steps_done();
   const double cells = double(fluid_->fluid_cells());
-  Progress progress(total, derived_.units.dt(), cells, case_.run.progress_every_s);
-  for (std::int64_t n = 1; n <= total; ++n) {
-    const bool sample = n % case_.run.diagnostics_every == 0 || n == total;
-    fluid_->step(sample);
-    if (sample) {
-      check_health();
-      s.diagnostics.add(diagnostics_row());
+  auto due = [](std::int64_t n, std::int64_t every) { return every > 0 && n % every == 0; };
+  if (vtk_every_ > 0 && first == 0) write_vtk();  // the initial state (moments from initialize())
+  Progress progress(total - first, derived_.units.dt(), cells, case_.run.progress_every_s);
+  for (std::int64_t n = first + 1; n <= total; ++n) {
+    const bool last = n == total;
+    const bool diag = due(n, case_.run.diagnostics_every) || last;
+    const bool vtk = due(n, vtk_every_) || (last && vtk_every_ > 0);
+    const bool checkpoint = due(n, checkpoint_every_) || (last && checkpoint_every_ > 0);
+    fluid_->step(diag || vtk || checkpoint);
+    if (diag || vtk || checkpoint) check_health();
+    if (diag) diagnostics_.add(diagnostics_row());
+    if (vtk) write_vtk();
+    if (checkpoint) {
+      write_checkpoint();
+      write_data_files();
     }
-    progress.update(n);
+    progress.update(n - first);
   }
-  s.steps = total;
+  write_data_files();
+  RunSummary s;
+  s.steps = total - first;
   s.wall_seconds = progress.wall_seconds();
-  s.mlups = s.wall_seconds > 0 ? cells * double(total) / s.wall_seconds / 1e6 : 0;
+  s.mlups = s.wall_seconds > 0 ? cells * double(s.steps) / s.wall_seconds / 1e6 : 0;
   return s;
 }
 

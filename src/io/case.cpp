@@ -1,5 +1,7 @@
 #include "io/case.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
@@ -44,10 +46,60 @@ void read_fluid(CaseReader& r, Case& c) {
       r.quantity("fluid.reference_velocity", dim::velocity, Range::non_negative(), 0.0);
 }
 
+// A device length as a whole number of cells: the pillar faces must fall on cell faces so that
+// halfway bounce-back puts the walls where the device has them.
+int cells_of(CaseReader& r, const std::string& key, double length, double dx) {
+  const double n = length / dx;
+  const double rounded = std::round(n);
+  if (std::abs(n - rounded) > 1e-6 * std::max(1.0, n) || (rounded < 1 && length > 0)) {
+    std::ostringstream valid;
+    valid << "a whole number of cells of domain.dx = " << dx << " m, e.g. " << std::max(1.0, std::floor(n)) * dx
+          << " m or " << (std::floor(n) + 1) * dx << " m";
+    r.fail(key, "length " + std::to_string(length) + " m is " + std::to_string(n) + " cells", valid.str());
+  }
+  return int(rounded);
+}
+
+void read_device(CaseReader& r, Case& c) {
+  geometry::DeviceParams p;
+  const std::string kind = r.choice("device.kind", {"straight", "connected", "staggered"});
+  p.kind = kind == "straight" ? geometry::DeviceKind::straight
+                              : (kind == "connected" ? geometry::DeviceKind::connected : geometry::DeviceKind::staggered);
+  p.pore_width = r.quantity("device.pore_width", dim::length, Range::positive(), p.pore_width);
+  p.pillar_side = r.quantity("device.pillar_side", dim::length, Range::positive(), p.pillar_side);
+  p.channels = int(r.integer("device.channels", 1, 1000, p.channels));
+  p.rows = int(r.integer("device.rows", 1, 1000, p.rows));
+  p.depth = r.quantity("device.depth", dim::length, Range::positive(), p.depth);
+  p.depth_walls = r.boolean("device.depth_walls", p.depth_walls);
+  p.inlet_length = r.quantity("device.inlet_length", dim::length, Range::non_negative(), p.inlet_length);
+  p.outlet_length = r.quantity("device.outlet_length", dim::length, Range::non_negative(), p.outlet_length);
+  const double dx = c.domain.dx;
+  cells_of(r, "device.pore_width", p.pore_width, dx);
+  cells_of(r, "device.pillar_side", p.pillar_side, dx);
+  cells_of(r, "device.inlet_length", p.inlet_length, dx);
+  cells_of(r, "device.outlet_length", p.outlet_length, dx);
+  const geometry::Device d = geometry::build_device(p);
+  c.domain.cells = {int(std::lround(d.size.x() / dx)), int(std::lround(d.size.y() / dx)),
+                    cells_of(r, "device.depth", p.depth, dx)};
+  using lbm::FaceKind;
+  const FaceKind z = p.depth_walls ? FaceKind::wall : FaceKind::periodic;
+  c.domain.faces = {FaceKind::wall, FaceKind::wall, FaceKind::pressure_outlet, FaceKind::velocity_inlet, z, z};
+  c.device = p;
+}
+
 void read_domain(CaseReader& r, Case& c) {
-  r.require_section("domain", "cells and dx");
-  c.domain.cells = r.integer3("domain.cells", 1, 1 << 20);
+  r.require_section("domain", "dx, and cells unless a [device] sets them");
   c.domain.dx = r.quantity("domain.dx", dim::length, Range::positive());
+  if (r.has("device")) {
+    if (r.has("domain.cells"))
+      r.fail("domain.cells", "the [device] sets the grid from its dimensions", "remove domain.cells");
+    if (r.has("boundaries"))
+      r.fail("boundaries", "the [device] sets the boundaries (side walls, inlet at y_max, outlet at y_min)",
+             "remove [boundaries]; use device.depth_walls for the z faces");
+    read_device(r, c);
+    return;
+  }
+  c.domain.cells = r.integer3("domain.cells", 1, 1 << 20);
   r.require_section("boundaries", "x_min, x_max, y_min, y_max, z_min, z_max");
   for (int f = 0; f < 6; ++f)
     c.domain.faces[f] = face_kind(r.choice(std::string("boundaries.") + kFaceKeys[f], kFaceKinds));
@@ -157,6 +209,14 @@ Case parse_case(const std::string& text, const std::string& file_label,
       r.quantity3("initial.velocity", dim::velocity, Range::any(), std::array<double, 3>{0, 0, 0});
   read_run(r, c);
   c.output.directory = r.text("output.directory", "out/" + c.name);
+  c.output.vtk_interval = r.quantity("output.vtk_interval", dim::time, Range::non_negative(), 0.0);
+  const auto fields = r.choice_list("output.vtk_fields", {"velocity", "pressure", "flags"},
+                                    std::vector<std::string>{"velocity", "pressure", "flags"});
+  auto has = [&](const char* f) { return std::find(fields.begin(), fields.end(), f) != fields.end(); };
+  c.output.vtk_velocity = has("velocity");
+  c.output.vtk_pressure = has("pressure");
+  c.output.vtk_flags = has("flags");
+  c.output.checkpoint_interval = r.quantity("output.checkpoint_interval", dim::time, Range::non_negative(), 0.0);
   r.finish();
   return c;
 }

@@ -7,6 +7,9 @@
 #include <string>
 #include <vector>
 
+#include <optional>
+
+#include "geometry/devices.hpp"
 #include "lbm/fluid.hpp"
 
 namespace cloglb::io {
@@ -23,6 +26,9 @@ struct Case {
     std::array<double, 3> body_force_density{0, 0, 0};  // N/m^3
     double reference_velocity = 0;  // m/s; 0: estimated from the boundary conditions
   } fluid;
+
+  // A pillar device (geometry/devices.hpp); when present it sets the grid and the boundaries.
+  std::optional<geometry::DeviceParams> device;
 
   struct Domain {
     std::array<int, 3> cells{};
@@ -60,6 +66,9 @@ struct Case {
 
   struct Output {
     std::string directory = "out";
+    double vtk_interval = 0;         // s of simulated time between VTK snapshots; 0: no VTK
+    bool vtk_velocity = true, vtk_pressure = true, vtk_flags = true;
+    double checkpoint_interval = 0;  // s between checkpoints (and one at the end); 0: none
   } output;
 };
 

@@ -288,6 +288,30 @@ std::string CaseReader::choice(const std::string& path, const std::vector<std::s
   fail(path, "\"" + v + "\" is not an option", "one of " + list);
 }
 
+std::vector<std::string> CaseReader::choice_list(const std::string& path, const std::vector<std::string>& choices,
+                                                 std::optional<std::vector<std::string>> fallback) {
+  std::string list;
+  for (const auto& c : choices) list += (list.empty() ? "" : ", ") + ("\"" + c + "\"");
+  const std::string valid = "an array of distinct entries from " + list;
+  const toml::node* n = lookup(path);
+  if (!n) {
+    if (fallback) return *fallback;
+    fail(path, "missing required key", valid);
+  }
+  const toml::array* a = n->as_array();
+  if (!a) fail(path, "expected an array, got " + type_name(*n), valid);
+  std::vector<std::string> out;
+  for (const auto& e : *a) {
+    if (!e.is_string()) fail(path, "an entry is " + type_name(e), valid);
+    const std::string v = e.as_string()->get();
+    if (std::find(choices.begin(), choices.end(), v) == choices.end())
+      fail(path, "\"" + v + "\" is not an option", valid);
+    if (std::find(out.begin(), out.end(), v) != out.end()) fail(path, "\"" + v + "\" is listed twice", valid);
+    out.push_back(v);
+  }
+  return out;
+}
+
 void CaseReader::require_section(const std::string& section, const std::string& what_it_holds) {
   const toml::node* n = find(section);
   if (!n) {

@@ -17,6 +17,7 @@ void write_atomically(const std::string& path, const std::function<void(std::ost
 // A table of numbers with named columns (diagnostics time series).
 struct TimeSeries {
   std::vector<std::string> columns;
+  std::vector<std::string> units;  // one per column ("s", "m/s", "Pa", "m^3/s", "1")
   std::vector<std::vector<double>> rows;
   void add(std::vector<double> row) { rows.push_back(std::move(row)); }
 };

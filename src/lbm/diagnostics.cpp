@@ -34,6 +34,23 @@ PlaneFlux plane_flux(const Fluid& fluid, int axis, int index) {
   return out;
 }
 
+PlaneFlux window_flux(const Fluid& fluid, int axis, std::array<int, 3> lo, std::array<int, 3> hi) {
+  const auto& g = fluid.grid();
+  const auto& rho = fluid.density();
+  const double* un = fluid.velocity().data() + axis * g.ncell;
+  PlaneFlux out{0, 0, 0};
+  for (int k = lo[2]; k < hi[2]; ++k)
+    for (int j = lo[1]; j < hi[1]; ++j)
+      for (int i = lo[0]; i < hi[0]; ++i) {
+        const std::int64_t x = g.interior(i, j, k);
+        if (fluid.cell_type(x) != CellType::fluid) continue;
+        out.mass += rho[x] * un[x];
+        out.volume += un[x];
+        ++out.cells;
+      }
+  return out;
+}
+
 double plane_mean_density(const Fluid& fluid, int axis, int index) {
   const auto& rho = fluid.density();
   double sum = 0;

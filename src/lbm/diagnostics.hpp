@@ -17,6 +17,9 @@ struct PlaneFlux {
 
 // Flux through the interior plane `index` (0-based) normal to `axis`.
 PlaneFlux plane_flux(const Fluid& fluid, int axis, int index);
+// Flux along `axis` through the cells lo <= (i, j, k) < hi (interior coordinates), e.g. one gap
+// between two pillars in a plane.
+PlaneFlux window_flux(const Fluid& fluid, int axis, std::array<int, 3> lo, std::array<int, 3> hi);
 
 // Mean density over the fluid cells of an interior plane (pressure = (rho - 1) / 3).
 double plane_mean_density(const Fluid& fluid, int axis, int index);

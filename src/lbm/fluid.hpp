@@ -83,6 +83,13 @@ class Fluid {
   const std::vector<double>& density() const { return rho_; }
   const std::vector<double>& velocity() const { return u_; }
 
+  // Checkpoint access: the stored (post-collision) populations as deviations f - w, [19][ncell].
+  const std::vector<double>& state64() const { return f64_[current_]; }
+  const std::vector<float>& state32() const { return f32_[current_]; }
+  // Continues from a saved state; throws std::invalid_argument if its size or precision differ.
+  void restore(const std::vector<double>& populations, std::int64_t steps_done);
+  void restore(const std::vector<float>& populations, std::int64_t steps_done);
+
   // Total mass in the fluid cells, from the stored populations (exact up to round-off).
   double total_mass() const;
   // Population q of a padded cell (deviation from w_q added back).

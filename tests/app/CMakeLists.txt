@@ -11,7 +11,7 @@ function(cloglb_expect name code regex)
 endfunction()
 
 cloglb_expect(good_case_checks 0 "check: ok" check ${GOOD})
-cloglb_expect(good_case_runs 0 "diagnostics in .*diagnostics.csv" run ${GOOD} --out ${CMAKE_CURRENT_BINARY_DIR}/out-good)
+cloglb_expect(good_case_runs 0 "data in .*run.h5" run ${GOOD} --out ${CMAKE_CURRENT_BINARY_DIR}/out-good)
 cloglb_expect(unknown_key 3 "unknown_key.toml:8:21: key 'fluid.reference_velocty': unknown key \\(did you mean 'reference_velocity'\\?\\). Valid: keys in \\[fluid\\]: .*kinematic_viscosity" check ${BAD}/unknown_key.toml)
 cloglb_expect(misspelt_required_key 3 "key 'fluid.kinematic_viscosity': missing required key \\(found 'fluid.kinematic_viscositty': a misspelling\\?\\)" check ${BAD}/misspelt_required_key.toml)
 cloglb_expect(unknown_section 3 "unknown_section.toml:3[0-9]:1: key 'particles': unknown section. Valid: .*\\[run\\]" check ${BAD}/unknown_section.toml)

@@ -1,0 +1,203 @@
+#include "io/hdf5_output.hpp"
+
+#include <hdf5.h>
+
+#include <filesystem>
+
+#include "core/error.hpp"
+
+namespace cloglb::io {
+
+namespace {
+
+// Owns one HDF5 identifier and closes it with the matching call.
+class Handle {
+ public:
+  Handle(hid_t id, herr_t (*close)(hid_t), const std::string& what) : id_(id), close_(close) {
+    if (id_ < 0) throw IoError("HDF5: " + what + " failed");
+  }
+  ~Handle() {
+    if (id_ >= 0) close_(id_);
+  }
+  Handle(const Handle&) = delete;
+  Handle& operator=(const Handle&) = delete;
+  operator hid_t() const { return id_; }
+
+ private:
+  hid_t id_;
+  herr_t (*close_)(hid_t);
+};
+
+void check(herr_t status, const std::string& what) {
+  if (status < 0) throw IoError("HDF5: " + what + " failed");
+}
+
+template <class T>
+hid_t native();
+template <>
+hid_t native<double>() { return H5T_NATIVE_DOUBLE; }
+template <>
+hid_t native<float>() { return H5T_NATIVE_FLOAT; }
+template <>
+hid_t native<std::int64_t>() { return H5T_NATIVE_INT64; }
+template <>
+hid_t native<int>() { return H5T_NATIVE_INT; }
+
+template <class T>
+void write_dataset(hid_t where, const std::string& name, const T* data, hsize_t n) {
+  Handle space(H5Screate_simple(1, &n, nullptr), H5Sclose, "dataspace " + name);
+  Handle set(H5Dcreate2(where, name.c_str(), native<T>(), space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Dclose,
+             "create " + name);
+  if (n > 0) check(H5Dwrite(set, native<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, data), "write " + name);
+}
+
+template <class T>
+std::vector<T> read_dataset(hid_t where, const std::string& name) {
+  Handle set(H5Dopen2(where, name.c_str(), H5P_DEFAULT), H5Dclose, "open dataset " + name);
+  Handle space(H5Dget_space(set), H5Sclose, "dataspace of " + name);
+  const hssize_t n = H5Sget_simple_extent_npoints(space);
+  std::vector<T> out(std::size_t(n > 0 ? n : 0));
+  if (n > 0) check(H5Dread(set, native<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()), "read " + name);
+  return out;
+}
+
+template <class T>
+void write_attribute(hid_t where, const std::string& name, const T* values, hsize_t n) {
+  Handle space(H5Screate_simple(1, &n, nullptr), H5Sclose, "attribute space");
+  Handle a(H5Acreate2(where, name.c_str(), native<T>(), space, H5P_DEFAULT, H5P_DEFAULT), H5Aclose,
+           "attribute " + name);
+  check(H5Awrite(a, native<T>(), values), "write attribute " + name);
+}
+
+void write_attribute(hid_t where, const std::string& name, const std::string& value) {
+  Handle type(H5Tcopy(H5T_C_S1), H5Tclose, "string type");
+  check(H5Tset_size(type, value.size() > 0 ? value.size() : 1), "string size");
+  Handle space(H5Screate(H5S_SCALAR), H5Sclose, "scalar space");
+  Handle a(H5Acreate2(where, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT), H5Aclose, "attribute " + name);
+  check(H5Awrite(a, type, value.c_str()), "write attribute " + name);
+}
+
+template <class T>
+std::vector<T> read_attribute(hid_t where, const std::string& name) {
+  Handle a(H5Aopen(where, name.c_str(), H5P_DEFAULT), H5Aclose, "open attribute " + name);
+  Handle space(H5Aget_space(a), H5Sclose, "attribute space");
+  std::vector<T> out(std::size_t(H5Sget_simple_extent_npoints(space)));
+  check(H5Aread(a, native<T>(), out.data()), "read attribute " + name);
+  return out;
+}
+
+std::string read_string_attribute(hid_t where, const std::string& name) {
+  Handle a(H5Aopen(where, name.c_str(), H5P_DEFAULT), H5Aclose, "open attribute " + name);
+  Handle type(H5Aget_type(a), H5Tclose, "attribute type");
+  std::string s(H5Tget_size(type), '\0');
+  check(H5Aread(a, type, s.data()), "read attribute " + name);
+  while (!s.empty() && s.back() == '\0') s.pop_back();
+  return s;
+}
+
+void write_series(hid_t file, const TimeSeries& series) {
+  Handle group(H5Gcreate2(file, "diagnostics", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose, "group diagnostics");
+  std::vector<double> column(series.rows.size());
+  for (std::size_t c = 0; c < series.columns.size(); ++c) {
+    for (std::size_t r = 0; r < series.rows.size(); ++r) column[r] = series.rows[r][c];
+    write_dataset(group, series.columns[c], column.data(), column.size());
+    Handle set(H5Dopen2(group, series.columns[c].c_str(), H5P_DEFAULT), H5Dclose, "reopen " + series.columns[c]);
+    write_attribute(set, "units", c < series.units.size() ? series.units[c] : std::string("1"));
+    const int index = int(c);
+    write_attribute(set, "column", &index, 1);
+  }
+}
+
+TimeSeries read_series(hid_t file) {
+  TimeSeries s;
+  Handle group(H5Gopen2(file, "diagnostics", H5P_DEFAULT), H5Gclose, "group diagnostics");
+  H5G_info_t info;
+  check(H5Gget_info(group, &info), "group info");
+  std::vector<std::vector<double>> columns(info.nlinks);
+  s.columns.resize(info.nlinks);
+  s.units.resize(info.nlinks);
+  for (hsize_t i = 0; i < info.nlinks; ++i) {
+    char name[256];
+    H5Lget_name_by_idx(group, ".", H5_INDEX_NAME, H5_ITER_INC, i, name, sizeof name, H5P_DEFAULT);
+    Handle set(H5Dopen2(group, name, H5P_DEFAULT), H5Dclose, std::string("open ") + name);
+    const int c = read_attribute<int>(set, "column").at(0);
+    s.columns.at(c) = name;
+    s.units.at(c) = read_string_attribute(set, "units");
+    columns.at(c) = read_dataset<double>(group, name);
+  }
+  const std::size_t rows = columns.empty() ? 0 : columns[0].size();
+  for (std::size_t r = 0; r < rows; ++r) {
+    std::vector<double> row;
+    for (const auto& col : columns) row.push_back(col.at(r));
+    s.rows.push_back(row);
+  }
+  return s;
+}
+
+void write_attributes(hid_t file, const RunAttributes& a) {
+  write_attribute(file, "case", a.case_name);
+  write_attribute(file, "dx_m", &a.dx_m, 1);
+  write_attribute(file, "dt_s", &a.dt_s, 1);
+}
+
+// Creates `path`.tmp, lets `fill` write into it, closes it, renames it onto `path`.
+template <class Fill>
+void write_file(const std::string& path, Fill&& fill) {
+  const std::string tmp = path + ".tmp";
+  {
+    Handle file(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose, "create '" + tmp + "'");
+    fill(hid_t(file));
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) throw IoError("cannot rename '" + tmp + "' to '" + path + "': " + ec.message());
+}
+
+}  // namespace
+
+void write_run_data(const std::string& path, const TimeSeries& diagnostics, const RunAttributes& attrs) {
+  write_file(path, [&](hid_t f) {
+    write_attributes(f, attrs);
+    write_series(f, diagnostics);
+  });
+}
+
+void write_checkpoint(const std::string& path, const CheckpointData& c) {
+  write_file(path, [&](hid_t f) {
+    write_attributes(f, c.attrs);
+    write_attribute(f, "format", std::string("cloglb checkpoint 1"));
+    write_attribute(f, "step", &c.step, 1);
+    write_attribute(f, "cells", c.cells.data(), 3);
+    write_attribute(f, "precision", std::string(c.single_precision ? "single" : "double"));
+    if (c.single_precision) write_dataset(f, "populations", c.populations32.data(), c.populations32.size());
+    else write_dataset(f, "populations", c.populations64.data(), c.populations64.size());
+    write_series(f, c.diagnostics);
+  });
+}
+
+CheckpointData read_checkpoint(const std::string& path) {
+  if (!std::filesystem::exists(path)) throw IoError(path + ": no such checkpoint file");
+  H5E_BEGIN_TRY {
+    const hid_t probe = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+    if (probe < 0) throw IoError(path + ": not an HDF5 file");
+    H5Fclose(probe);
+  }
+  H5E_END_TRY;
+  Handle file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose, "open '" + path + "'");
+  CheckpointData c;
+  if (H5Aexists(file, "format") <= 0 || read_string_attribute(file, "format") != "cloglb checkpoint 1")
+    throw IoError(path + ": not a cloglb checkpoint (no format attribute 'cloglb checkpoint 1')");
+  c.attrs.case_name = read_string_attribute(file, "case");
+  c.attrs.dx_m = read_attribute<double>(file, "dx_m").at(0);
+  c.attrs.dt_s = read_attribute<double>(file, "dt_s").at(0);
+  c.step = read_attribute<std::int64_t>(file, "step").at(0);
+  const auto cells = read_attribute<int>(file, "cells");
+  for (int i = 0; i < 3; ++i) c.cells[i] = cells.at(i);
+  c.single_precision = read_string_attribute(file, "precision") == "single";
+  if (c.single_precision) c.populations32 = read_dataset<float>(file, "populations");
+  else c.populations64 = read_dataset<double>(file, "populations");
+  c.diagnostics = read_series(file);
+  return c;
+}
+
+}  // namespace cloglb::io

@@ -1,0 +1,157 @@
+#include "io/vtk_output.hpp"
+
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
+#include <vtkImageData.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkUnsignedCharArray.h>
+#include <vtkXMLImageDataWriter.h>
+#include <vtkXMLPolyDataWriter.h>
+
+#include <filesystem>
+#include <iomanip>
+#include <ostream>
+
+#include "core/error.hpp"
+#include "io/output_files.hpp"
+
+namespace cloglb::io {
+
+namespace {
+
+void add_time(vtkDataObject* data, double time_s) {
+  vtkNew<vtkDoubleArray> t;
+  t->SetName("TimeValue");
+  t->InsertNextValue(time_s);
+  data->GetFieldData()->AddArray(t);
+}
+
+// VTK writes to a temporary name; the rename makes the file appear complete or not at all.
+template <class Writer>
+void write_then_rename(Writer* w, const std::string& path) {
+  const std::string tmp = path + ".tmp";
+  w->SetFileName(tmp.c_str());
+  w->SetDataModeToAppended();
+  w->SetCompressorTypeToZLib();
+  if (w->Write() != 1) throw IoError("VTK could not write '" + tmp + "'");
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) throw IoError("cannot rename '" + tmp + "' to '" + path + "': " + ec.message());
+}
+
+}  // namespace
+
+void write_fluid_vti(const std::string& path, const lbm::Fluid& fluid, const Units& units,
+                     const FluidFields& fields, double time_s) {
+  const auto& g = fluid.grid();
+  const auto& n = g.n;
+  vtkNew<vtkImageData> image;
+  image->SetDimensions(n[0] + 1, n[1] + 1, n[2] + 1);  // points; the lattice cells are VTK cells
+  image->SetSpacing(units.dx(), units.dx(), units.dx());
+  image->SetOrigin(0, 0, 0);
+  const vtkIdType cells = vtkIdType(g.interior_cells());
+  const auto& rho = fluid.density();
+  const auto& u = fluid.velocity();
+  auto for_cells = [&](auto&& fn) {
+    vtkIdType c = 0;
+    for (int k = 0; k < n[2]; ++k)
+      for (int j = 0; j < n[1]; ++j)
+        for (int i = 0; i < n[0]; ++i) fn(c++, g.interior(i, j, k));
+  };
+  if (fields.velocity) {
+    vtkNew<vtkDoubleArray> v;
+    v->SetName("velocity_m_s");
+    v->SetNumberOfComponents(3);
+    v->SetNumberOfTuples(cells);
+    for_cells([&](vtkIdType c, std::int64_t x) {
+      const double t[3] = {units.velocity_to_si(u[x]), units.velocity_to_si(u[g.ncell + x]),
+                           units.velocity_to_si(u[2 * g.ncell + x])};
+      v->SetTuple(c, t);
+    });
+    image->GetCellData()->AddArray(v);
+  }
+  if (fields.pressure) {
+    vtkNew<vtkDoubleArray> p;
+    p->SetName("pressure_Pa");
+    p->SetNumberOfTuples(cells);
+    for_cells([&](vtkIdType c, std::int64_t x) {
+      const bool fluid_cell = fluid.cell_type(x) == lbm::CellType::fluid;
+      p->SetValue(c, fluid_cell ? units.pressure_to_si((rho[x] - 1.0) / 3.0) : 0.0);
+    });
+    image->GetCellData()->AddArray(p);
+  }
+  if (fields.flags) {
+    vtkNew<vtkUnsignedCharArray> f;
+    f->SetName("flags");
+    f->SetNumberOfTuples(cells);
+    for_cells([&](vtkIdType c, std::int64_t x) { f->SetValue(c, std::uint8_t(fluid.cell_type(x))); });
+    image->GetCellData()->AddArray(f);
+  }
+  add_time(image, time_s);
+  vtkNew<vtkXMLImageDataWriter> w;
+  w->SetInputData(image);
+  write_then_rename(w.GetPointer(), path);
+}
+
+void write_boxes_vtp(const std::string& path, const std::vector<geometry::Box>& boxes) {
+  vtkNew<vtkPoints> points;
+  vtkNew<vtkCellArray> quads;
+  // corner c has x from bit 0, y from bit 1, z from bit 2; faces listed counter-clockwise outward
+  static const int faces[6][4] = {{0, 2, 6, 4}, {1, 5, 7, 3}, {0, 4, 5, 1},
+                                  {2, 3, 7, 6}, {0, 1, 3, 2}, {4, 6, 7, 5}};
+  for (const auto& b : boxes) {
+    const vtkIdType base = points->GetNumberOfPoints();
+    for (int c = 0; c < 8; ++c)
+      points->InsertNextPoint(c & 1 ? b.hi.x() : b.lo.x(), c & 2 ? b.hi.y() : b.lo.y(), c & 4 ? b.hi.z() : b.lo.z());
+    for (const auto& f : faces) {
+      const vtkIdType ids[4] = {base + f[0], base + f[1], base + f[2], base + f[3]};
+      quads->InsertNextCell(4, ids);
+    }
+  }
+  vtkNew<vtkPolyData> poly;
+  poly->SetPoints(points);
+  poly->SetPolys(quads);
+  vtkNew<vtkXMLPolyDataWriter> w;
+  w->SetInputData(poly);
+  write_then_rename(w.GetPointer(), path);
+}
+
+void write_particles_vtp(const std::string& path, double time_s) {
+  vtkNew<vtkPolyData> poly;
+  vtkNew<vtkPoints> points;
+  poly->SetPoints(points);
+  vtkNew<vtkCellArray> verts;
+  poly->SetVerts(verts);
+  for (const char* name : {"radius_m", "velocity_m_s"}) {
+    vtkNew<vtkDoubleArray> a;
+    a->SetName(name);
+    a->SetNumberOfComponents(std::string(name) == "radius_m" ? 1 : 3);
+    poly->GetPointData()->AddArray(a);
+  }
+  add_time(poly, time_s);
+  vtkNew<vtkXMLPolyDataWriter> w;
+  w->SetInputData(poly);
+  write_then_rename(w.GetPointer(), path);
+}
+
+PvdSeries::PvdSeries(std::string directory, std::string name)
+    : directory_(std::move(directory)), name_(std::move(name)) {}
+
+void PvdSeries::add(double time_s, const std::string& file_name) {
+  entries_.emplace_back(time_s, file_name);
+  const std::string path = (std::filesystem::path(directory_) / (name_ + ".pvd")).string();
+  write_atomically(path, [&](std::ostream& os) {
+    os << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n  <Collection>\n"
+       << std::setprecision(12);
+    for (const auto& [t, f] : entries_)
+      os << "    <DataSet timestep=\"" << t << "\" part=\"0\" file=\"" << f << "\"/>\n";
+    os << "  </Collection>\n</VTKFile>\n";
+  });
+}
+
+}  // namespace cloglb::io

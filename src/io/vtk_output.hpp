@@ -1,0 +1,43 @@
+#pragma once
+// ParaView output through the VTK library (DESIGN.md section 7): the fluid as vtkImageData (.vti,
+// cell data), the geometry as polydata once, particles as polydata (.vtp), and one .pvd collection
+// per series so ParaView opens a whole run in one click. Every file is written under a temporary
+// name and renamed when complete. Array names carry their SI units.
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "core/units.hpp"
+#include "geometry/primitives.hpp"
+#include "lbm/fluid.hpp"
+
+namespace cloglb::io {
+
+struct FluidFields {
+  bool velocity = true;  // "velocity_m_s", 3 components
+  bool pressure = true;  // "pressure_Pa", relative to the reference pressure
+  bool flags = true;     // "flags": 0 fluid, 1 solid
+};
+
+// Writes the fluid's last moments (Fluid::step(true)) as cell data on the interior grid.
+void write_fluid_vti(const std::string& path, const lbm::Fluid& fluid, const Units& units,
+                     const FluidFields& fields, double time_s);
+
+// Closed surfaces of boxes (the pillars), one polydata.
+void write_boxes_vtp(const std::string& path, const std::vector<geometry::Box>& boxes);
+
+// Particles as vertices with their radius and velocity (empty until particles exist).
+void write_particles_vtp(const std::string& path, double time_s);
+
+// A ParaView collection: each add() rewrites `<dir>/<name>.pvd` atomically.
+class PvdSeries {
+ public:
+  PvdSeries(std::string directory, std::string name);
+  void add(double time_s, const std::string& file_name);
+
+ private:
+  std::string directory_, name_;
+  std::vector<std::pair<double, std::string>> entries_;
+};
+
+}  // namespace cloglb::io
