@@ -51,6 +51,22 @@ PlaneFlux window_flux(const Fluid& fluid, int axis, std::array<int, 3> lo, std::
   return out;
 }
 
+double window_mean_density(const Fluid& fluid, std::array<int, 3> lo, std::array<int, 3> hi) {
+  const auto& g = fluid.grid();
+  const auto& rho = fluid.density();
+  double sum = 0;
+  std::int64_t n = 0;
+  for (int k = lo[2]; k < hi[2]; ++k)
+    for (int j = lo[1]; j < hi[1]; ++j)
+      for (int i = lo[0]; i < hi[0]; ++i) {
+        const std::int64_t x = g.interior(i, j, k);
+        if (fluid.cell_type(x) != CellType::fluid) continue;
+        sum += rho[x];
+        ++n;
+      }
+  return n > 0 ? sum / double(n) : 1.0;
+}
+
 double plane_mean_density(const Fluid& fluid, int axis, int index) {
   const auto& rho = fluid.density();
   double sum = 0;

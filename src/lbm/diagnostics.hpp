@@ -23,6 +23,8 @@ PlaneFlux window_flux(const Fluid& fluid, int axis, std::array<int, 3> lo, std::
 
 // Mean density over the fluid cells of an interior plane (pressure = (rho - 1) / 3).
 double plane_mean_density(const Fluid& fluid, int axis, int index);
+// Mean density over the fluid cells lo <= (i, j, k) < hi.
+double window_mean_density(const Fluid& fluid, std::array<int, 3> lo, std::array<int, 3> hi);
 
 struct FieldHealth {
   bool finite = true;

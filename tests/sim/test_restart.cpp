@@ -1,0 +1,89 @@
+// A run stopped at a checkpoint and continued with Simulation::restore ends bit-for-bit equal to an
+// uninterrupted run (populations compared with memcmp, diagnostics compared exactly), in double and
+// single precision, for a box case and a pillar device.
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <filesystem>
+
+#include "app/case_checks.hpp"
+#include "app/simulation.hpp"
+#include "core/error.hpp"
+#include "io/case.hpp"
+
+namespace cloglb {
+namespace {
+
+struct Run {
+  std::vector<double> state64;
+  std::vector<float> state32;
+  io::TimeSeries diagnostics;
+  std::int64_t steps_taken;
+};
+
+Run run_case(const std::string& file, std::vector<std::string> sets, const std::string& out,
+             const std::string& restart = "") {
+  sets.push_back("output.directory=\"" + out + "\"");
+  const io::Case c = io::load_case(file, sets);
+  io::prepare_output_directory(out);
+  const app::CaseReport r = app::assess(c);
+  app::Simulation sim(c, *r.derived);
+  if (!restart.empty()) sim.restore(restart);
+  const app::RunSummary summary = sim.run();
+  return {sim.fluid().state64(), sim.fluid().state32(), sim.diagnostics(), summary.steps};
+}
+
+// `whole` and `half` set the run length (40 and 20 steps) in the case's own terms.
+void expect_restart_is_exact(const std::string& file, std::vector<std::string> sets, const std::string& tag,
+                             const std::string& whole_length = "run.steps=40",
+                             const std::string& half_length = "run.steps=20") {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("cloglb-restart-" + tag);
+  fs::remove_all(dir);
+  auto with = [&](std::vector<std::string> extra) {
+    extra.insert(extra.begin(), sets.begin(), sets.end());
+    return extra;
+  };
+  const Run whole = run_case(file, with({whole_length}), (dir / "whole").string());
+  // the first half writes its checkpoint at its last step
+  run_case(file, with({half_length, "output.checkpoint_interval=1"}), (dir / "half").string());
+  const Run resumed = run_case(file, with({whole_length}), (dir / "resumed").string(),
+                               (dir / "half" / "checkpoint.h5").string());
+  EXPECT_EQ(whole.steps_taken, 40);
+  EXPECT_EQ(resumed.steps_taken, 20) << "the resumed run must start from the checkpoint's step";
+  ASSERT_EQ(whole.state64.size(), resumed.state64.size());
+  ASSERT_EQ(whole.state32.size(), resumed.state32.size());
+  EXPECT_EQ(0, std::memcmp(whole.state64.data(), resumed.state64.data(), whole.state64.size() * sizeof(double)));
+  EXPECT_EQ(0, std::memcmp(whole.state32.data(), resumed.state32.data(), whole.state32.size() * sizeof(float)));
+  EXPECT_EQ(whole.diagnostics.rows, resumed.diagnostics.rows);
+  EXPECT_FALSE(whole.state64.empty() && whole.state32.empty());
+}
+
+TEST(Restart, BoxCaseDoubleIsBitForBit) {
+  expect_restart_is_exact(CLOGLB_SOURCE_DIR "/tests/app/good.toml", {"run.diagnostics_every=5"}, "box64");
+}
+
+TEST(Restart, BoxCaseSingleIsBitForBit) {
+  expect_restart_is_exact(CLOGLB_SOURCE_DIR "/tests/app/good.toml", {"run.diagnostics_every=5", "lbm.precision=single"},
+                          "box32");
+}
+
+TEST(Restart, DeviceCaseIsBitForBit) {
+  expect_restart_is_exact(CLOGLB_SOURCE_DIR "/cases/connected-demo.toml",
+                          {"run.diagnostics_every=10", "output.vtk_interval=0", "output.checkpoint_interval=0"}, "device",
+                          // dt = 2.6667e-7 s: 40 and 20 steps
+                          "run.end_time=1.0666e-5", "run.end_time=5.333e-6");
+}
+
+TEST(Restart, RefusesACheckpointOfAnotherGrid) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / "cloglb-restart-mismatch";
+  fs::remove_all(dir);
+  const std::string good = CLOGLB_SOURCE_DIR "/tests/app/good.toml";
+  run_case(good, {"run.steps=10", "output.checkpoint_interval=1"}, (dir / "a").string());
+  EXPECT_THROW(run_case(good, {"domain.cells=[8, 12, 4]"}, (dir / "b").string(), (dir / "a" / "checkpoint.h5").string()),
+               CaseError);
+}
+
+}  // namespace
+}  // namespace cloglb
