@@ -50,6 +50,8 @@ CaseArgs parse_case_args(const std::vector<std::string>& a, bool allow_run_optio
       c.sets.push_back(a[i].substr(6));
     else if (allow_run_options && a[i] == "--out")
       c.out = value("--out");
+    else if (allow_run_options && a[i] == "--restart")
+      c.restart = value("--restart");
     else if (allow_run_options && a[i] == "--threads") {
       const std::string v = value("--threads");
       try {

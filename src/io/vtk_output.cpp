@@ -100,6 +100,7 @@ void write_fluid_vti(const std::string& path, const lbm::Fluid& fluid, const Uni
 
 void write_boxes_vtp(const std::string& path, const std::vector<geometry::Box>& boxes) {
   vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();  // micrometre features in metres: keep full precision
   vtkNew<vtkCellArray> quads;
   // corner c has x from bit 0, y from bit 1, z from bit 2; faces listed counter-clockwise outward
   static const int faces[6][4] = {{0, 2, 6, 4}, {1, 5, 7, 3}, {0, 4, 5, 1},
