@@ -104,6 +104,16 @@ void Simulation::restore(const std::string& path) {
   last_checkpoint_step_ = cp.step;
 }
 
+// Mean density on a boundary face, extrapolated linearly from the two planes next to it: the face
+// stays put when dx changes, the first cell centre (dx/2 inside) does not.
+double Simulation::face_density(int face) const {
+  const int axis = face / 2, n = case_.domain.cells[axis];
+  const int first = face % 2 ? n - 1 : 0, second = face % 2 ? n - 2 : 1;
+  const double r0 = lbm::plane_mean_density(*fluid_, axis, first);
+  if (n < 2) return r0;
+  return r0 + 0.5 * (r0 - lbm::plane_mean_density(*fluid_, axis, second));
+}
+
 std::vector<double> Simulation::diagnostics_row() {
   const Units& u = derived_.units;
   const auto mean = lbm::mean_velocity(*fluid_);
@@ -117,11 +127,9 @@ std::vector<double> Simulation::diagnostics_row() {
   const int in = lbm::find_face(case_.domain.faces, lbm::FaceKind::velocity_inlet);
   const int out = lbm::find_face(case_.domain.faces, lbm::FaceKind::pressure_outlet);
   if (in >= 0 && out >= 0) {
-    const int i_in = in % 2 ? case_.domain.cells[in / 2] - 1 : 0;
-    const int i_out = out % 2 ? case_.domain.cells[out / 2] - 1 : 0;
-    const double drho =
-        lbm::plane_mean_density(*fluid_, in / 2, i_in) - lbm::plane_mean_density(*fluid_, out / 2, i_out);
+    const double drho = face_density(in) - face_density(out);
     row.push_back(u.pressure_to_si(drho / 3.0));
+    const int i_out = out % 2 ? case_.domain.cells[out / 2] - 1 : 0;
     row.push_back(std::abs(lbm::plane_flux(*fluid_, out / 2, i_out).mass) * flux_si);
   }
   for (const Gate& g : gates_) {

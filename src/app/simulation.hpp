@@ -49,6 +49,7 @@ class Simulation {
 
  private:
   std::vector<double> diagnostics_row();
+  double face_density(int face) const;
   void check_health() const;
   void write_vtk();
   void write_checkpoint();

@@ -60,7 +60,12 @@ check("mean velocity equals the HDF5 diagnostics", abs(mean_uy / mean_uy_h5 - 1)
 flux = -float(u[:, 0, :, 1].sum()) * spacing[0] * spacing[2]  # plane next to the outlet, flow along -y
 prescribed = inlet_velocity * dims[0] * spacing[0] * dims[2] * spacing[2]
 check("outlet-plane flux from VTK equals U W D", abs(flux / prescribed - 1) < 0.01, f"{flux:.5e} vs {prescribed:.5e} m^3/s")
-p_in, p_out = float(p[:, -1, :][fluid[:, -1, :]].mean()), float(p[:, 0, :][fluid[:, 0, :]].mean())
+def plane(j):
+    return float(p[:, j, :][fluid[:, j, :]].mean())
+
+
+# the diagnostics extrapolate the pressure from the two planes next to a face onto the face
+p_in, p_out = 1.5 * plane(-1) - 0.5 * plane(-2), 1.5 * plane(0) - 0.5 * plane(1)
 check("pressure drop from VTK equals the HDF5 diagnostics", abs((p_in - p_out) / dp_h5 - 1) < 1e-6,
       f"{p_in - p_out:.6g} vs {dp_h5:.6g} Pa")
 check("pressure falls along the flow", p_in > p_out and not math.isnan(p_in))
