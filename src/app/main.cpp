@@ -98,7 +98,8 @@ int run_command(const std::vector<std::string>& args) {
   Simulation sim(c, *r.derived);
   if (!a.restart.empty()) {
     sim.restore(a.restart);
-    std::fprintf(stderr, "restarted from %s at step %lld\n", a.restart.c_str(), (long long)sim.fluid().steps_done());
+    std::fprintf(stderr, "restarted from %s at step %lld\n", a.restart.c_str(),
+                 (long long)sim.fluid().steps_done());
   }
   const RunSummary s = sim.run();
   std::fprintf(stderr, "done: %lld steps in %s, %.1f MLUPS; data in %s (run.h5, diagnostics.csv)\n",

@@ -19,7 +19,8 @@ lbm::FluidConfig fluid_config(const io::Case& c, const Units& u) {
   f.collision.tau = Units::tau_for(u.dx(), u.dt(), c.fluid.kinematic_viscosity);
   f.precision = c.lbm.precision;
   f.faces = c.domain.faces;
-  for (int d = 0; d < 3; ++d) f.body_force[d] = u.force_density_to_lattice(c.fluid.body_force_density[d]);
+  for (int d = 0; d < 3; ++d)
+    f.body_force[d] = u.force_density_to_lattice(c.fluid.body_force_density[d]);
   f.inlet_mean_velocity = u.velocity_to_lattice(c.inlet.mean_velocity);
   f.inlet_profile = c.inlet.profile;
   f.outlet_density = u.density_for_pressure(c.outlet.pressure);
@@ -37,7 +38,8 @@ std::vector<Gate> find_gates(const lbm::Fluid& fluid, const geometry::Device& de
       const int start = i;
       while (i < g.n[0] && fluid.cell_type(g.interior(i, y, 0)) == lbm::CellType::fluid) ++i;
       if (i > start)
-        gates.push_back({"flux_row" + std::to_string(r) + "_gap" + std::to_string(gap), int(r), gap++, y, start, i});
+        gates.push_back({"flux_row" + std::to_string(r) + "_gap" + std::to_string(gap), int(r),
+                         gap++, y, start, i});
     }
   }
   return gates;
@@ -63,11 +65,13 @@ Simulation::Simulation(const io::Case& c, const Derived& d) : case_(c), derived_
   });
   initial_mass_ = fluid_->total_mass();
 
-  diagnostics_.columns = {"step", "time_s", "mean_ux_m_s", "mean_uy_m_s", "mean_uz_m_s", "max_speed_m_s", "mass_change"};
+  diagnostics_.columns = {"step",        "time_s",        "mean_ux_m_s", "mean_uy_m_s",
+                          "mean_uz_m_s", "max_speed_m_s", "mass_change"};
   diagnostics_.units = {"1", "s", "m/s", "m/s", "m/s", "m/s", "1"};
   if (lbm::find_face(c.domain.faces, lbm::FaceKind::velocity_inlet) >= 0 &&
       lbm::find_face(c.domain.faces, lbm::FaceKind::pressure_outlet) >= 0) {
-    diagnostics_.columns.insert(diagnostics_.columns.end(), {"pressure_drop_Pa", "outlet_flux_m3_s"});
+    diagnostics_.columns.insert(diagnostics_.columns.end(),
+                                {"pressure_drop_Pa", "outlet_flux_m3_s"});
     diagnostics_.units.insert(diagnostics_.units.end(), {"Pa", "m^3/s"});
   }
   for (const Gate& gate : gates_) {
@@ -95,11 +99,15 @@ void Simulation::restore(const std::string& path) {
   if (cp.cells != case_.domain.cells) mismatch("its grid differs");
   if (std::abs(cp.attrs.dx_m / u.dx() - 1) > 1e-12) mismatch("its dx differs");
   if (std::abs(cp.attrs.dt_s / u.dt() - 1) > 1e-12) mismatch("its dt differs");
-  if (cp.single_precision != (case_.lbm.precision == lbm::Precision::float32)) mismatch("its precision differs");
+  if (cp.single_precision != (case_.lbm.precision == lbm::Precision::float32))
+    mismatch("its precision differs");
   if (cp.diagnostics.columns != diagnostics_.columns) mismatch("its diagnostics columns differ");
-  if (cp.step > derived_.steps) mismatch("it is at step " + std::to_string(cp.step) + ", past the end of the run");
-  if (cp.single_precision) fluid_->restore(cp.populations32, cp.step);
-  else fluid_->restore(cp.populations64, cp.step);
+  if (cp.step > derived_.steps)
+    mismatch("it is at step " + std::to_string(cp.step) + ", past the end of the run");
+  if (cp.single_precision)
+    fluid_->restore(cp.populations32, cp.step);
+  else
+    fluid_->restore(cp.populations64, cp.step);
   diagnostics_ = cp.diagnostics;
   last_checkpoint_step_ = cp.step;
 }
@@ -119,9 +127,12 @@ std::vector<double> Simulation::diagnostics_row() {
   const auto mean = lbm::mean_velocity(*fluid_);
   const auto health = lbm::check_health(*fluid_);
   const double t = double(fluid_->steps_done()) * u.dt();
-  std::vector<double> row = {double(fluid_->steps_done()),  t,
-                             u.velocity_to_si(mean[0]),     u.velocity_to_si(mean[1]),
-                             u.velocity_to_si(mean[2]),     u.velocity_to_si(health.max_speed),
+  std::vector<double> row = {double(fluid_->steps_done()),
+                             t,
+                             u.velocity_to_si(mean[0]),
+                             u.velocity_to_si(mean[1]),
+                             u.velocity_to_si(mean[2]),
+                             u.velocity_to_si(health.max_speed),
                              fluid_->total_mass() / initial_mass_ - 1.0};
   const double flux_si = u.dx() * u.dx() * u.dx() / u.dt();  // lattice volume flux -> m^3/s
   const int in = lbm::find_face(case_.domain.faces, lbm::FaceKind::velocity_inlet);
@@ -134,7 +145,8 @@ std::vector<double> Simulation::diagnostics_row() {
   }
   for (const Gate& g : gates_) {
     // flow runs along -y: report the downstream flux as positive
-    const auto f = lbm::window_flux(*fluid_, 1, {g.x0, g.y, 0}, {g.x1, g.y + 1, case_.domain.cells[2]});
+    const auto f =
+        lbm::window_flux(*fluid_, 1, {g.x0, g.y, 0}, {g.x1, g.y + 1, case_.domain.cells[2]});
     row.push_back(-f.mass * flux_si);
   }
   return row;
@@ -142,20 +154,24 @@ std::vector<double> Simulation::diagnostics_row() {
 
 void Simulation::check_health() const {
   const auto h = lbm::check_health(*fluid_);
-  const std::string at = "cell (" + std::to_string(h.where[0]) + ", " + std::to_string(h.where[1]) + ", " +
-                         std::to_string(h.where[2]) + ") at step " + std::to_string(fluid_->steps_done());
-  const std::string keep = last_checkpoint_step_ >= 0
-                               ? " The last good checkpoint is " + output_path("checkpoint.h5") + " (step " +
-                                     std::to_string(last_checkpoint_step_) + ")."
-                               : " No checkpoint was written (set output.checkpoint_interval to keep one).";
+  const std::string at = "cell (" + std::to_string(h.where[0]) + ", " + std::to_string(h.where[1]) +
+                         ", " + std::to_string(h.where[2]) + ") at step " +
+                         std::to_string(fluid_->steps_done());
+  const std::string keep =
+      last_checkpoint_step_ >= 0
+          ? " The last good checkpoint is " + output_path("checkpoint.h5") + " (step " +
+                std::to_string(last_checkpoint_step_) + ")."
+          : " No checkpoint was written (set output.checkpoint_interval to keep one).";
   if (!h.finite)
-    throw InstabilityError("the run went unstable: non-finite " + h.field + " in " + at +
-                           ". Likely causes: tau too close to 0.5, Mach too high, or a force too strong; "
-                           "run `cloglb check` on the case." + keep);
+    throw InstabilityError(
+        "the run went unstable: non-finite " + h.field + " in " + at +
+        ". Likely causes: tau too close to 0.5, Mach too high, or a force too strong; "
+        "run `cloglb check` on the case." +
+        keep);
   const double limit = case_.run.max_mach / std::sqrt(3.0);
   if (h.max_speed > limit)
-    throw InstabilityError("the run went unstable: lattice speed " + std::to_string(h.max_speed) + " (Mach " +
-                           std::to_string(h.max_speed * std::sqrt(3.0)) + ") in " + at +
+    throw InstabilityError("the run went unstable: lattice speed " + std::to_string(h.max_speed) +
+                           " (Mach " + std::to_string(h.max_speed * std::sqrt(3.0)) + ") in " + at +
                            " exceeds run.max_mach = " + std::to_string(case_.run.max_mach) +
                            ". Lower the velocity or dt, or refine dx." + keep);
 }
@@ -169,8 +185,9 @@ void Simulation::write_vtk() {
   }
   char name[64];
   std::snprintf(name, sizeof name, "fluid_%08lld.vti", (long long)fluid_->steps_done());
-  io::write_fluid_vti(output_path(name), *fluid_, derived_.units,
-                      {case_.output.vtk_velocity, case_.output.vtk_pressure, case_.output.vtk_flags}, t);
+  io::write_fluid_vti(
+      output_path(name), *fluid_, derived_.units,
+      {case_.output.vtk_velocity, case_.output.vtk_pressure, case_.output.vtk_flags}, t);
   fluid_series_->add(t, name);
   std::snprintf(name, sizeof name, "particles_%08lld.vtp", (long long)fluid_->steps_done());
   io::write_particles_vtp(output_path(name), t);
@@ -178,7 +195,8 @@ void Simulation::write_vtk() {
 }
 
 void Simulation::write_data_files() {
-  io::write_run_data(output_path("run.h5"), diagnostics_, {case_.name, derived_.units.dx(), derived_.units.dt()});
+  io::write_run_data(output_path("run.h5"), diagnostics_,
+                     {case_.name, derived_.units.dx(), derived_.units.dt()});
   io::write_csv(output_path("diagnostics.csv"), diagnostics_);
 }
 
@@ -188,8 +206,10 @@ void Simulation::write_checkpoint() {
   cp.step = fluid_->steps_done();
   cp.cells = case_.domain.cells;
   cp.single_precision = case_.lbm.precision == lbm::Precision::float32;
-  if (cp.single_precision) cp.populations32 = fluid_->state32();
-  else cp.populations64 = fluid_->state64();
+  if (cp.single_precision)
+    cp.populations32 = fluid_->state32();
+  else
+    cp.populations64 = fluid_->state64();
   cp.diagnostics = diagnostics_;
   io::write_checkpoint(output_path("checkpoint.h5"), cp);
   last_checkpoint_step_ = cp.step;

@@ -21,8 +21,8 @@ lbm::FluidConfig fluid_config(const io::Case& c, const Units& u);
 struct Gate {
   std::string name;  // "flux_row<r>_gap<g>"
   int row = 0, gap = 0;
-  int y = 0;          // interior cell index of the plane
-  int x0 = 0, x1 = 0; // cells x0 <= i < x1
+  int y = 0;           // interior cell index of the plane
+  int x0 = 0, x1 = 0;  // cells x0 <= i < x1
 };
 
 // The gaps of every pillar row, found as runs of fluid cells along x in each gate plane.

@@ -53,9 +53,10 @@ int cells_of(CaseReader& r, const std::string& key, double length, double dx) {
   const double rounded = std::round(n);
   if (std::abs(n - rounded) > 1e-6 * std::max(1.0, n) || (rounded < 1 && length > 0)) {
     std::ostringstream valid;
-    valid << "a whole number of cells of domain.dx = " << dx << " m, e.g. " << std::max(1.0, std::floor(n)) * dx
-          << " m or " << (std::floor(n) + 1) * dx << " m";
-    r.fail(key, "length " + std::to_string(length) + " m is " + std::to_string(n) + " cells", valid.str());
+    valid << "a whole number of cells of domain.dx = " << dx << " m, e.g. "
+          << std::max(1.0, std::floor(n)) * dx << " m or " << (std::floor(n) + 1) * dx << " m";
+    r.fail(key, "length " + std::to_string(length) + " m is " + std::to_string(n) + " cells",
+           valid.str());
   }
   return int(rounded);
 }
@@ -64,15 +65,18 @@ void read_device(CaseReader& r, Case& c) {
   geometry::DeviceParams p;
   const std::string kind = r.choice("device.kind", {"straight", "connected", "staggered"});
   p.kind = kind == "straight" ? geometry::DeviceKind::straight
-                              : (kind == "connected" ? geometry::DeviceKind::connected : geometry::DeviceKind::staggered);
+                              : (kind == "connected" ? geometry::DeviceKind::connected
+                                                     : geometry::DeviceKind::staggered);
   p.pore_width = r.quantity("device.pore_width", dim::length, Range::positive(), p.pore_width);
   p.pillar_side = r.quantity("device.pillar_side", dim::length, Range::positive(), p.pillar_side);
   p.channels = int(r.integer("device.channels", 1, 1000, p.channels));
   p.rows = int(r.integer("device.rows", 1, 1000, p.rows));
   p.depth = r.quantity("device.depth", dim::length, Range::positive(), p.depth);
   p.depth_walls = r.boolean("device.depth_walls", p.depth_walls);
-  p.inlet_length = r.quantity("device.inlet_length", dim::length, Range::non_negative(), p.inlet_length);
-  p.outlet_length = r.quantity("device.outlet_length", dim::length, Range::non_negative(), p.outlet_length);
+  p.inlet_length =
+      r.quantity("device.inlet_length", dim::length, Range::non_negative(), p.inlet_length);
+  p.outlet_length =
+      r.quantity("device.outlet_length", dim::length, Range::non_negative(), p.outlet_length);
   const double dx = c.domain.dx;
   cells_of(r, "device.pore_width", p.pore_width, dx);
   cells_of(r, "device.pillar_side", p.pillar_side, dx);
@@ -83,7 +87,8 @@ void read_device(CaseReader& r, Case& c) {
                     cells_of(r, "device.depth", p.depth, dx)};
   using lbm::FaceKind;
   const FaceKind z = p.depth_walls ? FaceKind::wall : FaceKind::periodic;
-  c.domain.faces = {FaceKind::wall, FaceKind::wall, FaceKind::pressure_outlet, FaceKind::velocity_inlet, z, z};
+  c.domain.faces = {
+      FaceKind::wall, FaceKind::wall, FaceKind::pressure_outlet, FaceKind::velocity_inlet, z, z};
   c.device = p;
 }
 
@@ -92,9 +97,11 @@ void read_domain(CaseReader& r, Case& c) {
   c.domain.dx = r.quantity("domain.dx", dim::length, Range::positive());
   if (r.has("device")) {
     if (r.has("domain.cells"))
-      r.fail("domain.cells", "the [device] sets the grid from its dimensions", "remove domain.cells");
+      r.fail("domain.cells", "the [device] sets the grid from its dimensions",
+             "remove domain.cells");
     if (r.has("boundaries"))
-      r.fail("boundaries", "the [device] sets the boundaries (side walls, inlet at y_max, outlet at y_min)",
+      r.fail("boundaries",
+             "the [device] sets the boundaries (side walls, inlet at y_max, outlet at y_min)",
              "remove [boundaries]; use device.depth_walls for the z faces");
     read_device(r, c);
     return;
@@ -212,11 +219,14 @@ Case parse_case(const std::string& text, const std::string& file_label,
   c.output.vtk_interval = r.quantity("output.vtk_interval", dim::time, Range::non_negative(), 0.0);
   const auto fields = r.choice_list("output.vtk_fields", {"velocity", "pressure", "flags"},
                                     std::vector<std::string>{"velocity", "pressure", "flags"});
-  auto has = [&](const char* f) { return std::find(fields.begin(), fields.end(), f) != fields.end(); };
+  auto has = [&](const char* f) {
+    return std::find(fields.begin(), fields.end(), f) != fields.end();
+  };
   c.output.vtk_velocity = has("velocity");
   c.output.vtk_pressure = has("pressure");
   c.output.vtk_flags = has("flags");
-  c.output.checkpoint_interval = r.quantity("output.checkpoint_interval", dim::time, Range::non_negative(), 0.0);
+  c.output.checkpoint_interval =
+      r.quantity("output.checkpoint_interval", dim::time, Range::non_negative(), 0.0);
   r.finish();
   return c;
 }

@@ -4,10 +4,9 @@
 // lattice parameters (tau, Mach) is judged by app/case_checks.
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
-
-#include <optional>
 
 #include "geometry/devices.hpp"
 #include "lbm/fluid.hpp"
@@ -66,7 +65,7 @@ struct Case {
 
   struct Output {
     std::string directory = "out";
-    double vtk_interval = 0;         // s of simulated time between VTK snapshots; 0: no VTK
+    double vtk_interval = 0;  // s of simulated time between VTK snapshots; 0: no VTK
     bool vtk_velocity = true, vtk_pressure = true, vtk_flags = true;
     double checkpoint_interval = 0;  // s between checkpoints (and one at the end); 0: none
   } output;

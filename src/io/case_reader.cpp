@@ -288,7 +288,8 @@ std::string CaseReader::choice(const std::string& path, const std::vector<std::s
   fail(path, "\"" + v + "\" is not an option", "one of " + list);
 }
 
-std::vector<std::string> CaseReader::choice_list(const std::string& path, const std::vector<std::string>& choices,
+std::vector<std::string> CaseReader::choice_list(const std::string& path,
+                                                 const std::vector<std::string>& choices,
                                                  std::optional<std::vector<std::string>> fallback) {
   std::string list;
   for (const auto& c : choices) list += (list.empty() ? "" : ", ") + ("\"" + c + "\"");
@@ -306,7 +307,8 @@ std::vector<std::string> CaseReader::choice_list(const std::string& path, const 
     const std::string v = e.as_string()->get();
     if (std::find(choices.begin(), choices.end(), v) == choices.end())
       fail(path, "\"" + v + "\" is not an option", valid);
-    if (std::find(out.begin(), out.end(), v) != out.end()) fail(path, "\"" + v + "\" is listed twice", valid);
+    if (std::find(out.begin(), out.end(), v) != out.end())
+      fail(path, "\"" + v + "\" is listed twice", valid);
     out.push_back(v);
   }
   return out;

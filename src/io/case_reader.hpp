@@ -52,8 +52,9 @@ class CaseReader {
                      std::optional<std::string> fallback = std::nullopt);
 
   // A list of distinct entries from `choices`.
-  std::vector<std::string> choice_list(const std::string& path, const std::vector<std::string>& choices,
-                                       std::optional<std::vector<std::string>> fallback = std::nullopt);
+  std::vector<std::string> choice_list(
+      const std::string& path, const std::vector<std::string>& choices,
+      std::optional<std::vector<std::string>> fallback = std::nullopt);
 
   // Declares a section as required (error names it and its keys if missing).
   void require_section(const std::string& section, const std::string& what_it_holds);

@@ -35,20 +35,30 @@ void check(herr_t status, const std::string& what) {
 template <class T>
 hid_t native();
 template <>
-hid_t native<double>() { return H5T_NATIVE_DOUBLE; }
+hid_t native<double>() {
+  return H5T_NATIVE_DOUBLE;
+}
 template <>
-hid_t native<float>() { return H5T_NATIVE_FLOAT; }
+hid_t native<float>() {
+  return H5T_NATIVE_FLOAT;
+}
 template <>
-hid_t native<std::int64_t>() { return H5T_NATIVE_INT64; }
+hid_t native<std::int64_t>() {
+  return H5T_NATIVE_INT64;
+}
 template <>
-hid_t native<int>() { return H5T_NATIVE_INT; }
+hid_t native<int>() {
+  return H5T_NATIVE_INT;
+}
 
 template <class T>
 void write_dataset(hid_t where, const std::string& name, const T* data, hsize_t n) {
   Handle space(H5Screate_simple(1, &n, nullptr), H5Sclose, "dataspace " + name);
-  Handle set(H5Dcreate2(where, name.c_str(), native<T>(), space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Dclose,
-             "create " + name);
-  if (n > 0) check(H5Dwrite(set, native<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, data), "write " + name);
+  Handle set(
+      H5Dcreate2(where, name.c_str(), native<T>(), space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+      H5Dclose, "create " + name);
+  if (n > 0)
+    check(H5Dwrite(set, native<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, data), "write " + name);
 }
 
 template <class T>
@@ -57,7 +67,8 @@ std::vector<T> read_dataset(hid_t where, const std::string& name) {
   Handle space(H5Dget_space(set), H5Sclose, "dataspace of " + name);
   const hssize_t n = H5Sget_simple_extent_npoints(space);
   std::vector<T> out(std::size_t(n > 0 ? n : 0));
-  if (n > 0) check(H5Dread(set, native<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()), "read " + name);
+  if (n > 0)
+    check(H5Dread(set, native<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()), "read " + name);
   return out;
 }
 
@@ -73,7 +84,8 @@ void write_attribute(hid_t where, const std::string& name, const std::string& va
   Handle type(H5Tcopy(H5T_C_S1), H5Tclose, "string type");
   check(H5Tset_size(type, value.size() > 0 ? value.size() : 1), "string size");
   Handle space(H5Screate(H5S_SCALAR), H5Sclose, "scalar space");
-  Handle a(H5Acreate2(where, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT), H5Aclose, "attribute " + name);
+  Handle a(H5Acreate2(where, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT), H5Aclose,
+           "attribute " + name);
   check(H5Awrite(a, type, value.c_str()), "write attribute " + name);
 }
 
@@ -96,12 +108,14 @@ std::string read_string_attribute(hid_t where, const std::string& name) {
 }
 
 void write_series(hid_t file, const TimeSeries& series) {
-  Handle group(H5Gcreate2(file, "diagnostics", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose, "group diagnostics");
+  Handle group(H5Gcreate2(file, "diagnostics", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose,
+               "group diagnostics");
   std::vector<double> column(series.rows.size());
   for (std::size_t c = 0; c < series.columns.size(); ++c) {
     for (std::size_t r = 0; r < series.rows.size(); ++r) column[r] = series.rows[r][c];
     write_dataset(group, series.columns[c], column.data(), column.size());
-    Handle set(H5Dopen2(group, series.columns[c].c_str(), H5P_DEFAULT), H5Dclose, "reopen " + series.columns[c]);
+    Handle set(H5Dopen2(group, series.columns[c].c_str(), H5P_DEFAULT), H5Dclose,
+               "reopen " + series.columns[c]);
     write_attribute(set, "units", c < series.units.size() ? series.units[c] : std::string("1"));
     const int index = int(c);
     write_attribute(set, "column", &index, 1);
@@ -145,7 +159,8 @@ template <class Fill>
 void write_file(const std::string& path, Fill&& fill) {
   const std::string tmp = path + ".tmp";
   {
-    Handle file(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose, "create '" + tmp + "'");
+    Handle file(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose,
+                "create '" + tmp + "'");
     fill(hid_t(file));
   }
   std::error_code ec;
@@ -155,7 +170,8 @@ void write_file(const std::string& path, Fill&& fill) {
 
 }  // namespace
 
-void write_run_data(const std::string& path, const TimeSeries& diagnostics, const RunAttributes& attrs) {
+void write_run_data(const std::string& path, const TimeSeries& diagnostics,
+                    const RunAttributes& attrs) {
   write_file(path, [&](hid_t f) {
     write_attributes(f, attrs);
     write_series(f, diagnostics);
@@ -169,8 +185,10 @@ void write_checkpoint(const std::string& path, const CheckpointData& c) {
     write_attribute(f, "step", &c.step, 1);
     write_attribute(f, "cells", c.cells.data(), 3);
     write_attribute(f, "precision", std::string(c.single_precision ? "single" : "double"));
-    if (c.single_precision) write_dataset(f, "populations", c.populations32.data(), c.populations32.size());
-    else write_dataset(f, "populations", c.populations64.data(), c.populations64.size());
+    if (c.single_precision)
+      write_dataset(f, "populations", c.populations32.data(), c.populations32.size());
+    else
+      write_dataset(f, "populations", c.populations64.data(), c.populations64.size());
     write_series(f, c.diagnostics);
   });
 }
@@ -185,7 +203,8 @@ CheckpointData read_checkpoint(const std::string& path) {
   H5E_END_TRY;
   Handle file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose, "open '" + path + "'");
   CheckpointData c;
-  if (H5Aexists(file, "format") <= 0 || read_string_attribute(file, "format") != "cloglb checkpoint 1")
+  if (H5Aexists(file, "format") <= 0 ||
+      read_string_attribute(file, "format") != "cloglb checkpoint 1")
     throw IoError(path + ": not a cloglb checkpoint (no format attribute 'cloglb checkpoint 1')");
   c.attrs.case_name = read_string_attribute(file, "case");
   c.attrs.dx_m = read_attribute<double>(file, "dx_m").at(0);
@@ -194,8 +213,10 @@ CheckpointData read_checkpoint(const std::string& path) {
   const auto cells = read_attribute<int>(file, "cells");
   for (int i = 0; i < 3; ++i) c.cells[i] = cells.at(i);
   c.single_precision = read_string_attribute(file, "precision") == "single";
-  if (c.single_precision) c.populations32 = read_dataset<float>(file, "populations");
-  else c.populations64 = read_dataset<double>(file, "populations");
+  if (c.single_precision)
+    c.populations32 = read_dataset<float>(file, "populations");
+  else
+    c.populations64 = read_dataset<double>(file, "populations");
   c.diagnostics = read_series(file);
   return c;
 }

@@ -19,7 +19,8 @@ struct RunAttributes {
   double dx_m = 0, dt_s = 0;
 };
 
-void write_run_data(const std::string& path, const TimeSeries& diagnostics, const RunAttributes& attrs);
+void write_run_data(const std::string& path, const TimeSeries& diagnostics,
+                    const RunAttributes& attrs);
 
 struct CheckpointData {
   RunAttributes attrs;

@@ -89,7 +89,8 @@ void write_fluid_vti(const std::string& path, const lbm::Fluid& fluid, const Uni
     vtkNew<vtkUnsignedCharArray> f;
     f->SetName("flags");
     f->SetNumberOfTuples(cells);
-    for_cells([&](vtkIdType c, std::int64_t x) { f->SetValue(c, std::uint8_t(fluid.cell_type(x))); });
+    for_cells(
+        [&](vtkIdType c, std::int64_t x) { f->SetValue(c, std::uint8_t(fluid.cell_type(x))); });
     image->GetCellData()->AddArray(f);
   }
   add_time(image, time_s);
@@ -108,7 +109,8 @@ void write_boxes_vtp(const std::string& path, const std::vector<geometry::Box>& 
   for (const auto& b : boxes) {
     const vtkIdType base = points->GetNumberOfPoints();
     for (int c = 0; c < 8; ++c)
-      points->InsertNextPoint(c & 1 ? b.hi.x() : b.lo.x(), c & 2 ? b.hi.y() : b.lo.y(), c & 4 ? b.hi.z() : b.lo.z());
+      points->InsertNextPoint(c & 1 ? b.hi.x() : b.lo.x(), c & 2 ? b.hi.y() : b.lo.y(),
+                              c & 4 ? b.hi.z() : b.lo.z());
     for (const auto& f : faces) {
       const vtkIdType ids[4] = {base + f[0], base + f[1], base + f[2], base + f[3]};
       quads->InsertNextCell(4, ids);

@@ -253,14 +253,16 @@ void Fluid::initialize(const InitialState& state) {
 
 void Fluid::restore(const std::vector<double>& populations, std::int64_t steps_done) {
   if (config_.precision != Precision::float64 || populations.size() != f64_[current_].size())
-    throw std::invalid_argument("checkpoint populations do not match this grid in double precision");
+    throw std::invalid_argument(
+        "checkpoint populations do not match this grid in double precision");
   f64_[current_] = populations;
   steps_ = steps_done;
 }
 
 void Fluid::restore(const std::vector<float>& populations, std::int64_t steps_done) {
   if (config_.precision != Precision::float32 || populations.size() != f32_[current_].size())
-    throw std::invalid_argument("checkpoint populations do not match this grid in single precision");
+    throw std::invalid_argument(
+        "checkpoint populations do not match this grid in single precision");
   f32_[current_] = populations;
   steps_ = steps_done;
 }

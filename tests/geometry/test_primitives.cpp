@@ -102,7 +102,8 @@ TEST(Devices, VoxelisedSolidVolumeMatchesPillars) {
   p.kind = DeviceKind::staggered;
   const Device d = build_device(p);
   const double dx = 2 * um;
-  const std::array<int, 3> n = {int(std::lround(d.size.x() / dx)), int(std::lround(d.size.y() / dx)),
+  const std::array<int, 3> n = {int(std::lround(d.size.x() / dx)),
+                                int(std::lround(d.size.y() / dx)),
                                 int(std::lround(d.size.z() / dx))};
   const auto mask = voxelize(d.solids, n, dx);
   double solid = 0, pillars = 0;

@@ -34,7 +34,8 @@ Run run_case(const std::string& file, std::vector<std::string> sets, const std::
 }
 
 // `whole` and `half` set the run length (40 and 20 steps) in the case's own terms.
-void expect_restart_is_exact(const std::string& file, std::vector<std::string> sets, const std::string& tag,
+void expect_restart_is_exact(const std::string& file, std::vector<std::string> sets,
+                             const std::string& tag,
                              const std::string& whole_length = "run.steps=40",
                              const std::string& half_length = "run.steps=20") {
   namespace fs = std::filesystem;
@@ -53,26 +54,31 @@ void expect_restart_is_exact(const std::string& file, std::vector<std::string> s
   EXPECT_EQ(resumed.steps_taken, 20) << "the resumed run must start from the checkpoint's step";
   ASSERT_EQ(whole.state64.size(), resumed.state64.size());
   ASSERT_EQ(whole.state32.size(), resumed.state32.size());
-  EXPECT_EQ(0, std::memcmp(whole.state64.data(), resumed.state64.data(), whole.state64.size() * sizeof(double)));
-  EXPECT_EQ(0, std::memcmp(whole.state32.data(), resumed.state32.data(), whole.state32.size() * sizeof(float)));
+  EXPECT_EQ(0, std::memcmp(whole.state64.data(), resumed.state64.data(),
+                           whole.state64.size() * sizeof(double)));
+  EXPECT_EQ(0, std::memcmp(whole.state32.data(), resumed.state32.data(),
+                           whole.state32.size() * sizeof(float)));
   EXPECT_EQ(whole.diagnostics.rows, resumed.diagnostics.rows);
   EXPECT_FALSE(whole.state64.empty() && whole.state32.empty());
 }
 
 TEST(Restart, BoxCaseDoubleIsBitForBit) {
-  expect_restart_is_exact(CLOGLB_SOURCE_DIR "/tests/app/good.toml", {"run.diagnostics_every=5"}, "box64");
+  expect_restart_is_exact(CLOGLB_SOURCE_DIR "/tests/app/good.toml", {"run.diagnostics_every=5"},
+                          "box64");
 }
 
 TEST(Restart, BoxCaseSingleIsBitForBit) {
-  expect_restart_is_exact(CLOGLB_SOURCE_DIR "/tests/app/good.toml", {"run.diagnostics_every=5", "lbm.precision=single"},
-                          "box32");
+  expect_restart_is_exact(CLOGLB_SOURCE_DIR "/tests/app/good.toml",
+                          {"run.diagnostics_every=5", "lbm.precision=single"}, "box32");
 }
 
 TEST(Restart, DeviceCaseIsBitForBit) {
-  expect_restart_is_exact(CLOGLB_SOURCE_DIR "/cases/connected-demo.toml",
-                          {"run.diagnostics_every=10", "output.vtk_interval=0", "output.checkpoint_interval=0"}, "device",
-                          // dt = 2.6667e-7 s: 40 and 20 steps
-                          "run.end_time=1.0666e-5", "run.end_time=5.333e-6");
+  expect_restart_is_exact(
+      CLOGLB_SOURCE_DIR "/cases/connected-demo.toml",
+      {"run.diagnostics_every=10", "output.vtk_interval=0", "output.checkpoint_interval=0"},
+      "device",
+      // dt = 2.6667e-7 s: 40 and 20 steps
+      "run.end_time=1.0666e-5", "run.end_time=5.333e-6");
 }
 
 TEST(Restart, RefusesACheckpointOfAnotherGrid) {
@@ -81,7 +87,8 @@ TEST(Restart, RefusesACheckpointOfAnotherGrid) {
   fs::remove_all(dir);
   const std::string good = CLOGLB_SOURCE_DIR "/tests/app/good.toml";
   run_case(good, {"run.steps=10", "output.checkpoint_interval=1"}, (dir / "a").string());
-  EXPECT_THROW(run_case(good, {"domain.cells=[8, 12, 4]"}, (dir / "b").string(), (dir / "a" / "checkpoint.h5").string()),
+  EXPECT_THROW(run_case(good, {"domain.cells=[8, 12, 4]"}, (dir / "b").string(),
+                        (dir / "a" / "checkpoint.h5").string()),
                CaseError);
 }
 

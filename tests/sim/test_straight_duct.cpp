@@ -24,9 +24,11 @@ double duct_flux_per_gradient(double a, double b, double mu) {  // half-widths, 
 }
 
 TEST(StraightDevice, PressureGradientMatchesDuctSeries) {
-  const std::string out = (std::filesystem::temp_directory_path() / "cloglb-test-straight").string();
+  const std::string out =
+      (std::filesystem::temp_directory_path() / "cloglb-test-straight").string();
   io::Case c = io::load_case(CLOGLB_SOURCE_DIR "/cases/straight-demo.toml",
-                             {"output.vtk_interval=0", "output.checkpoint_interval=0", "output.directory=\"" + out + "\""});
+                             {"output.vtk_interval=0", "output.checkpoint_interval=0",
+                              "output.directory=\"" + out + "\""});
   io::prepare_output_directory(out);
   const app::CaseReport report = app::assess(c);
   ASSERT_FALSE(report.has_error());
@@ -35,8 +37,10 @@ TEST(StraightDevice, PressureGradientMatchesDuctSeries) {
   const Units& u = report.derived->units;
   const auto& dev = *c.device;
   const double dx = u.dx();
-  const double bottom = dev.outlet_length, length = dev.rows * dev.pillar_side + (dev.rows - 1) * dev.pore_width;
-  const int y_low = int(std::floor((bottom + 0.25 * length) / dx)), y_high = int(std::floor((bottom + 0.75 * length) / dx));
+  const double bottom = dev.outlet_length,
+               length = dev.rows * dev.pillar_side + (dev.rows - 1) * dev.pore_width;
+  const int y_low = int(std::floor((bottom + 0.25 * length) / dx)),
+            y_high = int(std::floor((bottom + 0.75 * length) / dx));
   const double mu = c.fluid.density * c.fluid.kinematic_viscosity;
   const double K = duct_flux_per_gradient(0.5 * dev.pore_width, 0.5 * dev.depth, mu);
   ASSERT_EQ(sim.gates().size(), std::size_t(dev.channels));
@@ -45,14 +49,17 @@ TEST(StraightDevice, PressureGradientMatchesDuctSeries) {
   for (std::size_t g = 0; g < sim.gates().size(); ++g) {
     const app::Gate& gate = sim.gates()[g];
     // each channel's own pressure: the inlet region does not feed the channels evenly
-    const double rho_low = lbm::window_mean_density(sim.fluid(), {gate.x0, y_low, 0}, {gate.x1, y_low + 1, nz});
-    const double rho_high = lbm::window_mean_density(sim.fluid(), {gate.x0, y_high, 0}, {gate.x1, y_high + 1, nz});
+    const double rho_low =
+        lbm::window_mean_density(sim.fluid(), {gate.x0, y_low, 0}, {gate.x1, y_low + 1, nz});
+    const double rho_high =
+        lbm::window_mean_density(sim.fluid(), {gate.x0, y_high, 0}, {gate.x1, y_high + 1, nz});
     const double dp = u.pressure_to_si((rho_high - rho_low) / 3.0);
     const double G = dp / ((y_high - y_low) * dx);  // flow along -y: pressure falls towards small y
     const double Q = last[last.size() - sim.gates().size() + g];
     const double G_theory = Q / K;
-    std::printf("channel %zu: flux %.5e m^3/s, gradient %.5e Pa/m, duct series %.5e Pa/m, error %+.3f%%\n", g, Q, G,
-                G_theory, 100 * (G / G_theory - 1));
+    std::printf(
+        "channel %zu: flux %.5e m^3/s, gradient %.5e Pa/m, duct series %.5e Pa/m, error %+.3f%%\n",
+        g, Q, G, G_theory, 100 * (G / G_theory - 1));
     EXPECT_NEAR(G / G_theory, 1.0, 0.02) << "channel " << g;
   }
 }

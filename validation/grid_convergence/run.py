@@ -23,6 +23,15 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 
+INTERPRETATION = """The order is below 2. TRT with halfway bounce-back is second-order on smooth walls (square duct:
+orders 2.19 and 2.07, `tests/lbm/test_duct.cpp`; straight device: 0.6-0.7% off the duct series
+at 10 cells per pore, `tests/sim/test_straight_duct.cpp`), but the pillars have sharp convex
+edges, where the fluid sees a 270-degree corner: Stokes flow there is singular (velocity ~ r^0.54,
+pressure ~ r^-0.46; Dean & Montagnon 1949, Moffatt 1964), which limits the convergence of
+integrated quantities such as the pressure drop to an order of about 1.5 asymptotically; 5 cells
+per pore is also still pre-asymptotic. Practical reading: 10 cells per pore (the demo cases) is
+about 3.6% low, 20 cells (the full cases) about 1.5% low against the extrapolate."""
+
 here = os.path.dirname(os.path.abspath(__file__))
 root = os.path.abspath(os.path.join(here, "..", ".."))
 parser = argparse.ArgumentParser()
@@ -97,7 +106,7 @@ for r in runs:
     lines.append(f"| {r['cells_per_pore']} | {r['dx_um']} | {r['end_ms']} | {r['steps']} | {r['dp']:.4f} | {r['drift']:.1e} | "
                  f"{100 * r['error']:.2f}% | {r['wall']:.0f} |")
 lines += ["", f"Observed order of accuracy: **p = {order:.2f}**; Richardson extrapolate "
-          f"{extrapolated:.4f} Pa.", "", "![convergence](convergence.png)", "",
+          f"{extrapolated:.4f} Pa.", "", INTERPRETATION, "", "![convergence](convergence.png)", "",
           "Velocity magnitude at mid-depth, finest grid (`validation/render/render_velocity.py`, pvbatch):",
           "", "![velocity](../render/connected_velocity.png)", ""]
 with open(os.path.join(here, "report.md"), "w") as f:
