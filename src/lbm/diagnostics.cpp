@@ -1,37 +1,31 @@
 #include "lbm/diagnostics.hpp"
 
 #include <cmath>
+#include <utility>
 
 namespace cloglb::lbm {
 
 namespace {
 
-// Calls fn(padded index) for every fluid cell of the interior plane `index` normal to `axis`.
-template <class Fn>
-void for_fluid_cells_in_plane(const Fluid& fluid, int axis, int index, Fn&& fn) {
-  const auto& g = fluid.grid();
-  const int a1 = (axis + 1) % 3, a2 = (axis + 2) % 3;
-  std::array<int, 3> p{};
-  p[axis] = index;
-  for (p[a2] = 0; p[a2] < g.n[a2]; ++p[a2])
-    for (p[a1] = 0; p[a1] < g.n[a1]; ++p[a1]) {
-      const std::int64_t x = g.interior(p[0], p[1], p[2]);
-      if (fluid.cell_type(x) == CellType::fluid) fn(x);
-    }
+// The cell window of a whole interior plane normal to `axis`.
+std::pair<std::array<int, 3>, std::array<int, 3>> plane_window(const Fluid& fluid, int axis,
+                                                               int index) {
+  std::array<int, 3> lo{0, 0, 0}, hi = fluid.grid().n;
+  lo[axis] = index;
+  hi[axis] = index + 1;
+  return {lo, hi};
 }
 
 }  // namespace
 
 PlaneFlux plane_flux(const Fluid& fluid, int axis, int index) {
-  const auto& rho = fluid.density();
-  const double* un = fluid.velocity().data() + axis * fluid.grid().ncell;
-  PlaneFlux out{0, 0, 0};
-  for_fluid_cells_in_plane(fluid, axis, index, [&](std::int64_t x) {
-    out.mass += rho[x] * un[x];
-    out.volume += un[x];
-    ++out.cells;
-  });
-  return out;
+  const auto [lo, hi] = plane_window(fluid, axis, index);
+  return window_flux(fluid, axis, lo, hi);
+}
+
+double plane_mean_density(const Fluid& fluid, int axis, int index) {
+  const auto [lo, hi] = plane_window(fluid, axis, index);
+  return window_mean_density(fluid, lo, hi);
 }
 
 PlaneFlux window_flux(const Fluid& fluid, int axis, std::array<int, 3> lo, std::array<int, 3> hi) {
@@ -64,17 +58,6 @@ double window_mean_density(const Fluid& fluid, std::array<int, 3> lo, std::array
         sum += rho[x];
         ++n;
       }
-  return n > 0 ? sum / double(n) : 1.0;
-}
-
-double plane_mean_density(const Fluid& fluid, int axis, int index) {
-  const auto& rho = fluid.density();
-  double sum = 0;
-  std::int64_t n = 0;
-  for_fluid_cells_in_plane(fluid, axis, index, [&](std::int64_t x) {
-    sum += rho[x];
-    ++n;
-  });
   return n > 0 ? sum / double(n) : 1.0;
 }
 
