@@ -36,6 +36,7 @@ add_subdirectory(kernels)
 add_subdirectory(src/core)
 add_subdirectory(src/geometry)
 add_subdirectory(src/lbm)
+add_subdirectory(src/dem)
 add_subdirectory(src/io)
 add_subdirectory(src/app)
 

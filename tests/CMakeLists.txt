@@ -10,6 +10,7 @@ endfunction()
 
 add_subdirectory(core)
 add_subdirectory(geometry)
+add_subdirectory(dem)
 add_subdirectory(io)
 add_subdirectory(lbm)
 add_subdirectory(app)

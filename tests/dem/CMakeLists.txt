@@ -1,0 +1,2 @@
+set(CLOGLB_TEST_LIBS cloglb_dem)
+cloglb_test(test_dlvo unit test_dlvo.cpp)
