@@ -1,2 +1,3 @@
 set(CLOGLB_TEST_LIBS cloglb_dem)
 cloglb_test(test_dlvo unit test_dlvo.cpp)
+cloglb_test(test_contact unit test_contact.cpp)

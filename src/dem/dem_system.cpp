@@ -1,0 +1,223 @@
+#include "dem/dem_system.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "dem/hertz.hpp"
+#include "dem/rolling_friction.hpp"
+#include "dem/tangential.hpp"
+
+namespace cloglb::dem {
+
+using Vec3 = Eigen::Vector3d;
+
+namespace {
+
+std::uint64_t pair_key(std::int64_t a, std::int64_t b) {
+  if (a > b) std::swap(a, b);
+  return (std::uint64_t(a) << 32) | std::uint64_t(b);
+}
+std::uint64_t wall_key(std::int64_t a, std::size_t solid) {
+  return (std::uint64_t(a) << 32) | (0xFFFFFFFFull - solid);
+}
+
+}  // namespace
+
+DemSystem::DemSystem(const DemConfig& config, const geometry::Geometry* walls)
+    : config_(config),
+      walls_(walls),
+      pp_(pair_constants(config.particle, config.particle)),
+      pw_(pair_constants(config.particle, config.wall)) {}
+
+void DemSystem::apply_contact(int i, int j, const Vec3& n, double overlap, double R, double m, ContactHistory& h,
+                              double rolling_inertia, const PairConstants& pc) {
+  auto& p = particles_;
+  const double ri = p.radius[i], rj = j >= 0 ? p.radius[j] : 0.0;
+  const Vec3 wi = p.w(i), wj = j >= 0 ? p.w(j) : Vec3::Zero();
+  // velocity of i's surface relative to j's at the contact point
+  const Vec3 vc = p.v(i) - (j >= 0 ? p.v(j) : Vec3::Zero()) + ri * wi.cross(n) + rj * wj.cross(n);
+  const double approach = vc.dot(n);
+  const NormalContact N = hertz_normal(overlap, approach, R, m, pc);
+  Vec3 F = -N.force * n, Ti = Vec3::Zero(), Tj = Vec3::Zero();
+  if (config_.tangential) {
+    const Vec3 vt = vc - approach * n;
+    const Vec3 Ft = mindlin_tangential(h.shear, n, vt, overlap, N.force, R, m, config_.dt, pc);
+    F += Ft;
+    Ti += ri * n.cross(Ft);
+    Tj += rj * n.cross(Ft);
+  }
+  if (config_.rolling != RollingModel::none) {
+    Vec3 w_rel = wi - wj;
+    w_rel -= w_rel.dot(n) * n;  // projection onto the shear plane
+    const Vec3 M = config_.rolling == RollingModel::cdt
+                       ? rolling_cdt(w_rel, pc.rolling_friction, N.elastic, R)
+                       : rolling_epsd(h.rolling, w_rel, N.elastic / overlap, N.force, R, rolling_inertia, config_.dt,
+                                      {pc.rolling_friction, config_.epsd_damping});
+    Ti += M;
+    Tj -= M;
+  }
+  for (int d = 0; d < 3; ++d) {
+    p.force[d][i] += F[d];
+    p.torque[d][i] += Ti[d];
+    if (j >= 0) {
+      p.force[d][j] -= F[d];
+      p.torque[d][j] += Tj[d];
+    }
+  }
+}
+
+void DemSystem::pair_force(int i, int j) {
+  auto& p = particles_;
+  const Vec3 d = config_.box.separation(p.x(i), p.x(j));
+  const double dist = d.norm();
+  const Vec3 n = d / dist;
+  const double gap = dist - p.radius[i] - p.radius[j];
+  if (config_.dlvo && gap < config_.dlvo_range) {
+    const double f = dlvo_sphere_sphere(gap, p.radius[i], p.radius[j], config_.dlvo_pp).force;
+    for (int a = 0; a < 3; ++a) {
+      p.force[a][i] -= f * n[a];
+      p.force[a][j] += f * n[a];
+    }
+  }
+  if (gap >= 0) return;
+  ContactHistory& h = history_[pair_key(p.id[i], p.id[j])];
+  h.stamp = steps_;
+  const double ri = p.radius[i], rj = p.radius[j], mi = p.mass[i], mj = p.mass[j];
+  const double Ii = mi * ri * ri, Ij = mj * rj * rj;
+  apply_contact(i, j, n, -gap, ri * rj / (ri + rj), mi * mj / (mi + mj), h, 1.4 * Ii * Ij / (Ii + Ij), pp_);
+}
+
+void DemSystem::wall_force(int i, std::size_t solid, const geometry::SurfacePoint& s) {
+  auto& p = particles_;
+  const Vec3 n = -s.normal;  // from the particle towards the wall
+  const double r = p.radius[i], gap = s.distance - r;
+  if (config_.dlvo && gap < config_.dlvo_range) {
+    const double f = dlvo_sphere_wall(gap, r, config_.dlvo_pw).force;
+    for (int a = 0; a < 3; ++a) p.force[a][i] -= f * n[a];
+  }
+  if (gap >= 0) return;
+  ContactHistory& h = history_[wall_key(p.id[i], solid)];
+  h.stamp = steps_;
+  apply_contact(i, -1, n, -gap, r, p.mass[i], h, 1.4 * p.mass[i] * r * r, pw_);
+}
+
+void DemSystem::compute_forces() {
+  auto& p = particles_;
+  const int n = int(p.size());
+  for (int i = 0; i < n; ++i)
+    for (int d = 0; d < 3; ++d) {
+      p.force[d][i] = p.mass[i] * (config_.gravity[d] - config_.viscous_damping * p.velocity[d][i]);
+      p.torque[d][i] = 0;
+      if (!external_force_[d].empty()) p.force[d][i] += external_force_[d][i];
+    }
+  const double range = config_.dlvo ? config_.dlvo_range : 0.0;
+  if (!neighbours_ && n > 0) {
+    const double r_min = *std::min_element(p.radius.begin(), p.radius.end());
+    neighbours_.emplace(range, config_.skin > 0 ? config_.skin : 0.1 * r_min);
+  }
+  if (neighbours_) {
+    neighbours_->update(p, config_.box);
+    for (const auto& [i, j] : neighbours_->pairs()) pair_force(i, j);
+  }
+  if (walls_) {
+    for (int i = 0; i < n; ++i) {
+      const Vec3 x = p.x(i);
+      for (std::size_t s = 0; s < walls_->solids().size(); ++s) {
+        const geometry::SurfacePoint sp = geometry::query(walls_->solids()[s], x);
+        if (sp.distance - p.radius[i] < range || sp.distance < p.radius[i]) wall_force(i, s, sp);
+      }
+    }
+  }
+  for (auto it = history_.begin(); it != history_.end();)  // contacts that ended lose their history
+    it = it->second.stamp == steps_ ? std::next(it) : history_.erase(it);
+  forces_current_ = true;
+}
+
+void DemSystem::step() {
+  if (!forces_current_) compute_forces();
+  auto& p = particles_;
+  const double dt = config_.dt;
+  const int n = int(p.size());
+  for (int i = 0; i < n; ++i) {
+    const double im = 1.0 / p.mass[i], iI = 1.0 / p.inertia[i];
+    for (int d = 0; d < 3; ++d) {
+      p.velocity[d][i] += 0.5 * dt * p.force[d][i] * im;
+      p.omega[d][i] += 0.5 * dt * p.torque[d][i] * iI;
+      p.position[d][i] += dt * p.velocity[d][i];
+    }
+    Vec3 x = p.x(i);
+    config_.box.wrap(x);
+    for (int d = 0; d < 3; ++d) p.position[d][i] = x[d];
+    // orientation: dq/dt = 1/2 (0, omega) q
+    const double w[3] = {p.omega[0][i], p.omega[1][i], p.omega[2][i]};
+    double q[4] = {p.orientation[0][i], p.orientation[1][i], p.orientation[2][i], p.orientation[3][i]};
+    const double dq[4] = {-w[0] * q[1] - w[1] * q[2] - w[2] * q[3], w[0] * q[0] + w[1] * q[3] - w[2] * q[2],
+                          -w[0] * q[3] + w[1] * q[0] + w[2] * q[1], w[0] * q[2] - w[1] * q[1] + w[2] * q[0]};
+    double norm = 0;
+    for (int k = 0; k < 4; ++k) {
+      q[k] += 0.5 * dt * dq[k];
+      norm += q[k] * q[k];
+    }
+    for (int k = 0; k < 4; ++k) p.orientation[k][i] = q[k] / std::sqrt(norm);
+  }
+  ++steps_;
+  compute_forces();
+  for (int i = 0; i < n; ++i) {
+    const double im = 1.0 / p.mass[i], iI = 1.0 / p.inertia[i];
+    for (int d = 0; d < 3; ++d) {
+      p.velocity[d][i] += 0.5 * dt * p.force[d][i] * im;
+      p.omega[d][i] += 0.5 * dt * p.torque[d][i] * iI;
+    }
+  }
+}
+
+void DemSystem::set_external_force(std::size_t i, const Vec3& f) {
+  for (int d = 0; d < 3; ++d) {
+    external_force_[d].resize(particles_.size(), 0.0);
+    external_force_[d][i] = f[d];
+  }
+  forces_current_ = false;
+}
+
+double DemSystem::kinetic_energy() const {
+  const auto& p = particles_;
+  double e = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) e += 0.5 * p.mass[i] * p.v(i).squaredNorm() + 0.5 * p.inertia[i] * p.w(i).squaredNorm();
+  return e;
+}
+
+double DemSystem::elastic_energy() const {
+  const auto& p = particles_;
+  auto hertz_energy = [](double overlap, double R, double Y) {
+    return overlap > 0 ? 8.0 / 15.0 * Y * std::sqrt(R) * std::pow(overlap, 2.5) : 0.0;
+  };
+  double e = 0;
+  for (const auto& [i, j] : NeighbourList::pairs_within(p, config_.box, 0.0)) {
+    const double gap = config_.box.separation(p.x(i), p.x(j)).norm() - p.radius[i] - p.radius[j];
+    e += hertz_energy(-gap, p.radius[i] * p.radius[j] / (p.radius[i] + p.radius[j]), pp_.Y);
+  }
+  if (walls_)
+    for (std::size_t i = 0; i < p.size(); ++i)
+      for (const auto& s : walls_->solids())
+        e += hertz_energy(p.radius[i] - geometry::query(s, p.x(i)).distance, p.radius[i], pw_.Y);
+  return e;
+}
+
+double DemSystem::dlvo_energy() const {
+  if (!config_.dlvo) return 0;
+  const auto& p = particles_;
+  double e = 0;
+  for (const auto& [i, j] : NeighbourList::pairs_within(p, config_.box, config_.dlvo_range)) {
+    const double gap = config_.box.separation(p.x(i), p.x(j)).norm() - p.radius[i] - p.radius[j];
+    e += dlvo_sphere_sphere(gap, p.radius[i], p.radius[j], config_.dlvo_pp).energy;
+  }
+  if (walls_)
+    for (std::size_t i = 0; i < p.size(); ++i)
+      for (const auto& s : walls_->solids()) {
+        const double gap = geometry::query(s, p.x(i)).distance - p.radius[i];
+        if (gap < config_.dlvo_range) e += dlvo_sphere_wall(gap, p.radius[i], config_.dlvo_pw).energy;
+      }
+  return e;
+}
+
+}  // namespace cloglb::dem

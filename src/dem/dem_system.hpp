@@ -1,0 +1,83 @@
+#pragma once
+// The discrete-element system: particles, their pair and wall forces composed from the sub-models
+// a case switches on (Hertz normal always; Mindlin tangential, CDT or EPSD rolling friction, DLVO,
+// gravity optional), and the velocity-Verlet integrator (translation and rotation).
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <cstdint>
+#include <optional>
+#include <unordered_map>
+#include <vector>
+
+#include "dem/dlvo.hpp"
+#include "dem/material.hpp"
+#include "dem/neighbours.hpp"
+#include "dem/particles.hpp"
+#include "geometry/primitives.hpp"
+
+namespace cloglb::dem {
+
+enum class RollingModel { none, cdt, epsd };
+
+struct DemConfig {
+  Material particle, wall;
+  bool tangential = true;
+  RollingModel rolling = RollingModel::cdt;
+  double epsd_damping = 0.3;
+  bool dlvo = false;
+  DlvoParams dlvo_pp, dlvo_pw;  // Z differs between particle-particle and particle-wall
+  double dlvo_range = 0;        // gap beyond which DLVO is not evaluated (m)
+  Eigen::Vector3d gravity = Eigen::Vector3d::Zero();
+  double viscous_damping = 0;   // F = -c m v (1/s), a plain drag for tests and relaxation
+  double dt = 1e-8;             // s
+  double skin = 0;              // Verlet skin (m); 0: 0.1 of the smallest radius
+  Box box;
+};
+
+// Contact history of one pair (or one particle-wall contact).
+struct ContactHistory {
+  Eigen::Vector3d shear = Eigen::Vector3d::Zero();    // Mindlin tangential displacement
+  Eigen::Vector3d rolling = Eigen::Vector3d::Zero();  // EPSD spring torque
+  std::int64_t stamp = 0;                             // last step it was in contact
+};
+
+class DemSystem {
+ public:
+  DemSystem(const DemConfig& config, const geometry::Geometry* walls = nullptr);
+
+  Particles& particles() { return particles_; }
+  const Particles& particles() const { return particles_; }
+  const DemConfig& config() const { return config_; }
+
+  // Forces on the current state (called by step(); call once before inspecting forces at t = 0).
+  void compute_forces();
+  // One velocity-Verlet step of dt.
+  void step();
+  std::int64_t steps_done() const { return steps_; }
+
+  // A force held on particle i at every step until changed (hydrodynamics, loads in tests).
+  void set_external_force(std::size_t i, const Eigen::Vector3d& f);
+
+  double kinetic_energy() const;    // translational + rotational
+  double elastic_energy() const;    // stored in Hertz contacts: (8/15) Y* sqrt(R*) delta^(5/2)
+  double dlvo_energy() const;
+  std::size_t contacts() const { return history_.size(); }
+
+ private:
+  void pair_force(int i, int j);
+  void wall_force(int i, std::size_t solid, const geometry::SurfacePoint& s);
+  void apply_contact(int i, int j, const Eigen::Vector3d& n, double overlap, double R, double m,
+                     ContactHistory& h, double rolling_inertia, const PairConstants& pc);
+
+  DemConfig config_;
+  const geometry::Geometry* walls_;
+  Particles particles_;
+  std::optional<NeighbourList> neighbours_;
+  PairConstants pp_, pw_;
+  std::unordered_map<std::uint64_t, ContactHistory> history_;
+  std::array<std::vector<double>, 3> external_force_;  // empty until set_external_force
+  std::int64_t steps_ = 0;
+  bool forces_current_ = false;
+};
+
+}  // namespace cloglb::dem

@@ -1,0 +1,95 @@
+#include "dem/neighbours.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace cloglb::dem {
+
+Eigen::Vector3d Box::separation(const Eigen::Vector3d& xi, const Eigen::Vector3d& xj) const {
+  Eigen::Vector3d d = xj - xi;
+  for (int a = 0; a < 3; ++a)
+    if (periodic[a]) {
+      const double L = hi[a] - lo[a];
+      d[a] -= L * std::round(d[a] / L);
+    }
+  return d;
+}
+
+void Box::wrap(Eigen::Vector3d& x) const {
+  for (int a = 0; a < 3; ++a)
+    if (periodic[a]) {
+      const double L = hi[a] - lo[a];
+      x[a] = lo[a] + std::fmod(std::fmod(x[a] - lo[a], L) + L, L);
+    }
+}
+
+std::vector<std::pair<int, int>> NeighbourList::pairs_within(const Particles& p, const Box& box, double gap_cutoff) {
+  std::vector<std::pair<int, int>> out;
+  const int n = int(p.size());
+  if (n < 2) return out;
+  const double r_max = *std::max_element(p.radius.begin(), p.radius.end());
+  const double reach = 2 * r_max + gap_cutoff;  // largest centre distance of a pair
+  std::array<int, 3> cells{};
+  std::array<double, 3> size{};
+  for (int a = 0; a < 3; ++a) {
+    const double L = box.hi[a] - box.lo[a];
+    cells[a] = std::max(1, int(std::floor(L / reach)));
+    // with fewer than 3 cells a periodic axis would visit the same cell twice
+    if (box.periodic[a] && cells[a] < 3) cells[a] = 1;
+    size[a] = L / cells[a];
+  }
+  auto cell_of = [&](int i, int a) {
+    const int c = int(std::floor((p.position[a][i] - box.lo[a]) / size[a]));
+    return std::clamp(c, 0, cells[a] - 1);  // particles just outside a wall stay in the edge cell
+  };
+  const int ncells = cells[0] * cells[1] * cells[2];
+  std::vector<int> head(ncells, -1), next(n, -1);
+  for (int i = 0; i < n; ++i) {
+    const int c = cell_of(i, 0) + cells[0] * (cell_of(i, 1) + cells[1] * cell_of(i, 2));
+    next[i] = head[c];
+    head[c] = i;
+  }
+  for (int i = 0; i < n; ++i) {
+    const int ci[3] = {cell_of(i, 0), cell_of(i, 1), cell_of(i, 2)};
+    const Eigen::Vector3d xi = p.x(i);
+    for (int dz = -1; dz <= 1; ++dz)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+          int c[3] = {ci[0] + dx, ci[1] + dy, ci[2] + dz};
+          const int d[3] = {dx, dy, dz};
+          bool skip = false;
+          for (int a = 0; a < 3; ++a) {
+            if (cells[a] == 1 && d[a] != 0) skip = true;  // one cell spans the axis: visit it once
+            if (c[a] < 0 || c[a] >= cells[a]) {
+              if (box.periodic[a]) c[a] = (c[a] + cells[a]) % cells[a];
+              else skip = true;
+            }
+          }
+          if (skip) continue;
+          for (int j = head[c[0] + cells[0] * (c[1] + cells[1] * c[2])]; j >= 0; j = next[j]) {
+            if (j <= i) continue;
+            const double dist = box.separation(xi, p.x(j)).norm();
+            if (dist - p.radius[i] - p.radius[j] < gap_cutoff) out.emplace_back(i, j);
+          }
+        }
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+void NeighbourList::update(const Particles& p, const Box& box) {
+  bool rebuild = builds_ == 0 || reference_[0].size() != p.size();
+  if (!rebuild) {
+    const double limit = 0.25 * skin_ * skin_;
+    for (std::size_t i = 0; i < p.size() && !rebuild; ++i) {
+      const Eigen::Vector3d moved = box.separation({reference_[0][i], reference_[1][i], reference_[2][i]}, p.x(i));
+      rebuild = moved.squaredNorm() > limit;
+    }
+  }
+  if (!rebuild) return;
+  pairs_ = pairs_within(p, box, range_ + skin_);
+  for (int a = 0; a < 3; ++a) reference_[a] = p.position[a];
+  ++builds_;
+}
+
+}  // namespace cloglb::dem

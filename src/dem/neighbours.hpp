@@ -1,0 +1,44 @@
+#pragma once
+// Neighbour search: linked cells build a Verlet list of pairs within (r_i + r_j + range + skin);
+// the list is reused until some particle has moved half the skin (Verlet 1967; Allen &
+// Tildesley, Computer Simulation of Liquids, 2nd ed., sec. 5.3). Periodic axes use the minimum
+// image.
+#include <Eigen/Core>
+#include <array>
+#include <utility>
+#include <vector>
+
+#include "dem/particles.hpp"
+
+namespace cloglb::dem {
+
+struct Box {
+  Eigen::Vector3d lo{0, 0, 0}, hi{1, 1, 1};
+  std::array<bool, 3> periodic{false, false, false};
+  // Separation x_j - x_i, by the minimum image along periodic axes.
+  Eigen::Vector3d separation(const Eigen::Vector3d& xi, const Eigen::Vector3d& xj) const;
+  // Wraps a position into the box along periodic axes.
+  void wrap(Eigen::Vector3d& x) const;
+};
+
+class NeighbourList {
+ public:
+  // range: largest surface gap at which any pair force acts (0 for contact only).
+  NeighbourList(double range, double skin) : range_(range), skin_(skin) {}
+
+  // Rebuilds if needed (first call, particle count changed, or a particle moved > skin / 2).
+  void update(const Particles& p, const Box& box);
+  const std::vector<std::pair<int, int>>& pairs() const { return pairs_; }
+  int builds() const { return builds_; }
+
+  // All pairs with surface gap < cutoff, found with linked cells (what the Verlet list is built from).
+  static std::vector<std::pair<int, int>> pairs_within(const Particles& p, const Box& box, double gap_cutoff);
+
+ private:
+  double range_, skin_;
+  std::vector<std::pair<int, int>> pairs_;
+  std::array<std::vector<double>, 3> reference_;  // positions at the last build
+  int builds_ = 0;
+};
+
+}  // namespace cloglb::dem

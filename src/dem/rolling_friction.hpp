@@ -1,0 +1,26 @@
+#pragma once
+// Rolling resistance torques on the first body of a contact.
+//   CDT (constant directional torque; the reference study's eq 6):
+//     M_r = -mu_r F_el R* omega_r / |omega_r|
+//   EPSD (elastic-plastic spring-dashpot, Ai et al. 2011, Powder Technol. 206:269):
+//     k_r = 2.25 k_n mu_r^2 R*^2,  M_r,k += -k_r omega_r dt, |M_r,k| <= mu_r R* F_n,
+//     damping C_r = eta_r 2 sqrt(I_r k_r) while not fully mobilised.
+// omega_r is the relative angular velocity projected onto the tangent plane (the "shear plane").
+#include <Eigen/Core>
+
+namespace cloglb::dem {
+
+Eigen::Vector3d rolling_cdt(const Eigen::Vector3d& omega_rel, double rolling_friction, double elastic_force,
+                            double R_eff);
+
+struct EpsdParams {
+  double rolling_friction;
+  double damping_ratio = 0.3;  // eta_r
+};
+
+// `spring` is the history torque M_r,k; k_n the normal stiffness coefficient k_n = F_el / delta;
+// I_r the rolling inertia 1.4 (m_i r_i^2 m_j r_j^2)/(m_i r_i^2 + m_j r_j^2) (1.4 m r^2 for a wall).
+Eigen::Vector3d rolling_epsd(Eigen::Vector3d& spring, const Eigen::Vector3d& omega_rel, double k_n,
+                             double normal_force, double R_eff, double I_r, double dt, const EpsdParams& p);
+
+}  // namespace cloglb::dem

@@ -1,0 +1,174 @@
+// Contact laws against analytic solutions.
+// Hertz (Johnson, Contact Mechanics, 1985, sec. 11.4): delta_max = (15 m* v^2 / (16 Y* sqrt(R*)))^(2/5),
+//   t_c = 2 (delta_max / v) int_0^1 dx / sqrt(1 - x^(5/2)) = 2.9432 delta_max / v; tolerance 1%.
+// Restitution 0.95 +- 0.005 over impact speeds 1e-3 .. 1e-1 m/s (Table 1, damping of formulas.md).
+// Sliding to rolling (e.g. Brilliantov & Poeschel, Kinetic Theory of Granular Gases, 2004):
+//   t = 2 v0 / (7 mu g), v = 5/7 v0; rolling with CDT friction decelerates at 5/7 mu_r g.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "dem_scenes.hpp"
+
+namespace cloglb {
+namespace {
+
+using Eigen::Vector3d;
+using testing::kRadius;
+
+struct Impact {
+  double max_overlap, duration, rebound_speed;
+};
+
+// Head-on impact at relative speed v: two spheres (wall = false) or a sphere on the floor.
+Impact impact(double v, bool wall, double restitution) {
+  dem::DemConfig c = testing::table1_config(1e-9);
+  c.particle.restitution = c.wall.restitution = restitution;
+  c.tangential = false;
+  c.rolling = dem::RollingModel::none;
+  auto floor = testing::floor_wall();
+  dem::DemSystem s(c, wall ? floor.get() : nullptr);
+  auto& p = s.particles();
+  if (wall) {
+    p.add({0, kRadius + 1e-9, 0}, {0, -v, 0}, kRadius, 1000);
+  } else {
+    p.add({-kRadius - 0.5e-9, 0, 0}, {0.5 * v, 0, 0}, kRadius, 1000);
+    p.add({kRadius + 0.5e-9, 0, 0}, {-0.5 * v, 0, 0}, kRadius, 1000);
+  }
+  Impact r{0, 0, 0};
+  int in_contact = 0;
+  bool touched = false;
+  for (int n = 0; n < 200000; ++n) {
+    s.step();
+    const double overlap = wall ? kRadius - p.position[1][0] : 2 * kRadius - (p.x(1) - p.x(0)).norm();
+    if (overlap > 0) {
+      touched = true;
+      ++in_contact;
+      r.max_overlap = std::max(r.max_overlap, overlap);
+    } else if (touched) {
+      break;
+    }
+  }
+  r.duration = in_contact * c.dt;
+  r.rebound_speed = wall ? p.velocity[1][0] : p.velocity[0][1] - p.velocity[0][0];
+  return r;
+}
+
+double hertz_duration_factor() {  // 2 int_0^1 dx / sqrt(1 - x^2.5), substituting x = 1 - u^2
+  double sum = 0;
+  const int n = 200000;
+  for (int k = 0; k < n; ++k) {
+    const double u = (k + 0.5) / n, x = 1 - u * u;
+    sum += 2 * u / std::sqrt(1 - std::pow(x, 2.5)) / n;
+  }
+  return 2 * sum;
+}
+
+TEST(Hertz, ImpactOverlapAndDurationMatchTheory) {
+  const dem::Material m;
+  const auto pc = dem::pair_constants(m, m);
+  const double mass = 1000 * 4.0 / 3.0 * M_PI * std::pow(kRadius, 3);
+  for (bool wall : {false, true}) {
+    const double v = 0.01;
+    const double R = wall ? kRadius : kRadius / 2, ms = wall ? mass : mass / 2;
+    const double delta = std::pow(15 * ms * v * v / (16 * pc.Y * std::sqrt(R)), 0.4);
+    const double tc = hertz_duration_factor() * delta / v;
+    const Impact r = impact(v, wall, 1.0);
+    EXPECT_NEAR(r.max_overlap / delta, 1.0, 0.01) << (wall ? "wall" : "pair");
+    EXPECT_NEAR(r.duration / tc, 1.0, 0.01) << (wall ? "wall" : "pair");
+    EXPECT_NEAR(std::abs(r.rebound_speed) / v, 1.0, 1e-3) << "elastic rebound";
+  }
+  EXPECT_NEAR(hertz_duration_factor(), 2.9432, 1e-3);
+}
+
+TEST(Hertz, RestitutionIsTable1OverTwoDecades) {
+  for (bool wall : {false, true})
+    for (double v : {1e-3, 1e-2, 1e-1}) {
+      const Impact r = impact(v, wall, 0.95);
+      EXPECT_NEAR(std::abs(r.rebound_speed) / v, 0.95, 0.005) << (wall ? "wall" : "pair") << " v = " << v;
+    }
+}
+
+// A sphere resting on the floor under gravity g, at its Hertz equilibrium overlap.
+dem::DemSystem resting_sphere(double g, dem::RollingModel rolling, const std::shared_ptr<geometry::Geometry>& floor) {
+  dem::DemConfig c = testing::table1_config(1e-9);
+  c.gravity = {0, -g, 0};
+  c.rolling = rolling;
+  dem::DemSystem s(c, floor.get());
+  const auto pc = dem::pair_constants(c.particle, c.wall);
+  const double mass = 1000 * 4.0 / 3.0 * M_PI * std::pow(kRadius, 3);
+  const double overlap = std::pow(3 * mass * g / (4 * pc.Y * std::sqrt(kRadius)), 2.0 / 3.0);
+  s.particles().add({0, kRadius - overlap, 0}, {0, 0, 0}, kRadius, 1000);
+  return s;
+}
+
+TEST(Tangential, SticksBelowCoulombAndSlidesAbove) {
+  // Pushed at its centre by F, a sphere that rolls without slipping needs friction 2F/7; it slips
+  // once 2F/7 exceeds mu F_n. Rolling friction off.
+  const double g = 1000;
+  auto floor = testing::floor_wall();
+  for (double fraction : {0.5, 2.0}) {  // required friction / (mu F_n)
+    dem::DemSystem s = resting_sphere(g, dem::RollingModel::none, floor);
+    auto& p = s.particles();
+    const double Fn = p.mass[0] * g, mu = 0.5;
+    const double push = fraction * mu * Fn * 3.5;
+    s.set_external_force(0, {push, 0, 0});
+    for (int n = 0; n < 20000; ++n) s.step();
+    const double slip = p.velocity[0][0] - p.omega[2][0] * -kRadius;  // contact-point velocity
+    const double a = p.velocity[0][0] / (20000 * 1e-9);
+    if (fraction < 1) {
+      // only the Mindlin spring's micro-slip oscillation remains
+      EXPECT_LT(std::abs(slip), 1e-2 * p.velocity[0][0]) << "sticks: rolls without slipping";
+      EXPECT_NEAR(a, push / p.mass[0] * 5.0 / 7.0, 0.02 * push / p.mass[0]);
+    } else {
+      EXPECT_GT(slip, 0.1 * p.velocity[0][0]) << "slides";
+      EXPECT_NEAR(a, (push - mu * Fn) / p.mass[0], 0.02 * push / p.mass[0]) << "kinetic friction mu F_n";
+    }
+  }
+}
+
+TEST(Tangential, SlidingSphereReachesRollingAtFiveSevenths) {
+  const double g = 1000, v0 = 0.01, mu = 0.5;
+  auto floor = testing::floor_wall();
+  dem::DemSystem s = resting_sphere(g, dem::RollingModel::none, floor);
+  auto& p = s.particles();
+  p.set_v(0, {v0, 0, 0});
+  const double t_roll = 2 * v0 / (7 * mu * g);
+  double t = 0;
+  while (p.velocity[0][0] + p.omega[2][0] * kRadius > 1e-4 * v0 && t < 2 * t_roll) {
+    s.step();
+    t += 1e-9;
+  }
+  EXPECT_NEAR(t / t_roll, 1.0, 0.01);
+  EXPECT_NEAR(p.velocity[0][0] / v0, 5.0 / 7.0, 0.005);
+}
+
+TEST(RollingFriction, CdtDeceleratesAtFiveSeventhsMuRG) {
+  const double g = 1000, v0 = 1e-2, mu_r = 0.5;
+  auto floor = testing::floor_wall();
+  dem::DemSystem s = resting_sphere(g, dem::RollingModel::cdt, floor);
+  auto& p = s.particles();
+  p.set_v(0, {v0, 0, 0});
+  p.set_w(0, {0, 0, -v0 / kRadius});  // rolling without slipping
+  const int steps = 10000;  // 10 us: past the tangential spring's transient, before it stops (28 us)
+  for (int n = 0; n < steps; ++n) s.step();
+  const double a = (v0 - p.velocity[0][0]) / (steps * 1e-9);
+  EXPECT_NEAR(a / (5.0 / 7.0 * mu_r * g), 1.0, 0.02);
+}
+
+TEST(RollingFriction, EpsdBringsARollingSphereToRest) {
+  const double g = 1000, v0 = 1e-4;
+  auto floor = testing::floor_wall();
+  dem::DemSystem s = resting_sphere(g, dem::RollingModel::epsd, floor);
+  auto& p = s.particles();
+  p.set_v(0, {v0, 0, 0});
+  p.set_w(0, {0, 0, -v0 / kRadius});
+  for (int n = 0; n < 200000; ++n) s.step();
+  EXPECT_LT(std::abs(p.velocity[0][0]), 1e-3 * v0) << "at rest, not creeping";
+  EXPECT_LT(std::abs(p.omega[2][0]) * kRadius, 1e-3 * v0);
+  // CDT under the same conditions keeps oscillating about rest instead of settling (the reason
+  // EPSD exists, Ai et al. 2011); not asserted here.
+}
+
+}  // namespace
+}  // namespace cloglb
