@@ -32,7 +32,9 @@ DemSystem::DemSystem(const DemConfig& config, const geometry::Geometry* walls)
 void DemSystem::apply_contact(int i, int j, const Vec3& n, double overlap, double R, double m, ContactHistory& h,
                               double rolling_inertia, const PairConstants& pc) {
   auto& p = particles_;
-  const double ri = p.radius[i], rj = j >= 0 ? p.radius[j] : 0.0;
+  // lever arms to the contact point at mid-overlap: they add up to the centre distance, so the
+  // contact torques conserve angular momentum exactly (on a wall the point lies on its surface)
+  const double ri = p.radius[i] - (j >= 0 ? 0.5 : 1.0) * overlap, rj = j >= 0 ? p.radius[j] - 0.5 * overlap : 0.0;
   const Vec3 wi = p.w(i), wj = j >= 0 ? p.w(j) : Vec3::Zero();
   // velocity of i's surface relative to j's at the contact point
   const Vec3 vc = p.v(i) - (j >= 0 ? p.v(j) : Vec3::Zero()) + ri * wi.cross(n) + rj * wj.cross(n);
