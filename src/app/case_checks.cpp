@@ -36,8 +36,9 @@ std::string CaseReport::first_error() const {
   return "";
 }
 
-CaseReport assess(const io::Case& c) {
-  CaseReport r;
+namespace {
+
+void assess_fluid(const io::Case& c, CaseReport& r) {
   auto add = [&](Severity s, std::string m) { r.findings.push_back({s, std::move(m)}); };
   const double nu = c.fluid.kinematic_viscosity, dx = c.domain.dx;
   r.tau = c.lbm.tau_given ? c.lbm.collision.tau : Units::tau_for(dx, c.lbm.dt, nu);
@@ -47,7 +48,7 @@ CaseReport assess(const io::Case& c) {
                              " <= 0.5 gives a zero or negative lattice viscosity; valid: tau > 0.5 "
                              "(0.55 .. 2 is the accurate range)" +
                              (c.lbm.tau_given ? "" : "; increase dt or dx"));
-    return r;
+    return;
   }
   if (r.tau < 0.51)
     add(Severity::warning,
@@ -144,6 +145,21 @@ CaseReport assess(const io::Case& c) {
     add(Severity::warning,
         "memory " + num(d.memory_bytes / 1e9) + " GB is over half of this machine's RAM");
   r.derived = d;
+}
+
+}  // namespace
+
+CaseReport assess(const io::Case& c) {
+  CaseReport r;
+  if (c.fluid_enabled) {
+    assess_fluid(c, r);
+  } else {  // pure DEM: the DEM step is the time step; the grid only sets the box
+    const auto& p = *c.particles;
+    Derived d{Units(c.domain.dx, p.dt, p.material.density), 0, 0, 0, 0, "", 0, 0, 0, 0, 0, 0};
+    d.steps = c.run.steps > 0 ? c.run.steps : std::int64_t(std::ceil(c.run.end_time / p.dt - 1e-9));
+    r.derived = d;
+  }
+  if (c.particles && r.derived) assess_particles(c, r);
   return r;
 }
 
@@ -156,14 +172,19 @@ void print_report(std::ostream& os, const io::Case& c, const CaseReport& r) {
   row("grid", std::to_string(n[0]) + " x " + std::to_string(n[1]) + " x " + std::to_string(n[2]) +
                   " = " + num(double(n[0]) * n[1] * n[2], 6) + " cells");
   row("dx", num(c.domain.dx) + " m");
-  row("collision", lbm::to_string(c.lbm.collision.model) +
-                       (c.lbm.collision.model == lbm::CollisionModel::bgk
-                            ? ""
-                            : ", magic " + num(c.lbm.collision.magic)) +
-                       (c.lbm.precision == lbm::Precision::float64 ? ", double" : ", single"));
-  row("tau", num(r.tau, 6));
-  row("nu", num(c.fluid.kinematic_viscosity) + " m^2/s");
-  if (r.derived) {
+  if (c.fluid_enabled)
+    row("collision", lbm::to_string(c.lbm.collision.model) +
+                         (c.lbm.collision.model == lbm::CollisionModel::bgk
+                              ? ""
+                              : ", magic " + num(c.lbm.collision.magic)) +
+                         (c.lbm.precision == lbm::Precision::float64 ? ", double" : ", single"));
+  if (c.fluid_enabled) {
+    row("tau", num(r.tau, 6));
+    row("nu", num(c.fluid.kinematic_viscosity) + " m^2/s");
+  } else {
+    row("fluid", "off (DEM only)");
+  }
+  if (r.derived && c.fluid_enabled) {
     const Derived& d = *r.derived;
     row("nu (lattice)", num(d.nu_lattice));
     row("dt", num(d.units.dt()) + " s");
@@ -176,6 +197,16 @@ void print_report(std::ostream& os, const io::Case& c, const CaseReport& r) {
       row("density variation", num(100 * d.density_variation) + " % (estimated)");
     row("steps", std::to_string(d.steps) + " (" + num(d.steps * d.units.dt()) + " s simulated)");
     row("memory", num(d.memory_bytes / 1e6) + " MB");
+  }
+  if (r.dem) {
+    const DemDerived& d = *r.dem;
+    row("particles", std::to_string(d.particles) + " of radius " + num(c.particles->radius) + " m");
+    row("dem dt", num(c.particles->dt) + " s = " + num(d.dt_over_rayleigh) + " Rayleigh time (" +
+                      num(d.rayleigh_time) + " s)");
+    if (d.hertz_time > 0)
+      row("Hertz time", num(d.hertz_time) + " s at " + num(d.impact_speed) +
+                            " m/s (dt = " + num(d.dt_over_hertz) + " of it)");
+    if (d.substeps > 0) row("DEM substeps", num(d.substeps) + " per fluid step");
   }
   for (const auto& f : r.findings) {
     const char* tag = f.severity == Severity::error

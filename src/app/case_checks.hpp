@@ -33,8 +33,18 @@ struct Derived {
   double memory_bytes;
 };
 
+// DEM time scales (formulas.md): Rayleigh dt_R = pi r sqrt(rho/G) / (0.1631 nu + 0.8766) and
+// Hertz dt_H = 2.87 (m*^2 / (R* Y*^2 v_max))^0.2.
+struct DemDerived {
+  double rayleigh_time = 0, hertz_time = 0, impact_speed = 0;
+  double dt_over_rayleigh = 0, dt_over_hertz = 0;
+  double substeps = 0;  // fluid step / DEM step, when a fluid runs
+  std::size_t particles = 0;
+};
+
 struct CaseReport {
   std::optional<Derived> derived;  // absent when the time step cannot be formed (tau <= 1/2)
+  std::optional<DemDerived> dem;
   double tau = 0;
   std::vector<Finding> findings;
   bool has_error() const;
@@ -42,6 +52,8 @@ struct CaseReport {
 };
 
 CaseReport assess(const io::Case& c);
+// The particle part of assess(): time-step limits, overlaps, particles in or through walls.
+void assess_particles(const io::Case& c, CaseReport& r);
 void print_report(std::ostream& os, const io::Case& c, const CaseReport& r);
 
 }  // namespace cloglb::app

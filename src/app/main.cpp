@@ -10,6 +10,7 @@
 
 #include "app/bench.hpp"
 #include "app/case_checks.hpp"
+#include "app/dem_run.hpp"
 #include "app/progress.hpp"
 #include "app/simulation.hpp"
 #include "core/error.hpp"
@@ -95,6 +96,22 @@ int run_command(const std::vector<std::string>& args) {
   io::prepare_output_directory(c.output.directory);
   std::fprintf(stderr, "running on %d thread(s), output in %s\n", omp_get_max_threads(),
                c.output.directory.c_str());
+  if (!c.fluid_enabled) {
+    if (!a.restart.empty()) throw UsageError("--restart: pure-DEM runs have no checkpoints yet");
+    DemRun run(c, *r.derived);
+    const RunSummary s = run.run();
+    std::fprintf(
+        stderr,
+        "done: %lld DEM steps in %s; data in %s (run.h5, trajectories.csv, particles.pvd)\n",
+        (long long)s.steps, Progress::format_duration(s.wall_seconds).c_str(),
+        c.output.directory.c_str());
+    return 0;
+  }
+  if (c.particles)
+    throw CaseError(
+        c.file +
+        ": [particles] together with [fluid] needs the resolved fluid-particle coupling, "
+        "which this version does not have yet; remove [fluid] and [lbm] for a DEM-only run");
   Simulation sim(c, *r.derived);
   if (!a.restart.empty()) {
     sim.restore(a.restart);

@@ -9,11 +9,14 @@ namespace cloglb::app {
 
 class Progress {
  public:
-  Progress(std::int64_t total_steps, double dt_s, double cells_per_step, double every_s)
+  // work_per_step: cells (rate in MLUPS) or particles (rate in million particle-steps/s)
+  Progress(std::int64_t total_steps, double dt_s, double work_per_step, double every_s,
+           const char* rate_unit = "MLUPS")
       : total_(total_steps),
         dt_(dt_s),
-        cells_(cells_per_step),
+        cells_(work_per_step),
         every_(every_s),
+        unit_(rate_unit),
         start_(Clock::now()),
         last_(start_) {}
 
@@ -25,9 +28,9 @@ class Progress {
     const double wall = seconds(start_, now);
     const double mlups = wall > 0 ? cells_ * double(step) / wall / 1e6 : 0.0;
     const double eta = step > 0 ? wall * double(total_ - step) / double(step) : 0.0;
-    std::fprintf(stderr, "step %lld/%lld (%3.0f%%)  t = %.4g s  %.1f MLUPS  ETA %s\n",
-                 (long long)step, (long long)total_, 100.0 * double(step) / double(total_),
-                 double(step) * dt_, mlups, format_duration(eta).c_str());
+    std::fprintf(stderr, "step %lld/%lld (%3.0f%%)  t = %.4g s  %.2f %s  ETA %s\n", (long long)step,
+                 (long long)total_, 100.0 * double(step) / double(total_), double(step) * dt_,
+                 mlups, unit_, format_duration(eta).c_str());
   }
 
   double wall_seconds() const { return seconds(start_, Clock::now()); }
@@ -50,6 +53,7 @@ class Progress {
   }
   std::int64_t total_;
   double dt_, cells_, every_;
+  const char* unit_;
   Clock::time_point start_, last_;
 };
 

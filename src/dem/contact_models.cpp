@@ -17,7 +17,8 @@ const double kDampingFactor = 2.0 * std::sqrt(5.0 / 6.0);
 PairConstants pair_constants(const Material& a, const Material& b) {
   PairConstants c;
   c.Y = 1.0 / ((1 - a.poisson * a.poisson) / a.young + (1 - b.poisson * b.poisson) / b.young);
-  c.G = 1.0 / (2 * (2 - a.poisson) * (1 + a.poisson) / a.young + 2 * (2 - b.poisson) * (1 + b.poisson) / b.young);
+  c.G = 1.0 / (2 * (2 - a.poisson) * (1 + a.poisson) / a.young +
+               2 * (2 - b.poisson) * (1 + b.poisson) / b.young);
   const double e = std::min(a.restitution, b.restitution);
   const double le = std::log(e);
   c.beta = le / std::sqrt(le * le + M_PI * M_PI);
@@ -26,7 +27,8 @@ PairConstants pair_constants(const Material& a, const Material& b) {
   return c;
 }
 
-NormalContact hertz_normal(double overlap, double approach_speed, double R, double m, const PairConstants& c) {
+NormalContact hertz_normal(double overlap, double approach_speed, double R, double m,
+                           const PairConstants& c) {
   const double root = std::sqrt(R * overlap);
   const double S_n = 2 * c.Y * root;
   const double k_n = 4.0 / 3.0 * c.Y * root;
@@ -35,9 +37,9 @@ NormalContact hertz_normal(double overlap, double approach_speed, double R, doub
   return {elastic + gamma_n * approach_speed, elastic, S_n};
 }
 
-Eigen::Vector3d mindlin_tangential(Eigen::Vector3d& xi, const Eigen::Vector3d& n, const Eigen::Vector3d& v_t,
-                                   double overlap, double normal_force, double R, double m, double dt,
-                                   const PairConstants& c) {
+Eigen::Vector3d mindlin_tangential(Eigen::Vector3d& xi, const Eigen::Vector3d& n,
+                                   const Eigen::Vector3d& v_t, double overlap, double normal_force,
+                                   double R, double m, double dt, const PairConstants& c) {
   // keep the history in the current tangent plane, preserving its length (contact rotation)
   const double len = xi.norm();
   xi -= xi.dot(n) * n;
@@ -56,14 +58,16 @@ Eigen::Vector3d mindlin_tangential(Eigen::Vector3d& xi, const Eigen::Vector3d& n
   return F;
 }
 
-Eigen::Vector3d rolling_cdt(const Eigen::Vector3d& omega_rel, double mu_r, double elastic_force, double R) {
+Eigen::Vector3d rolling_cdt(const Eigen::Vector3d& omega_rel, double mu_r, double elastic_force,
+                            double R) {
   const double w = omega_rel.norm();
   if (w < 1e-300) return Eigen::Vector3d::Zero();
   return -mu_r * std::max(elastic_force, 0.0) * R * omega_rel / w;
 }
 
 Eigen::Vector3d rolling_epsd(Eigen::Vector3d& spring, const Eigen::Vector3d& omega_rel, double k_n,
-                             double normal_force, double R, double I_r, double dt, const EpsdParams& p) {
+                             double normal_force, double R, double I_r, double dt,
+                             const EpsdParams& p) {
   const double k_r = 2.25 * k_n * p.rolling_friction * p.rolling_friction * R * R;
   spring += -k_r * omega_rel * dt;
   const double limit = p.rolling_friction * R * std::max(normal_force, 0.0);

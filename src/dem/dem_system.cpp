@@ -29,12 +29,13 @@ DemSystem::DemSystem(const DemConfig& config, const geometry::Geometry* walls)
       pp_(pair_constants(config.particle, config.particle)),
       pw_(pair_constants(config.particle, config.wall)) {}
 
-void DemSystem::apply_contact(int i, int j, const Vec3& n, double overlap, double R, double m, ContactHistory& h,
-                              double rolling_inertia, const PairConstants& pc) {
+void DemSystem::apply_contact(int i, int j, const Vec3& n, double overlap, double R, double m,
+                              ContactHistory& h, double rolling_inertia, const PairConstants& pc) {
   auto& p = particles_;
   // lever arms to the contact point at mid-overlap: they add up to the centre distance, so the
   // contact torques conserve angular momentum exactly (on a wall the point lies on its surface)
-  const double ri = p.radius[i] - (j >= 0 ? 0.5 : 1.0) * overlap, rj = j >= 0 ? p.radius[j] - 0.5 * overlap : 0.0;
+  const double ri = p.radius[i] - (j >= 0 ? 0.5 : 1.0) * overlap,
+               rj = j >= 0 ? p.radius[j] - 0.5 * overlap : 0.0;
   const Vec3 wi = p.w(i), wj = j >= 0 ? p.w(j) : Vec3::Zero();
   // velocity of i's surface relative to j's at the contact point
   const Vec3 vc = p.v(i) - (j >= 0 ? p.v(j) : Vec3::Zero()) + ri * wi.cross(n) + rj * wj.cross(n);
@@ -51,10 +52,11 @@ void DemSystem::apply_contact(int i, int j, const Vec3& n, double overlap, doubl
   if (config_.rolling != RollingModel::none) {
     Vec3 w_rel = wi - wj;
     w_rel -= w_rel.dot(n) * n;  // projection onto the shear plane
-    const Vec3 M = config_.rolling == RollingModel::cdt
-                       ? rolling_cdt(w_rel, pc.rolling_friction, N.elastic, R)
-                       : rolling_epsd(h.rolling, w_rel, N.elastic / overlap, N.force, R, rolling_inertia, config_.dt,
-                                      {pc.rolling_friction, config_.epsd_damping});
+    const Vec3 M =
+        config_.rolling == RollingModel::cdt
+            ? rolling_cdt(w_rel, pc.rolling_friction, N.elastic, R)
+            : rolling_epsd(h.rolling, w_rel, N.elastic / overlap, N.force, R, rolling_inertia,
+                           config_.dt, {pc.rolling_friction, config_.epsd_damping});
     Ti += M;
     Tj -= M;
   }
@@ -86,7 +88,8 @@ void DemSystem::pair_force(int i, int j) {
   h.stamp = steps_;
   const double ri = p.radius[i], rj = p.radius[j], mi = p.mass[i], mj = p.mass[j];
   const double Ii = mi * ri * ri, Ij = mj * rj * rj;
-  apply_contact(i, j, n, -gap, ri * rj / (ri + rj), mi * mj / (mi + mj), h, 1.4 * Ii * Ij / (Ii + Ij), pp_);
+  apply_contact(i, j, n, -gap, ri * rj / (ri + rj), mi * mj / (mi + mj), h,
+                1.4 * Ii * Ij / (Ii + Ij), pp_);
 }
 
 void DemSystem::wall_force(int i, std::size_t solid, const geometry::SurfacePoint& s) {
@@ -152,9 +155,11 @@ void DemSystem::step() {
     for (int d = 0; d < 3; ++d) p.position[d][i] = x[d];
     // orientation: dq/dt = 1/2 (0, omega) q
     const double w[3] = {p.omega[0][i], p.omega[1][i], p.omega[2][i]};
-    double q[4] = {p.orientation[0][i], p.orientation[1][i], p.orientation[2][i], p.orientation[3][i]};
-    const double dq[4] = {-w[0] * q[1] - w[1] * q[2] - w[2] * q[3], w[0] * q[0] + w[1] * q[3] - w[2] * q[2],
-                          -w[0] * q[3] + w[1] * q[0] + w[2] * q[1], w[0] * q[2] - w[1] * q[1] + w[2] * q[0]};
+    double q[4] = {p.orientation[0][i], p.orientation[1][i], p.orientation[2][i],
+                   p.orientation[3][i]};
+    const double dq[4] = {
+        -w[0] * q[1] - w[1] * q[2] - w[2] * q[3], w[0] * q[0] + w[1] * q[3] - w[2] * q[2],
+        -w[0] * q[3] + w[1] * q[0] + w[2] * q[1], w[0] * q[2] - w[1] * q[1] + w[2] * q[0]};
     double norm = 0;
     for (int k = 0; k < 4; ++k) {
       q[k] += 0.5 * dt * dq[k];
@@ -184,7 +189,8 @@ void DemSystem::set_external_force(std::size_t i, const Vec3& f) {
 double DemSystem::kinetic_energy() const {
   const auto& p = particles_;
   double e = 0;
-  for (std::size_t i = 0; i < p.size(); ++i) e += 0.5 * p.mass[i] * p.v(i).squaredNorm() + 0.5 * p.inertia[i] * p.w(i).squaredNorm();
+  for (std::size_t i = 0; i < p.size(); ++i)
+    e += 0.5 * p.mass[i] * p.v(i).squaredNorm() + 0.5 * p.inertia[i] * p.w(i).squaredNorm();
   return e;
 }
 
@@ -217,7 +223,8 @@ double DemSystem::dlvo_energy() const {
     for (std::size_t i = 0; i < p.size(); ++i)
       for (const auto& s : walls_->solids()) {
         const double gap = geometry::query(s, p.x(i)).distance - p.radius[i];
-        if (gap < config_.dlvo_range) e += dlvo_sphere_wall(gap, p.radius[i], config_.dlvo_pw).energy;
+        if (gap < config_.dlvo_range)
+          e += dlvo_sphere_wall(gap, p.radius[i], config_.dlvo_pw).energy;
       }
   return e;
 }

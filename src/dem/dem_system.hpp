@@ -28,9 +28,9 @@ struct DemConfig {
   DlvoParams dlvo_pp, dlvo_pw;  // Z differs between particle-particle and particle-wall
   double dlvo_range = 0;        // gap beyond which DLVO is not evaluated (m)
   Eigen::Vector3d gravity = Eigen::Vector3d::Zero();
-  double viscous_damping = 0;   // F = -c m v (1/s), a plain drag for tests and relaxation
-  double dt = 1e-8;             // s
-  double skin = 0;              // Verlet skin (m); 0: 0.1 of the smallest radius
+  double viscous_damping = 0;  // F = -c m v (1/s), a plain drag for tests and relaxation
+  double dt = 1e-8;            // s
+  double skin = 0;             // Verlet skin (m); 0: 0.1 of the smallest radius
   Box box;
 };
 
@@ -58,8 +58,8 @@ class DemSystem {
   // A force held on particle i at every step until changed (hydrodynamics, loads in tests).
   void set_external_force(std::size_t i, const Eigen::Vector3d& f);
 
-  double kinetic_energy() const;    // translational + rotational
-  double elastic_energy() const;    // stored in Hertz contacts: (8/15) Y* sqrt(R*) delta^(5/2)
+  double kinetic_energy() const;  // translational + rotational
+  double elastic_energy() const;  // stored in Hertz contacts: (8/15) Y* sqrt(R*) delta^(5/2)
   double dlvo_energy() const;
   std::size_t contacts() const { return history_.size(); }
 

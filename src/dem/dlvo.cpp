@@ -67,11 +67,15 @@ double inverse_debye_length(double c, double T, double eps_r) {
 
 double interaction_constant(double psi1, double psi2, double T, double eps_r) {
   const double kT = kBoltzmann * T, thermal = kT / kElementaryCharge;
-  return 64 * M_PI * kVacuumPermittivity * eps_r * thermal * thermal * std::tanh(psi1 / (4 * thermal)) *
-         std::tanh(psi2 / (4 * thermal));
+  return 64 * M_PI * kVacuumPermittivity * eps_r * thermal * thermal *
+         std::tanh(psi1 / (4 * thermal)) * std::tanh(psi2 / (4 * thermal));
 }
 
-Interaction dlvo_sphere_sphere(double gap, double r1, double r2, const DlvoParams& p) { return dlvo(gap, r1, r2, p); }
-Interaction dlvo_sphere_wall(double gap, double r, const DlvoParams& p) { return dlvo(gap, r, -1.0, p); }
+Interaction dlvo_sphere_sphere(double gap, double r1, double r2, const DlvoParams& p) {
+  return dlvo(gap, r1, r2, p);
+}
+Interaction dlvo_sphere_wall(double gap, double r, const DlvoParams& p) {
+  return dlvo(gap, r, -1.0, p);
+}
 
 }  // namespace cloglb::dem

@@ -8,10 +8,10 @@
 namespace cloglb::dem {
 
 // Physical constants (CODATA 2018, exact SI values where defined).
-inline constexpr double kElementaryCharge = 1.602176634e-19;  // C
-inline constexpr double kBoltzmann = 1.380649e-23;            // J/K
+inline constexpr double kElementaryCharge = 1.602176634e-19;     // C
+inline constexpr double kBoltzmann = 1.380649e-23;               // J/K
 inline constexpr double kVacuumPermittivity = 8.8541878128e-12;  // F/m
-inline constexpr double kAvogadro = 6.02214076e23;            // 1/mol
+inline constexpr double kAvogadro = 6.02214076e23;               // 1/mol
 
 enum class VanDerWaals {
   hamaker,    // exact Hamaker sphere-sphere / sphere-plate forms (eqs 7-8), as in the study
@@ -24,12 +24,12 @@ enum class DoubleLayer {
 };
 
 struct DlvoParams {
-  double hamaker = 1.4e-20;     // A (J), Table 1
-  double kappa = 0;             // inverse Debye length (1/m)
-  double Z = 0;                 // interaction constant (J/m), eq 9, for this pair of surfaces
-  double psi1 = 0, psi2 = 0;    // surface potentials (V), for the constant-potential form
-  double eps_r = 78.5;          // relative permittivity of water
-  double cutoff_gap = 0.4e-9;   // D_int (m): the force is constant below it (Table 1)
+  double hamaker = 1.4e-20;    // A (J), Table 1
+  double kappa = 0;            // inverse Debye length (1/m)
+  double Z = 0;                // interaction constant (J/m), eq 9, for this pair of surfaces
+  double psi1 = 0, psi2 = 0;   // surface potentials (V), for the constant-potential form
+  double eps_r = 78.5;         // relative permittivity of water
+  double cutoff_gap = 0.4e-9;  // D_int (m): the force is constant below it (Table 1)
   double retardation_length = 100e-9;  // lambda (m), Gregory (1981)
   VanDerWaals vdw = VanDerWaals::hamaker;
   DoubleLayer edl = DoubleLayer::linear_superposition;

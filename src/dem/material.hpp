@@ -4,7 +4,7 @@
 namespace cloglb::dem {
 
 struct Material {
-  double young = 3.6e6;      // E (Pa), reduced by 1000x in the study to allow its time step
+  double young = 3.6e6;  // E (Pa), reduced by 1000x in the study to allow its time step
   double poisson = 0.45;
   double restitution = 0.95;
   double friction = 0.5;          // Coulomb mu_f

@@ -23,7 +23,8 @@ void Box::wrap(Eigen::Vector3d& x) const {
     }
 }
 
-std::vector<std::pair<int, int>> NeighbourList::pairs_within(const Particles& p, const Box& box, double gap_cutoff) {
+std::vector<std::pair<int, int>> NeighbourList::pairs_within(const Particles& p, const Box& box,
+                                                             double gap_cutoff) {
   std::vector<std::pair<int, int>> out;
   const int n = int(p.size());
   if (n < 2) return out;
@@ -61,8 +62,10 @@ std::vector<std::pair<int, int>> NeighbourList::pairs_within(const Particles& p,
           for (int a = 0; a < 3; ++a) {
             if (cells[a] == 1 && d[a] != 0) skip = true;  // one cell spans the axis: visit it once
             if (c[a] < 0 || c[a] >= cells[a]) {
-              if (box.periodic[a]) c[a] = (c[a] + cells[a]) % cells[a];
-              else skip = true;
+              if (box.periodic[a])
+                c[a] = (c[a] + cells[a]) % cells[a];
+              else
+                skip = true;
             }
           }
           if (skip) continue;
@@ -82,7 +85,8 @@ void NeighbourList::update(const Particles& p, const Box& box) {
   if (!rebuild) {
     const double limit = 0.25 * skin_ * skin_;
     for (std::size_t i = 0; i < p.size() && !rebuild; ++i) {
-      const Eigen::Vector3d moved = box.separation({reference_[0][i], reference_[1][i], reference_[2][i]}, p.x(i));
+      const Eigen::Vector3d moved =
+          box.separation({reference_[0][i], reference_[1][i], reference_[2][i]}, p.x(i));
       rebuild = moved.squaredNorm() > limit;
     }
   }

@@ -31,8 +31,10 @@ class NeighbourList {
   const std::vector<std::pair<int, int>>& pairs() const { return pairs_; }
   int builds() const { return builds_; }
 
-  // All pairs with surface gap < cutoff, found with linked cells (what the Verlet list is built from).
-  static std::vector<std::pair<int, int>> pairs_within(const Particles& p, const Box& box, double gap_cutoff);
+  // All pairs with surface gap < cutoff, found with linked cells (what the Verlet list is built
+  // from).
+  static std::vector<std::pair<int, int>> pairs_within(const Particles& p, const Box& box,
+                                                       double gap_cutoff);
 
  private:
   double range_, skin_;

@@ -4,7 +4,8 @@
 
 namespace cloglb::dem {
 
-std::size_t Particles::add(const Eigen::Vector3d& x, const Eigen::Vector3d& v, double r, double density, int t) {
+std::size_t Particles::add(const Eigen::Vector3d& x, const Eigen::Vector3d& v, double r,
+                           double density, int t) {
   for (int d = 0; d < 3; ++d) {
     position[d].push_back(x[d]);
     velocity[d].push_back(v[d]);

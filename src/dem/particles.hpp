@@ -17,13 +17,22 @@ struct Particles {
 
   std::size_t size() const { return radius.size(); }
   // Appends a solid sphere; returns its index. Ids are unique and never reused.
-  std::size_t add(const Eigen::Vector3d& x, const Eigen::Vector3d& v, double radius_m, double density, int type = 0);
+  std::size_t add(const Eigen::Vector3d& x, const Eigen::Vector3d& v, double radius_m,
+                  double density, int type = 0);
 
-  Eigen::Vector3d x(std::size_t i) const { return {position[0][i], position[1][i], position[2][i]}; }
-  Eigen::Vector3d v(std::size_t i) const { return {velocity[0][i], velocity[1][i], velocity[2][i]}; }
+  Eigen::Vector3d x(std::size_t i) const {
+    return {position[0][i], position[1][i], position[2][i]};
+  }
+  Eigen::Vector3d v(std::size_t i) const {
+    return {velocity[0][i], velocity[1][i], velocity[2][i]};
+  }
   Eigen::Vector3d w(std::size_t i) const { return {omega[0][i], omega[1][i], omega[2][i]}; }
-  void set_v(std::size_t i, const Eigen::Vector3d& u) { for (int d = 0; d < 3; ++d) velocity[d][i] = u[d]; }
-  void set_w(std::size_t i, const Eigen::Vector3d& u) { for (int d = 0; d < 3; ++d) omega[d][i] = u[d]; }
+  void set_v(std::size_t i, const Eigen::Vector3d& u) {
+    for (int d = 0; d < 3; ++d) velocity[d][i] = u[d];
+  }
+  void set_w(std::size_t i, const Eigen::Vector3d& u) {
+    for (int d = 0; d < 3; ++d) omega[d][i] = u[d];
+  }
 
  private:
   std::int64_t next_id_ = 0;

@@ -10,8 +10,8 @@
 
 namespace cloglb::dem {
 
-Eigen::Vector3d rolling_cdt(const Eigen::Vector3d& omega_rel, double rolling_friction, double elastic_force,
-                            double R_eff);
+Eigen::Vector3d rolling_cdt(const Eigen::Vector3d& omega_rel, double rolling_friction,
+                            double elastic_force, double R_eff);
 
 struct EpsdParams {
   double rolling_friction;
@@ -21,6 +21,7 @@ struct EpsdParams {
 // `spring` is the history torque M_r,k; k_n the normal stiffness coefficient k_n = F_el / delta;
 // I_r the rolling inertia 1.4 (m_i r_i^2 m_j r_j^2)/(m_i r_i^2 + m_j r_j^2) (1.4 m r^2 for a wall).
 Eigen::Vector3d rolling_epsd(Eigen::Vector3d& spring, const Eigen::Vector3d& omega_rel, double k_n,
-                             double normal_force, double R_eff, double I_r, double dt, const EpsdParams& p);
+                             double normal_force, double R_eff, double I_r, double dt,
+                             const EpsdParams& p);
 
 }  // namespace cloglb::dem

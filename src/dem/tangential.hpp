@@ -12,7 +12,8 @@ namespace cloglb::dem {
 // Updates the tangential displacement `xi` (kept in the tangent plane of `normal`) by the relative
 // tangential velocity over dt and returns the tangential force on the first body.
 Eigen::Vector3d mindlin_tangential(Eigen::Vector3d& xi, const Eigen::Vector3d& normal,
-                                   const Eigen::Vector3d& v_tangential, double overlap, double normal_force,
-                                   double R_eff, double m_eff, double dt, const PairConstants& c);
+                                   const Eigen::Vector3d& v_tangential, double overlap,
+                                   double normal_force, double R_eff, double m_eff, double dt,
+                                   const PairConstants& c);
 
 }  // namespace cloglb::dem

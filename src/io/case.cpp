@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -208,10 +209,20 @@ Case parse_case(const std::string& text, const std::string& file_label,
   r.require_section("case", "name and description");
   c.name = r.text("case.name");
   c.description = r.text("case.description", "");
-  read_fluid(r, c);
+  c.fluid_enabled = r.has("fluid") || !r.has("particles");
+  if (c.fluid_enabled) read_fluid(r, c);
   read_domain(r, c);
-  read_open_boundaries(r, c);
-  read_lbm(r, c);
+  if (c.fluid_enabled) {
+    read_open_boundaries(r, c);
+    read_lbm(r, c);
+  } else {
+    for (const char* s : {"lbm", "inlet", "outlet", "initial"})
+      if (r.has(s))
+        r.fail(s, "a fluid section in a case without [fluid]",
+               "add [fluid] or remove [" + std::string(s) + "]");
+  }
+  if (r.has("particles"))
+    c.particles = read_particles(r, std::filesystem::path(file_label).parent_path().string());
   c.initial.velocity =
       r.quantity3("initial.velocity", dim::velocity, Range::any(), std::array<double, 3>{0, 0, 0});
   read_run(r, c);

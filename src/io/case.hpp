@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "geometry/devices.hpp"
+#include "io/case_particles.hpp"
 #include "lbm/fluid.hpp"
 
 namespace cloglb::io {
@@ -25,6 +26,11 @@ struct Case {
     std::array<double, 3> body_force_density{0, 0, 0};  // N/m^3
     double reference_velocity = 0;  // m/s; 0: estimated from the boundary conditions
   } fluid;
+
+  // Particles and their DEM physics; absent for a fluid-only case.
+  std::optional<ParticleSpec> particles;
+  // False for a pure-DEM case (no [fluid] section): the grid then only sets the box.
+  bool fluid_enabled = true;
 
   // A pillar device (geometry/devices.hpp); when present it sets the grid and the boundaries.
   std::optional<geometry::DeviceParams> device;

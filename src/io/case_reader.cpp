@@ -288,6 +288,13 @@ std::string CaseReader::choice(const std::string& path, const std::vector<std::s
   fail(path, "\"" + v + "\" is not an option", "one of " + list);
 }
 
+int CaseReader::array_size(const std::string& path) {
+  const toml::node* n = lookup(path);
+  if (!n) return 0;
+  if (!n->is_array()) fail(path, "expected an array, got " + type_name(*n), "an array");
+  return int(n->as_array()->size());
+}
+
 std::vector<std::string> CaseReader::choice_list(const std::string& path,
                                                  const std::vector<std::string>& choices,
                                                  std::optional<std::vector<std::string>> fallback) {

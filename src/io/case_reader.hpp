@@ -51,6 +51,9 @@ class CaseReader {
   std::string choice(const std::string& path, const std::vector<std::string>& choices,
                      std::optional<std::string> fallback = std::nullopt);
 
+  // Number of entries of an array (0 when absent); entries are read as "path[i]".
+  int array_size(const std::string& path);
+
   // A list of distinct entries from `choices`.
   std::vector<std::string> choice_list(
       const std::string& path, const std::vector<std::string>& choices,

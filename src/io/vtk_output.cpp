@@ -124,18 +124,33 @@ void write_boxes_vtp(const std::string& path, const std::vector<geometry::Box>& 
   write_then_rename(w.GetPointer(), path);
 }
 
-void write_particles_vtp(const std::string& path, double time_s) {
+void write_particles_vtp(const std::string& path, double time_s, const dem::Particles* particles) {
   vtkNew<vtkPolyData> poly;
   vtkNew<vtkPoints> points;
-  poly->SetPoints(points);
+  points->SetDataTypeToDouble();
   vtkNew<vtkCellArray> verts;
-  poly->SetVerts(verts);
-  for (const char* name : {"radius_m", "velocity_m_s"}) {
-    vtkNew<vtkDoubleArray> a;
-    a->SetName(name);
-    a->SetNumberOfComponents(std::string(name) == "radius_m" ? 1 : 3);
-    poly->GetPointData()->AddArray(a);
+  vtkNew<vtkDoubleArray> radius, velocity, omega, id;
+  radius->SetName("radius_m");
+  velocity->SetName("velocity_m_s");
+  velocity->SetNumberOfComponents(3);
+  omega->SetName("angular_velocity_rad_s");
+  omega->SetNumberOfComponents(3);
+  id->SetName("id");
+  const std::size_t n = particles ? particles->size() : 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto& p = *particles;
+    const vtkIdType k =
+        points->InsertNextPoint(p.position[0][i], p.position[1][i], p.position[2][i]);
+    verts->InsertNextCell(1, &k);
+    radius->InsertNextValue(p.radius[i]);
+    velocity->InsertNextTuple3(p.velocity[0][i], p.velocity[1][i], p.velocity[2][i]);
+    omega->InsertNextTuple3(p.omega[0][i], p.omega[1][i], p.omega[2][i]);
+    id->InsertNextValue(double(p.id[i]));
   }
+  poly->SetPoints(points);
+  poly->SetVerts(verts);
+  for (auto* a : {radius.GetPointer(), velocity.GetPointer(), omega.GetPointer(), id.GetPointer()})
+    poly->GetPointData()->AddArray(a);
   add_time(poly, time_s);
   vtkNew<vtkXMLPolyDataWriter> w;
   w->SetInputData(poly);

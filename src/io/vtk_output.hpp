@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/units.hpp"
+#include "dem/particles.hpp"
 #include "geometry/primitives.hpp"
 #include "lbm/fluid.hpp"
 
@@ -26,8 +27,10 @@ void write_fluid_vti(const std::string& path, const lbm::Fluid& fluid, const Uni
 // Closed surfaces of boxes (the pillars), one polydata.
 void write_boxes_vtp(const std::string& path, const std::vector<geometry::Box>& boxes);
 
-// Particles as vertices with their radius and velocity (empty until particles exist).
-void write_particles_vtp(const std::string& path, double time_s);
+// Particles as vertices with id, radius, velocity and angular velocity (empty polydata when
+// `particles` is null, so a fluid-only run still has the series).
+void write_particles_vtp(const std::string& path, double time_s,
+                         const dem::Particles* particles = nullptr);
 
 // A ParaView collection: each add() rewrites `<dir>/<name>.pvd` atomically.
 class PvdSeries {

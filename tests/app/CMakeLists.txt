@@ -48,3 +48,13 @@ add_test(NAME app.checkpoint_for_restart
 set_tests_properties(app.checkpoint_for_restart PROPERTIES FIXTURES_SETUP cli_checkpoint LABELS unit)
 cloglb_expect(restart_continues 0 "restarted from .*checkpoint.h5 at step 20.*done: 30 steps" run ${GOOD} --out ${CMAKE_CURRENT_BINARY_DIR}/out-resumed --restart ${CMAKE_CURRENT_BINARY_DIR}/out-cp/checkpoint.h5)
 set_tests_properties(app.restart_continues PROPERTIES FIXTURES_REQUIRED cli_checkpoint)
+# particles: the initial configuration and the DEM inputs
+cloglb_expect(dem_runs 0 "done: 40000 DEM steps" run ${PROJECT_SOURCE_DIR}/cases/dem-collisions.toml --out ${CMAKE_CURRENT_BINARY_DIR}/out-dem)
+cloglb_expect(dem_overlap 4 "particles 0 and 1 overlap by 2e-06 m at the start" check ${BAD}/dem_overlap.toml)
+cloglb_expect(dem_inside_pillar 4 "particle 0 at \\(3e-05, 0.00021, 1e-05\\) m is inside a wall or pillar" check ${BAD}/dem_inside_pillar.toml)
+cloglb_expect(dem_negative_radius 3 "key 'particles.radius': value -2.5e-06 \\(SI\\) is out of range. Valid: > 0" check ${BAD}/dem_negative_radius.toml)
+cloglb_expect(dem_dt_too_large 4 "dem.dt = 1e-07 s is 0.4262 of the Rayleigh time .*valid: at most 0.3 of it" check ${BAD}/dem_dt_too_large.toml)
+cloglb_expect(dem_dt_allowed 0 "above 0.3, allowed by dem.allow_large_dt" check ${BAD}/dem_dt_too_large.toml --set dem.allow_large_dt=true)
+cloglb_expect(dem_zeta_in_volts 3 "key 'particles.zeta_potential': value -37 \\(SI\\) is out of range. Valid: \\[-0.2, 0.2\\]" check ${BAD}/dem_zeta_in_volts.toml)
+cloglb_expect(dem_velocity_count 3 "key 'particles.velocities': 3 velocities for 4 positions" check ${BAD}/dem_velocity_count.toml)
+cloglb_expect(particles_with_fluid 3 "needs the resolved fluid-particle coupling" run ${PROJECT_SOURCE_DIR}/cases/connected-demo.toml --out ${CMAKE_CURRENT_BINARY_DIR}/out-pf --set "particles.positions=[[\"10 um\", \"240 um\", \"10 um\"]]")

@@ -1,5 +1,6 @@
 // Contact laws against analytic solutions.
-// Hertz (Johnson, Contact Mechanics, 1985, sec. 11.4): delta_max = (15 m* v^2 / (16 Y* sqrt(R*)))^(2/5),
+// Hertz (Johnson, Contact Mechanics, 1985, sec. 11.4): delta_max = (15 m* v^2 / (16 Y*
+// sqrt(R*)))^(2/5),
 //   t_c = 2 (delta_max / v) int_0^1 dx / sqrt(1 - x^(5/2)) = 2.9432 delta_max / v; tolerance 1%.
 // Restitution 0.95 +- 0.005 over impact speeds 1e-3 .. 1e-1 m/s (Table 1, damping of formulas.md).
 // Sliding to rolling (e.g. Brilliantov & Poeschel, Kinetic Theory of Granular Gases, 2004):
@@ -40,7 +41,8 @@ Impact impact(double v, bool wall, double restitution) {
   bool touched = false;
   for (int n = 0; n < 200000; ++n) {
     s.step();
-    const double overlap = wall ? kRadius - p.position[1][0] : 2 * kRadius - (p.x(1) - p.x(0)).norm();
+    const double overlap =
+        wall ? kRadius - p.position[1][0] : 2 * kRadius - (p.x(1) - p.x(0)).norm();
     if (overlap > 0) {
       touched = true;
       ++in_contact;
@@ -85,12 +87,14 @@ TEST(Hertz, RestitutionIsTable1OverTwoDecades) {
   for (bool wall : {false, true})
     for (double v : {1e-3, 1e-2, 1e-1}) {
       const Impact r = impact(v, wall, 0.95);
-      EXPECT_NEAR(std::abs(r.rebound_speed) / v, 0.95, 0.005) << (wall ? "wall" : "pair") << " v = " << v;
+      EXPECT_NEAR(std::abs(r.rebound_speed) / v, 0.95, 0.005)
+          << (wall ? "wall" : "pair") << " v = " << v;
     }
 }
 
 // A sphere resting on the floor under gravity g, at its Hertz equilibrium overlap.
-dem::DemSystem resting_sphere(double g, dem::RollingModel rolling, const std::shared_ptr<geometry::Geometry>& floor) {
+dem::DemSystem resting_sphere(double g, dem::RollingModel rolling,
+                              const std::shared_ptr<geometry::Geometry>& floor) {
   dem::DemConfig c = testing::table1_config(1e-9);
   c.gravity = {0, -g, 0};
   c.rolling = rolling;
@@ -122,7 +126,8 @@ TEST(Tangential, SticksBelowCoulombAndSlidesAbove) {
       EXPECT_NEAR(a, push / p.mass[0] * 5.0 / 7.0, 0.02 * push / p.mass[0]);
     } else {
       EXPECT_GT(slip, 0.1 * p.velocity[0][0]) << "slides";
-      EXPECT_NEAR(a, (push - mu * Fn) / p.mass[0], 0.02 * push / p.mass[0]) << "kinetic friction mu F_n";
+      EXPECT_NEAR(a, (push - mu * Fn) / p.mass[0], 0.02 * push / p.mass[0])
+          << "kinetic friction mu F_n";
     }
   }
 }
@@ -150,7 +155,8 @@ TEST(RollingFriction, CdtDeceleratesAtFiveSeventhsMuRG) {
   auto& p = s.particles();
   p.set_v(0, {v0, 0, 0});
   p.set_w(0, {0, 0, -v0 / kRadius});  // rolling without slipping
-  const int steps = 10000;  // 10 us: past the tangential spring's transient, before it stops (28 us)
+  const int steps =
+      10000;  // 10 us: past the tangential spring's transient, before it stops (28 us)
   for (int n = 0; n < steps; ++n) s.step();
   const double a = (v0 - p.velocity[0][0]) / (steps * 1e-9);
   EXPECT_NEAR(a / (5.0 / 7.0 * mu_r * g), 1.0, 0.02);

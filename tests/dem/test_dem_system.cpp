@@ -1,7 +1,8 @@
 // Whole-system checks of the DEM engine.
 // - Neighbour search: exactly the pairs that brute force finds (periodic images included).
 // - A 1,000-particle elastic gas (no damping, no friction) in a walled box conserves
-//   kinetic + Hertz elastic energy to 1e-6 relative over 10^4 steps (velocity Verlet is symplectic).
+//   kinetic + Hertz elastic energy to 1e-6 relative over 10^4 steps (velocity Verlet is
+//   symplectic).
 // - Without walls, linear and angular momentum (orbital + spin) are conserved to round-off with
 //   friction and rolling friction on (all pair forces and torques are equal and opposite).
 // - DLVO: a sphere released near a wall with damping settles in the secondary minimum at the gap
@@ -20,7 +21,8 @@ using Eigen::Vector3d;
 using testing::kRadius;
 
 // Random non-overlapping spheres on a jittered lattice filling the box at about `fraction`.
-void fill(dem::Particles& p, const dem::Box& box, int n, double speed, std::mt19937& rng, bool polydisperse = false) {
+void fill(dem::Particles& p, const dem::Box& box, int n, double speed, std::mt19937& rng,
+          bool polydisperse = false) {
   std::uniform_real_distribution<double> u(-1, 1);
   const Vector3d L = box.hi - box.lo;
   const int per_side = int(std::ceil(std::cbrt(double(n))));
@@ -53,7 +55,8 @@ TEST(Neighbours, MatchBruteForceIncludingPeriodicImages) {
     std::vector<std::pair<int, int>> brute;
     for (int i = 0; i < int(p.size()); ++i)
       for (int j = i + 1; j < int(p.size()); ++j)
-        if (box.separation(p.x(i), p.x(j)).norm() - p.radius[i] - p.radius[j] < cutoff) brute.emplace_back(i, j);
+        if (box.separation(p.x(i), p.x(j)).norm() - p.radius[i] - p.radius[j] < cutoff)
+          brute.emplace_back(i, j);
     const auto found = dem::NeighbourList::pairs_within(p, box, cutoff);
     EXPECT_EQ(found, brute) << "trial " << trial;
     EXPECT_GT(brute.size(), 50u);
@@ -84,10 +87,12 @@ TEST(DemSystem, ElasticGasConservesEnergy) {
   for (int n = 1; n <= 10000; ++n) {
     s.step();
     max_contacts = std::max(max_contacts, s.contacts());
-    if (n % 500 == 0) worst = std::max(worst, std::abs((s.kinetic_energy() + s.elastic_energy()) / e0 - 1));
+    if (n % 500 == 0)
+      worst = std::max(worst, std::abs((s.kinetic_energy() + s.elastic_energy()) / e0 - 1));
   }
   RecordProperty("energy_error", std::to_string(worst));
-  std::printf("elastic gas: max relative energy error %.2e, up to %zu contacts at once\n", worst, max_contacts);
+  std::printf("elastic gas: max relative energy error %.2e, up to %zu contacts at once\n", worst,
+              max_contacts);
   EXPECT_LT(worst, 1e-6);
   EXPECT_GT(max_contacts, 20u) << "the gas must actually collide";
 }
@@ -101,7 +106,8 @@ TEST(DemSystem, MomentumIsConservedWithoutWalls) {
   std::mt19937 rng(3);
   fill(s.particles(), c.box, 64, 0.2, rng, true);
   auto& p = s.particles();
-  for (std::size_t i = 0; i < p.size(); ++i) p.set_w(i, 2e4 * Vector3d(std::sin(i * 1.0), std::cos(i * 2.0), 0.3));
+  for (std::size_t i = 0; i < p.size(); ++i)
+    p.set_w(i, 2e4 * Vector3d(std::sin(i * 1.0), std::cos(i * 2.0), 0.3));
   auto momenta = [&] {
     Vector3d P = Vector3d::Zero(), L = Vector3d::Zero();
     for (std::size_t i = 0; i < p.size(); ++i) {

@@ -72,7 +72,8 @@ TEST(Dlvo, HamakerFormsDifferByAFewPercent) {
   EXPECT_NE(eh.barrier, ed.barrier);
   // unequal radii: the Hamaker sphere-sphere form tends to the sphere-wall one as r2 -> infinity
   const double D = 2 * nm;
-  EXPECT_NEAR(dlvo_sphere_sphere(D, r, 1e3 * r, h).energy / dlvo_sphere_wall(D, r, h).energy, 1.0, 2e-3);
+  EXPECT_NEAR(dlvo_sphere_sphere(D, r, 1e3 * r, h).energy / dlvo_sphere_wall(D, r, h).energy, 1.0,
+              2e-3);
 }
 
 TEST(Dlvo, ForceIsMinusEnergyDerivativeForEveryVariant) {
@@ -83,12 +84,15 @@ TEST(Dlvo, ForceIsMinusEnergyDerivativeForEveryVariant) {
       for (double D : {0.2 * nm, 0.6 * nm, 0.95 * nm, 2 * nm, 3.5 * nm, 8 * nm, 40 * nm}) {
         for (int wall = 0; wall < 2; ++wall) {
           auto E = [&](double g) {
-            return wall ? dlvo_sphere_wall(g, r, p).energy : dlvo_sphere_sphere(g, r, 0.6 * r, p).energy;
+            return wall ? dlvo_sphere_wall(g, r, p).energy
+                        : dlvo_sphere_sphere(g, r, 0.6 * r, p).energy;
           };
-          const double F = wall ? dlvo_sphere_wall(D, r, p).force : dlvo_sphere_sphere(D, r, 0.6 * r, p).force;
+          const double F =
+              wall ? dlvo_sphere_wall(D, r, p).force : dlvo_sphere_sphere(D, r, 0.6 * r, p).force;
           // five-point central difference: truncation error O(h^4)
           const double h = 1e-3 * D;
-          const double numeric = -(-E(D + 2 * h) + 8 * E(D + h) - 8 * E(D - h) + E(D - 2 * h)) / (12 * h);
+          const double numeric =
+              -(-E(D + 2 * h) + 8 * E(D + h) - 8 * E(D - h) + E(D - 2 * h)) / (12 * h);
           EXPECT_NEAR(F, numeric, 1e-6 * std::abs(F)) << "D = " << D / nm << " nm, wall " << wall;
         }
       }
@@ -99,7 +103,8 @@ TEST(Dlvo, ForceIsConstantBelowTheCutoff) {
   const DlvoParams p = table1(-37e-3, -23e-3);
   const double F0 = dlvo_sphere_wall(p.cutoff_gap, r, p).force;
   EXPECT_EQ(dlvo_sphere_wall(0.1 * nm, r, p).force, F0);
-  EXPECT_EQ(dlvo_sphere_wall(-1 * nm, r, p).force, F0);  // overlapping: Hertz takes over, DLVO stays finite
+  EXPECT_EQ(dlvo_sphere_wall(-1 * nm, r, p).force,
+            F0);  // overlapping: Hertz takes over, DLVO stays finite
   EXPECT_TRUE(std::isfinite(dlvo_sphere_wall(0.0, r, p).energy));
 }
 

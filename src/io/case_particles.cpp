@@ -1,0 +1,139 @@
+#include "io/case_particles.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "core/error.hpp"
+#include "io/case_reader.hpp"
+
+namespace cloglb::io {
+
+namespace {
+
+dem::Material read_material(CaseReader& r, const std::string& s, const dem::Material& d) {
+  dem::Material m;
+  m.young = r.quantity(s + ".young_modulus", dim::pressure, Range::positive(), d.young);
+  m.poisson = r.number(s + ".poisson_ratio", {-1, 0.5, true, true}, d.poisson);
+  m.restitution = r.number(s + ".restitution", {0, 1, true, false}, d.restitution);
+  m.friction = r.number(s + ".friction", Range::non_negative(), d.friction);
+  m.rolling_friction = r.number(s + ".rolling_friction", Range::non_negative(), d.rolling_friction);
+  return m;
+}
+
+// Zeta potentials beyond 200 mV do not occur in water; a bare -37 (volts) is the typical slip.
+const Range kZeta{-0.2, 0.2, false, false};
+
+std::vector<Eigen::Vector3d> read_vectors(CaseReader& r, const std::string& path, const Dimension& d) {
+  std::vector<Eigen::Vector3d> out;
+  const int n = r.array_size(path);
+  for (int i = 0; i < n; ++i) {
+    const auto v = r.quantity3(path + "[" + std::to_string(i) + "]", d, Range::any());
+    out.emplace_back(v[0], v[1], v[2]);
+  }
+  return out;
+}
+
+// CSV with a header and columns x, y, z (m) and optionally vx, vy, vz (m/s).
+void read_positions_file(CaseReader& r, const std::string& file, ParticleSpec& s) {
+  std::ifstream in(file);
+  if (!in) r.fail("particles.file", "cannot open '" + file + "'", "a CSV file with columns x,y,z[,vx,vy,vz] in SI units");
+  std::string line;
+  std::getline(in, line);  // header
+  int row = 1;
+  while (std::getline(in, line)) {
+    ++row;
+    if (line.empty()) continue;
+    std::stringstream ss(line);
+    std::vector<double> v;
+    std::string cell;
+    while (std::getline(ss, cell, ',')) {
+      try {
+        v.push_back(std::stod(cell));
+      } catch (...) {
+        r.fail("particles.file", file + " line " + std::to_string(row) + ": '" + cell + "' is not a number", "numbers in SI units");
+      }
+    }
+    if (v.size() != 3 && v.size() != 6)
+      r.fail("particles.file", file + " line " + std::to_string(row) + " has " + std::to_string(v.size()) + " columns",
+             "3 (x,y,z) or 6 (x,y,z,vx,vy,vz)");
+    s.positions.emplace_back(v[0], v[1], v[2]);
+    s.velocities.emplace_back(v.size() == 6 ? Eigen::Vector3d(v[3], v[4], v[5]) : Eigen::Vector3d::Zero());
+  }
+}
+
+}  // namespace
+
+ParticleSpec read_particles(CaseReader& r, const std::string& case_dir) {
+  ParticleSpec s;
+  s.radius = r.quantity("particles.radius", dim::length, Range::positive(), s.radius);
+  s.material = read_material(r, "particles", s.material);
+  s.material.density = r.quantity("particles.density", dim::density, Range::positive(), s.material.density);
+  s.zeta_particle = r.quantity("particles.zeta_potential", dim::voltage, kZeta, s.zeta_particle);
+  if (r.has("particles.file") && r.has("particles.positions"))
+    r.fail("particles.positions", "both particles.file and particles.positions are given", "one of them");
+  if (r.has("particles.file")) {
+    const std::string f = r.text("particles.file");
+    read_positions_file(r, (std::filesystem::path(case_dir) / f).string(), s);
+  } else {
+    s.positions = read_vectors(r, "particles.positions", dim::length);
+    s.velocities = r.has("particles.velocities") ? read_vectors(r, "particles.velocities", dim::velocity)
+                                                 : std::vector<Eigen::Vector3d>(s.positions.size(), Eigen::Vector3d::Zero());
+    if (s.velocities.size() != s.positions.size())
+      r.fail("particles.velocities", std::to_string(s.velocities.size()) + " velocities for " +
+                                         std::to_string(s.positions.size()) + " positions",
+             "one velocity per position");
+  }
+  s.wall_material = read_material(r, "walls", s.wall_material);
+  s.zeta_wall = r.quantity("walls.zeta_potential", dim::voltage, kZeta, s.zeta_wall);
+
+  s.dt = r.quantity("dem.dt", dim::time, Range::positive(), s.dt);
+  s.allow_large_dt = r.boolean("dem.allow_large_dt", false);
+  s.tangential = r.choice("dem.tangential", {"mindlin", "none"}, "mindlin") == "mindlin";
+  const std::string rolling = r.choice("dem.rolling", {"cdt", "epsd", "none"}, "cdt");
+  s.rolling = rolling == "cdt" ? dem::RollingModel::cdt : (rolling == "epsd" ? dem::RollingModel::epsd : dem::RollingModel::none);
+  const auto g = r.quantity3("dem.gravity", dim::acceleration, Range::any(), std::array<double, 3>{0, 0, 0});
+  s.gravity = {g[0], g[1], g[2]};
+  s.dlvo = r.boolean("dem.dlvo.enabled", true);
+  s.hamaker = r.quantity("dem.dlvo.hamaker", dim::energy, Range::non_negative(), s.hamaker);
+  s.ionic_strength = r.quantity("dem.dlvo.ionic_strength", dim::concentration, Range::positive(), s.ionic_strength);
+  s.temperature = r.quantity("dem.dlvo.temperature", dim::temperature, Range::positive(), s.temperature);
+  s.eps_r = r.number("dem.dlvo.relative_permittivity", Range::positive(), s.eps_r);
+  s.cutoff_gap = r.quantity("dem.dlvo.cutoff_gap", dim::length, Range::positive(), s.cutoff_gap);
+  s.dlvo_range = r.quantity("dem.dlvo.range", dim::length, Range::positive(), s.dlvo_range);
+  const std::string vdw = r.choice("dem.dlvo.van_der_waals", {"hamaker", "derjaguin", "retarded"}, "hamaker");
+  s.vdw = vdw == "hamaker" ? dem::VanDerWaals::hamaker
+                           : (vdw == "derjaguin" ? dem::VanDerWaals::derjaguin : dem::VanDerWaals::retarded);
+  s.edl = r.choice("dem.dlvo.double_layer", {"linear_superposition", "constant_potential"}, "linear_superposition") ==
+                  "constant_potential"
+              ? dem::DoubleLayer::constant_potential
+              : dem::DoubleLayer::linear_superposition;
+  return s;
+}
+
+dem::DemConfig dem_config(const ParticleSpec& s) {
+  dem::DemConfig c;
+  c.particle = s.material;
+  c.wall = s.wall_material;
+  c.tangential = s.tangential;
+  c.rolling = s.rolling;
+  c.dlvo = s.dlvo;
+  c.dlvo_range = s.dlvo_range;
+  c.gravity = s.gravity;
+  c.dt = s.dt;
+  const double kappa = dem::inverse_debye_length(s.ionic_strength, s.temperature, s.eps_r);
+  for (auto [d, z2] : {std::pair{&c.dlvo_pp, s.zeta_particle}, std::pair{&c.dlvo_pw, s.zeta_wall}}) {
+    d->hamaker = s.hamaker;
+    d->kappa = kappa;
+    d->psi1 = s.zeta_particle;
+    d->psi2 = z2;
+    d->Z = dem::interaction_constant(s.zeta_particle, z2, s.temperature, s.eps_r);
+    d->eps_r = s.eps_r;
+    d->cutoff_gap = s.cutoff_gap;
+    d->vdw = s.vdw;
+    d->edl = s.edl;
+  }
+  return c;
+}
+
+}  // namespace cloglb::io
