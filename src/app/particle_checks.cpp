@@ -34,28 +34,35 @@ void assess_particles(const io::Case& c, CaseReport& r) {
   d.rayleigh_time = M_PI * p.radius * std::sqrt(m.density / G) / (0.1631 * m.poisson + 0.8766);
   // the fastest impact to expect: the initial particle speeds, or the fluid's velocity scale
   for (const auto& v : p.velocities) d.impact_speed = std::max(d.impact_speed, v.norm());
-  if (c.fluid_enabled && r.derived) d.impact_speed = std::max(d.impact_speed, r.derived->char_velocity_m_s);
+  if (c.fluid_enabled && r.derived)
+    d.impact_speed = std::max(d.impact_speed, r.derived->char_velocity_m_s);
   const auto pc = dem::pair_constants(m, m);
   const double mass = m.density * 4.0 / 3.0 * M_PI * std::pow(p.radius, 3);
   if (d.impact_speed > 0)
-    d.hertz_time = 2.87 * std::pow((mass / 2) * (mass / 2) / (p.radius / 2 * pc.Y * pc.Y * d.impact_speed), 0.2);
+    d.hertz_time =
+        2.87 *
+        std::pow((mass / 2) * (mass / 2) / (p.radius / 2 * pc.Y * pc.Y * d.impact_speed), 0.2);
   d.dt_over_rayleigh = p.dt / d.rayleigh_time;
   d.dt_over_hertz = d.hertz_time > 0 ? p.dt / d.hertz_time : 0;
   if (c.fluid_enabled && r.derived) d.substeps = r.derived->units.dt() / p.dt;
   r.dem = d;
 
-  const std::string dt_msg = "dem.dt = " + num(p.dt) + " s is " + num(d.dt_over_rayleigh) + " of the Rayleigh time " +
-                             num(d.rayleigh_time) + " s";
+  const std::string dt_msg = "dem.dt = " + num(p.dt) + " s is " + num(d.dt_over_rayleigh) +
+                             " of the Rayleigh time " + num(d.rayleigh_time) + " s";
   if (d.dt_over_rayleigh > 0.3) {
-    if (p.allow_large_dt) add(Severity::warning, dt_msg + " (above 0.3, allowed by dem.allow_large_dt)");
-    else add(Severity::error, io::origin(c, "dem.dt") + ": " + dt_msg +
-                                  "; valid: at most 0.3 of it (0.1 is common practice), or set dem.allow_large_dt = true");
+    if (p.allow_large_dt)
+      add(Severity::warning, dt_msg + " (above 0.3, allowed by dem.allow_large_dt)");
+    else
+      add(Severity::error, io::origin(c, "dem.dt") + ": " + dt_msg +
+                               "; valid: at most 0.3 of it (0.1 is common practice), or set "
+                               "dem.allow_large_dt = true");
   } else if (d.dt_over_rayleigh > 0.1) {
     add(Severity::info, dt_msg + " (0.1-0.3 is the usual range)");
   }
   if (d.dt_over_hertz > 0.1)
-    add(Severity::warning, "dem.dt is " + num(d.dt_over_hertz) + " of the Hertz contact time " + num(d.hertz_time) +
-                               " s at " + num(d.impact_speed) + " m/s: a collision spans fewer than 10 steps");
+    add(Severity::warning, "dem.dt is " + num(d.dt_over_hertz) + " of the Hertz contact time " +
+                               num(d.hertz_time) + " s at " + num(d.impact_speed) +
+                               " m/s: a collision spans fewer than 10 steps");
 
   // the initial configuration
   const dem::Box box = case_box(c);
@@ -63,8 +70,8 @@ void assess_particles(const io::Case& c, CaseReport& r) {
     for (int a = 0; a < 3; ++a)
       if (p.positions[i][a] < box.lo[a] || p.positions[i][a] > box.hi[a]) {
         add(Severity::error, "particle " + std::to_string(i) + " at " + vec(p.positions[i]) +
-                                 " is outside the domain [0, " + num(box.hi[0]) + "] x [0, " + num(box.hi[1]) +
-                                 "] x [0, " + num(box.hi[2]) + "] m");
+                                 " is outside the domain [0, " + num(box.hi[0]) + "] x [0, " +
+                                 num(box.hi[1]) + "] x [0, " + num(box.hi[2]) + "] m");
         break;
       }
   dem::Particles probe;
@@ -73,20 +80,25 @@ void assess_particles(const io::Case& c, CaseReport& r) {
   for (std::size_t k = 0; k < std::min<std::size_t>(overlaps.size(), 5); ++k) {
     const auto [i, j] = overlaps[k];
     const double overlap = 2 * p.radius - box.separation(probe.x(i), probe.x(j)).norm();
-    add(Severity::error, "particles " + std::to_string(i) + " and " + std::to_string(j) + " overlap by " + num(overlap) +
-                             " m at the start; valid: centres at least 2 r = " + num(2 * p.radius) + " m apart");
+    add(Severity::error, "particles " + std::to_string(i) + " and " + std::to_string(j) +
+                             " overlap by " + num(overlap) +
+                             " m at the start; valid: centres at least 2 r = " + num(2 * p.radius) +
+                             " m apart");
   }
-  if (overlaps.size() > 5) add(Severity::error, std::to_string(overlaps.size()) + " overlapping pairs in all");
+  if (overlaps.size() > 5)
+    add(Severity::error, std::to_string(overlaps.size()) + " overlapping pairs in all");
   const geometry::Geometry walls = case_walls(c);
   int reported = 0;
   for (std::size_t i = 0; i < p.positions.size() && reported < 5; ++i) {
     const auto s = walls.nearest(p.positions[i]);
     if (s.distance < p.radius) {
       ++reported;
-      add(Severity::error, "particle " + std::to_string(i) + " at " + vec(p.positions[i]) +
-                               (s.distance < 0 ? " is inside a wall or pillar" : " overlaps a wall by " + num(p.radius - s.distance) + " m") +
-                               " (nearest surface point " + vec(s.closest) + "); valid: at least r = " + num(p.radius) +
-                               " m from every wall");
+      add(Severity::error,
+          "particle " + std::to_string(i) + " at " + vec(p.positions[i]) +
+              (s.distance < 0 ? " is inside a wall or pillar"
+                              : " overlaps a wall by " + num(p.radius - s.distance) + " m") +
+              " (nearest surface point " + vec(s.closest) +
+              "); valid: at least r = " + num(p.radius) + " m from every wall");
     }
   }
 }

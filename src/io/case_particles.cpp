@@ -24,7 +24,8 @@ dem::Material read_material(CaseReader& r, const std::string& s, const dem::Mate
 // Zeta potentials beyond 200 mV do not occur in water; a bare -37 (volts) is the typical slip.
 const Range kZeta{-0.2, 0.2, false, false};
 
-std::vector<Eigen::Vector3d> read_vectors(CaseReader& r, const std::string& path, const Dimension& d) {
+std::vector<Eigen::Vector3d> read_vectors(CaseReader& r, const std::string& path,
+                                          const Dimension& d) {
   std::vector<Eigen::Vector3d> out;
   const int n = r.array_size(path);
   for (int i = 0; i < n; ++i) {
@@ -37,7 +38,9 @@ std::vector<Eigen::Vector3d> read_vectors(CaseReader& r, const std::string& path
 // CSV with a header and columns x, y, z (m) and optionally vx, vy, vz (m/s).
 void read_positions_file(CaseReader& r, const std::string& file, ParticleSpec& s) {
   std::ifstream in(file);
-  if (!in) r.fail("particles.file", "cannot open '" + file + "'", "a CSV file with columns x,y,z[,vx,vy,vz] in SI units");
+  if (!in)
+    r.fail("particles.file", "cannot open '" + file + "'",
+           "a CSV file with columns x,y,z[,vx,vy,vz] in SI units");
   std::string line;
   std::getline(in, line);  // header
   int row = 1;
@@ -51,14 +54,19 @@ void read_positions_file(CaseReader& r, const std::string& file, ParticleSpec& s
       try {
         v.push_back(std::stod(cell));
       } catch (...) {
-        r.fail("particles.file", file + " line " + std::to_string(row) + ": '" + cell + "' is not a number", "numbers in SI units");
+        r.fail("particles.file",
+               file + " line " + std::to_string(row) + ": '" + cell + "' is not a number",
+               "numbers in SI units");
       }
     }
     if (v.size() != 3 && v.size() != 6)
-      r.fail("particles.file", file + " line " + std::to_string(row) + " has " + std::to_string(v.size()) + " columns",
-             "3 (x,y,z) or 6 (x,y,z,vx,vy,vz)");
+      r.fail(
+          "particles.file",
+          file + " line " + std::to_string(row) + " has " + std::to_string(v.size()) + " columns",
+          "3 (x,y,z) or 6 (x,y,z,vx,vy,vz)");
     s.positions.emplace_back(v[0], v[1], v[2]);
-    s.velocities.emplace_back(v.size() == 6 ? Eigen::Vector3d(v[3], v[4], v[5]) : Eigen::Vector3d::Zero());
+    s.velocities.emplace_back(v.size() == 6 ? Eigen::Vector3d(v[3], v[4], v[5])
+                                            : Eigen::Vector3d::Zero());
   }
 }
 
@@ -68,20 +76,30 @@ ParticleSpec read_particles(CaseReader& r, const std::string& case_dir) {
   ParticleSpec s;
   s.radius = r.quantity("particles.radius", dim::length, Range::positive(), s.radius);
   s.material = read_material(r, "particles", s.material);
-  s.material.density = r.quantity("particles.density", dim::density, Range::positive(), s.material.density);
+  s.material.density =
+      r.quantity("particles.density", dim::density, Range::positive(), s.material.density);
   s.zeta_particle = r.quantity("particles.zeta_potential", dim::voltage, kZeta, s.zeta_particle);
   if (r.has("particles.file") && r.has("particles.positions"))
-    r.fail("particles.positions", "both particles.file and particles.positions are given", "one of them");
-  if (r.has("particles.file")) {
-    const std::string f = r.text("particles.file");
-    read_positions_file(r, (std::filesystem::path(case_dir) / f).string(), s);
+    r.fail("particles.positions", "both particles.file and particles.positions are given",
+           "one of them");
+  // ask for every key, present or not, so that an unknown-key message lists them all
+  const std::string file = r.text("particles.file", "");
+  const bool inline_velocities =
+      r.array_size("particles.velocities") > 0 || r.has("particles.velocities");
+  if (!file.empty()) {
+    if (inline_velocities)
+      r.fail("particles.velocities", "velocities given inline with particles.file",
+             "velocities as columns of the file");
+    read_positions_file(r, (std::filesystem::path(case_dir) / file).string(), s);
   } else {
     s.positions = read_vectors(r, "particles.positions", dim::length);
-    s.velocities = r.has("particles.velocities") ? read_vectors(r, "particles.velocities", dim::velocity)
-                                                 : std::vector<Eigen::Vector3d>(s.positions.size(), Eigen::Vector3d::Zero());
+    s.velocities = inline_velocities
+                       ? read_vectors(r, "particles.velocities", dim::velocity)
+                       : std::vector<Eigen::Vector3d>(s.positions.size(), Eigen::Vector3d::Zero());
     if (s.velocities.size() != s.positions.size())
-      r.fail("particles.velocities", std::to_string(s.velocities.size()) + " velocities for " +
-                                         std::to_string(s.positions.size()) + " positions",
+      r.fail("particles.velocities",
+             std::to_string(s.velocities.size()) + " velocities for " +
+                 std::to_string(s.positions.size()) + " positions",
              "one velocity per position");
   }
   s.wall_material = read_material(r, "walls", s.wall_material);
@@ -91,21 +109,28 @@ ParticleSpec read_particles(CaseReader& r, const std::string& case_dir) {
   s.allow_large_dt = r.boolean("dem.allow_large_dt", false);
   s.tangential = r.choice("dem.tangential", {"mindlin", "none"}, "mindlin") == "mindlin";
   const std::string rolling = r.choice("dem.rolling", {"cdt", "epsd", "none"}, "cdt");
-  s.rolling = rolling == "cdt" ? dem::RollingModel::cdt : (rolling == "epsd" ? dem::RollingModel::epsd : dem::RollingModel::none);
-  const auto g = r.quantity3("dem.gravity", dim::acceleration, Range::any(), std::array<double, 3>{0, 0, 0});
+  s.rolling = rolling == "cdt"
+                  ? dem::RollingModel::cdt
+                  : (rolling == "epsd" ? dem::RollingModel::epsd : dem::RollingModel::none);
+  const auto g =
+      r.quantity3("dem.gravity", dim::acceleration, Range::any(), std::array<double, 3>{0, 0, 0});
   s.gravity = {g[0], g[1], g[2]};
   s.dlvo = r.boolean("dem.dlvo.enabled", true);
   s.hamaker = r.quantity("dem.dlvo.hamaker", dim::energy, Range::non_negative(), s.hamaker);
-  s.ionic_strength = r.quantity("dem.dlvo.ionic_strength", dim::concentration, Range::positive(), s.ionic_strength);
-  s.temperature = r.quantity("dem.dlvo.temperature", dim::temperature, Range::positive(), s.temperature);
+  s.ionic_strength = r.quantity("dem.dlvo.ionic_strength", dim::concentration, Range::positive(),
+                                s.ionic_strength);
+  s.temperature =
+      r.quantity("dem.dlvo.temperature", dim::temperature, Range::positive(), s.temperature);
   s.eps_r = r.number("dem.dlvo.relative_permittivity", Range::positive(), s.eps_r);
   s.cutoff_gap = r.quantity("dem.dlvo.cutoff_gap", dim::length, Range::positive(), s.cutoff_gap);
   s.dlvo_range = r.quantity("dem.dlvo.range", dim::length, Range::positive(), s.dlvo_range);
-  const std::string vdw = r.choice("dem.dlvo.van_der_waals", {"hamaker", "derjaguin", "retarded"}, "hamaker");
-  s.vdw = vdw == "hamaker" ? dem::VanDerWaals::hamaker
-                           : (vdw == "derjaguin" ? dem::VanDerWaals::derjaguin : dem::VanDerWaals::retarded);
-  s.edl = r.choice("dem.dlvo.double_layer", {"linear_superposition", "constant_potential"}, "linear_superposition") ==
-                  "constant_potential"
+  const std::string vdw =
+      r.choice("dem.dlvo.van_der_waals", {"hamaker", "derjaguin", "retarded"}, "hamaker");
+  s.vdw = vdw == "hamaker"
+              ? dem::VanDerWaals::hamaker
+              : (vdw == "derjaguin" ? dem::VanDerWaals::derjaguin : dem::VanDerWaals::retarded);
+  s.edl = r.choice("dem.dlvo.double_layer", {"linear_superposition", "constant_potential"},
+                   "linear_superposition") == "constant_potential"
               ? dem::DoubleLayer::constant_potential
               : dem::DoubleLayer::linear_superposition;
   return s;
@@ -122,7 +147,8 @@ dem::DemConfig dem_config(const ParticleSpec& s) {
   c.gravity = s.gravity;
   c.dt = s.dt;
   const double kappa = dem::inverse_debye_length(s.ionic_strength, s.temperature, s.eps_r);
-  for (auto [d, z2] : {std::pair{&c.dlvo_pp, s.zeta_particle}, std::pair{&c.dlvo_pw, s.zeta_wall}}) {
+  for (auto [d, z2] :
+       {std::pair{&c.dlvo_pp, s.zeta_particle}, std::pair{&c.dlvo_pw, s.zeta_wall}}) {
     d->hamaker = s.hamaker;
     d->kappa = kappa;
     d->psi1 = s.zeta_particle;

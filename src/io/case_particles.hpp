@@ -14,19 +14,20 @@ namespace cloglb::io {
 class CaseReader;
 
 struct ParticleSpec {
-  double radius = 2.5e-6;            // m: 5 um diameter (DESIGN.md section 6)
-  dem::Material material;            // particle material (Table 1)
-  dem::Material wall_material;       // [walls]
-  double zeta_particle = -37e-3;     // V (polystyrene, Table 1)
-  double zeta_wall = -23e-3;         // V (PDMS)
+  double radius = 2.5e-6;                              // m: 5 um diameter (DESIGN.md section 6)
+  dem::Material material;                              // particle material (Table 1)
+  dem::Material wall_material;                         // [walls]
+  double zeta_particle = -37e-3;                       // V (polystyrene, Table 1)
+  double zeta_wall = -23e-3;                           // V (PDMS)
   std::vector<Eigen::Vector3d> positions, velocities;  // initial state, m and m/s
 
-  double dt = 1e-8;                  // DEM time step (s), Table 1
-  bool allow_large_dt = false;       // accept dt above 0.3 of the Rayleigh time
+  double dt = 1e-8;             // DEM time step (s), Table 1
+  bool allow_large_dt = false;  // accept dt above 0.3 of the Rayleigh time
   bool tangential = true;
   dem::RollingModel rolling = dem::RollingModel::cdt;
   bool dlvo = true;
-  double hamaker = 1.4e-20, ionic_strength = 100, temperature = 298.15, eps_r = 78.5;  // J, mol/m^3, K
+  double hamaker = 1.4e-20, ionic_strength = 100, temperature = 298.15,
+         eps_r = 78.5;                             // J, mol/m^3, K
   double cutoff_gap = 0.4e-9, dlvo_range = 30e-9;  // m
   dem::VanDerWaals vdw = dem::VanDerWaals::hamaker;
   dem::DoubleLayer edl = dem::DoubleLayer::linear_superposition;
