@@ -196,7 +196,7 @@ lines += ["", "## Scene B: head-on pair at 0.1 m/s relative speed, output every 
           f"| restitution (rebound / impact speed) | {el:.5f} | {ec:.5f} | {100 * (ec / el - 1):+.3f}% |",
           "", "Reading: head-on impacts (normal contact only) agree to the output precision, contact duration and",
           "restitution included. Oblique wall impacts, where the tangential history and the rolling torque act,",
-          "agree to about 1% of a radius in position and under 1% of v0 in velocity, with single rebound speeds up to",
+          "agree to within 3% of a radius in position and 1% of v0 in velocity over 0.4 ms, with single rebound speeds up to",
           "2% apart. Both codes use the same laws; the cause of the remaining difference is not identified yet.",
           "Candidates: the contact-point lever arm (cloglb: r - delta/2 per sphere, r - delta at a wall), how the",
           "shear history is projected when the contact plane turns, and the rolling radius at walls.",
