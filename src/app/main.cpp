@@ -11,6 +11,7 @@
 #include "app/bench.hpp"
 #include "app/case_checks.hpp"
 #include "app/dem_run.hpp"
+#include "app/dlvo_command.hpp"
 #include "app/progress.hpp"
 #include "app/simulation.hpp"
 #include "core/error.hpp"
@@ -26,6 +27,8 @@ const char* kUsage =
     "                                                             run a case (or continue one)\n"
     "  check CASE [--set key=value ...]                           print derived numbers, judge "
     "safety\n"
+    "  dlvo CASE [--set key=value ...] [--out DIR]                 DLVO energy/force profiles, "
+    "CSV, HDF5, PNG\n"
     "  bench lbm [--size N] [--steps S]                            fluid sweep speed vs memory "
     "roofline\n"
     "exit codes: 0 ok, 1 internal, 2 usage, 3 bad case, 4 unsafe numerics, 5 i/o, 6 unstable run\n";
@@ -145,6 +148,7 @@ int main(int argc, char** argv) {
     if (cmd == "run") return app::run_command(args);
     if (cmd == "check") return app::check_command(args);
     if (cmd == "bench") return app::bench_command(args);
+    if (cmd == "dlvo") return app::dlvo_command(args);
     throw UsageError("unknown command '" + cmd + "'\n" + app::kUsage);
   } catch (const Error& e) {
     std::cerr << "cloglb: error: " << e.what() << "\n";

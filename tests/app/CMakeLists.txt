@@ -58,3 +58,6 @@ cloglb_expect(dem_dt_allowed 0 "above 0.3, allowed by dem.allow_large_dt" check 
 cloglb_expect(dem_zeta_in_volts 3 "key 'particles.zeta_potential': value -37 \\(SI\\) is out of range. Valid: \\[-0.2, 0.2\\]" check ${BAD}/dem_zeta_in_volts.toml)
 cloglb_expect(dem_velocity_count 3 "key 'particles.velocities': 3 velocities for 4 positions" check ${BAD}/dem_velocity_count.toml)
 cloglb_expect(particles_with_fluid 3 "needs the resolved fluid-particle coupling" run ${PROJECT_SOURCE_DIR}/cases/connected-demo.toml --out ${CMAKE_CURRENT_BINARY_DIR}/out-pf --set "particles.positions=[[\"10 um\", \"240 um\", \"10 um\"]]")
+# DLVO profiles (formulas.md check values with the Derjaguin form: barrier 96 kT at 0.91 nm, secondary minimum -293 kT at 3.5 nm)
+cloglb_expect(dlvo_profiles 0 "particle-wall: +barrier 96.1 kT at 0.905 nm, secondary minimum -292.9 kT at 3.515 nm.*wrote .*dlvo_profiles.png" dlvo ${PROJECT_SOURCE_DIR}/cases/dem-collisions.toml --out ${CMAKE_CURRENT_BINARY_DIR}/out-dlvo --set "dem.dlvo.van_der_waals=\"derjaguin\"")
+cloglb_expect(dlvo_needs_particles 3 "no \\[particles\\] section" dlvo ${GOOD})
