@@ -3,12 +3,15 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <cmath>
+#include <random>
 #include <chrono>
 #include <cstdio>
 #include <vector>
 
 #include "core/error.hpp"
 #include "kernels/triad.hpp"
+#include "dem/dem_system.hpp"
 #include "lbm/fluid.hpp"
 
 namespace cloglb::app {
@@ -63,11 +66,80 @@ LbmResult lbm_mlups(int threads, int size, int steps, bool walls, lbm::Precision
   return {double(fluid.fluid_cells()) * steps / best / 1e6, fluid.sweep_bytes_per_cell()};
 }
 
+// A periodic elastic gas at solid fraction 0.3 of 5 um spheres (Table 1, dt = 10 ns), on a
+// jittered lattice so that nothing overlaps at the start; returns particle-steps per second.
+struct DemRate {
+  double rate;      // particle-steps per second
+  double contacts;  // contacts per particle during the timed steps
+};
+
+// Speeds of 0.5 m/s make the lattice's ~1 um gaps close within the warm-up, so the timed steps
+// see a colliding gas, not free flight.
+DemRate dem_rate(int threads, int n, int steps, bool dlvo) {
+  omp_set_num_threads(threads);
+  dem::DemConfig c;
+  c.dt = 1e-8;
+  c.dlvo = dlvo;
+  c.dlvo_range = 30e-9;
+  for (dem::DlvoParams* d : {&c.dlvo_pp, &c.dlvo_pw}) {
+    d->kappa = dem::inverse_debye_length(100.0, 298.15, 78.5);
+    d->Z = dem::interaction_constant(-37e-3, -37e-3, 298.15, 78.5);
+  }
+  const double r = 2.5e-6, pitch = std::cbrt(4.0 / 3.0 * M_PI * r * r * r / 0.3);
+  const int side = int(std::ceil(std::cbrt(double(n))));
+  c.box.hi = Eigen::Vector3d::Constant(side * pitch);
+  c.box.periodic = {true, true, true};
+  dem::DemSystem s(c);
+  std::mt19937 rng(1);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (int k = 0, added = 0; k < side; ++k)
+    for (int j = 0; j < side; ++j)
+      for (int i = 0; i < side && added < n; ++i, ++added) {
+        const Eigen::Vector3d x = pitch * Eigen::Vector3d(i + 0.5, j + 0.5, k + 0.5) +
+                                  0.9 * (0.5 * pitch - r) / std::sqrt(3.0) * Eigen::Vector3d(u(rng), u(rng), u(rng));
+        s.particles().add(x, 0.5 * Eigen::Vector3d(u(rng), u(rng), u(rng)), r, 1000);
+      }
+  for (int k = 0; k < 400; ++k) s.step();  // 4 us: the gas is colliding
+  double contacts = 0;
+  const auto t = Clock::now();
+  for (int k = 0; k < steps; ++k) {
+    s.step();
+    contacts += double(s.contacts());
+  }
+  return {double(n) * steps / seconds_since(t), contacts / steps / n};
+}
+
+int dem_bench(const std::vector<std::string>& args) {
+  std::vector<int> sizes = {1000, 10000, 100000};
+  int steps = 200;
+  for (std::size_t i = 1; i < args.size(); ++i) {
+    if (args[i] == "--steps" && i + 1 < args.size()) steps = std::stoi(args[++i]);
+    else if (args[i] == "--max" && i + 1 < args.size()) {
+      const int max = std::stoi(args[++i]);
+      std::erase_if(sizes, [&](int n) { return n > max; });
+    } else throw UsageError("bench dem: unknown option '" + args[i] + "'; valid: --steps S, --max N");
+  }
+  std::printf("DEM gas, solid fraction 0.3, 5 um spheres at 0.5 m/s, Table 1, dt = 10 ns, periodic box, %d steps\n", steps);
+  std::printf("  %-8s %-22s %7s %16s %16s %18s\n", "N", "model", "threads", "particle-steps/s", "ns/particle-step",
+              "contacts/particle");
+  for (int n : sizes)
+    for (bool dlvo : {false, true})
+      for (int threads : {1, 2}) {
+        const DemRate r = dem_rate(threads, n, steps, dlvo);
+        std::printf("  %-8d %-22s %7d %16.3e %16.1f %18.3f\n", n, dlvo ? "Hertz+history+CDT+DLVO" : "Hertz+history+CDT",
+                    threads, r.rate, 1e9 / r.rate, r.contacts);
+      }
+  std::printf("\nThe DEM force loop is serial in this version: a second thread does not speed it up.\n");
+  return 0;
+}
+
 }  // namespace
 
-int bench_command(const std::vector<std::string>& args) {
+int bench_command(
+const std::vector<std::string>& args) {
+  if (!args.empty() && args[0] == "dem") return dem_bench(args);
   if (args.empty() || args[0] != "lbm")
-    throw UsageError("usage: cloglb bench lbm [--size N] [--steps S]");
+    throw UsageError("usage: cloglb bench lbm [--size N] [--steps S] | cloglb bench dem [--steps S] [--max N]");
   int size = 128, steps = 10;
   for (std::size_t i = 1; i < args.size(); ++i) {
     if (args[i] == "--size" && i + 1 < args.size())
