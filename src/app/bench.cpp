@@ -3,15 +3,15 @@
 #include <omp.h>
 
 #include <algorithm>
-#include <cmath>
-#include <random>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
+#include <random>
 #include <vector>
 
 #include "core/error.hpp"
-#include "kernels/triad.hpp"
 #include "dem/dem_system.hpp"
+#include "kernels/triad.hpp"
 #include "lbm/fluid.hpp"
 
 namespace cloglb::app {
@@ -95,8 +95,9 @@ DemRate dem_rate(int threads, int n, int steps, bool dlvo) {
   for (int k = 0, added = 0; k < side; ++k)
     for (int j = 0; j < side; ++j)
       for (int i = 0; i < side && added < n; ++i, ++added) {
-        const Eigen::Vector3d x = pitch * Eigen::Vector3d(i + 0.5, j + 0.5, k + 0.5) +
-                                  0.9 * (0.5 * pitch - r) / std::sqrt(3.0) * Eigen::Vector3d(u(rng), u(rng), u(rng));
+        const Eigen::Vector3d x =
+            pitch * Eigen::Vector3d(i + 0.5, j + 0.5, k + 0.5) +
+            0.9 * (0.5 * pitch - r) / std::sqrt(3.0) * Eigen::Vector3d(u(rng), u(rng), u(rng));
         s.particles().add(x, 0.5 * Eigen::Vector3d(u(rng), u(rng), u(rng)), r, 1000);
       }
   for (int k = 0; k < 400; ++k) s.step();  // 4 us: the gas is colliding
@@ -113,33 +114,40 @@ int dem_bench(const std::vector<std::string>& args) {
   std::vector<int> sizes = {1000, 10000, 100000};
   int steps = 200;
   for (std::size_t i = 1; i < args.size(); ++i) {
-    if (args[i] == "--steps" && i + 1 < args.size()) steps = std::stoi(args[++i]);
+    if (args[i] == "--steps" && i + 1 < args.size())
+      steps = std::stoi(args[++i]);
     else if (args[i] == "--max" && i + 1 < args.size()) {
       const int max = std::stoi(args[++i]);
       std::erase_if(sizes, [&](int n) { return n > max; });
-    } else throw UsageError("bench dem: unknown option '" + args[i] + "'; valid: --steps S, --max N");
+    } else
+      throw UsageError("bench dem: unknown option '" + args[i] + "'; valid: --steps S, --max N");
   }
-  std::printf("DEM gas, solid fraction 0.3, 5 um spheres at 0.5 m/s, Table 1, dt = 10 ns, periodic box, %d steps\n", steps);
-  std::printf("  %-8s %-22s %7s %16s %16s %18s\n", "N", "model", "threads", "particle-steps/s", "ns/particle-step",
-              "contacts/particle");
+  std::printf(
+      "DEM gas, solid fraction 0.3, 5 um spheres at 0.5 m/s, Table 1, dt = 10 ns, periodic box, %d "
+      "steps\n",
+      steps);
+  std::printf("  %-8s %-22s %7s %16s %16s %18s\n", "N", "model", "threads", "particle-steps/s",
+              "ns/particle-step", "contacts/particle");
   for (int n : sizes)
     for (bool dlvo : {false, true})
       for (int threads : {1, 2}) {
         const DemRate r = dem_rate(threads, n, steps, dlvo);
-        std::printf("  %-8d %-22s %7d %16.3e %16.1f %18.3f\n", n, dlvo ? "Hertz+history+CDT+DLVO" : "Hertz+history+CDT",
-                    threads, r.rate, 1e9 / r.rate, r.contacts);
+        std::printf("  %-8d %-22s %7d %16.3e %16.1f %18.3f\n", n,
+                    dlvo ? "Hertz+history+CDT+DLVO" : "Hertz+history+CDT", threads, r.rate,
+                    1e9 / r.rate, r.contacts);
       }
-  std::printf("\nThe DEM force loop is serial in this version: a second thread does not speed it up.\n");
+  std::printf(
+      "\nbench dem: pair forces, walls, integration and list rebuilds are OpenMP-parallel.\n");
   return 0;
 }
 
 }  // namespace
 
-int bench_command(
-const std::vector<std::string>& args) {
+int bench_command(const std::vector<std::string>& args) {
   if (!args.empty() && args[0] == "dem") return dem_bench(args);
   if (args.empty() || args[0] != "lbm")
-    throw UsageError("usage: cloglb bench lbm [--size N] [--steps S] | cloglb bench dem [--steps S] [--max N]");
+    throw UsageError(
+        "usage: cloglb bench lbm [--size N] [--steps S] | cloglb bench dem [--steps S] [--max N]");
   int size = 128, steps = 10;
   for (std::size_t i = 1; i < args.size(); ++i) {
     if (args[i] == "--size" && i + 1 < args.size())

@@ -36,25 +36,33 @@ int dlvo_command(const std::vector<std::string>& args) {
   std::string path, out;
   std::vector<std::string> sets;
   for (std::size_t i = 0; i < args.size(); ++i) {
-    if (args[i] == "--set" && i + 1 < args.size()) sets.push_back(args[++i]);
-    else if (args[i] == "--out" && i + 1 < args.size()) out = args[++i];
-    else if (path.empty() && args[i][0] != '-') path = args[i];
-    else throw UsageError("usage: cloglb dlvo CASE [--set key=value ...] [--out DIR]");
+    if (args[i] == "--set" && i + 1 < args.size())
+      sets.push_back(args[++i]);
+    else if (args[i] == "--out" && i + 1 < args.size())
+      out = args[++i];
+    else if (path.empty() && args[i][0] != '-')
+      path = args[i];
+    else
+      throw UsageError("usage: cloglb dlvo CASE [--set key=value ...] [--out DIR]");
   }
   if (path.empty()) throw UsageError("usage: cloglb dlvo CASE [--set key=value ...] [--out DIR]");
   const io::Case c = io::load_case(path, sets);
-  if (!c.particles) throw CaseError(c.file + ": no [particles] section: the DLVO profiles need particle and wall properties");
+  if (!c.particles)
+    throw CaseError(
+        c.file + ": no [particles] section: the DLVO profiles need particle and wall properties");
   if (out.empty()) out = c.output.directory;
   io::prepare_output_directory(out);
   const dem::DemConfig cfg = io::dem_config(*c.particles);
   const double r = c.particles->radius, kT = dem::kBoltzmann * c.particles->temperature;
 
   io::TimeSeries t;
-  t.columns = {"gap_m", "energy_pp_J", "force_pp_N", "energy_pw_J", "force_pw_N", "energy_pp_kT", "energy_pw_kT"};
+  t.columns = {"gap_m",      "energy_pp_J",  "force_pp_N",  "energy_pw_J",
+               "force_pw_N", "energy_pp_kT", "energy_pw_kT"};
   t.units = {"m", "J", "N", "J", "N", "kT", "kT"};
   std::vector<double> gap, epp, epw;
   for (double D = 0.1e-9; D <= 20e-9 * (1 + 1e-12); D += 0.005e-9) {
-    const auto pp = dem::dlvo_sphere_sphere(D, r, r, cfg.dlvo_pp), pw = dem::dlvo_sphere_wall(D, r, cfg.dlvo_pw);
+    const auto pp = dem::dlvo_sphere_sphere(D, r, r, cfg.dlvo_pp),
+               pw = dem::dlvo_sphere_wall(D, r, cfg.dlvo_pw);
     t.add({D, pp.energy, pp.force, pw.energy, pw.force, pp.energy / kT, pw.energy / kT});
     gap.push_back(D);
     epp.push_back(pp.energy / kT);
@@ -62,13 +70,13 @@ int dlvo_command(const std::vector<std::string>& args) {
   }
   const auto fs = [](const Features& f) {
     char b[160];
-    std::snprintf(b, sizeof b, "barrier %.1f kT at %.3f nm, secondary minimum %.1f kT at %.3f nm", f.barrier,
-                  f.barrier_gap * 1e9, f.minimum, f.minimum_gap * 1e9);
+    std::snprintf(b, sizeof b, "barrier %.1f kT at %.3f nm, secondary minimum %.1f kT at %.3f nm",
+                  f.barrier, f.barrier_gap * 1e9, f.minimum, f.minimum_gap * 1e9);
     return std::string(b);
   };
   const Features pp = features(gap, epp), pw = features(gap, epw);
-  std::printf("DLVO of %s (r = %.3g m, 1/kappa = %.4g nm, Z_pp = %.4g J/m, Z_pw = %.4g J/m)\n", c.name.c_str(), r,
-              1e9 / cfg.dlvo_pp.kappa, cfg.dlvo_pp.Z, cfg.dlvo_pw.Z);
+  std::printf("DLVO of %s (r = %.3g m, 1/kappa = %.4g nm, Z_pp = %.4g J/m, Z_pw = %.4g J/m)\n",
+              c.name.c_str(), r, 1e9 / cfg.dlvo_pp.kappa, cfg.dlvo_pp.Z, cfg.dlvo_pw.Z);
   std::printf("  particle-particle: %s\n  particle-wall:     %s\n", fs(pp).c_str(), fs(pw).c_str());
   const auto file = [&](const char* f) { return (std::filesystem::path(out) / f).string(); };
   io::write_csv(file("dlvo_profiles.csv"), t);
@@ -76,15 +84,17 @@ int dlvo_command(const std::vector<std::string>& args) {
   // the figure: matplotlib through Debian's python3, as the validation scripts do
   const std::string script = std::string(CLOGLB_SOURCE_DIR) + "/tools/plot_dlvo.py";
   char marks[256];
-  std::snprintf(marks, sizeof marks, "%.6g %.6g %.6g %.6g %.6g %.6g %.6g %.6g", pp.barrier_gap, pp.barrier,
-                pp.minimum_gap, pp.minimum, pw.barrier_gap, pw.barrier, pw.minimum_gap, pw.minimum);
-  const std::string cmd = "/usr/bin/python3 '" + script + "' '" + file("dlvo_profiles.csv") + "' '" +
-                          file("dlvo_profiles.png") + "' " + marks;
+  std::snprintf(marks, sizeof marks, "%.6g %.6g %.6g %.6g %.6g %.6g %.6g %.6g", pp.barrier_gap,
+                pp.barrier, pp.minimum_gap, pp.minimum, pw.barrier_gap, pw.barrier, pw.minimum_gap,
+                pw.minimum);
+  const std::string cmd = "/usr/bin/python3 '" + script + "' '" + file("dlvo_profiles.csv") +
+                          "' '" + file("dlvo_profiles.png") + "' " + marks;
   if (std::system(cmd.c_str()) != 0)
-    throw IoError("the profiles are written, but the PNG could not be made: `" + cmd +
-                  "` failed (it needs /usr/bin/python3 with matplotlib: apt-get install python3-matplotlib)");
-  std::printf("wrote %s, %s and %s\n", file("dlvo_profiles.csv").c_str(), file("dlvo_profiles.h5").c_str(),
-              file("dlvo_profiles.png").c_str());
+    throw IoError(
+        "the profiles are written, but the PNG could not be made: `" + cmd +
+        "` failed (it needs /usr/bin/python3 with matplotlib: apt-get install python3-matplotlib)");
+  std::printf("wrote %s, %s and %s\n", file("dlvo_profiles.csv").c_str(),
+              file("dlvo_profiles.h5").c_str(), file("dlvo_profiles.png").c_str());
   return 0;
 }
 

@@ -1,5 +1,7 @@
 #include "dem/dem_system.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <cmath>
 
@@ -11,27 +13,16 @@ namespace cloglb::dem {
 
 using Vec3 = Eigen::Vector3d;
 
-namespace {
-
-std::uint64_t pair_key(std::int64_t a, std::int64_t b) {
-  if (a > b) std::swap(a, b);
-  return (std::uint64_t(a) << 32) | std::uint64_t(b);
-}
-std::uint64_t wall_key(std::int64_t a, std::size_t solid) {
-  return (std::uint64_t(a) << 32) | (0xFFFFFFFFull - solid);
-}
-
-}  // namespace
-
 DemSystem::DemSystem(const DemConfig& config, const geometry::Geometry* walls)
     : config_(config),
       walls_(walls),
       pp_(pair_constants(config.particle, config.particle)),
       pw_(pair_constants(config.particle, config.wall)) {}
 
-void DemSystem::apply_contact(int i, int j, const Vec3& n, double overlap, double R, double m,
-                              ContactHistory& h, double rolling_inertia, const PairConstants& pc) {
-  auto& p = particles_;
+ContactResult DemSystem::contact(int i, int j, const Vec3& n, double overlap, double R, double m,
+                                 ContactHistory& h, double rolling_inertia,
+                                 const PairConstants& pc) const {
+  const auto& p = particles_;
   // lever arms to the contact point at mid-overlap: they add up to the centre distance, so the
   // contact torques conserve angular momentum exactly (on a wall the point lies on its surface)
   const double ri = p.radius[i] - (j >= 0 ? 0.5 : 1.0) * overlap,
@@ -41,13 +32,15 @@ void DemSystem::apply_contact(int i, int j, const Vec3& n, double overlap, doubl
   const Vec3 vc = p.v(i) - (j >= 0 ? p.v(j) : Vec3::Zero()) + ri * wi.cross(n) + rj * wj.cross(n);
   const double approach = vc.dot(n);
   const NormalContact N = hertz_normal(overlap, approach, R, m, pc);
-  Vec3 F = -N.force * n, Ti = Vec3::Zero(), Tj = Vec3::Zero();
+  ContactResult r;
+  r.F = -N.force * n;
+  h.active = true;
   if (config_.tangential) {
     const Vec3 vt = vc - approach * n;
     const Vec3 Ft = mindlin_tangential(h.shear, n, vt, overlap, N.force, R, m, config_.dt, pc);
-    F += Ft;
-    Ti += ri * n.cross(Ft);
-    Tj += rj * n.cross(Ft);
+    r.F += Ft;
+    r.Ti += ri * n.cross(Ft);
+    r.Tj += rj * n.cross(Ft);
   }
   if (config_.rolling != RollingModel::none) {
     Vec3 w_rel = wi - wj;
@@ -57,84 +50,134 @@ void DemSystem::apply_contact(int i, int j, const Vec3& n, double overlap, doubl
             ? rolling_cdt(w_rel, pc.rolling_friction, N.elastic, R)
             : rolling_epsd(h.rolling, w_rel, N.elastic / overlap, N.force, R, rolling_inertia,
                            config_.dt, {pc.rolling_friction, config_.epsd_damping});
-    Ti += M;
-    Tj -= M;
+    r.Ti += M;
+    r.Tj -= M;
   }
-  for (int d = 0; d < 3; ++d) {
-    p.force[d][i] += F[d];
-    p.torque[d][i] += Ti[d];
-    if (j >= 0) {
-      p.force[d][j] -= F[d];
-      p.torque[d][j] += Tj[d];
-    }
-  }
+  return r;
 }
 
-void DemSystem::pair_force(int i, int j) {
-  auto& p = particles_;
+ContactResult DemSystem::pair_force(std::size_t k) {
+  const auto& p = particles_;
+  const auto [i, j] = neighbours_->pairs()[k];
+  ContactHistory& h = pair_history_[k];
   const Vec3 d = config_.box.separation(p.x(i), p.x(j));
   const double dist = d.norm();
   const Vec3 n = d / dist;
   const double gap = dist - p.radius[i] - p.radius[j];
-  if (config_.dlvo && gap < config_.dlvo_range) {
-    const double f = dlvo_sphere_sphere(gap, p.radius[i], p.radius[j], config_.dlvo_pp).force;
-    for (int a = 0; a < 3; ++a) {
-      p.force[a][i] -= f * n[a];
-      p.force[a][j] += f * n[a];
-    }
-  }
-  if (gap >= 0) return;
-  ContactHistory& h = history_[pair_key(p.id[i], p.id[j])];
-  h.stamp = steps_;
-  const double ri = p.radius[i], rj = p.radius[j], mi = p.mass[i], mj = p.mass[j];
-  const double Ii = mi * ri * ri, Ij = mj * rj * rj;
-  apply_contact(i, j, n, -gap, ri * rj / (ri + rj), mi * mj / (mi + mj), h,
+  ContactResult r;
+  if (gap < 0) {
+    const double ri = p.radius[i], rj = p.radius[j], mi = p.mass[i], mj = p.mass[j];
+    const double Ii = mi * ri * ri, Ij = mj * rj * rj;
+    r = contact(i, j, n, -gap, ri * rj / (ri + rj), mi * mj / (mi + mj), h,
                 1.4 * Ii * Ij / (Ii + Ij), pp_);
+  } else if (h.active) {
+    h = ContactHistory{};  // the contact ended: its history goes
+  }
+  if (config_.dlvo && gap < config_.dlvo_range)
+    r.F -= dlvo_sphere_sphere(gap, p.radius[i], p.radius[j], config_.dlvo_pp).force * n;
+  return r;
 }
 
 void DemSystem::wall_force(int i, std::size_t solid, const geometry::SurfacePoint& s) {
   auto& p = particles_;
   const Vec3 n = -s.normal;  // from the particle towards the wall
   const double r = p.radius[i], gap = s.distance - r;
-  if (config_.dlvo && gap < config_.dlvo_range) {
-    const double f = dlvo_sphere_wall(gap, r, config_.dlvo_pw).force;
-    for (int a = 0; a < 3; ++a) p.force[a][i] -= f * n[a];
+  Vec3 F = Vec3::Zero(), T = Vec3::Zero();
+  if (config_.dlvo && gap < config_.dlvo_range)
+    F -= dlvo_sphere_wall(gap, r, config_.dlvo_pw).force * n;
+  auto& list = wall_history_[i];
+  auto it = std::find_if(list.begin(), list.end(), [&](const auto& e) { return e.first == solid; });
+  if (gap < 0) {
+    if (it == list.end()) it = list.insert(list.end(), {solid, ContactHistory{}});
+    const ContactResult c =
+        contact(i, -1, n, -gap, r, p.mass[i], it->second, 1.4 * p.mass[i] * r * r, pw_);
+    F += c.F;
+    T += c.Ti;
+  } else if (it != list.end()) {
+    list.erase(it);
   }
-  if (gap >= 0) return;
-  ContactHistory& h = history_[wall_key(p.id[i], solid)];
-  h.stamp = steps_;
-  apply_contact(i, -1, n, -gap, r, p.mass[i], h, 1.4 * p.mass[i] * r * r, pw_);
+  for (int d = 0; d < 3; ++d) {
+    p.force[d][i] += F[d];
+    p.torque[d][i] += T[d];
+  }
+}
+
+void DemSystem::carry_histories(const std::vector<std::pair<int, int>>& old_pairs) {
+  const auto& pairs = neighbours_->pairs();
+  std::vector<ContactHistory> carried(pairs.size());
+  // both lists are sorted: merge them
+  std::size_t a = 0;
+  for (std::size_t b = 0; b < pairs.size(); ++b) {
+    while (a < old_pairs.size() && old_pairs[a] < pairs[b]) ++a;
+    if (a < old_pairs.size() && old_pairs[a] == pairs[b]) carried[b] = pair_history_[a];
+  }
+  pair_history_ = std::move(carried);
+}
+
+std::size_t DemSystem::contacts() const {
+  std::size_t n = 0;
+  for (const auto& h : pair_history_) n += h.active;
+  for (const auto& list : wall_history_) n += list.size();
+  return n;
 }
 
 void DemSystem::compute_forces() {
   auto& p = particles_;
   const int n = int(p.size());
-  for (int i = 0; i < n; ++i)
-    for (int d = 0; d < 3; ++d) {
-      p.force[d][i] = p.mass[i] * (config_.gravity[d] - config_.viscous_damping * p.velocity[d][i]);
-      p.torque[d][i] = 0;
-      if (!external_force_[d].empty()) p.force[d][i] += external_force_[d][i];
-    }
   const double range = config_.dlvo ? config_.dlvo_range : 0.0;
+  if (wall_history_.size() != p.size()) wall_history_.resize(p.size());
   if (!neighbours_ && n > 0) {
     const double r_min = *std::min_element(p.radius.begin(), p.radius.end());
     neighbours_.emplace(range, config_.skin > 0 ? config_.skin : 0.1 * r_min);
   }
   if (neighbours_) {
-    neighbours_->update(p, config_.box);
-    for (const auto& [i, j] : neighbours_->pairs()) pair_force(i, j);
+    if (neighbours_->update(p, config_.box)) carry_histories(neighbours_->previous_pairs());
   }
-  if (walls_) {
+  const std::size_t npairs = neighbours_ ? neighbours_->pairs().size() : 0;
+  // pair forces into per-thread buffers, summed in thread order: deterministic for a given
+  // thread count, and no two threads ever write the same number (small systems stay serial:
+  // a parallel region costs more than they do)
+#pragma omp parallel if (npairs + std::size_t(n) > 4096)
+  {
+    const int threads = omp_get_num_threads(), t = omp_get_thread_num();
+#pragma omp single
+    thread_forces_.assign(std::size_t(threads) * 6 * n, 0.0);
+    double* buf = thread_forces_.data() + std::size_t(t) * 6 * n;
+#pragma omp for schedule(static)
+    for (std::size_t k = 0; k < npairs; ++k) {
+      const ContactResult r = pair_force(k);
+      const auto [i, j] = neighbours_->pairs()[k];
+      for (int d = 0; d < 3; ++d) {
+        buf[d * n + i] += r.F[d];
+        buf[d * n + j] -= r.F[d];
+        buf[(3 + d) * n + i] += r.Ti[d];
+        buf[(3 + d) * n + j] += r.Tj[d];
+      }
+    }
+#pragma omp for schedule(static)
     for (int i = 0; i < n; ++i) {
-      const Vec3 x = p.x(i);
-      for (std::size_t s = 0; s < walls_->solids().size(); ++s) {
-        const geometry::SurfacePoint sp = geometry::query(walls_->solids()[s], x);
-        if (sp.distance - p.radius[i] < range || sp.distance < p.radius[i]) wall_force(i, s, sp);
+      for (int d = 0; d < 3; ++d) {
+        double f = p.mass[i] * (config_.gravity[d] - config_.viscous_damping * p.velocity[d][i]),
+               tq = 0;
+        if (!external_force_[d].empty()) f += external_force_[d][i];
+        for (int s = 0; s < threads; ++s) {
+          f += thread_forces_[(std::size_t(s) * 6 + d) * n + i];
+          tq += thread_forces_[(std::size_t(s) * 6 + 3 + d) * n + i];
+        }
+        p.force[d][i] = f;
+        p.torque[d][i] = tq;
+      }
+      if (walls_) {
+        const Vec3 x = p.x(i);
+        for (std::size_t s = 0; s < walls_->solids().size(); ++s) {
+          const geometry::SurfacePoint sp = geometry::query(walls_->solids()[s], x);
+          if (sp.distance - p.radius[i] < range || sp.distance < p.radius[i] ||
+              !wall_history_[i].empty())
+            wall_force(i, s, sp);
+        }
       }
     }
   }
-  for (auto it = history_.begin(); it != history_.end();)  // contacts that ended lose their history
-    it = it->second.stamp == steps_ ? std::next(it) : history_.erase(it);
   forces_current_ = true;
 }
 
@@ -143,6 +186,7 @@ void DemSystem::step() {
   auto& p = particles_;
   const double dt = config_.dt;
   const int n = int(p.size());
+#pragma omp parallel for schedule(static) if (n > 4096)
   for (int i = 0; i < n; ++i) {
     const double im = 1.0 / p.mass[i], iI = 1.0 / p.inertia[i];
     for (int d = 0; d < 3; ++d) {
@@ -169,6 +213,7 @@ void DemSystem::step() {
   }
   ++steps_;
   compute_forces();
+#pragma omp parallel for schedule(static) if (n > 4096)
   for (int i = 0; i < n; ++i) {
     const double im = 1.0 / p.mass[i], iI = 1.0 / p.inertia[i];
     for (int d = 0; d < 3; ++d) {

@@ -34,11 +34,17 @@ struct DemConfig {
   Box box;
 };
 
-// Contact history of one pair (or one particle-wall contact).
+// Contact history of one pair (or one particle-wall contact); reset when the contact ends.
 struct ContactHistory {
   Eigen::Vector3d shear = Eigen::Vector3d::Zero();    // Mindlin tangential displacement
   Eigen::Vector3d rolling = Eigen::Vector3d::Zero();  // EPSD spring torque
-  std::int64_t stamp = 0;                             // last step it was in contact
+  bool active = false;                                // in contact at the last force evaluation
+};
+
+// Force and torques of one contact: F on the first body (-F on the second).
+struct ContactResult {
+  Eigen::Vector3d F = Eigen::Vector3d::Zero(), Ti = Eigen::Vector3d::Zero(),
+                  Tj = Eigen::Vector3d::Zero();
 };
 
 class DemSystem {
@@ -61,20 +67,27 @@ class DemSystem {
   double kinetic_energy() const;  // translational + rotational
   double elastic_energy() const;  // stored in Hertz contacts: (8/15) Y* sqrt(R*) delta^(5/2)
   double dlvo_energy() const;
-  std::size_t contacts() const { return history_.size(); }
+  std::size_t contacts() const;
 
  private:
-  void pair_force(int i, int j);
+  // Force of pair k of the neighbour list on its first particle (DLVO and contact).
+  ContactResult pair_force(std::size_t k);
+  // Adds the force of one wall on particle i.
   void wall_force(int i, std::size_t solid, const geometry::SurfacePoint& s);
-  void apply_contact(int i, int j, const Eigen::Vector3d& n, double overlap, double R, double m,
-                     ContactHistory& h, double rolling_inertia, const PairConstants& pc);
+  ContactResult contact(int i, int j, const Eigen::Vector3d& n, double overlap, double R, double m,
+                        ContactHistory& h, double rolling_inertia, const PairConstants& pc) const;
+  // After a neighbour-list rebuild, moves each pair's history to the pair's new slot.
+  void carry_histories(const std::vector<std::pair<int, int>>& old_pairs);
 
   DemConfig config_;
   const geometry::Geometry* walls_;
   Particles particles_;
   std::optional<NeighbourList> neighbours_;
   PairConstants pp_, pw_;
-  std::unordered_map<std::uint64_t, ContactHistory> history_;
+  std::vector<ContactHistory> pair_history_;  // one per neighbour-list pair, same order
+  // per particle: (solid index, history) of its wall contacts, so particles update in parallel
+  std::vector<std::vector<std::pair<std::size_t, ContactHistory>>> wall_history_;
+  std::vector<double> thread_forces_;  // per-thread force/torque buffers, [thread][6][N]
   std::array<std::vector<double>, 3> external_force_;  // empty until set_external_force
   std::int64_t steps_ = 0;
   bool forces_current_ = false;

@@ -50,50 +50,66 @@ std::vector<std::pair<int, int>> NeighbourList::pairs_within(const Particles& p,
     next[i] = head[c];
     head[c] = i;
   }
-  for (int i = 0; i < n; ++i) {
-    const int ci[3] = {cell_of(i, 0), cell_of(i, 1), cell_of(i, 2)};
-    const Eigen::Vector3d xi = p.x(i);
-    for (int dz = -1; dz <= 1; ++dz)
-      for (int dy = -1; dy <= 1; ++dy)
-        for (int dx = -1; dx <= 1; ++dx) {
-          int c[3] = {ci[0] + dx, ci[1] + dy, ci[2] + dz};
-          const int d[3] = {dx, dy, dz};
-          bool skip = false;
-          for (int a = 0; a < 3; ++a) {
-            if (cells[a] == 1 && d[a] != 0) skip = true;  // one cell spans the axis: visit it once
-            if (c[a] < 0 || c[a] >= cells[a]) {
-              if (box.periodic[a])
-                c[a] = (c[a] + cells[a]) % cells[a];
-              else
-                skip = true;
+  // each thread collects its own pairs; the merged list is sorted, so it does not depend on the
+  // thread count
+#pragma omp parallel if (n > 4096)
+  {
+    std::vector<std::pair<int, int>> mine;
+#pragma omp for schedule(static)
+    for (int i = 0; i < n; ++i) {
+      const int ci[3] = {cell_of(i, 0), cell_of(i, 1), cell_of(i, 2)};
+      const Eigen::Vector3d xi = p.x(i);
+      for (int dz = -1; dz <= 1; ++dz)
+        for (int dy = -1; dy <= 1; ++dy)
+          for (int dx = -1; dx <= 1; ++dx) {
+            int c[3] = {ci[0] + dx, ci[1] + dy, ci[2] + dz};
+            const int d[3] = {dx, dy, dz};
+            bool skip = false;
+            for (int a = 0; a < 3; ++a) {
+              if (cells[a] == 1 && d[a] != 0)
+                skip = true;  // one cell spans the axis: visit it once
+              if (c[a] < 0 || c[a] >= cells[a]) {
+                if (box.periodic[a])
+                  c[a] = (c[a] + cells[a]) % cells[a];
+                else
+                  skip = true;
+              }
+            }
+            if (skip) continue;
+            for (int j = head[c[0] + cells[0] * (c[1] + cells[1] * c[2])]; j >= 0; j = next[j]) {
+              if (j <= i) continue;
+              const double dist = box.separation(xi, p.x(j)).norm();
+              if (dist - p.radius[i] - p.radius[j] < gap_cutoff) mine.emplace_back(i, j);
             }
           }
-          if (skip) continue;
-          for (int j = head[c[0] + cells[0] * (c[1] + cells[1] * c[2])]; j >= 0; j = next[j]) {
-            if (j <= i) continue;
-            const double dist = box.separation(xi, p.x(j)).norm();
-            if (dist - p.radius[i] - p.radius[j] < gap_cutoff) out.emplace_back(i, j);
-          }
-        }
+    }
+#pragma omp critical
+    out.insert(out.end(), mine.begin(), mine.end());
   }
   std::sort(out.begin(), out.end());
   return out;
 }
 
-void NeighbourList::update(const Particles& p, const Box& box) {
+bool NeighbourList::update(const Particles& p, const Box& box) {
   bool rebuild = builds_ == 0 || reference_[0].size() != p.size();
   if (!rebuild) {
     const double limit = 0.25 * skin_ * skin_;
-    for (std::size_t i = 0; i < p.size() && !rebuild; ++i) {
+    const long n = long(p.size());
+    int moved_far = 0;
+#pragma omp parallel for schedule(static) reduction(| : moved_far) if (n > 4096)
+    for (long i = 0; i < n; ++i) {
       const Eigen::Vector3d moved =
           box.separation({reference_[0][i], reference_[1][i], reference_[2][i]}, p.x(i));
-      rebuild = moved.squaredNorm() > limit;
+      moved_far |= moved.squaredNorm() > limit;
     }
+    rebuild = moved_far != 0;
   }
-  if (!rebuild) return;
+  if (!rebuild) return false;
+  previous_ = std::move(pairs_);
   pairs_ = pairs_within(p, box, range_ + skin_);
   for (int a = 0; a < 3; ++a) reference_[a] = p.position[a];
   ++builds_;
+  return true;
 }
 
 }  // namespace cloglb::dem

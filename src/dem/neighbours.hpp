@@ -26,9 +26,12 @@ class NeighbourList {
   // range: largest surface gap at which any pair force acts (0 for contact only).
   NeighbourList(double range, double skin) : range_(range), skin_(skin) {}
 
-  // Rebuilds if needed (first call, particle count changed, or a particle moved > skin / 2).
-  void update(const Particles& p, const Box& box);
+  // Rebuilds if needed (first call, particle count changed, or a particle moved > skin / 2);
+  // returns whether it did.
+  bool update(const Particles& p, const Box& box);
   const std::vector<std::pair<int, int>>& pairs() const { return pairs_; }
+  // The list before the last rebuild (to carry per-pair data over).
+  const std::vector<std::pair<int, int>>& previous_pairs() const { return previous_; }
   int builds() const { return builds_; }
 
   // All pairs with surface gap < cutoff, found with linked cells (what the Verlet list is built
@@ -38,7 +41,7 @@ class NeighbourList {
 
  private:
   double range_, skin_;
-  std::vector<std::pair<int, int>> pairs_;
+  std::vector<std::pair<int, int>> pairs_, previous_;
   std::array<std::vector<double>, 3> reference_;  // positions at the last build
   int builds_ = 0;
 };
