@@ -186,14 +186,10 @@ void DemSystem::step() {
   auto& p = particles_;
   const double dt = config_.dt;
   const int n = int(p.size());
+  half_kick();
 #pragma omp parallel for schedule(static) if (n > 4096)
   for (int i = 0; i < n; ++i) {
-    const double im = 1.0 / p.mass[i], iI = 1.0 / p.inertia[i];
-    for (int d = 0; d < 3; ++d) {
-      p.velocity[d][i] += 0.5 * dt * p.force[d][i] * im;
-      p.omega[d][i] += 0.5 * dt * p.torque[d][i] * iI;
-      p.position[d][i] += dt * p.velocity[d][i];
-    }
+    for (int d = 0; d < 3; ++d) p.position[d][i] += dt * p.velocity[d][i];
     Vec3 x = p.x(i);
     config_.box.wrap(x);
     for (int d = 0; d < 3; ++d) p.position[d][i] = x[d];
@@ -213,12 +209,20 @@ void DemSystem::step() {
   }
   ++steps_;
   compute_forces();
+  half_kick();
+}
+
+// v += F/m dt/2 and omega += T/I dt/2: the two half steps of velocity Verlet.
+void DemSystem::half_kick() {
+  auto& p = particles_;
+  const double h = 0.5 * config_.dt;
+  const int n = int(p.size());
 #pragma omp parallel for schedule(static) if (n > 4096)
   for (int i = 0; i < n; ++i) {
     const double im = 1.0 / p.mass[i], iI = 1.0 / p.inertia[i];
     for (int d = 0; d < 3; ++d) {
-      p.velocity[d][i] += 0.5 * dt * p.force[d][i] * im;
-      p.omega[d][i] += 0.5 * dt * p.torque[d][i] * iI;
+      p.velocity[d][i] += h * p.force[d][i] * im;
+      p.omega[d][i] += h * p.torque[d][i] * iI;
     }
   }
 }

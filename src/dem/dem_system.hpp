@@ -76,6 +76,7 @@ class DemSystem {
   void wall_force(int i, std::size_t solid, const geometry::SurfacePoint& s);
   ContactResult contact(int i, int j, const Eigen::Vector3d& n, double overlap, double R, double m,
                         ContactHistory& h, double rolling_inertia, const PairConstants& pc) const;
+  void half_kick();
   // After a neighbour-list rebuild, moves each pair's history to the pair's new slot.
   void carry_histories(const std::vector<std::pair<int, int>>& old_pairs);
 
