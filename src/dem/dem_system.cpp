@@ -24,8 +24,9 @@ ContactResult DemSystem::contact(int i, int j, const Vec3& n, double overlap, do
                                  const PairConstants& pc) const {
   const auto& p = particles_;
   // lever arms to the contact point at mid-overlap: they add up to the centre distance, so the
-  // contact torques conserve angular momentum exactly (on a wall the point lies on its surface)
-  const double ri = p.radius[i] - (j >= 0 ? 0.5 : 1.0) * overlap,
+  // contact torques conserve angular momentum exactly; walls use the same r - delta/2, as
+  // LIGGGHTS does (validation/liggghts: 4x closer trajectories in oblique wall impacts)
+  const double ri = p.radius[i] - 0.5 * overlap,
                rj = j >= 0 ? p.radius[j] - 0.5 * overlap : 0.0;
   const Vec3 wi = p.w(i), wj = j >= 0 ? p.w(j) : Vec3::Zero();
   // velocity of i's surface relative to j's at the contact point

@@ -197,9 +197,10 @@ lines += ["", "## Scene B: head-on pair at 0.1 m/s relative speed, output every 
           "", "Reading: head-on impacts (normal contact only) agree to the output precision, contact duration and",
           "restitution included. Oblique wall impacts, where the tangential history and the rolling torque act,",
           "agree to within 3% of a radius in position and 1% of v0 in velocity over 0.4 ms, with single rebound speeds up to",
-          "2% apart. Both codes use the same laws; the cause of the remaining difference is not identified yet.",
-          "Candidates: the contact-point lever arm (cloglb: r - delta/2 per sphere, r - delta at a wall), how the",
-          "shear history is projected when the contact plane turns, and the rolling radius at walls.",
+          "2% apart. Both codes use the same laws. Using LIGGGHTS's lever arm r - delta/2 at walls too (cloglb first used",
+          "r - delta) brought particle 2 four times closer; particle 3, the most oblique impact (tangential speed 0.8 of",
+          "the normal one), keeps its difference: the cause is not identified yet. Candidates: how the",
+          "shear history is projected when the contact plane turns, and the order of the Coulomb cap and the damping.",
           "", "![trajectories](trajectories.png)", ""]
 open(os.path.join(here, "report.md"), "w").write("\n".join(lines))
 print("\n".join(lines))
