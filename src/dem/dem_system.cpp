@@ -26,8 +26,7 @@ ContactResult DemSystem::contact(int i, int j, const Vec3& n, double overlap, do
   // lever arms to the contact point at mid-overlap: they add up to the centre distance, so the
   // contact torques conserve angular momentum exactly; walls use the same r - delta/2, as
   // LIGGGHTS does (validation/liggghts: 4x closer trajectories in oblique wall impacts)
-  const double ri = p.radius[i] - 0.5 * overlap,
-               rj = j >= 0 ? p.radius[j] - 0.5 * overlap : 0.0;
+  const double ri = p.radius[i] - 0.5 * overlap, rj = j >= 0 ? p.radius[j] - 0.5 * overlap : 0.0;
   const Vec3 wi = p.w(i), wj = j >= 0 ? p.w(j) : Vec3::Zero();
   // velocity of i's surface relative to j's at the contact point
   const Vec3 vc = p.v(i) - (j >= 0 ? p.v(j) : Vec3::Zero()) + ri * wi.cross(n) + rj * wj.cross(n);

@@ -1,0 +1,35 @@
+#pragma once
+// Immersed-boundary transfer between Lagrangian markers and the lattice: regularised delta
+// kernels, interpolation of a cell field to markers and spreading of marker forces to cells
+// (Peskin 2002, Acta Numerica 11:479). Plain functions over plain arrays, lattice units: cell
+// (i, j, k) of the padded grid has its centre at (i - 1/2, j - 1/2, k - 1/2) in interior
+// coordinates measured from the lower domain face, i.e. interior cell 0 is centred at 0.5.
+#include <cstdint>
+
+namespace cloglb::kernels {
+
+enum class DeltaKernel : int { roma3 = 3, peskin4 = 4 };
+
+// 1-D kernel weight at distance r (in cells): Roma, Peskin & Berger (1999) 3-point, support
+// |r| < 1.5; Peskin (2002) 4-point, support |r| < 2. Both sum to 1 and have zero first moment on
+// the lattice for any offset.
+double delta_weight(DeltaKernel k, double r);
+inline int delta_support(DeltaKernel k) { return int(k); }
+
+struct MarkerGrid {
+  std::int64_t ncell;    // padded cells (stride between components)
+  std::int64_t sx, sxy;  // padded strides
+  int n[3];              // interior cells
+  bool periodic[3];      // wrap the kernel stencil across periodic faces
+};
+
+// u_marker[3][m] = sum over the stencil of w * u_cell[3][ncell] at marker positions x[3][m].
+void interpolate(const MarkerGrid& g, DeltaKernel k, const double* cell_field,
+                 const double* const x[3], std::int64_t markers, double* const out[3]);
+
+// cell_field[3][ncell] += sum over markers of w * F_marker * volume (force per marker volume ->
+// density).
+void spread(const MarkerGrid& g, DeltaKernel k, const double* const force[3], const double* volume,
+            const double* const x[3], std::int64_t markers, double* cell_field);
+
+}  // namespace cloglb::kernels

@@ -1,0 +1,105 @@
+// Immersed-boundary kernels against their defining properties (Peskin 2002, Acta Numerica 11:479;
+// Roma, Peskin & Berger 1999, J. Comput. Phys. 153:509): on the lattice the weights sum to 1, have
+// zero first moment, and sum of squares 1/2 (3-point) or 3/8 (4-point) for every offset; hence
+// linear fields interpolate exactly, spreading conserves the total force, and interpolation and
+// spreading are adjoint. Tolerance: round-off (1e-12).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+#include <vector>
+
+#include "kernels/ibm.hpp"
+
+namespace cloglb::kernels {
+namespace {
+
+TEST(DeltaKernels, DiscreteMomentConditions) {
+  for (auto k : {DeltaKernel::roma3, DeltaKernel::peskin4}) {
+    const double squares = k == DeltaKernel::roma3 ? 0.5 : 3.0 / 8.0;
+    for (double x = 0; x < 1; x += 0.0137) {
+      double m0 = 0, m1 = 0, m2 = 0;
+      for (int i = -4; i <= 4; ++i) {
+        const double r = i - x, w = delta_weight(k, r);
+        m0 += w;
+        m1 += r * w;
+        m2 += w * w;
+      }
+      EXPECT_NEAR(m0, 1.0, 1e-12) << int(k) << "-point, x = " << x;
+      EXPECT_NEAR(m1, 0.0, 1e-12);
+      EXPECT_NEAR(m2, squares, 1e-12);
+    }
+    EXPECT_EQ(delta_weight(k, delta_support(k) / 2.0 + 1e-9), 0.0);
+  }
+}
+
+struct Field {
+  int n[3] = {12, 10, 9};
+  std::int64_t sx = 14, sxy = 14 * 12, ncell = 14 * 12 * 11;
+  std::vector<double> data = std::vector<double>(3 * 14 * 12 * 11, 0.0);
+  MarkerGrid grid(bool periodic) const {
+    return {ncell, sx, sxy, {n[0], n[1], n[2]}, {periodic, periodic, periodic}};
+  }
+  double& at(int d, int i, int j, int k) {
+    return data[d * ncell + (i + 1) + sx * (j + 1) + sxy * (k + 1)];
+  }
+};
+
+TEST(Ibm, InterpolatesLinearFieldsExactly) {
+  Field f;
+  for (int k = 0; k < 9; ++k)
+    for (int j = 0; j < 10; ++j)
+      for (int i = 0; i < 12; ++i)
+        for (int d = 0; d < 3; ++d)
+          f.at(d, i, j, k) = 0.3 + 0.1 * d + 0.02 * (i + 0.5) - 0.05 * (j + 0.5) + 0.07 * (k + 0.5);
+  std::vector<double> x = {4.3, 6.71, 5.5}, y = {3.2, 5.05, 4.9}, z = {4.4, 3.93, 4.5}, u(3), v(3),
+                      w(3);
+  const double* pos[3] = {x.data(), y.data(), z.data()};
+  double* out[3] = {u.data(), v.data(), w.data()};
+  for (auto k : {DeltaKernel::roma3, DeltaKernel::peskin4}) {
+    interpolate(f.grid(false), k, f.data.data(), pos, 3, out);
+    for (int m = 0; m < 3; ++m)
+      EXPECT_NEAR(out[1][m], 0.4 + 0.02 * x[m] - 0.05 * y[m] + 0.07 * z[m], 1e-12);
+  }
+}
+
+TEST(Ibm, SpreadingConservesForceAndIsAdjointToInterpolation) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u01(0, 1);
+  for (bool periodic : {false, true}) {
+    for (auto k : {DeltaKernel::roma3, DeltaKernel::peskin4}) {
+      Field f, g;
+      const int m = 40;
+      std::vector<double> x(m), y(m), z(m), fx(m), fy(m), fz(m), vol(m), ux(m), uy(m), uz(m);
+      for (int i = 0; i < m; ++i) {
+        // periodic: anywhere, including across faces; walled: a support width inside
+        const double margin = periodic ? 0.0 : 2.0;
+        x[i] = margin + (12 - 2 * margin) * u01(rng);
+        y[i] = margin + (10 - 2 * margin) * u01(rng);
+        z[i] = margin + (9 - 2 * margin) * u01(rng);
+        fx[i] = u01(rng) - 0.5, fy[i] = u01(rng), fz[i] = -u01(rng), vol[i] = 0.5 + u01(rng);
+      }
+      const double* pos[3] = {x.data(), y.data(), z.data()};
+      const double* F[3] = {fx.data(), fy.data(), fz.data()};
+      spread(f.grid(periodic), k, F, vol.data(), pos, m, f.data.data());
+      double total = 0, expected = 0;
+      for (int c = 0; c < 9 * 10 * 12; ++c) {
+        const int i = c % 12, j = (c / 12) % 10, kk = c / 120;
+        total += f.at(1, i, j, kk);
+      }
+      for (int i = 0; i < m; ++i) expected += fy[i] * vol[i];
+      EXPECT_NEAR(total, expected, 1e-12 * m) << "periodic " << periodic;
+      // adjoint: sum_m F_m . I[u](x_m) V_m == sum_cells u . S[F]
+      for (auto& v : g.data) v = u01(rng);
+      double* out[3] = {ux.data(), uy.data(), uz.data()};
+      interpolate(g.grid(periodic), k, g.data.data(), pos, m, out);
+      double lhs = 0, rhs = 0;
+      for (int i = 0; i < m; ++i) lhs += (fx[i] * ux[i] + fy[i] * uy[i] + fz[i] * uz[i]) * vol[i];
+      for (std::size_t c = 0; c < f.data.size(); ++c) rhs += f.data[c] * g.data[c];
+      EXPECT_NEAR(lhs, rhs, 1e-12 * std::abs(lhs));
+    }
+  }
+}
+
+}  // namespace
+}  // namespace cloglb::kernels
