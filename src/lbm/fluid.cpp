@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "kernels/d3q19.hpp"
+#include "kernels/moments.hpp"
 
 namespace cloglb::lbm {
 
@@ -273,7 +274,7 @@ double* Fluid::force_density() {
 }
 
 template <class Real>
-void Fluid::step_impl(std::vector<Real>* f, bool want_moments) {
+void Fluid::step_impl(std::vector<Real>* f, bool want_moments, const BeforeSweep& before_sweep) {
   if (!prepared_) prepare();
   Real* g = f[current_].data();
   const std::int64_t n[3] = {grid_.n[0], grid_.n[1], grid_.n[2]};
@@ -281,6 +282,7 @@ void Fluid::step_impl(std::vector<Real>* f, bool want_moments) {
     if (config_.faces[2 * a] == FaceKind::periodic) kernels::wrap_periodic(g, n, a);
   kernels::apply_bounce_links(g, bounce_.data(), std::int64_t(bounce_.size()));
   kernels::apply_pressure_links(g, grid_.ncell, pressure_.data(), std::int64_t(pressure_.size()));
+  if (before_sweep) before_sweep();
   if (want_moments && rho_.empty()) {
     rho_.assign(grid_.ncell, 1.0);
     u_.assign(3 * grid_.ncell, 0.0);
@@ -305,11 +307,21 @@ void Fluid::step_impl(std::vector<Real>* f, bool want_moments) {
   ++steps_;
 }
 
-void Fluid::step(bool want_moments) {
+void Fluid::step(bool want_moments, const BeforeSweep& before_sweep) {
   if (config_.precision == Precision::float64)
-    step_impl(f64_, want_moments);
+    step_impl(f64_, want_moments, before_sweep);
   else
-    step_impl(f32_, want_moments);
+    step_impl(f32_, want_moments, before_sweep);
+}
+
+void Fluid::streamed_moments(const std::int64_t* cells, std::int64_t n, double* rho,
+                             double* const j[3]) const {
+  if (config_.precision == Precision::float64)
+    kernels::pull_moments(f64_[current_].data(), grid_.ncell, grid_.sx, grid_.sxy, cells, n, rho,
+                          j);
+  else
+    kernels::pull_moments(f32_[current_].data(), grid_.ncell, grid_.sx, grid_.sxy, cells, n, rho,
+                          j);
 }
 
 double Fluid::population(int q, std::int64_t idx) const {

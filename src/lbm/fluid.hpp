@@ -75,7 +75,13 @@ class Fluid {
   void set_body_force(std::array<double, 3> f) { config_.body_force = f; }
 
   // One time step. With want_moments, density() and velocity() hold the state at the new time.
-  void step(bool want_moments = false);
+  // `before_sweep`, if given, runs after the boundary writes and before the stream-collide sweep:
+  // there streamed_moments() gives what the collision will see, and the force density can be set.
+  using BeforeSweep = std::function<void()>;
+  void step(bool want_moments = false, const BeforeSweep& before_sweep = nullptr);
+  // Density and momentum sum_q f_q c_q after streaming, at padded cells (inside before_sweep only).
+  void streamed_moments(const std::int64_t* cells, std::int64_t n, double* rho,
+                        double* const j[3]) const;
   std::int64_t steps_done() const { return steps_; }
 
   // Density [ncell] and velocity [3][ncell] (SoA) of the last step that asked for moments, or of
@@ -110,7 +116,7 @@ class Fluid {
   double inlet_velocity_at(std::int64_t ghost_index, int q) const;
   void normalise_inlet_flux(const std::vector<std::size_t>& inlet_links);
   template <class Real>
-  void step_impl(std::vector<Real>* f, bool want_moments);
+  void step_impl(std::vector<Real>* f, bool want_moments, const BeforeSweep& before_sweep);
   template <class Real>
   void fill_equilibrium(std::vector<Real>& f, const InitialState& state);
 

@@ -151,6 +151,28 @@ TEST(Collision, SinglePrecisionStorageTracksDouble) {
   EXPECT_GT(diff, 0.0);
 }
 
+TEST(Fluid, StreamedMomentsAreWhatTheSweepSees) {
+  // the before-sweep hook's moments, shifted by F/2, are the velocity the collision uses
+  lbm::CollisionParams col;
+  lbm::Fluid f = random_box(col);
+  f.step();
+  std::vector<std::int64_t> cells;
+  for (int k = 0; k < 4; ++k)
+    for (int j = 0; j < 5; ++j)
+      for (int i = 0; i < 6; ++i) cells.push_back(f.grid().interior(i, j, k));
+  const std::size_t n = cells.size();
+  std::vector<double> rho(n), jx(n), jy(n), jz(n);
+  double* j[3] = {jx.data(), jy.data(), jz.data()};
+  f.step(true, [&] { f.streamed_moments(cells.data(), std::int64_t(n), rho.data(), j); });
+  const double F[3] = {1e-5, 2e-5, -1e-5};
+  for (std::size_t k = 0; k < n; ++k) {
+    EXPECT_NEAR(rho[k], f.density()[cells[k]], 1e-15);
+    for (int d = 0; d < 3; ++d)
+      EXPECT_NEAR((j[d][k] + 0.5 * F[d]) / rho[k], f.velocity()[d * f.grid().ncell + cells[k]],
+                  1e-15);
+  }
+}
+
 TEST(Collision, TrtRatesFromMagicParameter) {
   lbm::CollisionParams p;
   p.tau = 0.8;

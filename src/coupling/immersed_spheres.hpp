@@ -1,0 +1,63 @@
+#pragma once
+// Immersed-boundary coupling of spheres with prescribed motion (fixed, translating, rotating) to
+// the lattice fluid: multi-direct forcing (Luo et al. 2007; Breugem 2012, J. Comput. Phys.
+// 231:4469) with the Guo-forcing relation u = u* + F / (2 rho), so the velocity the collision sees
+// at the markers is driven to the rigid-body velocity. The streamed moments are gathered at the
+// kernel-support cells before the fused sweep (Fluid::step's hook), so the forcing acts in the
+// same step and is not lagged. Lattice units throughout.
+#include <Eigen/Core>
+#include <vector>
+
+#include "coupling/markers.hpp"
+#include "kernels/ibm.hpp"
+#include "lbm/fluid.hpp"
+
+namespace cloglb::coupling {
+
+// Defaults: Roma's 3-point kernel, 3 forcing iterations, markers 0.4 cells inside the surface.
+// The retraction sets the hydrodynamic radius (Breugem 2012 proposes 0.3 for his scheme); 0.4
+// was calibrated here on the drag of simple cubic arrays at c = 0.064 and 0.216, 16 cells per
+// diameter (K within 0.5% of Zick & Homsy); other fractions are the independent check
+// (tests/coupling/test_sphere_drag.cpp). Peskin's 4-point kernel would need about 0.55.
+struct IbmParams {
+  kernels::DeltaKernel kernel = kernels::DeltaKernel::roma3;
+  int iterations = 3;       // multi-direct forcing sweeps over the markers
+  double retraction = 0.4;  // markers sit this many cells inside the surface
+};
+
+struct ImmersedSphere {
+  Eigen::Vector3d centre;  // interior coordinates (cell centres at i + 1/2)
+  double radius;           // cells
+  Eigen::Vector3d velocity = Eigen::Vector3d::Zero(), omega = Eigen::Vector3d::Zero();
+};
+
+class ImmersedSpheres {
+ public:
+  ImmersedSpheres(lbm::Fluid& fluid, const IbmParams& params);
+
+  int add(const ImmersedSphere& s);
+  ImmersedSphere& sphere(int i) { return spheres_[i]; }
+
+  // One fluid step with the immersed-boundary forcing.
+  void step(bool want_moments = false);
+
+  // Force and torque (about the centre) of the fluid on sphere i in the last step:
+  // minus the sum of the marker forces, F_p = -sum_m F_m dV (Breugem 2012, eq. 8; the inertia of
+  // the fluid inside a moving sphere is added by the particle update, not here).
+  Eigen::Vector3d force(int i) const { return force_[i]; }
+  Eigen::Vector3d torque(int i) const { return torque_[i]; }
+
+ private:
+  void forcing();
+  void collect_support_cells();
+
+  lbm::Fluid& fluid_;
+  IbmParams params_;
+  std::vector<ImmersedSphere> spheres_;
+  std::vector<SphereMarkers> markers_;
+  std::vector<Eigen::Vector3d> force_, torque_;
+  std::vector<std::int64_t> support_;  // padded cells that any marker's kernel touches
+  std::vector<double> scratch_;        // [3][ncell] velocity at the support cells
+};
+
+}  // namespace cloglb::coupling
