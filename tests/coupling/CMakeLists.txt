@@ -7,6 +7,7 @@ cloglb_test(test_shear_rotation validation test_shear_rotation.cpp)
 cloglb_test(test_lubrication_approach validation test_lubrication_approach.cpp)
 target_compile_definitions(test_lubrication_approach PRIVATE
   CLOGLB_REFERENCE_DIR="${PROJECT_SOURCE_DIR}/validation/reference")
+target_include_directories(test_lubrication_approach PRIVATE ${PROJECT_SOURCE_DIR}/validation)
 cloglb_test(test_coupling_invariance validation test_coupling_invariance.cpp)
 cloglb_test(test_ten_cate validation test_ten_cate.cpp)
 target_include_directories(test_ten_cate PRIVATE ${PROJECT_SOURCE_DIR}/validation)

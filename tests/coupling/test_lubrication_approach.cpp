@@ -1,7 +1,8 @@
 // A sphere driven at constant speed towards a plane wall, and two equal spheres driven towards
 // each other, in Stokes flow (Re = 0.02), resolved by the immersed boundary at 8 cells per
-// diameter, with and without the lubrication correction (dem/lubrication.hpp), against the exact
-// series of Brenner (1961, Chem. Eng. Sci. 16:242): F = 6 pi mu a v lambda(h/a)
+// diameter (the scene: validation/lubrication/sphere_approach.hpp), with and without the
+// lubrication correction (dem/lubrication.hpp), against the exact series of Brenner (1961, Chem.
+// Eng. Sci. 16:242): F = 6 pi mu a v lambda(h/a)
 // (validation/reference/brenner_1961_sphere_wall.csv, a copy of the shared table; the two-sphere
 // series is the same paper's free-surface case, equal by symmetry, and it tends to 1/(2 xi) +
 // (9/40) 2 ln(1/xi) + 1.35, Jeffrey & Onishi 1984). Stokes flow is quasi-steady, so each gap is a
@@ -20,105 +21,19 @@
 #include <string>
 #include <vector>
 
-#include "coupling/immersed_spheres.hpp"
-#include "dem/lubrication.hpp"
-#include "lbm/fluid.hpp"
+#include "lubrication/sphere_approach.hpp"
 
 namespace cloglb {
 namespace {
 
-// Brenner's series for a sphere approaching a wall (wall = true) or a free surface / a second
-// equal sphere (wall = false); delta = gap to the wall or the symmetry plane over a.
-double brenner(double delta, bool wall) {
-  const double al = std::acosh(1 + delta);
-  double sum = 0;
-  for (int n = 1; n < 5000; ++n) {
-    const double k = 2 * n + 1.0;
-    const double ratio =
-        wall ? (2 * std::sinh(k * al) + k * std::sinh(2 * al)) /
-                   (4 * std::pow(std::sinh((n + 0.5) * al), 2) - std::pow(k * std::sinh(al), 2))
-             : (4 * std::pow(std::cosh((n + 0.5) * al), 2) + std::pow(k * std::sinh(al), 2)) /
-                   (2 * std::sinh(k * al) - k * std::sinh(2 * al));
-    const double t = n * (n + 1.0) / ((2 * n - 1.0) * (2 * n + 3.0)) * (ratio - 1);
-    sum += t;
-    if (std::abs(t) < 1e-15 * std::abs(sum)) break;
-  }
-  return 4.0 / 3.0 * std::sinh(al) * sum;
-}
-
-TEST(Brenner, SeriesReproducesTheReferenceTable) {
-  std::ifstream in(std::string(CLOGLB_REFERENCE_DIR) + "/brenner_1961_sphere_wall.csv");
-  ASSERT_TRUE(in) << "reference table missing";
-  std::string line;
-  int rows = 0;
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#' || line[0] == 'd') continue;
-    const double d = std::stod(line), lam = std::stod(line.substr(line.find(',') + 1));
-    EXPECT_NEAR(brenner(d, true) / lam, 1.0, 1e-4) << "delta/a " << d;
-    ++rows;
-  }
-  EXPECT_EQ(rows, 5);
-  // two spheres: the asymptote of Jeffrey & Onishi (1984) with its constant
-  for (double xi : {0.01, 0.005})
-    EXPECT_NEAR(brenner(xi / 2, false) - (0.5 / xi + 0.45 * std::log(1 / xi)), 1.35, 0.005);
-}
-
-constexpr double kA = 4.0, kTau = 1.0, kSpeed = 5e-4;
-
-// z force on sphere 0 once it changes by less than 1e-4 over 50 steps.
-double steady_force(coupling::ImmersedSpheres& ibm) {
-  double F = 0, previous = 0;
-  for (int block = 0; block < 400; ++block) {
-    for (int s = 0; s < 50; ++s) ibm.step(false);
-    F = ibm.force(0).z();
-    if (block > 3 && std::abs(F / previous - 1) < 1e-4) break;
-    previous = F;
-  }
-  return F;
-}
-
-struct Approach {
-  double gap_over_a, lambda_ibm, lambda_corrected, reference;
-};
-
-// Steady force on sphere 0 at each gap (descending, warm-started), normalised by 6 pi mu a v.
-std::vector<Approach> approach(bool wall, const std::vector<double>& gaps, double cutoff_cells) {
-  lbm::FluidConfig cfg;
-  const int L = 48, H = wall ? 80 : 96;
-  cfg.cells = {L, L, H};
-  cfg.collision.tau = kTau;
-  if (wall) cfg.faces[4] = cfg.faces[5] = lbm::FaceKind::wall;
-  const double nu = (kTau - 0.5) / 3.0;
-  lbm::Fluid fluid(cfg);
-  fluid.initialize([](int, int, int, double&, double*) {});
-  coupling::ImmersedSpheres ibm(fluid, {});
-  const Eigen::Vector3d v(0, 0, -kSpeed);
-  auto centre = [&](double h, int which) {
-    if (wall) return Eigen::Vector3d(0.5 * L, 0.5 * L, kA + h * kA);
-    const double z = 0.5 * H + (which == 0 ? 1 : -1) * (kA + 0.5 * h * kA);
-    return Eigen::Vector3d(0.5 * L, 0.5 * L, z);
-  };
-  ibm.add({centre(gaps[0], 0), kA, v});
-  if (!wall) ibm.add({centre(gaps[0], 1), kA, -v});
-  dem::LubricationParams lub{true, nu, cutoff_cells, 1e-3};
-  std::vector<Approach> out;
-  for (double h : gaps) {
-    ibm.set_motion(0, centre(h, 0), v, Eigen::Vector3d::Zero());
-    if (!wall) ibm.set_motion(1, centre(h, 1), -v, Eigen::Vector3d::Zero());
-    double F = steady_force(ibm);
-    const double scale = 6 * M_PI * nu * kA * kSpeed;
-    const auto r = dem::lubrication_resistance(h * kA, kA, wall ? 0.0 : kA, lub);
-    const double relative_speed = wall ? kSpeed : 2 * kSpeed;
-    const double lam = F / scale, lam_lub = r.normal * relative_speed / scale;
-    out.push_back({h, lam, lam + lam_lub, brenner(wall ? h : 0.5 * h, wall)});
-  }
-  return out;
-}
+using validation::brenner;
+using validation::steady_normal_force;
+constexpr double kA = 4.0, kTau = validation::kApproachTau, kSpeed = validation::kApproachSpeed;
 
 void check(bool wall) {
   const std::vector<double> gaps = {4, 2, 1, 0.5, 0.25, 0.1, 0.05, 0.02, 0.01};
   const double cutoff = coupling::kLubricationCutoffCells;
-  const auto r = approach(wall, gaps, cutoff);
+  const auto r = validation::approach(wall, gaps, kA, cutoff);
   const double box = r[0].lambda_ibm - r[0].reference;  // box correction at h = 4a
   std::printf("%s, box correction %.4f (from h = 4a)\n", wall ? "sphere-wall" : "sphere-sphere",
               box);
@@ -168,7 +83,7 @@ TEST(LubricationApproach, UnequalSpheresFollowTheLaw) {
   for (double g : gaps) {
     const double h = g * a1;
     ibm.set_motion(0, centre1(h), v, Eigen::Vector3d::Zero());
-    double F = steady_force(ibm);
+    double F = steady_normal_force(ibm);
     F += dem::lubrication_resistance(h, a1, a2, lub).normal * kSpeed;
     if (g == gaps[0]) {
       F_ref = F;

@@ -1,5 +1,7 @@
 #pragma once
 // Small DEM scenes shared by the tests: Table 1 materials, one wall at y = 0.
+#include <algorithm>
+#include <cmath>
 #include <memory>
 #include <utility>
 
@@ -42,6 +44,56 @@ inline std::shared_ptr<geometry::Geometry> floor_wall() {
   auto g = std::make_shared<geometry::Geometry>();
   g->add(geometry::HalfSpace{{0, 0, 0}, {0, 1, 0}});
   return g;
+}
+
+struct Impact {
+  double max_overlap, duration, rebound_speed;
+};
+
+// Head-on impact at relative speed v (Table 1 materials, no tangential or rolling friction, DEM
+// step dt): two spheres (wall = false) or a sphere on the floor.
+inline Impact impact(double v, bool wall, double restitution, double dt = 1e-9) {
+  dem::DemConfig c = table1_config(dt);
+  c.particle.restitution = c.wall.restitution = restitution;
+  c.tangential = false;
+  c.rolling = dem::RollingModel::none;
+  auto floor = floor_wall();
+  dem::DemSystem s(c, wall ? floor.get() : nullptr);
+  auto& p = s.particles();
+  if (wall) {
+    p.add({0, kRadius + 1e-9, 0}, {0, -v, 0}, kRadius, 1000);
+  } else {
+    p.add({-kRadius - 0.5e-9, 0, 0}, {0.5 * v, 0, 0}, kRadius, 1000);
+    p.add({kRadius + 0.5e-9, 0, 0}, {-0.5 * v, 0, 0}, kRadius, 1000);
+  }
+  Impact r{0, 0, 0};
+  int in_contact = 0;
+  bool touched = false;
+  for (int n = 0; n < 200000; ++n) {
+    s.step();
+    const double overlap =
+        wall ? kRadius - p.position[1][0] : 2 * kRadius - (p.x(1) - p.x(0)).norm();
+    if (overlap > 0) {
+      touched = true;
+      ++in_contact;
+      r.max_overlap = std::max(r.max_overlap, overlap);
+    } else if (touched) {
+      break;
+    }
+  }
+  r.duration = in_contact * c.dt;
+  r.rebound_speed = wall ? p.velocity[1][0] : p.velocity[0][1] - p.velocity[0][0];
+  return r;
+}
+
+inline double hertz_duration_factor() {  // 2 int_0^1 dx / sqrt(1 - x^2.5), substituting x = 1 - u^2
+  double sum = 0;
+  const int n = 200000;
+  for (int k = 0; k < n; ++k) {
+    const double u = (k + 0.5) / n, x = 1 - u * u;
+    sum += 2 * u / std::sqrt(1 - std::pow(x, 2.5)) / n;
+  }
+  return 2 * sum;
 }
 
 }  // namespace cloglb::testing

@@ -11,6 +11,7 @@
 #include "coupling/drag_correlations.hpp"
 #include "coupling/immersed_spheres.hpp"
 #include "lbm/fluid.hpp"
+#include "numerics.hpp"
 
 namespace cloglb::validation {
 
@@ -92,7 +93,8 @@ struct ArrayDrag {
 // in cells; negative: one cell, half a cell at phi >= 0.35. spheres = 0 in the result: the
 // generator could not pack the fraction with that gap.
 inline ArrayDrag random_array_drag(double phi, double D, int n_side, unsigned seed,
-                                   double reynolds = 0, double min_gap = -1) {
+                                   double reynolds = 0, double min_gap = -1,
+                                   const Numerics& numerics = {}) {
   const int n = n_side * n_side * n_side;
   const int L = int(std::lround(std::cbrt(n * M_PI / 6.0 * D * D * D / phi)));
   // the radius that gives exactly phi in the integer box
@@ -102,6 +104,8 @@ inline ArrayDrag random_array_drag(double phi, double D, int n_side, unsigned se
   // surfaces at least one cell apart (the resolved gap flow needs it); at phi >= 0.35 half a cell,
   // or the Monte Carlo moves could not leave the lattice (excluded fraction above 0.52)
   if (min_gap < 0) min_gap = phi >= 0.35 ? 0.5 : 1.0;
+  // one sphere per box is the simple cubic array: the gap to its images is the box's geometry
+  if (n == 1) min_gap = 0;
   double rms_shift = 0;
   const auto centres = random_centres(n_side, L, D, min_gap, rng, &rms_shift);
   if (centres.empty()) return {};
@@ -116,9 +120,10 @@ inline ArrayDrag random_array_drag(double phi, double D, int n_side, unsigned se
   }
   cfg.collision.tau = 0.5 + 3 * nu;
   cfg.body_force = {G, 0, 0};
+  cfg.precision = numerics.precision;
   lbm::Fluid fluid(cfg);
   fluid.initialize([](int, int, int, double&, double*) {});
-  coupling::ImmersedSpheres ibm(fluid, {});
+  coupling::ImmersedSpheres ibm(fluid, numerics.ibm());
   for (const auto& c : centres) ibm.add({c, a});
   // superficial velocity: the flux of the fluid outside the spheres over the whole box
   std::vector<char> outside(std::size_t(L) * L * L, 1);

@@ -13,6 +13,7 @@
 #include "dem/dem_system.hpp"
 #include "geometry/primitives.hpp"
 #include "lbm/fluid.hpp"
+#include "numerics.hpp"
 
 namespace cloglb::validation {
 
@@ -39,7 +40,7 @@ struct SettlingResult {
 // cells_per_diameter sets dx = 15 mm / D; the time step makes the reference peak speed a lattice
 // velocity of `lattice_speed` (Mach number 0.05 / c_s = 0.09 by default).
 inline SettlingResult settle(const TenCateCase& c, double cells_per_diameter,
-                             double lattice_speed = 0.05) {
+                             double lattice_speed = 0.05, const Numerics& numerics = {}) {
   const double d = 0.015, rho_s = 1120, g = 9.81;
   const double dx = d / cells_per_diameter;
   const double dt = lattice_speed * dx / c.u_max_ref;
@@ -52,6 +53,7 @@ inline SettlingResult settle(const TenCateCase& c, double cells_per_diameter,
   for (auto& f : fc.faces) f = lbm::FaceKind::wall;
   r.tau = 0.5 + 3.0 * units.viscosity_to_lattice(c.mu / c.rho_f);
   fc.collision.tau = r.tau;
+  fc.precision = numerics.precision;
   lbm::Fluid fluid(fc);
   fluid.initialize([](int, int, int, double&, double*) {});
 
@@ -62,18 +64,20 @@ inline SettlingResult settle(const TenCateCase& c, double cells_per_diameter,
   dc.rolling = dem::RollingModel::none;
   dc.particle.density = rho_s;
   dc.box.hi = {r.nx * dx, r.nx * dx, r.nz * dx};
-  dc.lubrication = {true, c.mu, coupling::kLubricationCutoffCells * dx, 1e-3 * dx};
-  // sub-steps: the DEM step at most 0.2 of the Rayleigh time of the (Table 1) sphere material
+  dc.lubrication = {numerics.lubrication, c.mu, coupling::kLubricationCutoffCells * dx, 1e-3 * dx};
+  // sub-steps: the DEM step at most a fraction (0.2) of the Rayleigh time of the (Table 1)
+  // sphere material
   const double G = dc.particle.young / (2 * (1 + dc.particle.poisson));
   const double rayleigh =
       M_PI * 0.5 * d * std::sqrt(rho_s / G) / (0.1631 * dc.particle.poisson + 0.8766);
-  r.substeps = std::max(1, int(std::ceil(dt / (0.2 * rayleigh))));
+  r.substeps = std::max(1, int(std::ceil(dt / (numerics.dem_dt_over_rayleigh * rayleigh))));
   dc.dt = dt / r.substeps;
   dem::DemSystem dem(dc, &bottom);
   const double x0 = 0.5 * r.nx * dx;
   dem.particles().add({x0, x0, 0.12}, Eigen::Vector3d::Zero(), 0.5 * d, rho_s);
   coupling::ResolvedCouplingConfig cc;
   cc.dem_substeps = r.substeps;
+  cc.ibm = numerics.ibm();
   coupling::ResolvedCoupling coupled(fluid, dem, units, cc);
   const auto& p = dem.particles();
   const auto start = std::chrono::steady_clock::now();

@@ -1,0 +1,23 @@
+#pragma once
+// The numerical choices a validation scene can vary (the rungs of validation/speed_accuracy):
+// storage precision of the populations, multi-direct-forcing sweeps, the lubrication correction
+// and the DEM step as a fraction of the Rayleigh time. The defaults are the project's defaults.
+#include "coupling/immersed_spheres.hpp"
+#include "lbm/fluid.hpp"
+
+namespace cloglb::validation {
+
+struct Numerics {
+  lbm::Precision precision = lbm::Precision::float64;
+  int forcing_iterations = 3;
+  bool lubrication = true;
+  double dem_dt_over_rayleigh = 0.2;
+
+  coupling::IbmParams ibm() const {
+    coupling::IbmParams p;
+    p.iterations = forcing_iterations;
+    return p;
+  }
+};
+
+}  // namespace cloglb::validation
