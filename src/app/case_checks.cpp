@@ -1,5 +1,6 @@
 #include "app/case_checks.hpp"
 
+#include <omp.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -7,6 +8,8 @@
 #include <iomanip>
 #include <ostream>
 #include <sstream>
+
+#include "app/memory_report.hpp"
 
 namespace cloglb::app {
 
@@ -16,6 +19,10 @@ std::string num(double v, int precision = 4) {
   std::ostringstream s;
   s << std::setprecision(precision) << v;
   return s.str();
+}
+
+double padded_cells(const io::Case& c) {
+  return double(c.domain.cells[0] + 2) * (c.domain.cells[1] + 2) * (c.domain.cells[2] + 2);
 }
 
 double physical_memory_bytes() {
@@ -132,10 +139,17 @@ void assess_fluid(const io::Case& c, CaseReport& r) {
   }
 
   d.steps = c.run.steps > 0 ? c.run.steps : std::int64_t(std::ceil(c.run.end_time / u.dt() - 1e-9));
-  const double cells =
-      double(c.domain.cells[0] + 2) * (c.domain.cells[1] + 2) * (c.domain.cells[2] + 2);
+  r.derived = d;
+}
+
+// Memory of the parts the case switches on, for its cells and the particles it expects.
+void assess_memory(const io::Case& c, CaseReport& r) {
+  auto add = [&](Severity s, std::string m) { r.findings.push_back({s, std::move(m)}); };
+  Derived& d = *r.derived;
+  const double particles = r.dem ? r.dem->expected_particles : 0;
   d.memory_bytes =
-      cells * lbm::bytes_per_cell(c.lbm.precision, /*moments=*/true, /*force_field=*/false);
+      total_bytes(case_memory(c, estimated_fluid_memory(c), c.domain.dx, omp_get_max_threads()),
+                  padded_cells(c), particles);
   const double ram = physical_memory_bytes();
   if (ram > 0 && d.memory_bytes > 0.9 * ram)
     add(Severity::error, "memory " + num(d.memory_bytes / 1e9) +
@@ -144,7 +158,6 @@ void assess_fluid(const io::Case& c, CaseReport& r) {
   else if (ram > 0 && d.memory_bytes > 0.5 * ram)
     add(Severity::warning,
         "memory " + num(d.memory_bytes / 1e9) + " GB is over half of this machine's RAM");
-  r.derived = d;
 }
 
 }  // namespace
@@ -165,6 +178,7 @@ CaseReport assess(const io::Case& c) {
     r.derived = d;
   }
   if (c.particles && r.derived) assess_particles(c, r);
+  if (r.derived && c.fluid_enabled) assess_memory(c, r);
   return r;
 }
 
@@ -201,7 +215,6 @@ void print_report(std::ostream& os, const io::Case& c, const CaseReport& r) {
     if (d.density_variation > 0)
       row("density variation", num(100 * d.density_variation) + " % (estimated)");
     row("steps", std::to_string(d.steps) + " (" + num(d.steps * d.units.dt()) + " s simulated)");
-    row("memory", num(d.memory_bytes / 1e6) + " MB");
   }
   if (r.dem) {
     const DemDerived& d = *r.dem;
@@ -217,6 +230,13 @@ void print_report(std::ostream& os, const io::Case& c, const CaseReport& r) {
       if (d.stokes_settling > 0)
         row("settling speed", num(d.stokes_settling) + " m/s (Stokes' law, upper estimate)");
     }
+  }
+  if (r.derived && c.fluid_enabled) {
+    const double particles = r.dem ? r.dem->expected_particles : 0;
+    row("memory", num(r.derived->memory_bytes / 1e6) + " MB (estimated, for " + num(particles) +
+                      " particles)");
+    print_memory(os, case_memory(c, estimated_fluid_memory(c), c.domain.dx, omp_get_max_threads()),
+                 padded_cells(c), particles);
   }
   for (const auto& f : r.findings) {
     const char* tag = f.severity == Severity::error

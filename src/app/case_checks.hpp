@@ -42,6 +42,7 @@ struct DemDerived {
   double dt = 0;        // the DEM step used: dem.dt, or the fluid step over the sub-steps
   double cells_per_diameter = 0, stokes_settling = 0;  // coupled cases (m/s)
   std::size_t particles = 0;
+  double expected_particles = 0;  // the initial ones plus what the feed brings over the run
 };
 
 struct CaseReport {

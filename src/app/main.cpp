@@ -12,6 +12,7 @@
 #include "app/case_checks.hpp"
 #include "app/dem_run.hpp"
 #include "app/dlvo_command.hpp"
+#include "app/memory_report.hpp"
 #include "app/progress.hpp"
 #include "app/simulation.hpp"
 #include "core/error.hpp"
@@ -114,6 +115,11 @@ int run_command(const std::vector<std::string>& args) {
     return 0;
   }
   Simulation sim(c, *r.derived);
+  // what the parts switched on hold, the fluid counted from its arrays
+  const auto& g = sim.fluid().grid();
+  print_memory(std::cerr,
+               case_memory(c, sim.fluid().memory_use(), c.domain.dx, omp_get_max_threads()),
+               double(g.ncell), r.dem ? r.dem->expected_particles : 0);
   if (!a.restart.empty()) {
     sim.restore(a.restart);
     std::fprintf(stderr, "restarted from %s at step %lld\n", a.restart.c_str(),

@@ -30,6 +30,7 @@ void assess_particles(const io::Case& c, CaseReport& r) {
   const io::ParticleSpec& p = *c.particles;
   DemDerived d;
   d.particles = p.positions.size();
+  d.expected_particles = double(d.particles);
   const dem::Material& m = p.material;
   const double G = m.young / (2 * (1 + m.poisson));
   d.rayleigh_time = M_PI * p.radius * std::sqrt(m.density / G) / (0.1631 * m.poisson + 0.8766);
@@ -120,6 +121,7 @@ void assess_particles(const io::Case& c, CaseReport& r) {
   }
   if (c.feed && r.derived) {
     const double rate = feed_rate(c), duration = double(r.derived->steps) * r.derived->units.dt();
+    r.dem->expected_particles += rate * duration;
     add(Severity::info, "the feed brings " + num(rate) + " particles/s at a volume fraction of " +
                             num(c.feed->volume_fraction) + ": about " + num(rate * duration) +
                             " over the run");

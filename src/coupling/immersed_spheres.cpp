@@ -9,7 +9,54 @@ namespace cloglb::coupling {
 using Vec3 = Eigen::Vector3d;
 
 ImmersedSpheres::ImmersedSpheres(lbm::Fluid& fluid, const IbmParams& params)
-    : fluid_(fluid), params_(params) {}
+    : fluid_(fluid), params_(params) {
+  // the per-cell scratch arrays now rather than at the first step, so that the memory a run
+  // reports at its start is what it holds
+  const std::int64_t n = fluid.grid().ncell;
+  in_support_.assign(n, 0);
+  scratch_.assign(3 * n, 0.0);
+  fluid.force_density();
+}
+
+MemoryUse ImmersedSpheres::memory_use(double radius, const IbmParams& params) {
+  MemoryUse m;
+  m.part = "immersed boundary";
+  m.per_cell = sizeof(char) + 3 * sizeof(double);
+  const double retraction =
+      params.retraction >= 0 ? params.retraction : calibrated_retraction(2 * radius);
+  const SphereMarkers shape = sphere_markers(radius, retraction);
+  const double markers = double(shape.offsets.size());
+  const int stencil = kernels::stencil_size(params.kernel);
+  // positions, velocities, forces, volume, stencil count, cells and weights, offset
+  const double per_marker = 9 * sizeof(double) + sizeof(double) + sizeof(int) +
+                            stencil * (sizeof(std::int64_t) + sizeof(double)) +
+                            sizeof(Eigen::Vector3d);
+  // the cells of the shell the kernel reaches, with their index, density and momentum
+  const double w = 0.5 * kernels::delta_support(params.kernel), r = shape.marker_radius;
+  const double support =
+      4.0 / 3.0 * M_PI * (std::pow(r + w, 3) - std::pow(std::max(r - w, 0.0), 3));
+  const double per_support = sizeof(std::int64_t) + 4 * sizeof(double);
+  const double per_sphere =
+      sizeof(ImmersedSphere) + sizeof(SphereMarkers) + 2 * sizeof(Vec3) + sizeof(std::size_t);
+  m.per_particle = markers * per_marker + support * per_support + per_sphere;
+  m.detail = "scratch " + std::to_string(int(m.per_cell)) + " B per cell; " +
+             std::to_string(int(markers)) + " markers x " + std::to_string(int(per_marker)) +
+             " B, " + std::to_string(int(std::lround(support))) + " support cells x " +
+             std::to_string(int(per_support)) + " B per particle";
+  return m;
+}
+
+double ImmersedSpheres::held_bytes() const {
+  double b = bytes_held(spheres_) + bytes_held(shapes_) + bytes_held(first_marker_) +
+             bytes_held(volume_) + bytes_held(force_) + bytes_held(torque_) +
+             bytes_held(stencil_count_) + bytes_held(stencil_cells_) +
+             bytes_held(stencil_weights_) + bytes_held(support_) + bytes_held(in_support_) +
+             bytes_held(rho_) + bytes_held(scratch_);
+  for (const auto& s : shapes_) b += bytes_held(s.offsets);
+  for (int d = 0; d < 3; ++d) b += bytes_held(pos_[d]) + bytes_held(u_[d]) + bytes_held(dF_[d]);
+  for (const auto& j : j_) b += bytes_held(j);
+  return b;
+}
 
 double calibrated_retraction(double D) {
   // (1/D^2, retraction) from the calibration, coarsest first

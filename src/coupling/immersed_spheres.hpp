@@ -65,6 +65,13 @@ class ImmersedSpheres {
   }
   std::size_t markers() const { return pos_[0].size(); }
 
+  // Bytes per padded cell (support flags, velocity scratch) and per sphere of the given radius
+  // (markers with their kernel stencils, the sphere's support cells and moments), from the
+  // element sizes of the arrays.
+  static MemoryUse memory_use(double radius_cells, const IbmParams& params);
+  // What it holds now (capacities), for the test of memory_use.
+  double held_bytes() const;
+
   // One fluid step with the immersed-boundary forcing.
   void step(bool want_moments = false);
   // The forcing alone, for a Fluid::step hook of a caller that composes its own step.

@@ -39,6 +39,14 @@ void ResolvedCoupling::sync_spheres() {
     ibm_.set_motion(int(i), to_lattice(p.x(i)), p.v(i) * dt / dx, p.w(i) * dt);
 }
 
+MemoryUse ResolvedCoupling::memory_use(double radius_cells, const IbmParams& params) {
+  MemoryUse m = ImmersedSpheres::memory_use(radius_cells, params);
+  const double own = sizeof(InternalFluid) + sizeof(char) + 4 * sizeof(Vec3);
+  m.per_particle += own;
+  m.detail += ", control volume and loads " + std::to_string(int(own)) + " B per particle";
+  return m;
+}
+
 std::vector<int> ResolvedCoupling::remove_particles(const std::vector<char>& flags) {
   const std::vector<int> map = dem_.remove_particles(flags);
   // spheres beyond ibm_.size() are not built yet (particles added since the last step)

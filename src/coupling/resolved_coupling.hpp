@@ -69,6 +69,10 @@ class ResolvedCoupling {
   Eigen::Vector3d hydrodynamic_torque(std::size_t i) const { return torque_[i]; }
 
   ImmersedSpheres& spheres() { return ibm_; }
+
+  // Bytes per cell and per particle of the resolved coupling (the immersed boundary, the
+  // control-volume momenta and held loads) for particles of the given radius (cells).
+  static MemoryUse memory_use(double radius_cells, const IbmParams& params);
   const Units& units() const { return units_; }
   // Lattice position of an SI point.
   Eigen::Vector3d to_lattice(const Eigen::Vector3d& x_si) const {

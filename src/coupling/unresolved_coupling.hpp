@@ -56,6 +56,9 @@ class UnresolvedCoupling {
   // Void fraction of every padded cell (1 where no particle is near).
   const std::vector<double>& void_fraction_field() const { return eps_; }
 
+  // Bytes per cell (void fraction) and per particle (smoothing stencil, seen fluid state, drag).
+  static MemoryUse memory_use(const UnresolvedCouplingConfig& config);
+
  private:
   void stencils();
   double weight_axis(double r) const;

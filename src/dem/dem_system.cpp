@@ -313,6 +313,42 @@ double DemSystem::elastic_energy() const {
   return e;
 }
 
+MemoryUse DemSystem::memory_use(int threads, bool external_loads) {
+  MemoryUse m;
+  m.part = "DEM";
+  const double columns = Particles::bytes_per_particle();
+  const double buffers = 6.0 * sizeof(double) * threads;
+  const double lists = sizeof(std::vector<std::pair<std::size_t, ContactHistory>>) +
+                       3 * sizeof(double);  // wall contacts, Verlet reference position
+  const double loads = external_loads ? 6.0 * sizeof(double) : 0.0;
+  m.per_particle = columns + buffers + lists + loads;
+  m.per_pair = 2 * sizeof(std::pair<int, int>) + sizeof(ContactHistory);
+  m.detail = "particle columns " + std::to_string(int(columns)) + ", force buffers " +
+             std::to_string(int(buffers)) + ", lists " + std::to_string(int(lists)) +
+             (external_loads ? ", fluid loads " + std::to_string(int(loads)) : std::string()) +
+             "; " + std::to_string(int(m.per_pair)) + " B per neighbour pair";
+  return m;
+}
+
+double DemSystem::held_bytes() const {
+  const auto& p = particles_;
+  double b = 0;
+  for (int d = 0; d < 3; ++d)
+    b += bytes_held(p.position[d]) + bytes_held(p.velocity[d]) + bytes_held(p.omega[d]) +
+         bytes_held(p.force[d]) + bytes_held(p.torque[d]) + bytes_held(external_force_[d]) +
+         bytes_held(external_torque_[d]);
+  for (const auto& q : p.orientation) b += bytes_held(q);
+  b += bytes_held(p.radius) + bytes_held(p.mass) + bytes_held(p.inertia) + bytes_held(p.id) +
+       bytes_held(p.type);
+  b += bytes_held(thread_forces_) + bytes_held(wall_history_) + bytes_held(pair_history_);
+  for (const auto& list : wall_history_) b += bytes_held(list);
+  if (neighbours_) {
+    b += bytes_held(neighbours_->pairs()) + bytes_held(neighbours_->previous_pairs());
+    for (const auto& r : neighbours_->reference()) b += bytes_held(r);
+  }
+  return b;
+}
+
 double DemSystem::dlvo_energy() const {
   if (!config_.dlvo) return 0;
   const auto& p = particles_;

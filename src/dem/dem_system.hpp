@@ -9,6 +9,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "core/memory.hpp"
 #include "core/state.hpp"
 #include "dem/dlvo.hpp"
 #include "dem/lubrication.hpp"
@@ -77,6 +78,13 @@ class DemSystem {
   void restore_state(const StateMap& s);
   // Gap below which pair and wall forces are evaluated: DLVO range and lubrication cutoff.
   double interaction_range() const;
+
+  // Bytes per particle and per neighbour pair that the DEM holds (particle columns, per-thread
+  // force buffers, wall-contact lists, Verlet reference positions, held external loads; pair
+  // lists and contact histories), from the element sizes of its arrays.
+  static MemoryUse memory_use(int threads, bool external_loads);
+  // What it holds now (capacities of its arrays), for the test of memory_use.
+  double held_bytes() const;
 
   double kinetic_energy() const;  // translational + rotational
   double elastic_energy() const;  // stored in Hertz contacts: (8/15) Y* sqrt(R*) delta^(5/2)

@@ -16,6 +16,10 @@ struct Particles {
   std::vector<int> type;
 
   std::size_t size() const { return radius.size(); }
+  // Bytes of the columns per particle.
+  static constexpr double bytes_per_particle() {
+    return (3 * 5 + 4 + 3) * sizeof(double) + sizeof(std::int64_t) + sizeof(int);
+  }
   // Appends a solid sphere; returns its index. Ids are unique and never reused.
   std::size_t add(const Eigen::Vector3d& x, const Eigen::Vector3d& v, double radius_m,
                   double density, int type = 0);

@@ -379,6 +379,26 @@ double Fluid::sweep_bytes_per_cell() const {
   return 2.0 * Q * real + (force_.empty() ? 0.0 : 24.0);
 }
 
+MemoryUse Fluid::memory_use() const {
+  const double n = double(grid_.ncell);
+  const double populations =
+      bytes_held(f64_[0]) + bytes_held(f64_[1]) + bytes_held(f32_[0]) + bytes_held(f32_[1]);
+  const double moments = bytes_held(rho_) + bytes_held(u_), force = bytes_held(force_);
+  MemoryUse m;
+  m.part = "fluid";
+  m.per_cell = (populations + bytes_held(flags_) + moments + force) / n;
+  auto part = [&](const char* what, double bytes) {
+    if (bytes > 0)
+      m.detail += (m.detail.empty() ? "" : ", ") + std::string(what) + " " +
+                  std::to_string(int(std::lround(bytes / n)));
+  };
+  part("populations", populations);
+  part("flags", bytes_held(flags_));
+  part("moments", moments);
+  part("force field", force);
+  return m;
+}
+
 double Fluid::memory_bytes() const {
   const double links = double(bounce_.size() * sizeof(kernels::BounceLink) +
                               pressure_.size() * sizeof(kernels::PressureLink) +

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "core/memory.hpp"
 #include "kernels/boundary_links.hpp"
 #include "kernels/stream_collide.hpp"
 #include "lbm/collision.hpp"
@@ -115,6 +116,9 @@ class Fluid {
   // memory held per padded cell, for the roofline and the memory report.
   double sweep_bytes_per_cell() const;
   double memory_bytes() const;
+  // What the fluid holds per padded cell now (populations, flags, moments, force field), counted
+  // from its arrays.
+  MemoryUse memory_use() const;
 
   std::size_t bounce_link_count() const { return bounce_.size(); }
   std::size_t pressure_link_count() const { return pressure_.size(); }

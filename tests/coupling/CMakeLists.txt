@@ -1,5 +1,6 @@
 set(CLOGLB_TEST_LIBS cloglb_coupling)
 cloglb_test(test_markers unit test_markers.cpp)
+cloglb_test(test_memory unit test_memory.cpp)
 cloglb_test(test_internal_fluid unit test_internal_fluid.cpp)
 cloglb_test(test_sphere_drag validation test_sphere_drag.cpp)
 cloglb_test(test_rotating_sphere validation test_rotating_sphere.cpp)

@@ -1,0 +1,57 @@
+// The memory a run prints at its start and `check` estimates (per cell and per particle, from
+// the element sizes of the arrays) against what the immersed boundary and the DEM really hold
+// (the capacities of their arrays) once particles exist and a step has run. Tolerance 20%: the
+// estimate counts the support cells of a sphere from its shell volume, and growing arrays hold
+// some spare capacity.
+#include <gtest/gtest.h>
+
+#include "coupling/immersed_spheres.hpp"
+#include "dem/dem_system.hpp"
+#include "lbm/fluid.hpp"
+
+namespace cloglb {
+namespace {
+
+TEST(Memory, ImmersedBoundaryHoldsWhatItEstimates) {
+  lbm::FluidConfig cfg;
+  cfg.cells = {32, 32, 32};
+  lbm::Fluid fluid(cfg);
+  fluid.initialize([](int, int, int, double&, double*) {});
+  const coupling::IbmParams params;
+  coupling::ImmersedSpheres ibm(fluid, params);
+  const double radius = 3.0;  // 6 cells per diameter
+  for (int k = 0; k < 4; ++k)
+    ibm.add({Eigen::Vector3d(8 + 16 * (k % 2), 8 + 16 * (k / 2), 16), radius});
+  for (int s = 0; s < 2; ++s) ibm.step(false);
+  const MemoryUse m = coupling::ImmersedSpheres::memory_use(radius, params);
+  const double estimate = m.per_cell * double(fluid.grid().ncell) + 4 * m.per_particle;
+  EXPECT_NEAR(ibm.held_bytes() / estimate, 1.0, 0.2)
+      << "held " << ibm.held_bytes() << " B, estimated " << estimate << " B";
+  // and the per-particle part alone: what four spheres add to an empty immersed boundary
+  coupling::ImmersedSpheres empty(fluid, params);
+  empty.step(false);
+  EXPECT_NEAR((ibm.held_bytes() - empty.held_bytes()) / (4 * m.per_particle), 1.0, 0.2);
+}
+
+TEST(Memory, DemHoldsWhatItEstimates) {
+  dem::DemConfig c;
+  c.dt = 1e-9;
+  c.box.lo = {0, 0, 0};
+  c.box.hi = {1e-4, 1e-4, 1e-4};
+  dem::DemSystem s(c);
+  const double r = 2.5e-6;
+  for (int i = 0; i < 256; ++i)  // 8 x 8 x 4 spheres 1% of a radius apart: neighbour pairs
+    s.particles().add({(i % 8 + 1) * 2.02 * r, (i / 8 % 8 + 1) * 2.02 * r, (i / 64 + 1) * 2.02 * r},
+                      {0, 0, 0}, r, 1050);
+  s.compute_forces();
+  for (int k = 0; k < 3; ++k) s.step();
+  const MemoryUse m = dem::DemSystem::memory_use(1, false);
+  const double pairs = 8 * 8 * 4 * 3 - 3 * 8 * 4 - 2 * 8 * 8;  // cube lattice edges (a lower
+                                                               // bound: the skin adds diagonals)
+  const double estimate = 256 * m.per_particle + pairs * m.per_pair;
+  EXPECT_NEAR(s.held_bytes() / estimate, 1.0, 0.2)
+      << "held " << s.held_bytes() << " B, estimated " << estimate << " B";
+}
+
+}  // namespace
+}  // namespace cloglb
