@@ -261,18 +261,34 @@ void Simulation::check_health() const {
         ". Likely causes: tau too close to 0.5, Mach too high, or a force too strong; "
         "run `cloglb check` on the case." +
         keep);
+  const double limit = case_.run.max_mach / std::sqrt(3.0);
   if (dem_) {
     const auto& p = dem_->particles();
-    for (std::size_t i = 0; i < p.size(); ++i)
+    const Units& u = derived_.units;
+    const std::string causes =
+        ". Likely causes: a DEM step too close to the Rayleigh time, a particle density ratio "
+        "below 0.5, or a load (gravity, a feed velocity) that drives particles faster than the "
+        "lattice resolves; run `cloglb check`." +
+        keep;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      const std::string which = "particle " + std::to_string(p.id[i]);
+      const std::string step = " at step " + std::to_string(fluid_->steps_done());
       if (!p.v(i).allFinite() || !p.x(i).allFinite())
-        throw InstabilityError("the run went unstable: particle " + std::to_string(p.id[i]) +
-                               " has a non-finite position or velocity at step " +
-                               std::to_string(fluid_->steps_done()) +
-                               ". Likely causes: a DEM step too close to the Rayleigh time, "
-                               "or a particle density ratio below 0.5; run `cloglb check`." +
-                               keep);
+        throw InstabilityError("the run went unstable: " + which +
+                               " has a non-finite position or velocity" + step + causes);
+      // a particle faster than the fluid may move is a runaway of the coupling or the contacts
+      const double lattice_speed = u.velocity_to_lattice(p.v(i).norm());
+      if (lattice_speed > limit) {
+        char where[160];
+        std::snprintf(where, sizeof where, " at (%.4g, %.4g, %.4g) m moves at %.4g m/s (Mach %.3g)",
+                      p.x(i).x(), p.x(i).y(), p.x(i).z(), p.v(i).norm(),
+                      lattice_speed * std::sqrt(3.0));
+        throw InstabilityError("the run went unstable: " + which + where + step +
+                               ", above run.max_mach = " + std::to_string(case_.run.max_mach) +
+                               causes);
+      }
+    }
   }
-  const double limit = case_.run.max_mach / std::sqrt(3.0);
   if (h.max_speed > limit)
     throw InstabilityError("the run went unstable: lattice speed " + std::to_string(h.max_speed) +
                            " (Mach " + std::to_string(h.max_speed * std::sqrt(3.0)) + ") in " + at +

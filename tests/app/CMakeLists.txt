@@ -54,6 +54,9 @@ cloglb_expect(dem_overlap 4 "particles 0 and 1 overlap by 2e-06 m at the start" 
 cloglb_expect(dem_inside_pillar 4 "particle 0 at \\(3e-05, 0.00021, 1e-05\\) m is inside a wall or pillar" check ${BAD}/dem_inside_pillar.toml)
 cloglb_expect(dem_negative_radius 3 "key 'particles.radius': value -2.5e-06 \\(SI\\) is out of range. Valid: > 0" check ${BAD}/dem_negative_radius.toml)
 cloglb_expect(dem_dt_too_large 4 "dem.dt = 1e-07 s is 0.4262 of the Rayleigh time .*valid: at most 0.3 of it" check ${BAD}/dem_dt_too_large.toml)
+# issue 8's extremes: half the limit (0.15 of the Rayleigh time) passes, twice it (0.6) is refused
+cloglb_expect(dem_dt_half_the_limit 0 "= 0.15 Rayleigh time.*check: ok" check ${BAD}/dem_dt_too_large.toml --set "dem.dt=\"35.19 ns\"")
+cloglb_expect(dem_dt_twice_the_limit 4 "dem.dt = 1.408e-07 s is 0.6 of the Rayleigh time .*valid: at most 0.3 of it" check ${BAD}/dem_dt_too_large.toml --set "dem.dt=\"140.8 ns\"")
 cloglb_expect(dem_dt_allowed 0 "above 0.3, allowed by dem.allow_large_dt" check ${BAD}/dem_dt_too_large.toml --set dem.allow_large_dt=true)
 cloglb_expect(dem_zeta_in_volts 3 "key 'particles.zeta_potential': value -37 \\(SI\\) is out of range. Valid: \\[-0.2, 0.2\\]" check ${BAD}/dem_zeta_in_volts.toml)
 cloglb_expect(dem_velocity_count 3 "key 'particles.velocities': 3 velocities for 4 positions" check ${BAD}/dem_velocity_count.toml)

@@ -7,6 +7,7 @@
 #include "core/units.hpp"
 #include "coupling/resolved_coupling.hpp"
 #include "dem/dem_system.hpp"
+#include "geometry/primitives.hpp"
 #include "lbm/fluid.hpp"
 
 namespace cloglb::testing {
@@ -16,6 +17,7 @@ struct CoupledScene {
   std::unique_ptr<lbm::Fluid> fluid;
   std::unique_ptr<dem::DemSystem> dem;
   std::unique_ptr<coupling::ResolvedCoupling> coupling;
+  std::unique_ptr<geometry::Geometry> walls;  // the particles' walls, if any
 
   double dx() const { return units.dx(); }
   // Lattice-unit helpers for the test's assertions.
@@ -24,10 +26,13 @@ struct CoupledScene {
 
 constexpr double kNu = 1e-6, kRhoFluid = 1000, kDx = 1e-6;
 
-// The DEM box spans the fluid domain, periodic where the fluid is.
+// The DEM box spans the fluid domain, periodic where the fluid is; `walls` (SI, the same origin)
+// are the particles' walls where the fluid has wall faces.
 inline CoupledScene coupled_scene(const lbm::FluidConfig& fluid_config, dem::DemConfig dem_config,
-                                  int substeps = 1) {
+                                  int substeps = 1,
+                                  std::unique_ptr<geometry::Geometry> walls = nullptr) {
   CoupledScene s;
+  s.walls = std::move(walls);
   s.units = Units::from_tau(kDx, kNu, fluid_config.collision.tau, kRhoFluid);
   s.fluid = std::make_unique<lbm::Fluid>(fluid_config);
   dem_config.dt = s.units.dt() / substeps;
@@ -36,7 +41,7 @@ inline CoupledScene coupled_scene(const lbm::FluidConfig& fluid_config, dem::Dem
     dem_config.box.hi[a] = fluid_config.cells[a] * kDx;
     dem_config.box.periodic[a] = fluid_config.faces[2 * a] == lbm::FaceKind::periodic;
   }
-  s.dem = std::make_unique<dem::DemSystem>(dem_config);
+  s.dem = std::make_unique<dem::DemSystem>(dem_config, s.walls.get());
   return s;
 }
 
