@@ -15,6 +15,7 @@ endif()
 option(CLOGLB_NATIVE "Tune for the building machine's CPU (-march=native)" ON)
 option(CLOGLB_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
 option(CLOGLB_BUILD_TESTS "Build the test suite" ON)
+option(CLOGLB_BARE_DEM "Compile out the optional DEM pair terms (the baseline of validation/bench_terms)" OFF)
 
 add_library(cloglb_warnings INTERFACE)
 target_compile_options(cloglb_warnings INTERFACE -Wall -Wextra -Wpedantic)

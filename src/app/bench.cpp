@@ -69,13 +69,24 @@ struct DemRate {
   double contacts;  // contacts per particle during the timed steps
 };
 
+// The optional pair terms of a DEM run (each a case switch).
+struct DemTerms {
+  bool tangential = true;
+  dem::RollingModel rolling = dem::RollingModel::cdt;
+  bool dlvo = false, lubrication = false;
+};
+
 // Speeds of 0.5 m/s make the lattice's ~1 um gaps close within the warm-up, so the timed steps
 // see a colliding gas, not free flight.
-DemRate dem_rate(int threads, int n, int steps, bool dlvo) {
+DemRate dem_rate(int threads, int n, int steps, const DemTerms& terms) {
   omp_set_num_threads(threads);
   dem::DemConfig c;
   c.dt = 1e-8;
-  c.dlvo = dlvo;
+  c.tangential = terms.tangential;
+  c.rolling = terms.rolling;
+  c.dlvo = terms.dlvo;
+  // water, with the cutoff of a resolved run at 8 cells per diameter (dx = 0.625 um)
+  c.lubrication = {terms.lubrication, 1e-3, 0.46 * 0.625e-6, 2.5e-9};
   c.dlvo_range = 30e-9;
   for (dem::DlvoParams* d : {&c.dlvo_pp, &c.dlvo_pw}) {
     d->kappa = dem::inverse_debye_length(100.0, 298.15, 78.5);
@@ -106,18 +117,60 @@ DemRate dem_rate(int threads, int n, int steps, bool dlvo) {
   return {double(n) * steps / seconds_since(t), contacts / steps / n};
 }
 
+// `--terms LIST`: one configuration (Hertz plus the listed terms) at the largest size, one
+// thread, best of `--repeat` runs: the cost of each term when on, and (against a build with
+// CLOGLB_BARE_DEM=ON) when off.
+int dem_terms_bench(const std::string& list, int n, int steps, int repeat) {
+  DemTerms t{false, dem::RollingModel::none, false, false};
+  std::string names;
+  for (std::size_t start = 0; start < list.size();) {
+    const std::size_t end = std::min(list.find(',', start), list.size());
+    const std::string term = list.substr(start, end - start);
+    if (term == "tangential")
+      t.tangential = true;
+    else if (term == "rolling")
+      t.rolling = dem::RollingModel::cdt;
+    else if (term == "dlvo")
+      t.dlvo = true;
+    else if (term == "lubrication")
+      t.lubrication = true;
+    else if (term != "hertz")
+      throw UsageError("bench dem --terms: unknown term '" + term +
+                       "'; valid: hertz, tangential, rolling, dlvo, lubrication");
+    start = end + 1;
+  }
+  double best = 0, contacts = 0;
+  for (int k = 0; k < repeat; ++k) {
+    const DemRate r = dem_rate(1, n, steps, t);
+    if (r.rate > best) best = r.rate, contacts = r.contacts;
+  }
+  std::printf(
+      "terms %s N %d steps %d best-of %d particle-steps/s %.4e ns/particle-step %.2f "
+      "contacts/particle %.3f\n",
+      list.c_str(), n, steps, repeat, best, 1e9 / best, contacts);
+  return 0;
+}
+
 int dem_bench(const std::vector<std::string>& args) {
   std::vector<int> sizes = {1000, 10000, 100000};
-  int steps = 200;
+  int steps = 200, repeat = 3;
+  std::string terms;
   for (std::size_t i = 1; i < args.size(); ++i) {
     if (args[i] == "--steps" && i + 1 < args.size())
       steps = std::stoi(args[++i]);
     else if (args[i] == "--max" && i + 1 < args.size()) {
       const int max = std::stoi(args[++i]);
       std::erase_if(sizes, [&](int n) { return n > max; });
-    } else
-      throw UsageError("bench dem: unknown option '" + args[i] + "'; valid: --steps S, --max N");
+    } else if (args[i] == "--terms" && i + 1 < args.size())
+      terms = args[++i];
+    else if (args[i] == "--repeat" && i + 1 < args.size())
+      repeat = std::max(1, std::stoi(args[++i]));
+    else
+      throw UsageError("bench dem: unknown option '" + args[i] +
+                       "'; valid: --steps S, --max N, --terms LIST, --repeat R");
   }
+  if (!terms.empty())
+    return dem_terms_bench(terms, sizes.empty() ? 1000 : sizes.back(), steps, repeat);
   std::printf(
       "DEM gas, solid fraction 0.3, 5 um spheres at 0.5 m/s, Table 1, dt = 10 ns, periodic box, %d "
       "steps\n",
@@ -127,7 +180,9 @@ int dem_bench(const std::vector<std::string>& args) {
   for (int n : sizes)
     for (bool dlvo : {false, true})
       for (int threads : {1, 2}) {
-        const DemRate r = dem_rate(threads, n, steps, dlvo);
+        DemTerms t;
+        t.dlvo = dlvo;
+        const DemRate r = dem_rate(threads, n, steps, t);
         std::printf("  %-8d %-22s %7d %16.3e %16.1f %18.3f\n", n,
                     dlvo ? "Hertz+history+CDT+DLVO" : "Hertz+history+CDT", threads, r.rate,
                     1e9 / r.rate, r.contacts);
@@ -144,7 +199,8 @@ int bench_command(const std::vector<std::string>& args) {
   if (!args.empty() && args[0] == "coupling") return coupling_bench(args);
   if (args.empty() || args[0] != "lbm")
     throw UsageError(
-        "usage: cloglb bench lbm [--size N] [--steps S] | cloglb bench dem [--steps S] [--max N] | "
+        "usage: cloglb bench lbm [--size N] [--steps S] | cloglb bench dem [--steps S] [--max N] "
+        "[--terms LIST] [--repeat R] | "
         "cloglb bench coupling [--steps S]");
   int size = 128, steps = 10;
   for (std::size_t i = 1; i < args.size(); ++i) {

@@ -85,10 +85,11 @@ RunSummary DemRun::run() {
   const auto out = [&](const char* f) {
     return (std::filesystem::path(case_.output.directory) / f).string();
   };
-  io::write_run_data(out("run.h5"), diagnostics_,
-                     {case_.name, case_.domain.dx, case_.particles->dt});
-  io::write_csv(out("diagnostics.csv"), diagnostics_);
-  if (output_every_ > 0)
+  if (case_.output.hdf5)
+    io::write_run_data(out("run.h5"), diagnostics_,
+                       {case_.name, case_.domain.dx, case_.particles->dt});
+  if (case_.output.csv) io::write_csv(out("diagnostics.csv"), diagnostics_);
+  if (output_every_ > 0 && case_.output.csv)
     io::write_atomically(out("trajectories.csv"), [&](std::ostream& os) { os << trajectories_; });
   RunSummary s;
   s.steps = total;

@@ -32,7 +32,7 @@ const char* kUsage =
     "CSV, HDF5, PNG\n"
     "  bench lbm [--size N] [--steps S]                            fluid sweep speed vs memory "
     "roofline\n"
-    "  bench dem [--steps S] [--max N]                             DEM particle-steps/s\n"
+    "  bench dem [--steps S] [--max N] [--terms LIST] [--repeat R]  DEM particle-steps/s\n"
     "  bench coupling [--steps S]                                  resolved-coupling cost per "
     "particle\n"
     "exit codes: 0 ok, 1 internal, 2 usage, 3 bad case, 4 unsafe numerics, 5 i/o, 6 unstable run\n";

@@ -327,11 +327,12 @@ void Simulation::write_data_files() {
   if (fouling_) {
     events = fouling_->event_table();
     tables.push_back({"events", &events, fouling_->summary()});
-    io::write_csv(output_path("events.csv"), events);
+    if (case_.output.csv) io::write_csv(output_path("events.csv"), events);
   }
-  io::write_run_data(output_path("run.h5"), diagnostics_,
-                     {case_.name, derived_.units.dx(), derived_.units.dt()}, tables);
-  io::write_csv(output_path("diagnostics.csv"), diagnostics_);
+  if (case_.output.hdf5)
+    io::write_run_data(output_path("run.h5"), diagnostics_,
+                       {case_.name, derived_.units.dx(), derived_.units.dt()}, tables);
+  if (case_.output.csv) io::write_csv(output_path("diagnostics.csv"), diagnostics_);
 }
 
 void Simulation::write_checkpoint() {

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "dem/hertz.hpp"
 #include "dem/rolling_friction.hpp"
@@ -13,11 +14,28 @@ namespace cloglb::dem {
 
 using Vec3 = Eigen::Vector3d;
 
+namespace {
+// A build configured with CLOGLB_BARE_DEM=ON has the optional pair terms (tangential and rolling
+// friction, DLVO, lubrication) compiled out: the baseline against which validation/bench_terms
+// shows that switching a term off costs nothing. Such a build refuses a case that needs them.
+#ifdef CLOGLB_BARE_DEM
+constexpr bool kOptionalTerms = false;
+#else
+constexpr bool kOptionalTerms = true;
+#endif
+}  // namespace
+
 DemSystem::DemSystem(const DemConfig& config, const geometry::Geometry* walls)
     : config_(config),
       walls_(walls),
       pp_(pair_constants(config.particle, config.particle)),
-      pw_(pair_constants(config.particle, config.wall)) {}
+      pw_(pair_constants(config.particle, config.wall)) {
+  if (!kOptionalTerms && (config.tangential || config.rolling != RollingModel::none ||
+                          config.dlvo || config.lubrication.enabled))
+    throw std::invalid_argument(
+        "this build has the optional DEM terms compiled out (CLOGLB_BARE_DEM=ON); switch off "
+        "tangential and rolling friction, DLVO and lubrication, or use a normal build");
+}
 
 ContactResult DemSystem::contact(int i, int j, const Vec3& n, double overlap, double R, double m,
                                  ContactHistory& h, double rolling_inertia,
@@ -35,14 +53,14 @@ ContactResult DemSystem::contact(int i, int j, const Vec3& n, double overlap, do
   ContactResult r;
   r.F = -N.force * n;
   h.active = true;
-  if (config_.tangential) {
+  if (kOptionalTerms && config_.tangential) {
     const Vec3 vt = vc - approach * n;
     const Vec3 Ft = mindlin_tangential(h.shear, n, vt, overlap, N.force, R, m, config_.dt, pc);
     r.F += Ft;
     r.Ti += ri * n.cross(Ft);
     r.Tj += rj * n.cross(Ft);
   }
-  if (config_.rolling != RollingModel::none) {
+  if (kOptionalTerms && config_.rolling != RollingModel::none) {
     Vec3 w_rel = wi - wj;
     w_rel -= w_rel.dot(n) * n;  // projection onto the shear plane
     const Vec3 M =
@@ -73,9 +91,9 @@ ContactResult DemSystem::pair_force(std::size_t k) {
   } else if (h.active) {
     h = ContactHistory{};  // the contact ended: its history goes
   }
-  if (config_.dlvo && gap < config_.dlvo_range)
+  if (kOptionalTerms && config_.dlvo && gap < config_.dlvo_range)
     r.F -= dlvo_sphere_sphere(gap, p.radius[i], p.radius[j], config_.dlvo_pp).force * n;
-  if (config_.lubrication.enabled && gap < config_.lubrication.cutoff) {
+  if (kOptionalTerms && config_.lubrication.enabled && gap < config_.lubrication.cutoff) {
     const double mi = p.mass[i], mj = p.mass[j];
     r.F += lubrication_force(gap, p.radius[i], p.radius[j], n, p.v(i) - p.v(j), mi * mj / (mi + mj),
                              config_.dt, config_.lubrication);
@@ -88,9 +106,9 @@ void DemSystem::wall_force(int i, std::size_t solid, const geometry::SurfacePoin
   const Vec3 n = -s.normal;  // from the particle towards the wall
   const double r = p.radius[i], gap = s.distance - r;
   Vec3 F = Vec3::Zero(), T = Vec3::Zero();
-  if (config_.dlvo && gap < config_.dlvo_range)
+  if (kOptionalTerms && config_.dlvo && gap < config_.dlvo_range)
     F -= dlvo_sphere_wall(gap, r, config_.dlvo_pw).force * n;
-  if (config_.lubrication.enabled && gap < config_.lubrication.cutoff)
+  if (kOptionalTerms && config_.lubrication.enabled && gap < config_.lubrication.cutoff)
     F += lubrication_force(gap, r, 0.0, n, p.v(i), p.mass[i], config_.dt, config_.lubrication);
   auto& list = wall_history_[i];
   auto it = std::find_if(list.begin(), list.end(), [&](const auto& e) { return e.first == solid; });

@@ -257,6 +257,10 @@ Case parse_case(const std::string& text, const std::string& file_label,
   c.output.vtk_flags = has("flags");
   c.output.checkpoint_interval =
       r.quantity("output.checkpoint_interval", dim::time, Range::non_negative(), 0.0);
+  const auto data =
+      r.choice_list("output.data_files", {"hdf5", "csv"}, std::vector<std::string>{"hdf5", "csv"});
+  c.output.hdf5 = std::find(data.begin(), data.end(), "hdf5") != data.end();
+  c.output.csv = std::find(data.begin(), data.end(), "csv") != data.end();
   r.finish();
   return c;
 }

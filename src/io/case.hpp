@@ -82,6 +82,7 @@ struct Case {
     double vtk_interval = 0;  // s of simulated time between VTK snapshots; 0: no VTK
     bool vtk_velocity = true, vtk_pressure = true, vtk_flags = true;
     double checkpoint_interval = 0;  // s between checkpoints (and one at the end); 0: none
+    bool hdf5 = true, csv = true;    // data files: run.h5; diagnostics.csv and events.csv
   } output;
 };
 

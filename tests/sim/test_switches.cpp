@@ -84,5 +84,18 @@ TEST(Switches, AnalysisOffOrDlvoOffBuildsNoEventDetector) {
   EXPECT_EQ(build(kDemo, {"dem.dlvo.enabled=false"}).sim->fouling(), nullptr);
 }
 
+TEST(Switches, EachDataFileIsASwitch) {
+  namespace fs = std::filesystem;
+  for (const char* files : {"[]", "[\"csv\"]", "[\"hdf5\"]"}) {
+    Built b = build(kGood, {std::string("output.data_files=") + files, "run.steps=5"});
+    const fs::path dir = b.c.output.directory;
+    fs::remove(dir / "run.h5");
+    fs::remove(dir / "diagnostics.csv");
+    b.sim->run();
+    EXPECT_EQ(fs::exists(dir / "run.h5"), b.c.output.hdf5) << files;
+    EXPECT_EQ(fs::exists(dir / "diagnostics.csv"), b.c.output.csv) << files;
+  }
+}
+
 }  // namespace
 }  // namespace cloglb

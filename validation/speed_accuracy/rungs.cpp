@@ -43,7 +43,7 @@ const std::vector<double> kGaps = {4, 1, 0.5, 0.1, 0.05, 0.01};
 void array(double cpd, const validation::Numerics& n) {
   for (const auto& z : kArrays) {
     const auto d = validation::random_array_drag(z.c, cpd, 1, 1, 0.0, -1, n);
-    std::printf("result test=array c=%.3f K=%.5f reference=%.3f error=%.5f L=%d\n", z.c, d.F_mean,
+    std::printf("result test=array c=%.3f K=%.8g reference=%.3f error=%.6g L=%d\n", z.c, d.F_mean,
                 z.K, d.F_mean / z.K - 1, d.L);
   }
 }
@@ -51,7 +51,7 @@ void array(double cpd, const validation::Numerics& n) {
 void settle(double cpd, const validation::Numerics& n) {
   const auto& e2 = validation::kTenCate[1];
   const auto r = validation::settle(e2, cpd, 0.05, n);
-  std::printf("result test=settle case=E2 u_max=%.6f reference=%.5f error=%.5f grid=%dx%dx%d\n",
+  std::printf("result test=settle case=E2 u_max=%.8g reference=%.5f error=%.6g grid=%dx%dx%d\n",
               r.u_max, e2.u_max_ref, r.u_max / e2.u_max_ref - 1, r.nx, r.nx, r.nz);
 }
 

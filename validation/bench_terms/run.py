@@ -1,0 +1,170 @@
+#!/usr/bin/python3
+"""What each physics term and output costs when it is on, and that a term switched off costs
+nothing against a build without it (issue 8, "model only what a scene needs").
+
+1. DEM (`cloglb bench dem --terms ...`): the periodic gas of 10^4 Table 1 spheres at solid
+   fraction 0.3 (10 ns steps, one thread), Hertz alone and Hertz plus each optional pair term,
+   best of 5; the same Hertz-only scene in the build with the optional terms compiled out
+   (`cmake --preset bare && cmake --build --preset bare`, CLOGLB_BARE_DEM=ON).
+2. The fouling demo (cases/connected-demo.toml, resolved, 0.5 ms on one thread, CPU time of
+   the process): everything on (lubrication, DLVO, tangential and rolling friction, the event
+   analysis, VTK every 0.05 ms, checkpoints every 0.1 ms, HDF5 and CSV data) and each of them
+   off in turn; then all of them off in the normal and in the bare build, alternated.
+
+    /usr/bin/python3 validation/bench_terms/run.py [--rounds R]
+
+Writes report.md beside this script and the section between the `terms` markers of
+validation/performance.md.
+"""
+import argparse
+import datetime
+import os
+import platform
+import re
+import subprocess
+import sys
+
+here = os.path.dirname(os.path.abspath(__file__))
+root = os.path.abspath(os.path.join(here, "..", ".."))
+# CLOGLB_BENCH_BIN: a directory with copies `cloglb` and `cloglb-bare`, so that rebuilding during
+# the benchmark does not change the programs it compares
+bin_dir = os.environ.get("CLOGLB_BENCH_BIN")
+normal = os.path.join(bin_dir, "cloglb") if bin_dir else os.path.join(root, "build", "release",
+                                                                      "cloglb")
+bare = os.path.join(bin_dir, "cloglb-bare") if bin_dir else os.path.join(root, "build", "bare",
+                                                                         "cloglb")
+DEMO = "cases/connected-demo.toml"
+
+
+def cpu_of(cmd):
+    env = dict(os.environ, OMP_NUM_THREADS="1")
+    p = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
+                         cwd=root, env=env)
+    out = p.stdout.read()
+    _, status, usage = os.wait4(p.pid, 0)
+    if os.waitstatus_to_exitcode(status) != 0:
+        sys.exit("failed: %s\n%s" % (" ".join(cmd), out[-2000:]))
+    return usage.ru_utime + usage.ru_stime, out
+
+
+def dem_rate(binary, terms, repeat):
+    _, out = cpu_of([binary, "bench", "dem", "--terms", terms, "--max", "10000",
+                     "--repeat", str(repeat)])
+    m = re.search(r"particle-steps/s ([0-9.e+]+) .* contacts/particle ([0-9.]+)", out)
+    return float(m.group(1)), float(m.group(2))
+
+
+ALL_ON = ["output.vtk_interval=\"0.05 ms\"", "output.checkpoint_interval=\"0.1 ms\""]
+TERMS_OFF = {
+    "lubrication": ["coupling.lubrication=false"],
+    "DLVO (and with it the event analysis)": ["dem.dlvo.enabled=false"],
+    "tangential friction": ["dem.tangential=\"none\""],
+    "rolling friction": ["dem.rolling=\"none\""],
+    "event analysis": ["analysis.enabled=false"],
+    "VTK output": ["output.vtk_interval=0"],
+    "checkpoints": ["output.checkpoint_interval=0"],
+    "HDF5 and CSV data files": ["output.data_files=[]"],
+}
+EVERYTHING_OFF = ["coupling.lubrication=false", "dem.dlvo.enabled=false",
+                  "dem.tangential=\"none\"", "dem.rolling=\"none\"", "output.vtk_interval=0",
+                  "output.checkpoint_interval=0", "output.data_files=[]"]
+
+
+def demo_cpu(binary, sets, tag):
+    cmd = [binary, "run", DEMO, "--threads", "1", "--set", "run.end_time=\"0.5 ms\"",
+           "--set", "output.directory=\"%s\"" % os.path.join(here, "out-" + tag)]
+    for s in sets:
+        cmd += ["--set", s]
+    return cpu_of(cmd)[0]
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--rounds", type=int, default=3)
+    a = ap.parse_args()
+    for b in (normal, bare):
+        if not os.path.exists(b):
+            sys.exit("missing %s: build it first (cmake --preset release / bare)" % b)
+    started = datetime.datetime.now(datetime.timezone.utc)
+    lines = []
+
+    # 1. DEM pair terms
+    dem = {}
+    for rnd in range(a.rounds):
+        for terms in ("hertz", "hertz,tangential", "hertz,rolling", "hertz,dlvo",
+                      "hertz,lubrication", "hertz,tangential,rolling,dlvo,lubrication"):
+            r = dem_rate(normal, terms, 5)
+            dem[terms] = max(dem.get(terms, (0, 0)), r)
+        r = dem_rate(bare, "hertz", 5)
+        dem["bare"] = max(dem.get("bare", (0, 0)), r)
+        print("DEM round", rnd + 1, flush=True)
+    base = dem["hertz"][0]
+    lines.append("### DEM pair terms (10^4 particles, one thread, best of %d x 5)\n" % a.rounds)
+    lines.append("| terms | particle-steps/s | ns per particle-step | cost over Hertz alone | "
+                 "contacts per particle |\n|---|---|---|---|---|")
+    for terms, label in (("hertz", "Hertz"), ("hertz,tangential", "+ tangential (Mindlin)"),
+                         ("hertz,rolling", "+ rolling (CDT)"), ("hertz,dlvo", "+ DLVO"),
+                         ("hertz,lubrication", "+ lubrication"),
+                         ("hertz,tangential,rolling,dlvo,lubrication", "all five")):
+        rate, contacts = dem[terms]
+        lines.append("| %s | %.3e | %.1f | %+.1f%% | %.3f |" % (
+            label, rate, 1e9 / rate, 100 * (base / rate - 1), contacts))
+    bare_rate = dem["bare"][0]
+    lines.append("| Hertz, optional terms compiled out (bare build) | %.3e | %.1f | %+.1f%% | "
+                 "%.3f |" % (bare_rate, 1e9 / bare_rate, 100 * (base / bare_rate - 1),
+                             dem["bare"][1]))
+    dem_off_cost = bare_rate / base - 1  # time(normal, off) / time(bare) - 1
+
+    # 2. the fouling demo
+    cpu = {}
+    for rnd in range(a.rounds):
+        cpu.setdefault("all on", []).append(demo_cpu(normal, ALL_ON, "on"))
+        for name, sets in TERMS_OFF.items():
+            cpu.setdefault(name, []).append(demo_cpu(normal, ALL_ON + sets, "off"))
+        cpu.setdefault("normal, all off", []).append(demo_cpu(normal, EVERYTHING_OFF, "n"))
+        cpu.setdefault("bare, all off", []).append(demo_cpu(bare, EVERYTHING_OFF, "b"))
+        print("demo round", rnd + 1, flush=True)
+    best = {k: min(v) for k, v in cpu.items()}
+    on = best["all on"]
+    lines.append("\n### The fouling demo (0.5 ms, one thread, CPU seconds, best of %d)\n" %
+                 a.rounds)
+    lines.append("Everything on: %.2f s. Each row switches one thing off; its cost when on is "
+                 "the time it saves.\n" % on)
+    lines.append("| switched off | CPU s | cost when on (share of the run) | all runs (s) |\n"
+                 "|---|---|---|---|")
+    for name in TERMS_OFF:
+        lines.append("| %s | %.2f | %+.1f%% | %s |" % (
+            name, best[name], 100 * (on - best[name]) / on,
+            ", ".join("%.2f" % x for x in cpu[name])))
+    n_off, b_off = best["normal, all off"], best["bare, all off"]
+    lines.append("\nAll of them off: %.2f s in the normal build, %.2f s in the bare build "
+                 "(runs: %s / %s): switched off, they cost %+.1f%% against a build without "
+                 "them. In the DEM scene: %+.1f%%." % (
+                     n_off, b_off, ", ".join("%.2f" % x for x in cpu["normal, all off"]),
+                     ", ".join("%.2f" % x for x in cpu["bare, all off"]),
+                     100 * (n_off / b_off - 1), 100 * dem_off_cost))
+    body = "\n".join(lines)
+    head = ("Command: `/usr/bin/python3 validation/bench_terms/run.py --rounds %d` on %s, "
+            "%s (%d cores), started %s UTC.\n\n" % (
+                a.rounds, platform.node(), platform.machine(), os.cpu_count(),
+                started.strftime("%Y-%m-%d %H:%M")))
+    with open(os.path.join(here, "report.md.tmp"), "w") as f:
+        f.write("# Cost of each physics term and output\n\n" + head + body + "\n")
+    os.replace(os.path.join(here, "report.md.tmp"), os.path.join(here, "report.md"))
+    perf = os.path.join(root, "validation", "performance.md")
+    text = open(perf).read()
+    section = ("<!-- terms:begin -->\n# Cost of each physics term (model only what a scene "
+               "needs)\n\n" + head + body + "\n<!-- terms:end -->")
+    if "<!-- terms:begin -->" in text:
+        text = re.sub(r"<!-- terms:begin -->.*<!-- terms:end -->", lambda m: section, text,
+                      flags=re.S)
+    else:
+        text = text.rstrip() + "\n\n" + section + "\n"
+    with open(perf + ".tmp", "w") as f:
+        f.write(text)
+    os.replace(perf + ".tmp", perf)
+    print(body)
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,262 @@
+"""Writes report.md and pareto.png of the speed/accuracy study from results.json (run.py).
+
+Also fits the cost model that `cloglb check` prints (src/app/cost_model.cpp): CPU seconds per
+fluid step = a * cells + N * (b * markers * forcing iterations + c * DEM sub-steps) for the
+resolved rungs and a * cells + N * (d * stencil cells + c * sub-steps) for the unresolved one,
+N the mean number of particles, by least squares over the measured demo runs in double precision.
+"""
+import datetime
+import os
+import re
+import subprocess
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+import numpy as np
+
+here = os.path.dirname(os.path.abspath(__file__))
+root = os.path.abspath(os.path.join(here, "..", ".."))
+FINEST_DEMO = "r8"
+ORDER = ["unresolved", "r4", "r6", "r6_seed", "r8", "r12", "r16", "r6_nolub", "r6_dt5",
+         "r6_dt30", "r6_single", "r6_mdf2"]
+
+
+def rows_of(entry, key, test):
+    refs = entry.get("refs", {}).get(key)
+    if not refs:
+        return []
+    return [r for r in refs["rows"] if r["test"] == test]
+
+
+def errors(entry):
+    """Signed errors: array (c = 0.125, 0.343), settle, approach worst, collision."""
+    out = {}
+    key = "closure" if "closure" in entry.get("refs", {}) else None
+    arr = rows_of(entry, key or "array", "array")
+    if arr:
+        out["array"] = [float(r["error"]) for r in arr]
+    st = rows_of(entry, key or "settle", "settle")
+    if st:
+        out["settle"] = float(st[0]["error"])
+    ap = rows_of(entry, key or "approach", "approach_worst")
+    if ap:
+        out["approach"] = float(ap[0]["error"])
+    co = rows_of(entry, "collision", "collision")
+    if co:
+        out["collision"] = (float(co[0]["duration_error"]), float(co[0]["restitution_error"]))
+    return out
+
+
+def check_numbers(sets):
+    """Cells, steps per ms, DEM sub-steps and markers per particle from `cloglb check`."""
+    cmd = [os.path.join(root, "build", "release", "cloglb"), "check", "cases/connected-demo.toml"]
+    for s in sets:
+        cmd += ["--set", s]
+    out = subprocess.run(cmd, capture_output=True, text=True, cwd=root).stdout
+    cells = float(re.search(r"= ([0-9.e+]+) cells", out).group(1))
+    dt = float(re.search(r"^\s+dt\s+([0-9.e+-]+) s", out, re.M).group(1))
+    sub = re.search(r"DEM substeps\s+([0-9]+)", out)
+    markers = re.search(r"([0-9]+) markers x", out)
+    stencil = re.search(r"smoothing stencil of ([0-9]+) cells", out)
+    return dict(cells=cells, steps_per_ms=1e-3 / dt, substeps=int(sub.group(1)) if sub else 1,
+                markers=int(markers.group(1)) if markers else 0,
+                stencil=int(stencil.group(1)) if stencil else 0)
+
+
+def fit_cost(results):
+    """Least squares of the per-step CPU time over the measured demo runs."""
+    rows, rhs, names = [], [], []
+    for name in ORDER:
+        d = results.get(name, {}).get("demo")
+        if not d or "single" in name or name == "unresolved":
+            continue
+        n = check_numbers(d["sets"])
+        mdf = 2 if "mdf2" in name else 3
+        N = d["mean_particles"]
+        rows.append([n["cells"], N * n["markers"] * mdf, N * n["substeps"]])
+        rhs.append(d["cpu_s"] / d["steps"])
+        names.append(name)
+    A, y = np.array(rows), np.array(rhs)
+    coef, *_ = np.linalg.lstsq(A, y, rcond=None)
+    pred = A @ coef
+    fit = dict(a=coef[0], b=coef[1], c=coef[2], runs=list(zip(names, y, pred)))
+    d = results.get("unresolved", {}).get("demo")
+    if d:
+        n = check_numbers(d["sets"])
+        N = d["mean_particles"]
+        per_step = d["cpu_s"] / d["steps"]
+        fit["d"] = max(0.0, (per_step - coef[0] * n["cells"] - coef[2] * N * n["substeps"]) /
+                       (N * n["stencil"]))
+        fit["unresolved"] = (per_step, n)
+    return fit
+
+
+def estimated_demo_cost(fit, cpd):
+    """Core-seconds per simulated ms per particle at cpd cells/D, 66 particles (the r6 mean)."""
+    n = check_numbers(["domain.dx=\"%.16g um\"" % (5.0 / cpd), "dem.dt=\"23.46 ns\""])
+    N = 66.0
+    per_step = fit["a"] * n["cells"] + N * (fit["b"] * n["markers"] * 3 + fit["c"] * n["substeps"])
+    return per_step * n["steps_per_ms"] / N, n
+
+
+def pareto(points):
+    """Indices of the points no other point beats in both cost and error."""
+    keep = []
+    for i, (c, e) in enumerate(points):
+        if not any((c2 <= c and e2 <= e and (c2, e2) != (c, e)) for c2, e2 in points):
+            keep.append(i)
+    return sorted(keep, key=lambda i: points[i][0])
+
+
+def write(results, outdir):
+    fit = fit_cost(results)
+    finest = results.get(FINEST_DEMO, {}).get("demo")
+    table = []
+    for name in ORDER:
+        e = results.get(name)
+        if not e:
+            continue
+        err = errors(e)
+        d = e.get("demo")
+        cost, est = None, False
+        if d:
+            cost = d["core_s_per_ms_per_particle"]
+        elif name in ("r12", "r16"):
+            cost, _ = estimated_demo_cost(fit, int(name[1:]))
+            est = True
+        table.append((name, e.get("label", name), err, d, cost, est))
+
+    md = ["# Speed against accuracy: the fidelity ladder, measured\n"]
+    md.append("Command: `/usr/bin/python3 validation/speed_accuracy/run.py` (release build; every "
+              "program on one thread; CPU time of each process from `wait4`), on %s; report "
+              "written %s UTC. Results: `results.json` beside this file.\n" % (
+                  results.get("_machine", "?"),
+                  datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d %H:%M")))
+    md.append("""The rungs (DESIGN.md section 8): unresolved point particles with the study's Koch-Hill drag;
+resolved by the immersed boundary at 4, 6, 8, 12, 16 cells per diameter; and, at the base rung
+of 6 cells per diameter (the demo's), one change at a time: no lubrication correction, the DEM
+step at 5% and 30% of the Rayleigh time (10% is the base), single-precision storage of the
+populations, 2 multi-direct-forcing iterations (3 is the base).
+
+References (validation/speed_accuracy/rungs.cpp): **array** - simple cubic arrays at c = 0.125
+and 0.343 against Zick & Homsy (1982, Table 2; `validation/reference/`); **settle** - the peak
+settling velocity of ten Cate et al.'s (2002) case E2, Re 4.1; **approach** - a sphere moving
+towards a wall against Brenner's (1961) series at h/a = 1, 0.5, 0.1, 0.05, 0.01 (the worst of
+the five, with the box correction of the ctest); **collision** - a head-on Hertz impact (duration
+against Hertz theory, restitution against 0.95), the DEM step's own error. The unresolved rung's
+numbers are what its closure gives: Koch-Hill's F(c) for the arrays, the terminal velocity that
+F(0, Re) balances with the weight (a point particle in unbounded fluid), and F = 1 at every gap
+(it has no wall or lubrication term).
+
+Cost: the fouling demo (cases/connected-demo.toml, 5 ms, the feed at 40%) run at the rung on one
+thread: CPU seconds per simulated millisecond per particle (the mean number of particles in the
+device over the run), and the peak resident memory. The deposits and the pressure drop (mean of
+the last ms) at the end are compared with the finest rung run on the demo, 8 cells per diameter;
+`r6_seed` repeats the base rung with another feed seed and shows how much two runs differ by the
+feed's randomness alone. The demo at 12 and 16 cells per diameter (about 1 and 4 h here) was not
+run: their costs are the cost model's estimates (marked *est.*), fitted below on the measured
+runs; their reference errors are measured.
+""")
+    md.append("| rung | array c=0.125 | array c=0.343 | settle E2 | approach (worst) | "
+              "collision duration / restitution | cost (core-s per ms per particle) | "
+              "peak memory (MB) | deposits | pressure drop (Pa) |\n"
+              "|---|---|---|---|---|---|---|---|---|---|")
+
+    def pct(x):
+        return "%+.2f%%" % (100 * x) if x is not None else "-"
+
+    for name, label, err, d, cost, est in table:
+        arr = err.get("array", [None, None])
+        col = err.get("collision")
+        dep = dp = mem = "-"
+        if d:
+            mem = "%.0f" % d["rss_MB"]
+            if finest and name != FINEST_DEMO:
+                dep = "%d (%+d)" % (d["deposits"], d["deposits"] - finest["deposits"])
+                dp = "%.0f (%+.0f%%)" % (d["pressure_drop_Pa"], 100 * (
+                    d["pressure_drop_Pa"] / finest["pressure_drop_Pa"] - 1))
+            else:
+                dep, dp = "%d" % d["deposits"], "%.0f" % d["pressure_drop_Pa"]
+        md.append("| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (
+            label, pct(arr[0]), pct(arr[1]), pct(err.get("settle")), pct(err.get("approach")),
+            "%s / %s" % (pct(col[0]), pct(col[1])) if col else "-",
+            ("%.3g" % cost + (" *est.*" if est else "")) if cost else "-", mem, dep, dp))
+
+    # cost model
+    md.append("\n## Cost model (what `cloglb check` prints)\n")
+    md.append("CPU seconds per fluid step = a cells + N (b markers x iterations + c sub-steps), "
+              "least squares over the measured demo runs in double precision:\n")
+    md.append("- a = %.3e s per cell update (%.1f MLUPS on one core, the whole coupled step "
+              "per cell)\n- b = %.3e s per marker and forcing iteration\n- c = %.3e s per "
+              "particle and DEM sub-step" % (fit["a"], 1e-6 / fit["a"], fit["b"], fit["c"]))
+    if "d" in fit:
+        md.append("- d = %.3e s per particle and smoothing-stencil cell (unresolved, from its one "
+                  "run)" % fit["d"])
+    md.append("\n| run | measured s per step | model | error |\n|---|---|---|---|")
+    for name, y, p in fit["runs"]:
+        md.append("| %s | %.4g | %.4g | %+.1f%% |" % (name, y, p, 100 * (p / y - 1)))
+
+    # plot
+    panels = [("array drag (mean |error| of c = 0.125, 0.343)",
+               lambda e: np.mean(np.abs(e["array"])) if "array" in e else None),
+              ("settling sphere E2 (|error|)",
+               lambda e: abs(e["settle"]) if "settle" in e else None),
+              ("sphere-wall approach (worst |error|)",
+               lambda e: abs(e["approach"]) if "approach" in e else None)]
+    fig, axes = plt.subplots(1, 4, figsize=(19, 4.6))
+    for ax, (title, f) in zip(axes, panels):
+        pts, labels, ests = [], [], []
+        for name, label, err, d, cost, est in table:
+            v = f(err)
+            if v is None or cost is None or name == "r6_seed":
+                continue
+            pts.append((cost, max(v, 1e-5)))
+            labels.append(name)
+            ests.append(est)
+        for (c, e), lab, est in zip(pts, labels, ests):
+            ax.plot(c, e, "o", mfc="none" if est else "C0", mec="C0")
+            ax.annotate(lab, (c, e), fontsize=7, xytext=(3, 3), textcoords="offset points")
+        front = pareto(pts)
+        ax.plot([pts[i][0] for i in front], [pts[i][1] for i in front], "r-", lw=1,
+                label="Pareto front")
+        ax.set_xscale("log")
+        ax.set_yscale("log")
+        ax.set_xlabel("core-s per simulated ms per particle (demo)")
+        ax.set_ylabel("relative error")
+        ax.set_title(title, fontsize=9)
+        ax.legend(fontsize=7)
+    ax = axes[3]
+    if finest:
+        pts, labels = [], []
+        for name, label, err, d, cost, est in table:
+            if d and name != FINEST_DEMO:
+                dev = abs(d["pressure_drop_Pa"] / finest["pressure_drop_Pa"] - 1)
+                pts.append((cost, max(dev, 1e-3)))
+                labels.append(name)
+        for (c, e), lab in zip(pts, labels):
+            ax.plot(c, e, "s", color="C1")
+            ax.annotate(lab, (c, e), fontsize=7, xytext=(3, 3), textcoords="offset points")
+        front = pareto(pts)
+        ax.plot([pts[i][0] for i in front], [pts[i][1] for i in front], "r-", lw=1,
+                label="Pareto front")
+        ax.set_xscale("log")
+        ax.set_yscale("log")
+        ax.set_xlabel("core-s per simulated ms per particle (demo)")
+        ax.set_ylabel("|pressure drop / finest - 1| at 5 ms")
+        ax.set_title("fouling demo against 8 cells/D", fontsize=9)
+        ax.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(os.path.join(outdir, "pareto.png"), dpi=110)
+    md.append("\n![cost against error, Pareto fronts](pareto.png)\n")
+    md.append("Hollow points: costs estimated by the model (the demo was not run at that rung).\n")
+    reading = os.path.join(outdir, "reading.md")
+    if os.path.exists(reading):
+        md.append(open(reading).read())
+    tmp = os.path.join(outdir, "report.md.tmp")
+    with open(tmp, "w") as f:
+        f.write("\n".join(md) + "\n")
+    os.replace(tmp, os.path.join(outdir, "report.md"))
+    print("\n".join(md))
+    return fit
