@@ -9,6 +9,7 @@
 #include <ostream>
 #include <sstream>
 
+#include "app/cost_model.hpp"
 #include "app/memory_report.hpp"
 
 namespace cloglb::app {
@@ -237,6 +238,7 @@ void print_report(std::ostream& os, const io::Case& c, const CaseReport& r) {
                       " particles)");
     print_memory(os, case_memory(c, estimated_fluid_memory(c), c.domain.dx, omp_get_max_threads()),
                  padded_cells(c), particles);
+    print_ladder(os, ladder_costs(c, r), particles);
   }
   for (const auto& f : r.findings) {
     const char* tag = f.severity == Severity::error

@@ -90,18 +90,27 @@ void assess_particles(const io::Case& c, CaseReport& r) {
             "the unresolved coupling treats particles as points, meant for "
             "particles smaller than a cell; these span " +
                 num(D) + " cells (method = \"resolved\" resolves them)");
-    } else if (D < 4)
+    } else if (D < 4 - 1e-6)
       add(Severity::error, io::origin(c, "domain.dx") +
                                ": domain.dx = " + num(r.derived->units.dx()) +
                                " m and particles.radius = " + num(p.radius) + " m: " + res +
                                "; the resolved coupling needs at least 4 (8 or more is "
                                "accurate to 1%: validation/ibm_drag/report.md)");
-    else if (D < 6 && c.coupling->resolved)
+    // the drag errors below are measured on simple cubic arrays at c = 0.125 and 0.343 against
+    // Zick & Homsy (validation/speed_accuracy/report.md)
+    else if (D < 6 - 1e-6)
       add(Severity::warning, res +
-                                 ": below 6 the resolved drag is off by up to 5% (calibrated "
-                                 "at 6-16 cells per diameter)");
-    else if (D < 8 && c.coupling->resolved)
-      add(Severity::info, res + " (8 or more keeps the drag within 1%)");
+                                 ": below 6 the resolved drag is off by up to a third (-33% "
+                                 "measured at 4; the markers' retraction is calibrated at "
+                                 "6-16 cells per diameter)");
+    else if (D < 8 - 1e-6)
+      add(Severity::info, res + " (drag within 6% at 6; 8 or more keeps it within 0.2%)");
+    if (c.coupling->resolved && !c.coupling->lubrication)
+      add(Severity::warning,
+          io::origin(c, "coupling.lubrication") +
+              ": coupling.lubrication = false: resolved particles that meet are not kept apart "
+              "below the grid; the connected fouling demo without it went unstable at 4.4 ms "
+              "(validation/speed_accuracy/report.md)");
     r.dem->cells_per_diameter = D;
     // the settling speed to expect: Stokes' law, an upper estimate at finite Re
     const double g = p.gravity.norm(), mu = c.fluid.density * c.fluid.kinematic_viscosity;

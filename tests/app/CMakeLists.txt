@@ -86,3 +86,7 @@ cloglb_expect(analysis_unknown_key 3 "key 'analysis.deposit_sped': unknown key \
 cloglb_expect(analysis_without_particles 3 "an \\[analysis\\] section in a case without both" check ${PROJECT_SOURCE_DIR}/cases/connected-flow.toml --set analysis.enabled=false)
 cloglb_expect(fouling_demo_runs 0 "particles_inserted +[1-9].*deposits_upstream.*fouling events" run ${FOUL} --set "run.end_time=\"0.5 ms\"" --out ${CMAKE_CURRENT_BINARY_DIR}/out-fouling)
 cloglb_expect(adhesion_jitter_warning 0 "particles held in a DLVO primary minimum jitter at this step" check ${FOUL} --set "dem.dt=\"50 ns\"")
+# issue 8: what check prints of the memory and the cost ladder, and the lubrication warning
+cloglb_expect(check_prints_memory 0 "memory fluid +361 B/cell.*memory immersed boundary +25 B/cell +[0-9]+ B/particle.*memory DEM" check ${FOUL})
+cloglb_expect(check_prints_ladder 0 "cost \\(one core, estimated.*resolved, 4 cells/D.*> resolved, 6 cells/D.*resolved, 8 cells/D.*unresolved, this grid" check ${FOUL})
+cloglb_expect(lubrication_off_warns 0 "coupling.lubrication = false: resolved particles that meet are not kept apart" check ${FOUL} --set coupling.lubrication=false)

@@ -45,6 +45,12 @@ inline CoupledScene coupled_scene(const lbm::FluidConfig& fluid_config, dem::Dem
   return s;
 }
 
+// The lubrication correction of a resolved scene (the cutoff calibrated in cells, the roughness
+// floor at 1e-3 of the particle radius), in the scene's SI units.
+inline dem::LubricationParams scene_lubrication(double radius_m) {
+  return {true, kRhoFluid * kNu, coupling::kLubricationCutoffCells * kDx, 1e-3 * radius_m};
+}
+
 // Call after the particles are added and the fluid initialised.
 inline void couple(CoupledScene& s, int substeps = 1,
                    const coupling::IbmParams& ibm = coupling::IbmParams{}) {

@@ -96,4 +96,24 @@ inline double hertz_duration_factor() {  // 2 int_0^1 dx / sqrt(1 - x^2.5), subs
   return 2 * sum;
 }
 
+// Hertz theory for a head-on impact of two equal Table 1 spheres of radius kRadius at relative
+// speed v (Johnson 1985, sec. 11.4): the largest overlap and the contact duration.
+struct HertzImpact {
+  double max_overlap, duration;
+};
+inline HertzImpact hertz_pair_impact(double v) {
+  const dem::Material m;
+  const auto pc = dem::pair_constants(m, m);
+  const double mass = m.density * 4.0 / 3.0 * M_PI * std::pow(kRadius, 3);
+  const double delta =
+      std::pow(15 * (mass / 2) * v * v / (16 * pc.Y * std::sqrt(kRadius / 2)), 0.4);
+  return {delta, hertz_duration_factor() * delta / v};
+}
+
+// Rayleigh time of a Table 1 sphere of radius kRadius (formulas.md).
+inline double rayleigh_time(const dem::Material& m = {}) {
+  const double G = m.young / (2 * (1 + m.poisson));
+  return M_PI * kRadius * std::sqrt(m.density / G) / (0.1631 * m.poisson + 0.8766);
+}
+
 }  // namespace cloglb::testing

@@ -6,3 +6,5 @@ target_compile_definitions(test_straight_duct PRIVATE CLOGLB_SOURCE_DIR="${PROJE
 target_compile_definitions(test_restart PRIVATE CLOGLB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 cloglb_test(test_switches unit test_switches.cpp)
 target_compile_definitions(test_switches PRIVATE CLOGLB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+cloglb_test(test_cost_model unit test_cost_model.cpp)
+target_compile_definitions(test_cost_model PRIVATE CLOGLB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -25,11 +25,8 @@ TEST(ParticleExtremes, TwoSpheresHalfACellApartCollideStably) {
   dem::DemConfig dc;
   dc.particle.young = dc.wall.young = 3.6e6;
   dc.particle.poisson = dc.wall.poisson = 0.45;
-  dc.lubrication.enabled = true;
-  dc.lubrication.viscosity = testing::kRhoFluid * testing::kNu;
-  dc.lubrication.cutoff = coupling::kLubricationCutoffCells * testing::kDx;
   const double a = 4.0;  // cells
-  dc.lubrication.min_gap = 1e-3 * a * testing::kDx;
+  dc.lubrication = testing::scene_lubrication(a * testing::kDx);
   auto s = testing::coupled_scene(cfg, dc, 10);
   s.fluid->initialize([](int, int, int, double&, double*) {});
   const double v0 = s.units.velocity_to_si(0.01 / std::sqrt(3.0));
@@ -65,11 +62,8 @@ TEST(ParticleExtremes, SphereHalfACellFromAWallApproachesStably) {
   dem::DemConfig dc;
   dc.particle.young = dc.wall.young = 3.6e6;
   dc.particle.poisson = dc.wall.poisson = 0.45;
-  dc.lubrication.enabled = true;
-  dc.lubrication.viscosity = testing::kRhoFluid * testing::kNu;
-  dc.lubrication.cutoff = coupling::kLubricationCutoffCells * testing::kDx;
   const double a = 4.0;  // cells
-  dc.lubrication.min_gap = 1e-3 * a * testing::kDx;
+  dc.lubrication = testing::scene_lubrication(a * testing::kDx);
   auto floor = std::make_unique<geometry::Geometry>();
   floor->add(geometry::HalfSpace{{0, 0, 0}, {0, 0, 1}});
   auto s = testing::coupled_scene(cfg, dc, 10, std::move(floor));

@@ -13,11 +13,13 @@ nothing against a build without it (issue 8, "model only what a scene needs").
 
     /usr/bin/python3 validation/bench_terms/run.py [--rounds R]
 
-Writes report.md beside this script and the section between the `terms` markers of
+`--counts-only` runs only part 3, the instruction counts, kept in counts.json. Writes report.md
+beside this script and the section between the `terms` markers of
 validation/performance.md.
 """
 import argparse
 import datetime
+import json
 import os
 import platform
 import re
@@ -45,6 +47,26 @@ def cpu_of(cmd):
     if os.waitstatus_to_exitcode(status) != 0:
         sys.exit("failed: %s\n%s" % (" ".join(cmd), out[-2000:]))
     return usage.ru_utime + usage.ru_stime, out
+
+
+# Builds without -march=native (CLOGLB_NATIVE=OFF) for the instruction counts: valgrind does not
+# run AVX-512 code. Made by
+#   cmake -S . -B build/count-normal -DCMAKE_BUILD_TYPE=Release -DCLOGLB_NATIVE=OFF \
+#         -DCLOGLB_BUILD_TESTS=OFF [-DCLOGLB_BARE_DEM=ON for build/count-bare]
+count_normal = os.path.join(root, "build", "count-normal", "cloglb")
+count_bare = os.path.join(root, "build", "count-bare", "cloglb")
+
+
+def instructions(cmd):
+    """Instructions the program executes (valgrind's callgrind, one thread): unlike times on this
+    shared machine, the count does not change from run to run."""
+    env = dict(os.environ, OMP_NUM_THREADS="1")
+    out = subprocess.run(["valgrind", "--tool=callgrind", "--callgrind-out-file=/dev/null"] + cmd,
+                         capture_output=True, text=True, cwd=root, env=env)
+    m = re.search(r"Collected : ([0-9]+)", out.stderr)
+    if out.returncode != 0 or not m:
+        sys.exit("valgrind failed: %s\n%s" % (" ".join(cmd), out.stderr[-2000:]))
+    return int(m.group(1))
 
 
 def dem_rate(binary, terms, repeat):
@@ -80,7 +102,10 @@ def demo_cpu(binary, sets, tag):
 
 def main():
     ap = argparse.ArgumentParser()
-    ap.add_argument("--rounds", type=int, default=3)
+    ap.add_argument("--rounds", type=int, default=5)
+    ap.add_argument("--counts-only", action="store_true",
+                    help="only the instruction counts (cached in counts.json)")
+    ap.add_argument("--recount", action="store_true", help="count again")
     a = ap.parse_args()
     for b in (normal, bare):
         if not os.path.exists(b):
@@ -88,6 +113,22 @@ def main():
     started = datetime.datetime.now(datetime.timezone.utc)
     lines = []
 
+    times_cache = os.path.join(here, "times.json")
+    if not a.counts_only:
+        times(a, lines)
+        with open(times_cache, "w") as f:
+            json.dump(dict(lines=lines, rounds=a.rounds,
+                           started=started.strftime("%Y-%m-%d %H:%M")), f, indent=1)
+    elif os.path.exists(times_cache):  # the timings of the last full run
+        t = json.load(open(times_cache))
+        lines += t["lines"]
+        a.rounds = t["rounds"]
+        started = datetime.datetime.strptime(t["started"], "%Y-%m-%d %H:%M")
+    counts_section(a, lines)
+    write_report(a, lines, started)
+
+
+def times(a, lines):
     # 1. DEM pair terms
     dem = {}
     for rnd in range(a.rounds):
@@ -143,8 +184,69 @@ def main():
                      n_off, b_off, ", ".join("%.2f" % x for x in cpu["normal, all off"]),
                      ", ".join("%.2f" % x for x in cpu["bare, all off"]),
                      100 * (n_off / b_off - 1), 100 * dem_off_cost))
+
+
+def counts_section(a, lines):
+    # 3. instruction counts, switched off against compiled out
+    if os.path.exists(count_normal) and os.path.exists(count_bare):
+        dem_cmd = ["bench", "dem", "--terms", "hertz", "--max", "10000", "--steps", "50",
+                   "--repeat", "1"]
+        demo_cmd = ["run", DEMO, "--threads", "1", "--set", "run.end_time=\"0.2 ms\""]
+        for s in EVERYTHING_OFF:
+            demo_cmd += ["--set", s]
+        cache = os.path.join(here, "counts.json")
+        counts = json.load(open(cache)) if os.path.exists(cache) and not a.recount else {}
+        for label, cmd in (("DEM gas, 10^4 particles, 450 steps", dem_cmd),
+                           ("fouling demo, 0.2 ms, everything off", demo_cmd)):
+            if label in counts:
+                continue
+            n_ir = instructions([count_normal] + cmd + (
+                ["--set", "output.directory=\"%s\"" % os.path.join(here, "out-cn")]
+                if cmd is demo_cmd else []))
+            b_ir = instructions([count_bare] + cmd + (
+                ["--set", "output.directory=\"%s\"" % os.path.join(here, "out-cb")]
+                if cmd is demo_cmd else []))
+            counts[label] = (n_ir, b_ir)
+            with open(cache, "w") as f:
+                json.dump(counts, f, indent=1)
+            print("counted", label, flush=True)
+        lines.append("\n### Switched off against compiled out: instructions executed\n")
+        lines.append("valgrind's callgrind, one thread, builds without -march=native "
+                     "(`build/count-normal`, `build/count-bare`; valgrind does not run AVX-512). "
+                     "The count is the same in every run, so it resolves differences that the "
+                     "times above cannot.\n")
+        lines.append("| scene | normal build, terms off | bare build (compiled out) | "
+                     "difference |\n|---|---|---|---|")
+        for label, (n_ir, b_ir) in counts.items():
+            if label.startswith("term "):
+                continue
+            lines.append("| %s | %.6e | %.6e | %+.3f%% |" % (label, n_ir, b_ir,
+                                                             100 * (n_ir / b_ir - 1)))
+        # each term's cost when on, in instructions (the DEM gas)
+        for terms in ("hertz", "hertz,tangential", "hertz,rolling", "hertz,dlvo",
+                      "hertz,lubrication", "hertz,tangential,rolling,dlvo,lubrication"):
+            key = "term " + terms
+            if key not in counts:
+                cmd = list(dem_cmd)
+                cmd[cmd.index("--terms") + 1] = terms
+                counts[key] = (instructions([count_normal] + cmd), 0)
+                with open(cache, "w") as f:
+                    json.dump(counts, f, indent=1)
+                print("counted", key, flush=True)
+        base = counts["term hertz"][0]
+        lines.append("\nEach DEM term's cost when on, in instructions (the same gas, normal "
+                     "build):\n")
+        lines.append("| terms | instructions | over Hertz alone |\n|---|---|---|")
+        for terms in ("hertz", "hertz,tangential", "hertz,rolling", "hertz,dlvo",
+                      "hertz,lubrication", "hertz,tangential,rolling,dlvo,lubrication"):
+            ir = counts["term " + terms][0]
+            lines.append("| %s | %.6e | %+.2f%% |" % (terms, ir, 100 * (ir / base - 1)))
+
+
+def write_report(a, lines, started):
     body = "\n".join(lines)
-    head = ("Command: `/usr/bin/python3 validation/bench_terms/run.py --rounds %d` on %s, "
+    head = ("Command: `/usr/bin/python3 validation/bench_terms/run.py --rounds %d` (timings; "
+            "the instruction counts may come from a later `--counts-only`) on %s, "
             "%s (%d cores), started %s UTC.\n\n" % (
                 a.rounds, platform.node(), platform.machine(), os.cpu_count(),
                 started.strftime("%Y-%m-%d %H:%M")))

@@ -19,8 +19,8 @@ import numpy as np
 here = os.path.dirname(os.path.abspath(__file__))
 root = os.path.abspath(os.path.join(here, "..", ".."))
 FINEST_DEMO = "r8"
-ORDER = ["unresolved", "r4", "r6", "r6_seed", "r8", "r12", "r16", "r6_nolub", "r6_dt5",
-         "r6_dt30", "r6_single", "r6_mdf2"]
+ORDER = ["unresolved", "r4", "r6", "r6_seed", "r6_seed3", "r6_seed4", "r8", "r12", "r16",
+         "r6_nolub", "r6_dt5", "r6_dt30", "r6_single", "r6_mdf2"]
 
 
 def rows_of(entry, key, test):
@@ -70,7 +70,7 @@ def fit_cost(results):
     rows, rhs, names = [], [], []
     for name in ORDER:
         d = results.get(name, {}).get("demo")
-        if not d or "single" in name or name == "unresolved":
+        if not d or "unstable" in d or "single" in name or name == "unresolved":
             continue
         n = check_numbers(d["sets"])
         mdf = 2 if "mdf2" in name else 3
@@ -121,7 +121,9 @@ def write(results, outdir):
         err = errors(e)
         d = e.get("demo")
         cost, est = None, False
-        if d:
+        if d and "unstable" in d:
+            pass
+        elif d:
             cost = d["core_s_per_ms_per_particle"]
         elif name in ("r12", "r16"):
             cost, _ = estimated_demo_cost(fit, int(name[1:]))
@@ -154,8 +156,8 @@ Cost: the fouling demo (cases/connected-demo.toml, 5 ms, the feed at 40%) run at
 thread: CPU seconds per simulated millisecond per particle (the mean number of particles in the
 device over the run), and the peak resident memory. The deposits and the pressure drop (mean of
 the last ms) at the end are compared with the finest rung run on the demo, 8 cells per diameter;
-`r6_seed` repeats the base rung with another feed seed and shows how much two runs differ by the
-feed's randomness alone. The demo at 12 and 16 cells per diameter (about 1 and 4 h here) was not
+`r6_seed`, `r6_seed3`, `r6_seed4` repeat the base rung with feed seeds 2-4 and show how much runs
+differ by the feed's randomness alone. The demo at 12 and 16 cells per diameter (about 1 and 4 h here) was not
 run: their costs are the cost model's estimates (marked *est.*), fitted below on the measured
 runs; their reference errors are measured.
 """)
@@ -171,7 +173,10 @@ runs; their reference errors are measured.
         arr = err.get("array", [None, None])
         col = err.get("collision")
         dep = dp = mem = "-"
-        if d:
+        if d and "unstable" in d:
+            dt = 1e-3 / check_numbers(d["sets"])["steps_per_ms"]
+            dep = "unstable at %.2f ms" % (d["failed_step"] * dt * 1e3)
+        elif d:
             mem = "%.0f" % d["rss_MB"]
             if finest and name != FINEST_DEMO:
                 dep = "%d (%+d)" % (d["deposits"], d["deposits"] - finest["deposits"])
@@ -210,7 +215,7 @@ runs; their reference errors are measured.
         pts, labels, ests = [], [], []
         for name, label, err, d, cost, est in table:
             v = f(err)
-            if v is None or cost is None or name == "r6_seed":
+            if v is None or cost is None or name.startswith("r6_seed"):
                 continue
             pts.append((cost, max(v, 1e-5)))
             labels.append(name)
@@ -231,7 +236,7 @@ runs; their reference errors are measured.
     if finest:
         pts, labels = [], []
         for name, label, err, d, cost, est in table:
-            if d and name != FINEST_DEMO:
+            if d and "unstable" not in d and name != FINEST_DEMO:
                 dev = abs(d["pressure_drop_Pa"] / finest["pressure_drop_Pa"] - 1)
                 pts.append((cost, max(dev, 1e-3)))
                 labels.append(name)
@@ -241,6 +246,14 @@ runs; their reference errors are measured.
         front = pareto(pts)
         ax.plot([pts[i][0] for i in front], [pts[i][1] for i in front], "r-", lw=1,
                 label="Pareto front")
+        # what another feed seed alone changes: the base rung's runs against each other
+        seeds = [results[k]["demo"]["pressure_drop_Pa"] for k in ORDER
+                 if k.startswith("r6_seed") or k == "r6"
+                 if "demo" in results.get(k, {}) and "pressure_drop_Pa" in results[k]["demo"]]
+        if len(seeds) > 1:
+            spread = (max(seeds) - min(seeds)) / finest["pressure_drop_Pa"]
+            ax.axhline(spread, color="k", ls="--", lw=0.8,
+                       label="spread of the base rung over feed seeds")
         ax.set_xscale("log")
         ax.set_yscale("log")
         ax.set_xlabel("core-s per simulated ms per particle (demo)")

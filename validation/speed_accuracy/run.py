@@ -26,6 +26,7 @@ import datetime
 import json
 import os
 import platform
+import re
 import subprocess
 import sys
 import time
@@ -66,11 +67,18 @@ APPROACH_MAX_CPD = 8
 # demo rungs (full 5 ms on one thread); "r6_seed" repeats the base with another feed seed, to
 # show how far two runs differ by the feed's randomness alone
 DEMO_RUNGS = ["unresolved", "r4", "r6", "r6_seed", "r8", "r6_nolub", "r6_dt5", "r6_dt30",
-              "r6_single", "r6_mdf2"]
+              "r6_single", "r6_mdf2", "r6_seed3", "r6_seed4"]
+
+
+def feed_seed(name):
+    """The feed seed of a repeat of the base rung ("r6_seed" is seed 2), else None."""
+    if not name.startswith("r6_seed"):
+        return None
+    return int(name[len("r6_seed"):] or 2)
 
 
 def options(name):
-    if name == "r6_seed":
+    if feed_seed(name):
         name = "r6"
     o = dict(DEFAULTS)
     o.update(next(r[2] for r in RUNGS if r[0] == name))
@@ -91,15 +99,17 @@ def save(results):
     os.replace(tmp, results_path)
 
 
-def run_child(cmd, env=None):
-    """Runs cmd, returns (stdout, user+system CPU seconds, peak RSS in MB, wall seconds)."""
+def run_child(cmd, env=None, allow_unstable=False):
+    """Runs cmd, returns (stdout, user+system CPU seconds, peak RSS in MB, wall seconds); with
+    allow_unstable, a run that stops as unstable (exit 6) returns too, its output ending in the
+    diagnosis."""
     start = time.time()
     p = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
                          env=env, cwd=root)
     out = p.stdout.read()
     _, status, usage = os.wait4(p.pid, 0)
     p.returncode = os.waitstatus_to_exitcode(status)
-    if p.returncode != 0:
+    if p.returncode != 0 and not (allow_unstable and p.returncode == 6):
         sys.exit("failed (%d): %s\n%s" % (p.returncode, " ".join(cmd), out[-3000:]))
     return out, usage.ru_utime + usage.ru_stime, usage.ru_maxrss / 1024.0, time.time() - start
 
@@ -166,8 +176,8 @@ def demo_sets(name, o):
             sets.append("coupling.forcing_iterations=%d" % o["mdf"])
         if not o["lubrication"]:
             sets.append("coupling.lubrication=false")
-    if name == "r6_seed":
-        sets.append("feed.seed=2")
+    if feed_seed(name):
+        sets.append("feed.seed=%d" % feed_seed(name))
     return sets
 
 
@@ -177,8 +187,8 @@ def demo(results):
         entry = results.setdefault(name, {})
         if "demo" in entry:
             continue
-        if name == "r6_seed":
-            entry["label"] = "6 cells/D, feed seed 2"
+        if feed_seed(name):
+            entry["label"] = "6 cells/D, feed seed %d" % feed_seed(name)
         o = options(name)
         outdir = os.path.join(here, "out-" + name)
         sets = demo_sets(name, o) + ["output.directory=\"%s\"" % outdir]
@@ -189,7 +199,16 @@ def demo(results):
                                sum([["--set", s] for s in sets], []),
                                capture_output=True, text=True, cwd=root).stdout
         print("demo %-10s ..." % name, flush=True)
-        out, cpu, rss, wall = run_child(cmd, env)
+        out, cpu, rss, wall = run_child(cmd, env, allow_unstable=True)
+        if "the run went unstable" in out:
+            # a rung that cannot run the demo: keep where and when, and go on
+            message = out[out.index("the run went unstable"):].strip()
+            step = re.search(r"at step ([0-9]+)", message)
+            entry["demo"] = dict(unstable=message, cpu_s=cpu, rss_MB=rss, wall_s=wall,
+                                 failed_step=int(step.group(1)) if step else None,
+                                 check=check, sets=sets)
+            save(results)
+            continue
         with open(os.path.join(outdir, "diagnostics.csv")) as f:
             rows = list(csv.DictReader(f))
         last = rows[-1]

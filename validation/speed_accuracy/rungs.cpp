@@ -69,16 +69,9 @@ void approach(double cpd, const validation::Numerics& n) {
 }
 
 void collision(double fraction) {
-  using testing::kRadius;
-  const dem::Material m;
-  const double G = m.young / (2 * (1 + m.poisson));
-  const double rayleigh = M_PI * kRadius * std::sqrt(m.density / G) / (0.1631 * m.poisson + 0.8766);
-  const double dt = fraction * rayleigh, v = 0.01;
-  const auto pc = dem::pair_constants(m, m);
-  const double mass = m.density * 4.0 / 3.0 * M_PI * std::pow(kRadius, 3);
-  const double delta =
-      std::pow(15 * (mass / 2) * v * v / (16 * pc.Y * std::sqrt(kRadius / 2)), 0.4);
-  const double tc = testing::hertz_duration_factor() * delta / v;
+  const double rayleigh = testing::rayleigh_time(), dt = fraction * rayleigh, v = 0.01;
+  const auto hertz = testing::hertz_pair_impact(v);
+  const double delta = hertz.max_overlap, tc = hertz.duration;
   const auto elastic = testing::impact(v, false, 1.0, dt);
   const auto damped = testing::impact(v, false, 0.95, dt);
   std::printf(

@@ -1,0 +1,124 @@
+#include "app/cost_model.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "coupling/immersed_spheres.hpp"
+#include "coupling/markers.hpp"
+
+namespace cloglb::app {
+
+namespace {
+
+// Fitted in validation/speed_accuracy/report.md ("Cost model") on one core of the project's
+// 2-core machine (the runs' CPU time; the fit reproduces the measured runs within 10%, the
+// spread of the machine's timings): seconds per cell, per marker and forcing iteration, per
+// particle and DEM sub-step, per particle and smoothing-stencil cell.
+constexpr double kPerCell = 7.907e-08, kPerMarkerIteration = 3.693e-07, kPerSubstep = 6.840e-08,
+                 kPerStencilCell = 5.889e-08;
+
+// The resolved drag's error on simple cubic arrays against Zick & Homsy (1982) at c = 0.125
+// and 0.343, measured by the same study (rungs.cpp array), by cells per diameter.
+struct DragError {
+  double cells_per_diameter, dilute, dense;
+};
+constexpr DragError kDragErrors[] = {{4, -0.3302, -0.3152},
+                                     {6, -0.0080, -0.0558},
+                                     {8, 0.0020, -0.0018},
+                                     {12, -0.0024, -0.0008},
+                                     {16, -0.0009, 0.0022}};
+constexpr double kLadder[] = {4, 6, 8, 12, 16};
+
+int smoothing_stencil(double smoothing_cells) {
+  const int per_axis = int(std::ceil(4.0 * smoothing_cells)) + 1;
+  return per_axis * per_axis * per_axis;
+}
+
+}  // namespace
+
+std::vector<RungCost> ladder_costs(const io::Case& c, const CaseReport& r) {
+  std::vector<RungCost> out;
+  if (!c.coupling || !c.particles || !r.derived || !r.dem) return out;
+  const io::CouplingSpec& cs = *c.coupling;
+  const double dx0 = c.domain.dx, dt0 = r.derived->units.dt(), D = 2 * c.particles->radius;
+  const double D0 = D / dx0;
+  // a rung at another resolution keeps tau and the physical domain
+  auto at = [&](double cpd, bool resolved, int iterations) {
+    RungCost k;
+    const double dx = D / cpd, scale = dx0 / dx;
+    k.cells_per_diameter = cpd;
+    k.cells = 1;
+    for (int a = 0; a < 3; ++a) k.cells *= std::max(1.0, std::round(c.domain.cells[a] * scale));
+    const double dt = dt0 / (scale * scale);
+    k.steps_per_ms = 1e-3 / dt;
+    k.substeps = double(dem_substeps(dt, c.particles->dt));
+    k.fluid_core_s_per_ms = kPerCell * k.cells * k.steps_per_ms;
+    if (resolved) {
+      const double radius = 0.5 * cpd;
+      const double retraction =
+          cs.retraction_cells >= 0 ? cs.retraction_cells : coupling::calibrated_retraction(cpd);
+      k.markers = double(coupling::sphere_markers(radius, retraction).offsets.size());
+      k.particle_core_s_per_ms =
+          (kPerMarkerIteration * k.markers * iterations + kPerSubstep * k.substeps) *
+          k.steps_per_ms;
+      for (const auto& e : kDragErrors)
+        if (std::abs(e.cells_per_diameter - cpd) < 1e-6)
+          k.drag_error = e.dense, k.drag_error_known = true;
+    } else {
+      k.particle_core_s_per_ms =
+          (kPerStencilCell * smoothing_stencil(cs.smoothing_cells) + kPerSubstep * k.substeps) *
+          k.steps_per_ms;
+    }
+    char name[64];
+    std::snprintf(name, sizeof name, "%s, %.3g cells/D", resolved ? "resolved" : "unresolved", cpd);
+    k.rung = name;
+    return k;
+  };
+  if (cs.resolved) {
+    double coarser = 0, finer = 0;
+    for (double l : kLadder) {
+      if (l < D0 - 1e-6) coarser = l;
+      if (l > D0 + 1e-6 && finer == 0) finer = l;
+    }
+    if (coarser > 0) out.push_back(at(coarser, true, cs.forcing_iterations));
+    out.push_back(at(D0, true, cs.forcing_iterations));
+    out.back().is_case = true;
+    if (finer > 0) out.push_back(at(finer, true, cs.forcing_iterations));
+    RungCost u = at(D0, false, 0);
+    u.rung = "unresolved, this grid";
+    out.push_back(u);
+  } else {
+    out.push_back(at(D0, false, 0));
+    out.back().is_case = true;
+    for (double l : {6.0, 8.0}) out.push_back(at(l, true, 3));
+  }
+  return out;
+}
+
+void print_ladder(std::ostream& os, const std::vector<RungCost>& rungs, double particles) {
+  if (rungs.empty()) return;
+  char line[256];
+  std::snprintf(line, sizeof line,
+                "  cost (one core, estimated; validation/speed_accuracy) for %.0f particles:\n",
+                particles);
+  os << line;
+  std::snprintf(line, sizeof line, "    %-26s %10s %9s %4s %8s %12s %14s %14s %10s\n", "rung",
+                "cells", "steps/ms", "sub", "markers", "fluid s/ms", "particle s/ms", "total s/ms",
+                "drag err");
+  os << line;
+  for (const auto& k : rungs) {
+    const double total = k.fluid_core_s_per_ms + particles * k.particle_core_s_per_ms;
+    char err[16] = "-";
+    if (k.drag_error_known) std::snprintf(err, sizeof err, "%+.1f%%", 100 * k.drag_error);
+    std::snprintf(line, sizeof line,
+                  "  %s %-26s %10.4g %9.4g %4.0f %8.0f %12.4g %14.4g %14.4g %10s\n",
+                  k.is_case ? ">" : " ", k.rung.c_str(), k.cells, k.steps_per_ms, k.substeps,
+                  k.markers, k.fluid_core_s_per_ms, k.particle_core_s_per_ms, total, err);
+    os << line;
+  }
+  os << "    (s/ms: core-seconds per simulated millisecond; drag err: simple cubic array at "
+        "c = 0.343 against Zick & Homsy)\n";
+}
+
+}  // namespace cloglb::app
