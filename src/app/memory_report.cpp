@@ -39,7 +39,10 @@ std::vector<MemoryUse> case_memory(const io::Case& c, const MemoryUse& fluid, do
       parts.push_back(coupling::UnresolvedCoupling::memory_use(u));
     }
   }
-  if (c.particles) parts.push_back(dem::DemSystem::memory_use(threads, c.coupling.has_value()));
+  if (c.particles) {
+    const bool springs = c.particles->tangential || c.particles->rolling == dem::RollingModel::epsd;
+    parts.push_back(dem::DemSystem::memory_use(threads, c.coupling.has_value(), springs));
+  }
   return parts;
 }
 

@@ -28,8 +28,8 @@ void put_history(StateMap& s, const std::string& p, const std::vector<ContactHis
   r.clear();
   a.clear();
   for (const auto& c : h) {
-    for (int d = 0; d < 3; ++d) r.push_back(c.shear[d]);
-    for (int d = 0; d < 3; ++d) r.push_back(c.rolling[d]);
+    for (int d = 0; d < 3; ++d) r.push_back(c.springs.shear[d]);
+    for (int d = 0; d < 3; ++d) r.push_back(c.springs.rolling[d]);
     a.push_back(c.active);
   }
 }
@@ -38,8 +38,8 @@ std::vector<ContactHistory> get_history(const StateMap& s, const std::string& p)
   const auto& a = s.get_integer(p + "history_active");
   std::vector<ContactHistory> h(a.size());
   for (std::size_t k = 0; k < a.size(); ++k) {
-    for (int d = 0; d < 3; ++d) h[k].shear[d] = r.at(6 * k + d);
-    for (int d = 0; d < 3; ++d) h[k].rolling[d] = r.at(6 * k + 3 + d);
+    for (int d = 0; d < 3; ++d) h[k].springs.shear[d] = r.at(6 * k + d);
+    for (int d = 0; d < 3; ++d) h[k].springs.rolling[d] = r.at(6 * k + 3 + d);
     h[k].active = a[k] != 0;
   }
   return h;
@@ -74,7 +74,13 @@ void DemSystem::save_state(StateMap& s) const {
     for (const auto& [i, j] : neighbours_->pairs()) nl.insert(nl.end(), {i, j});
     put3(s, "dem/neighbour_reference", neighbours_->reference());
   }
-  put_history(s, "dem/pair_", pair_history_);
+  // pairs in the checkpoint's one layout whether or not they carry springs
+  std::vector<ContactHistory> pairs(pair_active_.size());
+  for (std::size_t k = 0; k < pairs.size(); ++k) {
+    pairs[k].active = pair_active_[k] != 0;
+    if (!pair_springs_.empty()) pairs[k].springs = pair_springs_[k];
+  }
+  put_history(s, "dem/pair_", pairs);
   // wall histories: (particle, solid) with the history, in the particles' order
   std::vector<ContactHistory> wall;
   auto& keys = s.integer["dem/wall_keys"];
@@ -122,7 +128,13 @@ void DemSystem::restore_state(const StateMap& s) {
     get3(s, "dem/neighbour_reference", reference, s.get_real("dem/neighbour_reference").size() / 3);
     neighbours_->restore(std::move(pairs), std::move(reference), int(nl[0]));
   }
-  pair_history_ = get_history(s, "dem/pair_");
+  const auto pairs = get_history(s, "dem/pair_");
+  pair_active_.assign(pairs.size(), 0);
+  pair_springs_.assign(keeps_springs() ? pairs.size() : 0, ContactSprings{});
+  for (std::size_t k = 0; k < pairs.size(); ++k) {
+    pair_active_[k] = pairs[k].active;
+    if (!pair_springs_.empty()) pair_springs_[k] = pairs[k].springs;
+  }
   const auto wall = get_history(s, "dem/wall_");
   const auto& keys = s.get_integer("dem/wall_keys");
   wall_history_.assign(n, {});

@@ -38,7 +38,7 @@ DemSystem::DemSystem(const DemConfig& config, const geometry::Geometry* walls)
 }
 
 ContactResult DemSystem::contact(int i, int j, const Vec3& n, double overlap, double R, double m,
-                                 ContactHistory& h, double rolling_inertia,
+                                 ContactSprings* springs, double rolling_inertia,
                                  const PairConstants& pc) const {
   const auto& p = particles_;
   // lever arms to the contact point at mid-overlap: they add up to the centre distance, so the
@@ -52,10 +52,10 @@ ContactResult DemSystem::contact(int i, int j, const Vec3& n, double overlap, do
   const NormalContact N = hertz_normal(overlap, approach, R, m, pc);
   ContactResult r;
   r.F = -N.force * n;
-  h.active = true;
   if (kOptionalTerms && config_.tangential) {
     const Vec3 vt = vc - approach * n;
-    const Vec3 Ft = mindlin_tangential(h.shear, n, vt, overlap, N.force, R, m, config_.dt, pc);
+    const Vec3 Ft =
+        mindlin_tangential(springs->shear, n, vt, overlap, N.force, R, m, config_.dt, pc);
     r.F += Ft;
     r.Ti += ri * n.cross(Ft);
     r.Tj += rj * n.cross(Ft);
@@ -63,11 +63,11 @@ ContactResult DemSystem::contact(int i, int j, const Vec3& n, double overlap, do
   if (kOptionalTerms && config_.rolling != RollingModel::none) {
     Vec3 w_rel = wi - wj;
     w_rel -= w_rel.dot(n) * n;  // projection onto the shear plane
-    const Vec3 M =
-        config_.rolling == RollingModel::cdt
-            ? rolling_cdt(w_rel, pc.rolling_friction, N.elastic, R)
-            : rolling_epsd(h.rolling, w_rel, N.elastic / overlap, N.force, R, rolling_inertia,
-                           config_.dt, {pc.rolling_friction, config_.epsd_damping});
+    const Vec3 M = config_.rolling == RollingModel::cdt
+                       ? rolling_cdt(w_rel, pc.rolling_friction, N.elastic, R)
+                       : rolling_epsd(springs->rolling, w_rel, N.elastic / overlap, N.force, R,
+                                      rolling_inertia, config_.dt,
+                                      {pc.rolling_friction, config_.epsd_damping});
     r.Ti += M;
     r.Tj -= M;
   }
@@ -77,7 +77,6 @@ ContactResult DemSystem::contact(int i, int j, const Vec3& n, double overlap, do
 ContactResult DemSystem::pair_force(std::size_t k) {
   const auto& p = particles_;
   const auto [i, j] = neighbours_->pairs()[k];
-  ContactHistory& h = pair_history_[k];
   const Vec3 d = config_.box.separation(p.x(i), p.x(j));
   const double dist = d.norm();
   const Vec3 n = d / dist;
@@ -86,10 +85,13 @@ ContactResult DemSystem::pair_force(std::size_t k) {
   if (gap < 0) {
     const double ri = p.radius[i], rj = p.radius[j], mi = p.mass[i], mj = p.mass[j];
     const double Ii = mi * ri * ri, Ij = mj * rj * rj;
-    r = contact(i, j, n, -gap, ri * rj / (ri + rj), mi * mj / (mi + mj), h,
+    ContactSprings* springs = pair_springs_.empty() ? nullptr : &pair_springs_[k];
+    r = contact(i, j, n, -gap, ri * rj / (ri + rj), mi * mj / (mi + mj), springs,
                 1.4 * Ii * Ij / (Ii + Ij), pp_);
-  } else if (h.active) {
-    h = ContactHistory{};  // the contact ended: its history goes
+    pair_active_[k] = 1;
+  } else if (pair_active_[k]) {
+    pair_active_[k] = 0;  // the contact ended: its history goes
+    if (!pair_springs_.empty()) pair_springs_[k] = ContactSprings{};
   }
   if (kOptionalTerms && config_.dlvo && gap < config_.dlvo_range)
     r.F -= dlvo_sphere_sphere(gap, p.radius[i], p.radius[j], config_.dlvo_pp).force * n;
@@ -115,7 +117,8 @@ void DemSystem::wall_force(int i, std::size_t solid, const geometry::SurfacePoin
   if (gap < 0) {
     if (it == list.end()) it = list.insert(list.end(), {solid, ContactHistory{}});
     const ContactResult c =
-        contact(i, -1, n, -gap, r, p.mass[i], it->second, 1.4 * p.mass[i] * r * r, pw_);
+        contact(i, -1, n, -gap, r, p.mass[i], &it->second.springs, 1.4 * p.mass[i] * r * r, pw_);
+    it->second.active = true;
     F += c.F;
     T += c.Ti;
   } else if (it != list.end()) {
@@ -129,19 +132,24 @@ void DemSystem::wall_force(int i, std::size_t solid, const geometry::SurfacePoin
 
 void DemSystem::carry_histories(const std::vector<std::pair<int, int>>& old_pairs) {
   const auto& pairs = neighbours_->pairs();
-  std::vector<ContactHistory> carried(pairs.size());
+  std::vector<char> active(pairs.size(), 0);
+  std::vector<ContactSprings> springs(keeps_springs() ? pairs.size() : 0);
   // both lists are sorted: merge them
   std::size_t a = 0;
   for (std::size_t b = 0; b < pairs.size(); ++b) {
     while (a < old_pairs.size() && old_pairs[a] < pairs[b]) ++a;
-    if (a < old_pairs.size() && old_pairs[a] == pairs[b]) carried[b] = pair_history_[a];
+    if (a < old_pairs.size() && old_pairs[a] == pairs[b]) {
+      active[b] = pair_active_[a];
+      if (!springs.empty()) springs[b] = pair_springs_[a];
+    }
   }
-  pair_history_ = std::move(carried);
+  pair_active_ = std::move(active);
+  pair_springs_ = std::move(springs);
 }
 
 std::size_t DemSystem::contacts() const {
   std::size_t n = 0;
-  for (const auto& h : pair_history_) n += h.active;
+  for (char a : pair_active_) n += a != 0;
   for (const auto& list : wall_history_) n += list.size();
   return n;
 }
@@ -279,9 +287,14 @@ std::vector<int> DemSystem::remove_particles(const std::vector<char>& flags) {
   const std::vector<int> map = particles_.remove(flags);
   if (neighbours_) {
     const std::vector<std::size_t> kept = neighbours_->remap(map);
-    std::vector<ContactHistory> histories(kept.size());
-    for (std::size_t k = 0; k < kept.size(); ++k) histories[k] = pair_history_[kept[k]];
-    pair_history_ = std::move(histories);
+    std::vector<char> active(kept.size());
+    std::vector<ContactSprings> springs(pair_springs_.empty() ? 0 : kept.size());
+    for (std::size_t k = 0; k < kept.size(); ++k) {
+      active[k] = pair_active_[kept[k]];
+      if (!springs.empty()) springs[k] = pair_springs_[kept[k]];
+    }
+    pair_active_ = std::move(active);
+    pair_springs_ = std::move(springs);
   }
   auto compact = [&](auto& v) {
     if (v.size() != map.size()) return;  // never set (external loads) or not yet sized
@@ -331,7 +344,7 @@ double DemSystem::elastic_energy() const {
   return e;
 }
 
-MemoryUse DemSystem::memory_use(int threads, bool external_loads) {
+MemoryUse DemSystem::memory_use(int threads, bool external_loads, bool springs) {
   MemoryUse m;
   m.part = "DEM";
   const double columns = Particles::bytes_per_particle();
@@ -340,7 +353,9 @@ MemoryUse DemSystem::memory_use(int threads, bool external_loads) {
                        3 * sizeof(double);  // wall contacts, Verlet reference position
   const double loads = external_loads ? 6.0 * sizeof(double) : 0.0;
   m.per_particle = columns + buffers + lists + loads;
-  m.per_pair = 2 * sizeof(std::pair<int, int>) + sizeof(ContactHistory);
+  // the list, the previous list (to carry the histories), the contact flag, the springs
+  m.per_pair =
+      2 * sizeof(std::pair<int, int>) + sizeof(char) + (springs ? sizeof(ContactSprings) : 0.0);
   m.detail = "particle columns " + std::to_string(int(columns)) + ", force buffers " +
              std::to_string(int(buffers)) + ", lists " + std::to_string(int(lists)) +
              (external_loads ? ", fluid loads " + std::to_string(int(loads)) : std::string()) +
@@ -358,7 +373,8 @@ double DemSystem::held_bytes() const {
   for (const auto& q : p.orientation) b += bytes_held(q);
   b += bytes_held(p.radius) + bytes_held(p.mass) + bytes_held(p.inertia) + bytes_held(p.id) +
        bytes_held(p.type);
-  b += bytes_held(thread_forces_) + bytes_held(wall_history_) + bytes_held(pair_history_);
+  b += bytes_held(thread_forces_) + bytes_held(wall_history_) + bytes_held(pair_active_) +
+       bytes_held(pair_springs_);
   for (const auto& list : wall_history_) b += bytes_held(list);
   if (neighbours_) {
     b += bytes_held(neighbours_->pairs()) + bytes_held(neighbours_->previous_pairs());

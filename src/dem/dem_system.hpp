@@ -38,11 +38,17 @@ struct DemConfig {
   Box box;
 };
 
-// Contact history of one pair (or one particle-wall contact); reset when the contact ends.
-struct ContactHistory {
+// The springs a contact carries from step to step; reset when the contact ends. Kept only when a
+// model needs them (tangential friction, EPSD rolling friction): with both off a pair holds none.
+struct ContactSprings {
   Eigen::Vector3d shear = Eigen::Vector3d::Zero();    // Mindlin tangential displacement
   Eigen::Vector3d rolling = Eigen::Vector3d::Zero();  // EPSD spring torque
-  bool active = false;                                // in contact at the last force evaluation
+};
+
+// Contact history of one pair or one particle-wall contact (the wall lists, checkpoints).
+struct ContactHistory {
+  ContactSprings springs;
+  bool active = false;  // in contact at the last force evaluation
 };
 
 // Force and torques of one contact: F on the first body (-F on the second).
@@ -82,7 +88,7 @@ class DemSystem {
   // Bytes per particle and per neighbour pair that the DEM holds (particle columns, per-thread
   // force buffers, wall-contact lists, Verlet reference positions, held external loads; pair
   // lists and contact histories), from the element sizes of its arrays.
-  static MemoryUse memory_use(int threads, bool external_loads);
+  static MemoryUse memory_use(int threads, bool external_loads, bool springs);
   // What it holds now (capacities of its arrays), for the test of memory_use.
   double held_bytes() const;
 
@@ -97,7 +103,10 @@ class DemSystem {
   // Adds the force of one wall on particle i.
   void wall_force(int i, std::size_t solid, const geometry::SurfacePoint& s);
   ContactResult contact(int i, int j, const Eigen::Vector3d& n, double overlap, double R, double m,
-                        ContactHistory& h, double rolling_inertia, const PairConstants& pc) const;
+                        ContactSprings* springs, double rolling_inertia,
+                        const PairConstants& pc) const;
+  // Whether contacts carry springs (tangential friction or EPSD rolling friction).
+  bool keeps_springs() const { return config_.tangential || config_.rolling == RollingModel::epsd; }
   void half_kick();
   // After a neighbour-list rebuild, moves each pair's history to the pair's new slot.
   void carry_histories(const std::vector<std::pair<int, int>>& old_pairs);
@@ -107,7 +116,9 @@ class DemSystem {
   Particles particles_;
   std::optional<NeighbourList> neighbours_;
   PairConstants pp_, pw_;
-  std::vector<ContactHistory> pair_history_;  // one per neighbour-list pair, same order
+  // one per neighbour-list pair, same order: in contact, and the springs (if kept)
+  std::vector<char> pair_active_;
+  std::vector<ContactSprings> pair_springs_;
   // per particle: (solid index, history) of its wall contacts, so particles update in parallel
   std::vector<std::vector<std::pair<std::size_t, ContactHistory>>> wall_history_;
   std::vector<double> thread_forces_;  // per-thread force/torque buffers, [thread][6][N]

@@ -45,12 +45,38 @@ TEST(Memory, DemHoldsWhatItEstimates) {
                       {0, 0, 0}, r, 1050);
   s.compute_forces();
   for (int k = 0; k < 3; ++k) s.step();
-  const MemoryUse m = dem::DemSystem::memory_use(1, false);
+  const MemoryUse m = dem::DemSystem::memory_use(1, false, /*springs=*/true);
   const double pairs = 8 * 8 * 4 * 3 - 3 * 8 * 4 - 2 * 8 * 8;  // cube lattice edges (a lower
                                                                // bound: the skin adds diagonals)
   const double estimate = 256 * m.per_particle + pairs * m.per_pair;
   EXPECT_NEAR(s.held_bytes() / estimate, 1.0, 0.2)
       << "held " << s.held_bytes() << " B, estimated " << estimate << " B";
+}
+
+// With tangential and rolling friction off a contact carries no springs: the pairs hold their
+// lists and a contact flag only (issue 8: a term that is off allocates nothing).
+TEST(Memory, NoContactSpringsWithoutTangentialOrRollingFriction) {
+  for (bool springs : {true, false}) {
+    dem::DemConfig c;
+    c.dt = 1e-9;
+    c.tangential = springs;
+    c.rolling = dem::RollingModel::none;
+    c.box.lo = {0, 0, 0};
+    c.box.hi = {1e-4, 1e-4, 1e-4};
+    dem::DemSystem s(c);
+    const double r = 2.5e-6;
+    for (int i = 0; i < 64; ++i)
+      s.particles().add(
+          {(i % 4 + 1) * 1.99 * r, (i / 4 % 4 + 1) * 1.99 * r, (i / 16 + 1) * 1.99 * r}, {0, 0, 0},
+          r, 1050);
+    s.compute_forces();
+    const MemoryUse m = dem::DemSystem::memory_use(1, false, springs);
+    EXPECT_EQ(m.per_pair, springs ? 17.0 + sizeof(dem::ContactSprings) : 17.0);
+    EXPECT_GT(s.contacts(), 0u);  // touching spheres: contacts counted either way
+    const double per_particle = 64 * m.per_particle;
+    EXPECT_LT(s.held_bytes(), per_particle + 2.0 * 144 * m.per_pair)
+        << "a 4 x 4 x 4 lattice has 144 touching pairs";
+  }
 }
 
 }  // namespace

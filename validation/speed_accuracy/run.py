@@ -63,7 +63,7 @@ DEFAULTS = dict(coupling="resolved", cpd=BASE_CPD, lubrication=True, dt=0.10,
                 precision="double", mdf=3)
 # the reference problems each rung is measured on (the cheap ones everywhere; the approach at
 # 12 and 16 cells per diameter would take 0.5-2 h each on one core)
-APPROACH_MAX_CPD = 8
+APPROACH_MAX_CPD = 12
 # demo rungs (full 5 ms on one thread); "r6_seed" repeats the base with another feed seed, to
 # show how far two runs differ by the feed's randomness alone
 DEMO_RUNGS = ["unresolved", "r4", "r6", "r6_seed", "r8", "r6_nolub", "r6_dt5", "r6_dt30",
