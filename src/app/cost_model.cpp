@@ -11,12 +11,12 @@ namespace cloglb::app {
 
 namespace {
 
-// Fitted in validation/speed_accuracy/report.md ("Cost model") on one core of the project's
-// 2-core machine (the runs' CPU time; the fit reproduces the measured runs within 10%, the
-// spread of the machine's timings): seconds per cell, per marker and forcing iteration, per
-// particle and DEM sub-step, per particle and smoothing-stencil cell.
-constexpr double kPerCell = 7.907e-08, kPerMarkerIteration = 3.693e-07, kPerSubstep = 6.840e-08,
-                 kPerStencilCell = 5.889e-08;
+// From validation/speed_accuracy/report.md ("Cost model"), on one core of the project's 2-core
+// machine (the runs' CPU time): seconds per cell, per marker and forcing iteration, per particle
+// and smoothing-stencil cell fitted on the demo runs (within 16% of each, where identical runs
+// spread by 29%), per particle and DEM sub-step from the DEM benchmark (validation/bench_terms).
+constexpr double kPerCell = 1.023e-07, kPerMarkerIteration = 1.678e-07, kPerSubstep = 1.830e-07,
+                 kPerStencilCell = 5.877e-09;
 
 // The resolved drag's error on simple cubic arrays against Zick & Homsy (1982) at c = 0.125
 // and 0.343, measured by the same study (rungs.cpp array), by cells per diameter.

@@ -3,7 +3,8 @@
 Also fits the cost model that `cloglb check` prints (src/app/cost_model.cpp): CPU seconds per
 fluid step = a * cells + N * (b * markers * forcing iterations + c * DEM sub-steps) for the
 resolved rungs and a * cells + N * (d * stencil cells + c * sub-steps) for the unresolved one,
-N the mean number of particles, by least squares over the measured demo runs in double precision.
+N the mean number of particles: c from the DEM benchmark, a, b and d by least squares over the
+measured demo runs in double precision.
 """
 import datetime
 import os
@@ -19,6 +20,7 @@ import numpy as np
 here = os.path.dirname(os.path.abspath(__file__))
 root = os.path.abspath(os.path.join(here, "..", ".."))
 FINEST_DEMO = "r8"
+DEM_SECONDS_PER_PARTICLE_STEP = 1.83e-7  # validation/bench_terms/report.md, "all five"
 ORDER = ["unresolved", "r4", "r6", "r6_seed", "r6_seed3", "r6_seed4", "r8", "r12", "r16",
          "r6_nolub", "r6_dt5", "r6_dt30", "r6_single", "r6_mdf2"]
 
@@ -79,7 +81,12 @@ def fit_cost(results):
         rhs.append(d["cpu_s"] / d["steps"])
         names.append(name)
     A, y = np.array(rows), np.array(rhs)
-    coef, *_ = np.linalg.lstsq(A, y, rcond=None)
+    # c, the DEM's cost per particle and sub-step, from the DEM benchmark (validation/
+    # bench_terms: all five pair terms, one thread), not fitted: the sub-steps are a small share
+    # of these runs and the timing spread would leave c undetermined (a fit made it negative)
+    c = DEM_SECONDS_PER_PARTICLE_STEP
+    ab, *_ = np.linalg.lstsq(A[:, :2], y - c * A[:, 2], rcond=None)
+    coef = np.array([ab[0], ab[1], c])
     pred = A @ coef
     fit = dict(a=coef[0], b=coef[1], c=coef[2], runs=list(zip(names, y, pred)))
     d = results.get("unresolved", {}).get("demo")
@@ -191,11 +198,12 @@ runs; their reference errors are measured.
 
     # cost model
     md.append("\n## Cost model (what `cloglb check` prints)\n")
-    md.append("CPU seconds per fluid step = a cells + N (b markers x iterations + c sub-steps), "
+    md.append("CPU seconds per fluid step = a cells + N (b markers x iterations + c sub-steps): "
+              "c from the DEM benchmark (validation/bench_terms, all five pair terms), a and b by "
               "least squares over the measured demo runs in double precision:\n")
     md.append("- a = %.3e s per cell update (%.1f MLUPS on one core, the whole coupled step "
               "per cell)\n- b = %.3e s per marker and forcing iteration\n- c = %.3e s per "
-              "particle and DEM sub-step" % (fit["a"], 1e-6 / fit["a"], fit["b"], fit["c"]))
+              "particle and DEM sub-step (the DEM benchmark)" % (fit["a"], 1e-6 / fit["a"], fit["b"], fit["c"]))
     if "d" in fit:
         md.append("- d = %.3e s per particle and smoothing-stencil cell (unresolved, from its one "
                   "run)" % fit["d"])

@@ -14,7 +14,7 @@ rung run (8 cells per diameter). Costs of the rungs not run on the demo (12, 16)
 model's estimates (fitted here on the measured rungs, the same model `cloglb check` prints),
 and are marked as such.
 
-    /usr/bin/python3 validation/speed_accuracy/run.py            # everything (about 1.5 h)
+    /usr/bin/python3 validation/speed_accuracy/run.py            # everything (about 2 h)
     /usr/bin/python3 validation/speed_accuracy/run.py --only refs|demo|report
 
 Results accumulate in results.json beside this script; report.md and pareto.png are written from
@@ -61,9 +61,9 @@ RUNGS = [
 ]
 DEFAULTS = dict(coupling="resolved", cpd=BASE_CPD, lubrication=True, dt=0.10,
                 precision="double", mdf=3)
-# the reference problems each rung is measured on (the cheap ones everywhere; the approach at
-# 12 and 16 cells per diameter would take 0.5-2 h each on one core)
-APPROACH_MAX_CPD = 12
+# the reference problems each rung is measured on (all of them on every resolved rung; the
+# approach at 16 cells per diameter is the longest, about 15 min on one core)
+APPROACH_MAX_CPD = 16
 # demo rungs (full 5 ms on one thread); "r6_seed" repeats the base with another feed seed, to
 # show how far two runs differ by the feed's randomness alone
 DEMO_RUNGS = ["unresolved", "r4", "r6", "r6_seed", "r8", "r6_nolub", "r6_dt5", "r6_dt30",
