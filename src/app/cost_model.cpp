@@ -12,11 +12,13 @@ namespace cloglb::app {
 namespace {
 
 // From validation/speed_accuracy/report.md ("Cost model"), on one core of the project's 2-core
-// machine (the runs' CPU time): seconds per cell, per marker and forcing iteration, per particle
-// and smoothing-stencil cell fitted on the demo runs (within 16% of each, where identical runs
-// spread by 29%), per particle and DEM sub-step from the DEM benchmark (validation/bench_terms).
-constexpr double kPerCell = 1.023e-07, kPerMarkerIteration = 1.678e-07, kPerSubstep = 1.830e-07,
-                 kPerStencilCell = 5.877e-09;
+// machine (the runs' CPU time): seconds per cell, per marker and forcing iteration (a proxy for
+// all the per-particle work of a resolved step: forcing, enclosed fluid, feed, event analysis),
+// per particle and smoothing-stencil cell, fitted on the demo runs at 4-16 cells per diameter
+// (within 20% of each, where identical runs spread by 29%); per particle and DEM sub-step from
+// the DEM benchmark (validation/bench_terms).
+constexpr double kPerCell = 5.445e-08, kPerMarkerIteration = 5.176e-07, kPerSubstep = 1.830e-07,
+                 kPerStencilCell = 3.008e-08;
 
 // The resolved drag's error on simple cubic arrays against Zick & Homsy (1982) at c = 0.125
 // and 0.343, measured by the same study (rungs.cpp array), by cells per diameter.

@@ -71,15 +71,20 @@ def fit_cost(results):
     """Least squares of the per-step CPU time over the measured demo runs."""
     rows, rhs, names = [], [], []
     for name in ORDER:
-        d = results.get(name, {}).get("demo")
-        if not d or "unstable" in d or "single" in name or name == "unresolved":
-            continue
-        n = check_numbers(d["sets"])
-        mdf = 2 if "mdf2" in name else 3
-        N = d["mean_particles"]
-        rows.append([n["cells"], N * n["markers"] * mdf, N * n["substeps"]])
-        rhs.append(d["cpu_s"] / d["steps"])
-        names.append(name)
+        # the whole runs, and the finest rungs' short windows (almost no particles yet: they
+        # pin the per-cell cost at the fine grids, where longer runs of fluid cells between the
+        # pillars make a cell cheaper than at 4-8 cells per diameter)
+        for key in ("demo", "demo_short"):
+            d = results.get(name, {}).get(key)
+            if not d or "unstable" in d or "single" in name or name == "unresolved":
+                continue
+            n = check_numbers(d["sets"])
+            mdf = 2 if "mdf2" in name else 3
+            N = d["mean_particles"]
+            rows.append([n["cells"], N * n["markers"] * mdf, N * n["substeps"]])
+            rhs.append(d["cpu_s"] / d["steps"])
+            names.append(name if key == "demo" else "%s, first %.2g ms (%.1f particles, %.0f MB)" % (
+                name, d["simulated_s"] * 1e3, N, d["rss_MB"]))
     A, y = np.array(rows), np.array(rhs)
     # c, the DEM's cost per particle and sub-step, from the DEM benchmark (validation/
     # bench_terms: all five pair terms, one thread), not fitted: the sub-steps are a small share
@@ -135,6 +140,9 @@ def write(results, outdir):
         elif name in ("r12", "r16"):
             cost, _ = estimated_demo_cost(fit, int(name[1:]))
             est = True
+            short = e.get("demo_short")
+            if short:  # its memory is measured, over the short window
+                d = dict(rss_MB=short["rss_MB"], short=True)
         table.append((name, e.get("label", name), err, d, cost, est))
 
     md = ["# Speed against accuracy: the fidelity ladder, measured\n"]
@@ -164,9 +172,10 @@ thread: CPU seconds per simulated millisecond per particle (the mean number of p
 device over the run), and the peak resident memory. The deposits and the pressure drop (mean of
 the last ms) at the end are compared with the finest rung run on the demo, 8 cells per diameter;
 `r6_seed`, `r6_seed3`, `r6_seed4` repeat the base rung with feed seeds 2-4 and show how much runs
-differ by the feed's randomness alone. The demo at 12 and 16 cells per diameter (about 1 and 4 h here) was not
-run: their costs are the cost model's estimates (marked *est.*), fitted below on the measured
-runs; their reference errors are measured.
+differ by the feed's randomness alone. The demo at 12 and 16 cells per diameter (about 1 and 4 h here) ran only
+over its first 0.3 and 0.1 ms: their memory is measured there, their cost per ms per particle is
+the cost model's (marked *est.*, for the 66 particles of the base rung's runs), which those two
+windows enter (below); their reference errors are measured.
 """)
     md.append("| rung | array c=0.125 | array c=0.343 | settle E2 | approach (worst) | "
               "collision duration / restitution | cost (core-s per ms per particle) | "
@@ -183,6 +192,8 @@ runs; their reference errors are measured.
         if d and "unstable" in d:
             dt = 1e-3 / check_numbers(d["sets"])["steps_per_ms"]
             dep = "unstable at %.2f ms" % (d["failed_step"] * dt * 1e3)
+        elif d and d.get("short"):
+            mem = "%.0f" % d["rss_MB"]
         elif d:
             mem = "%.0f" % d["rss_MB"]
             if finest and name != FINEST_DEMO:
@@ -200,7 +211,8 @@ runs; their reference errors are measured.
     md.append("\n## Cost model (what `cloglb check` prints)\n")
     md.append("CPU seconds per fluid step = a cells + N (b markers x iterations + c sub-steps): "
               "c from the DEM benchmark (validation/bench_terms, all five pair terms), a and b by "
-              "least squares over the measured demo runs in double precision:\n")
+              "least squares over the measured demo runs in double precision and the finest "
+              "rungs' short windows:\n")
     md.append("- a = %.3e s per cell update (%.1f MLUPS on one core, the whole coupled step "
               "per cell)\n- b = %.3e s per marker and forcing iteration\n- c = %.3e s per "
               "particle and DEM sub-step (the DEM benchmark)" % (fit["a"], 1e-6 / fit["a"], fit["b"], fit["c"]))
@@ -210,6 +222,7 @@ runs; their reference errors are measured.
     md.append("\n| run | measured s per step | model | error |\n|---|---|---|---|")
     for name, y, p in fit["runs"]:
         md.append("| %s | %.4g | %.4g | %+.1f%% |" % (name, y, p, 100 * (p / y - 1)))
+
 
     # plot
     panels = [("array drag (mean |error| of c = 0.125, 0.343)",
@@ -244,7 +257,7 @@ runs; their reference errors are measured.
     if finest:
         pts, labels = [], []
         for name, label, err, d, cost, est in table:
-            if d and "unstable" not in d and name != FINEST_DEMO:
+            if d and "unstable" not in d and not d.get("short") and name != FINEST_DEMO:
                 dev = abs(d["pressure_drop_Pa"] / finest["pressure_drop_Pa"] - 1)
                 pts.append((cost, max(dev, 1e-3)))
                 labels.append(name)

@@ -93,6 +93,19 @@ def load():
 
 
 def save(results):
+    # merge with what is on disk: another run.py (--only refs / demo) may have saved meanwhile
+    on_disk = load()
+    for name, entry in results.items():
+        if isinstance(entry, dict) and isinstance(on_disk.get(name), dict):
+            for key, value in entry.items():
+                if key == "refs" and isinstance(on_disk[name].get("refs"), dict):
+                    on_disk[name]["refs"].update(value)
+                else:
+                    on_disk[name][key] = value
+        else:
+            on_disk[name] = entry
+    results.update(on_disk)
+    results = on_disk
     tmp = results_path + ".tmp"
     with open(tmp, "w") as f:
         json.dump(results, f, indent=1, sort_keys=True)
@@ -181,6 +194,35 @@ def demo_sets(name, o):
     return sets
 
 
+# the finest rungs on the demo over a short window only (a whole run would take 1 and 4 h here):
+# their cost per step and memory, measured, against what the cost model says for that window
+DEMO_SHORT = {"r12": "0.3 ms", "r16": "0.1 ms"}
+
+
+def demo_short(results):
+    env = dict(os.environ, OMP_NUM_THREADS="1")
+    for name, end in DEMO_SHORT.items():
+        entry = results.setdefault(name, {})
+        if "demo_short" in entry:
+            continue
+        o = options(name)
+        outdir = os.path.join(here, "out-" + name)
+        sets = [s for s in demo_sets(name, o) if not s.startswith("run.end_time")]
+        sets += ["run.end_time=\"%s\"" % end, "output.directory=\"%s\"" % outdir]
+        cmd = [cloglb, "run", "cases/connected-demo.toml", "--threads", "1"]
+        for s in sets:
+            cmd += ["--set", s]
+        print("demo %-10s (%s) ..." % (name, end), flush=True)
+        out, cpu, rss, wall = run_child(cmd, env)
+        with open(os.path.join(outdir, "diagnostics.csv")) as f:
+            rows = list(csv.DictReader(f))
+        particles = [float(r["particles"]) for r in rows]
+        entry["demo_short"] = dict(cpu_s=cpu, rss_MB=rss, wall_s=wall, steps=int(rows[-1]["step"]),
+                                   simulated_s=float(rows[-1]["time_s"]),
+                                   mean_particles=sum(particles) / len(particles), sets=sets)
+        save(results)
+
+
 def demo(results):
     env = dict(os.environ, OMP_NUM_THREADS="1")
     for name in DEMO_RUNGS:
@@ -239,6 +281,7 @@ if __name__ == "__main__":
         refs(results)
     if a.only in (None, "demo"):
         demo(results)
+        demo_short(results)
     save(results)
     if a.only in (None, "report"):
         import report
