@@ -6,6 +6,7 @@
 
 #include "coupling/immersed_spheres.hpp"
 #include "coupling/markers.hpp"
+#include "coupling/unresolved_coupling.hpp"
 
 namespace cloglb::app {
 
@@ -31,11 +32,6 @@ constexpr DragError kDragErrors[] = {{4, -0.3302, -0.3152},
                                      {12, -0.0024, -0.0008},
                                      {16, -0.0009, 0.0022}};
 constexpr double kLadder[] = {4, 6, 8, 12, 16};
-
-int smoothing_stencil(double smoothing_cells) {
-  const int per_axis = int(std::ceil(4.0 * smoothing_cells)) + 1;
-  return per_axis * per_axis * per_axis;
-}
 
 }  // namespace
 
@@ -69,7 +65,8 @@ std::vector<RungCost> ladder_costs(const io::Case& c, const CaseReport& r) {
           k.drag_error = e.dense, k.drag_error_known = true;
     } else {
       k.particle_core_s_per_ms =
-          (kPerStencilCell * smoothing_stencil(cs.smoothing_cells) + kPerSubstep * k.substeps) *
+          (kPerStencilCell * coupling::smoothing_stencil_cells(cs.smoothing_cells) +
+           kPerSubstep * k.substeps) *
           k.steps_per_ms;
     }
     char name[64];

@@ -265,17 +265,19 @@ void Simulation::check_health() const {
   if (dem_) {
     const auto& p = dem_->particles();
     const Units& u = derived_.units;
-    const std::string causes =
-        ". Likely causes: a DEM step too close to the Rayleigh time, a particle density ratio "
-        "below 0.5, or a load (gravity, a feed velocity) that drives particles faster than the "
-        "lattice resolves; run `cloglb check`." +
-        keep;
+    // the message is composed only for the particle that fails
+    auto unstable = [&](std::size_t i, const std::string& what) {
+      return InstabilityError(
+          "the run went unstable: particle " + std::to_string(p.id[i]) + what + " at step " +
+          std::to_string(fluid_->steps_done()) +
+          ". Likely causes: a DEM step too close to the Rayleigh time, a particle density ratio "
+          "below 0.5, or a load (gravity, a feed velocity) that drives particles faster than the "
+          "lattice resolves; run `cloglb check`." +
+          keep);
+    };
     for (std::size_t i = 0; i < p.size(); ++i) {
-      const std::string which = "particle " + std::to_string(p.id[i]);
-      const std::string step = " at step " + std::to_string(fluid_->steps_done());
       if (!p.v(i).allFinite() || !p.x(i).allFinite())
-        throw InstabilityError("the run went unstable: " + which +
-                               " has a non-finite position or velocity" + step + causes);
+        throw unstable(i, " has a non-finite position or velocity");
       // a particle faster than the fluid may move is a runaway of the coupling or the contacts
       const double lattice_speed = u.velocity_to_lattice(p.v(i).norm());
       if (lattice_speed > limit) {
@@ -283,9 +285,8 @@ void Simulation::check_health() const {
         std::snprintf(where, sizeof where, " at (%.4g, %.4g, %.4g) m moves at %.4g m/s (Mach %.3g)",
                       p.x(i).x(), p.x(i).y(), p.x(i).z(), p.v(i).norm(),
                       lattice_speed * std::sqrt(3.0));
-        throw InstabilityError("the run went unstable: " + which + where + step +
-                               ", above run.max_mach = " + std::to_string(case_.run.max_mach) +
-                               causes);
+        throw unstable(
+            i, std::string(where) + ", above run.max_mach = " + std::to_string(case_.run.max_mach));
       }
     }
   }

@@ -22,13 +22,11 @@ Vec3 drag_force(DragLaw law, double d, double eps, double mu, double rho, const 
   return 3.0 * M_PI * mu * d * eps * beetstra_factor(phi, re) * slip;
 }
 
-namespace {
-// cells of a particle's smoothing stencil: the kernel reaches 2 widths either side
-int stencil_cells(double smoothing_cells) {
+int smoothing_stencil_cells(double smoothing_cells) {
+  // the kernel's support is 4 smoothing widths across
   const int per_axis = int(std::ceil(4.0 * smoothing_cells)) + 1;
   return per_axis * per_axis * per_axis;
 }
-}  // namespace
 
 UnresolvedCoupling::UnresolvedCoupling(lbm::Fluid& fluid, dem::DemSystem& dem, const Units& units,
                                        const UnresolvedCouplingConfig& config,
@@ -40,7 +38,7 @@ UnresolvedCoupling::UnresolvedCoupling(lbm::Fluid& fluid, dem::DemSystem& dem, c
     throw std::invalid_argument("the DEM time step times the sub-steps must equal the fluid step");
   if (!(config.smoothing_cells >= 1.0 && config.smoothing_cells <= 2.0))
     throw std::invalid_argument("the smoothing width must be between 1 and 2 cells");
-  stencil_size_ = stencil_cells(config.smoothing_cells);
+  stencil_size_ = smoothing_stencil_cells(config.smoothing_cells);
   // held from the start, so that the memory a run reports at its start is what it holds
   eps_.assign(fluid.grid().ncell, 1.0);
   fluid.force_density();
@@ -50,7 +48,7 @@ MemoryUse UnresolvedCoupling::memory_use(const UnresolvedCouplingConfig& config)
   MemoryUse m;
   m.part = "unresolved coupling";
   m.per_cell = sizeof(double);
-  const int stencil = stencil_cells(config.smoothing_cells);
+  const int stencil = smoothing_stencil_cells(config.smoothing_cells);
   m.per_particle = sizeof(int) + stencil * (sizeof(std::int64_t) + sizeof(double)) +
                    sizeof(double) + 2 * sizeof(Vec3);
   m.detail = "void fraction 8 B per cell; smoothing stencil of " + std::to_string(stencil) +

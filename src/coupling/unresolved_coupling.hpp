@@ -40,6 +40,9 @@ struct UnresolvedCouplingConfig {
 Eigen::Vector3d drag_force(DragLaw law, double d, double eps, double mu, double rho,
                            const Eigen::Vector3d& u_f, const Eigen::Vector3d& v_p);
 
+// Cells of one particle's smoothing stencil for a kernel width of `smoothing_cells`.
+int smoothing_stencil_cells(double smoothing_cells);
+
 class UnresolvedCoupling {
  public:
   UnresolvedCoupling(lbm::Fluid& fluid, dem::DemSystem& dem, const Units& units,
