@@ -41,6 +41,7 @@ add_subdirectory(src/dem)
 add_subdirectory(src/coupling)
 add_subdirectory(src/analysis)
 add_subdirectory(src/io)
+add_subdirectory(src/sim)
 add_subdirectory(src/app)
 
 if(CLOGLB_BUILD_TESTS)

@@ -9,15 +9,15 @@
 #include <vector>
 
 #include "app/bench.hpp"
-#include "app/case_checks.hpp"
-#include "app/dem_run.hpp"
+#include "app/check_report.hpp"
 #include "app/dlvo_command.hpp"
-#include "app/memory_report.hpp"
-#include "app/progress.hpp"
-#include "app/simulation.hpp"
 #include "core/error.hpp"
 #include "io/case.hpp"
 #include "io/output_files.hpp"
+#include "sim/checks.hpp"
+#include "sim/memory_report.hpp"
+#include "sim/progress.hpp"
+#include "sim/simulation.hpp"
 
 namespace cloglb::app {
 namespace {
@@ -82,9 +82,10 @@ CaseArgs parse_case_args(const std::vector<std::string>& a, bool allow_run_optio
 int check_command(const std::vector<std::string>& args) {
   const CaseArgs a = parse_case_args(args, false);
   const io::Case c = io::load_case(a.path, a.sets);
-  const CaseReport r = assess(c);
-  print_report(std::cout, c, r);
-  if (r.has_error()) {
+  const sim::Setup s = sim::make_setup(c);
+  const sim::Findings f = sim::check_case(c, s);
+  print_report(std::cout, c, s, f);
+  if (f.has_error()) {
     std::cout << "check: FAILED (errors above)\n";
     return int(ExitCode::unsafe);
   }
@@ -97,43 +98,44 @@ int run_command(const std::vector<std::string>& args) {
   io::Case c = io::load_case(a.path, a.sets);
   if (!a.out.empty()) c.output.directory = a.out;
   if (a.threads > 0) omp_set_num_threads(a.threads);
-  const CaseReport r = assess(c);
-  print_report(std::cerr, c, r);
-  if (r.has_error()) throw UnsafeError(r.first_error());
+  const sim::Setup s = sim::make_setup(c);
+  const sim::Findings f = sim::check_case(c, s);
+  print_report(std::cerr, c, s, f);
+  if (f.has_error()) throw UnsafeError(f.first_error());
+  if (!c.fluid_enabled && !a.restart.empty())
+    throw UsageError("--restart: pure-DEM runs have no checkpoints yet");
   io::prepare_output_directory(c.output.directory);
   std::fprintf(stderr, "running on %d thread(s), output in %s\n", omp_get_max_threads(),
                c.output.directory.c_str());
+  sim::Simulation sim(c, s);
   if (!c.fluid_enabled) {
-    if (!a.restart.empty()) throw UsageError("--restart: pure-DEM runs have no checkpoints yet");
-    DemRun run(c, *r.derived);
-    const RunSummary s = run.run();
+    const sim::RunSummary r = sim.run();
     std::fprintf(
         stderr,
         "done: %lld DEM steps in %s; data in %s (run.h5, trajectories.csv, particles.pvd)\n",
-        (long long)s.steps, Progress::format_duration(s.wall_seconds).c_str(),
+        (long long)r.steps, sim::Progress::format_duration(r.wall_seconds).c_str(),
         c.output.directory.c_str());
     return 0;
   }
-  Simulation sim(c, *r.derived);
   // what the parts switched on hold, the fluid counted from its arrays
   const auto& g = sim.fluid().grid();
-  print_memory(std::cerr,
-               case_memory(c, sim.fluid().memory_use(), c.domain.dx, omp_get_max_threads()),
-               double(g.ncell), r.dem ? r.dem->expected_particles : 0);
+  sim::print_memory(
+      std::cerr, sim::case_memory(c, sim.fluid().memory_use(), c.domain.dx, omp_get_max_threads()),
+      double(g.ncell), s.particles ? s.particles->expected_particles : 0);
   if (!a.restart.empty()) {
     sim.restore(a.restart);
     std::fprintf(stderr, "restarted from %s at step %lld\n", a.restart.c_str(),
                  (long long)sim.fluid().steps_done());
   }
-  const RunSummary s = sim.run();
+  const sim::RunSummary r = sim.run();
   std::fprintf(stderr, "done: %lld steps in %s, %.1f MLUPS; data in %s (run.h5, diagnostics.csv)\n",
-               (long long)s.steps, Progress::format_duration(s.wall_seconds).c_str(), s.mlups,
+               (long long)r.steps, sim::Progress::format_duration(r.wall_seconds).c_str(), r.mlups,
                c.output.directory.c_str());
   const auto& d = sim.diagnostics();
   const auto& last = d.rows.back();
   for (std::size_t i = 0; i < last.size(); ++i)
     std::printf("%-24s %.6g %s\n", d.columns[i].c_str(), last[i], d.units[i].c_str());
-  std::printf("%s", s.fouling_summary.c_str());
+  std::printf("%s", r.fouling_summary.c_str());
   return 0;
 }
 

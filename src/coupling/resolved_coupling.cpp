@@ -2,7 +2,6 @@
 
 #include <cmath>
 #include <stdexcept>
-#include <string>
 
 namespace cloglb::coupling {
 
@@ -10,16 +9,12 @@ using Vec3 = Eigen::Vector3d;
 
 ResolvedCoupling::ResolvedCoupling(lbm::Fluid& fluid, dem::DemSystem& dem, const Units& units,
                                    const ResolvedCouplingConfig& config)
-    : fluid_(fluid), dem_(dem), units_(units), config_(config), ibm_(fluid, config.ibm) {
-  if (config.dem_substeps < 1)
-    throw std::invalid_argument("the number of DEM sub-steps must be at least 1");
-  const double dt_dem = units.dt() / config.dem_substeps;
-  if (std::abs(dem.config().dt / dt_dem - 1.0) > 1e-9)
-    throw std::invalid_argument("the DEM time step (" + std::to_string(dem.config().dt) +
-                                " s) times the sub-steps (" + std::to_string(config.dem_substeps) +
-                                ") must equal the fluid time step (" + std::to_string(units.dt()) +
-                                " s)");
-}
+    : fluid_(fluid),
+      dem_(dem),
+      units_(units),
+      config_(config),
+      substeps_(dem, units.dt(), config.dem_substeps),
+      ibm_(fluid, config.ibm) {}
 
 // New particles become spheres; every sphere takes its particle's state in lattice units.
 void ResolvedCoupling::sync_spheres() {
@@ -150,15 +145,16 @@ void ResolvedCoupling::step() {
     other_torque_[i].setZero();
   }
   // sub-steps with the hydrodynamic loads held; the other loads are averaged for the next step
-  const double share = 1.0 / config_.dem_substeps;
-  for (int s = 0; s < config_.dem_substeps; ++s) {
-    dem_.step();
-    for (std::size_t i = 0; i < n; ++i)
-      for (int d = 0; d < 3; ++d) {
-        other_force_[i][d] += share * (p.force[d][i] - force_[i][d]);
-        other_torque_[i][d] += share * (p.torque[d][i] - torque_[i][d]);
-      }
-  }
+  const double share = substeps_.share();
+  substeps_.run(
+      dem_, [](int) {},
+      [&](int) {
+        for (std::size_t i = 0; i < n; ++i)
+          for (int d = 0; d < 3; ++d) {
+            other_force_[i][d] += share * (p.force[d][i] - force_[i][d]);
+            other_torque_[i][d] += share * (p.torque[d][i] - torque_[i][d]);
+          }
+      });
   ++steps_;
 }
 

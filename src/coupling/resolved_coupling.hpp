@@ -34,6 +34,7 @@
 
 #include "core/state.hpp"
 #include "core/units.hpp"
+#include "coupling/coupling.hpp"
 #include "coupling/immersed_spheres.hpp"
 #include "coupling/internal_fluid.hpp"
 #include "dem/dem_system.hpp"
@@ -47,21 +48,19 @@ struct ResolvedCouplingConfig {
   Eigen::Vector3d origin = Eigen::Vector3d::Zero();
 };
 
-class ResolvedCoupling {
+class ResolvedCoupling : public Coupling {
  public:
-  // Throws std::invalid_argument if the DEM step does not divide the fluid step as configured.
   ResolvedCoupling(lbm::Fluid& fluid, dem::DemSystem& dem, const Units& units,
                    const ResolvedCouplingConfig& config);
 
-  void step();
-  // Removes the flagged particles from the DEM and their spheres (particles leaving through an
-  // outlet); returns the DEM's index map (old -> new, -1 removed).
-  std::vector<int> remove_particles(const std::vector<char>& remove);
+  void step() override;
+  // Removes the flagged particles from the DEM and their spheres.
+  std::vector<int> remove_particles(const std::vector<char>& remove) override;
   // Checkpoints: the control-volume momenta and the loads of the last step (the spheres follow
   // the DEM's particles, which the DEM restores).
-  void save_state(StateMap& s) const;
-  void restore_state(const StateMap& s);
-  std::int64_t steps_done() const { return steps_; }
+  void save_state(StateMap& s) const override;
+  void restore_state(const StateMap& s) override;
+  std::int64_t steps_done() const override { return steps_; }
 
   // SI force and torque of the fluid on particle i in the last step (held during its sub-steps),
   // including the internal-fluid inertia term, without buoyancy.
@@ -86,6 +85,7 @@ class ResolvedCoupling {
   dem::DemSystem& dem_;
   Units units_;
   ResolvedCouplingConfig config_;
+  SubCycler substeps_;
   ImmersedSpheres ibm_;
   double control_radius(std::size_t i) const;  // R_c in cells
 

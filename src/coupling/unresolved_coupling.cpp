@@ -31,11 +31,12 @@ int smoothing_stencil_cells(double smoothing_cells) {
 UnresolvedCoupling::UnresolvedCoupling(lbm::Fluid& fluid, dem::DemSystem& dem, const Units& units,
                                        const UnresolvedCouplingConfig& config,
                                        double dynamic_viscosity)
-    : fluid_(fluid), dem_(dem), units_(units), config_(config), mu_(dynamic_viscosity) {
-  if (config.dem_substeps < 1)
-    throw std::invalid_argument("the number of DEM sub-steps must be at least 1");
-  if (std::abs(dem.config().dt * config.dem_substeps / units.dt() - 1.0) > 1e-9)
-    throw std::invalid_argument("the DEM time step times the sub-steps must equal the fluid step");
+    : fluid_(fluid),
+      dem_(dem),
+      units_(units),
+      config_(config),
+      substeps_(dem, units.dt(), config.dem_substeps),
+      mu_(dynamic_viscosity) {
   if (!(config.smoothing_cells >= 1.0 && config.smoothing_cells <= 2.0))
     throw std::invalid_argument("the smoothing width must be between 1 and 2 cells");
   stencil_size_ = smoothing_stencil_cells(config.smoothing_cells);
@@ -145,17 +146,19 @@ void UnresolvedCoupling::step() {
   }
   const double rho = units_.density();
   const Vec3 gravity = dem_.config().gravity;
-  const double share = 1.0 / config_.dem_substeps;
-  for (int s = 0; s < config_.dem_substeps; ++s) {
-    for (std::size_t i = 0; i < n; ++i) {
-      const double d = 2.0 * p.radius[i];
-      const Vec3 f = drag_force(config_.drag, d, eps_p_[i], mu_, rho, u_p_[i], p.v(i));
-      mean_drag_[i] += share * f;
-      const double volume = M_PI / 6.0 * d * d * d;
-      dem_.set_external_force(i, f - rho * volume * gravity);
-    }
-    dem_.step();
-  }
+  const double share = substeps_.share();
+  substeps_.run(
+      dem_,
+      [&](int) {
+        for (std::size_t i = 0; i < n; ++i) {
+          const double d = 2.0 * p.radius[i];
+          const Vec3 f = drag_force(config_.drag, d, eps_p_[i], mu_, rho, u_p_[i], p.v(i));
+          mean_drag_[i] += share * f;
+          const double volume = M_PI / 6.0 * d * d * d;
+          dem_.set_external_force(i, f - rho * volume * gravity);
+        }
+      },
+      [](int) {});
   // the reaction, smoothed like the solid fraction
   for (std::size_t i = 0; i < n; ++i) {
     Vec3 f;

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "core/units.hpp"
+#include "coupling/coupling.hpp"
 #include "dem/dem_system.hpp"
 #include "kernels/ibm.hpp"
 #include "lbm/fluid.hpp"
@@ -43,13 +44,21 @@ Eigen::Vector3d drag_force(DragLaw law, double d, double eps, double mu, double 
 // Cells of one particle's smoothing stencil for a kernel width of `smoothing_cells`.
 int smoothing_stencil_cells(double smoothing_cells);
 
-class UnresolvedCoupling {
+class UnresolvedCoupling : public Coupling {
  public:
   UnresolvedCoupling(lbm::Fluid& fluid, dem::DemSystem& dem, const Units& units,
                      const UnresolvedCouplingConfig& config, double dynamic_viscosity);
 
-  void step();
-  std::int64_t steps_done() const { return steps_; }
+  void step() override;
+  // The coupling keeps no per-particle state across steps: the DEM removes them.
+  std::vector<int> remove_particles(const std::vector<char>& remove) override {
+    return dem_.remove_particles(remove);
+  }
+  // Nothing crosses a step but the fluid's force field, which the fluid's checkpoint holds not:
+  // a restart rebuilds it in its first step (not bit for bit; resolved runs restart exactly).
+  void save_state(StateMap&) const override {}
+  void restore_state(const StateMap&) override {}
+  std::int64_t steps_done() const override { return steps_; }
 
   // SI drag on particle i averaged over the last step's sub-steps.
   Eigen::Vector3d drag(std::size_t i) const { return mean_drag_[i]; }
@@ -70,6 +79,7 @@ class UnresolvedCoupling {
   dem::DemSystem& dem_;
   Units units_;
   UnresolvedCouplingConfig config_;
+  SubCycler substeps_;
   double mu_;
   std::vector<double> eps_;  // [ncell]
   std::vector<std::int64_t> touched_;

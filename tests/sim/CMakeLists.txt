@@ -1,5 +1,5 @@
-# Tests of whole runs through app::Simulation (cases, devices, outputs, restart).
-set(CLOGLB_TEST_LIBS cloglb_app)
+# Tests of whole runs through sim::Simulation (cases, devices, outputs, restart).
+set(CLOGLB_TEST_LIBS cloglb_sim)
 cloglb_test(test_straight_duct validation test_straight_duct.cpp)
 cloglb_test(test_restart validation test_restart.cpp)
 target_compile_definitions(test_straight_duct PRIVATE CLOGLB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -7,8 +7,8 @@
 
 #include <cmath>
 
-#include "app/case_checks.hpp"
-#include "app/cost_model.hpp"
+#include "sim/setup.hpp"
+#include "sim/cost_model.hpp"
 #include "io/case.hpp"
 
 namespace cloglb {
@@ -16,8 +16,8 @@ namespace {
 
 TEST(CostModel, NeighboursOfTheDemoScaleWithTheResolution) {
   const io::Case c = io::load_case(CLOGLB_SOURCE_DIR "/cases/connected-demo.toml");
-  const app::CaseReport r = app::assess(c);
-  const auto rungs = app::ladder_costs(c, r);
+  const sim::Setup r = sim::make_setup(c);
+  const auto rungs = sim::ladder_costs(c, r);
   ASSERT_EQ(rungs.size(), 4u);  // 4 and 8 cells/D around the case's 6, and unresolved
   EXPECT_EQ(rungs[0].rung, "resolved, 4 cells/D");
   EXPECT_TRUE(rungs[1].is_case);
@@ -26,8 +26,8 @@ TEST(CostModel, NeighboursOfTheDemoScaleWithTheResolution) {
   const auto& own = rungs[1];
   EXPECT_NEAR(own.cells_per_diameter, 6.0, 1e-9);
   EXPECT_DOUBLE_EQ(own.cells, 60.0 * 72 * 24);
-  EXPECT_NEAR(own.steps_per_ms, 1e-3 / r.derived->units.dt(), 1e-6);
-  EXPECT_EQ(own.substeps, r.dem->substeps);
+  EXPECT_NEAR(own.steps_per_ms, 1e-3 / r.units.dt(), 1e-6);
+  EXPECT_EQ(own.substeps, r.particles->substeps);
   // 8 cells/D: (8/6)^3 the cells, (8/6)^2 the steps
   EXPECT_DOUBLE_EQ(rungs[2].cells, 80.0 * 96 * 32);
   EXPECT_NEAR(rungs[2].steps_per_ms / own.steps_per_ms, 16.0 / 9.0, 1e-9);
@@ -42,7 +42,7 @@ TEST(CostModel, NeighboursOfTheDemoScaleWithTheResolution) {
 
 TEST(CostModel, FluidOnlyCaseHasNoLadder) {
   const io::Case c = io::load_case(CLOGLB_SOURCE_DIR "/tests/app/good.toml");
-  EXPECT_TRUE(app::ladder_costs(c, app::assess(c)).empty());
+  EXPECT_TRUE(sim::ladder_costs(c, sim::make_setup(c)).empty());
 }
 
 }  // namespace

@@ -7,8 +7,9 @@
 #include <cstring>
 #include <filesystem>
 
-#include "app/case_checks.hpp"
-#include "app/simulation.hpp"
+#include "sim/setup.hpp"
+#include "sim/fouling_diagnostics.hpp"
+#include "sim/simulation.hpp"
 #include "core/error.hpp"
 #include "io/case.hpp"
 
@@ -30,10 +31,10 @@ Run run_case(const std::string& file, std::vector<std::string> sets, const std::
   sets.push_back("output.directory=\"" + out + "\"");
   const io::Case c = io::load_case(file, sets);
   io::prepare_output_directory(out);
-  const app::CaseReport r = app::assess(c);
-  app::Simulation sim(c, *r.derived);
+  const sim::Setup r = sim::make_setup(c);
+  sim::Simulation sim(c, r);
   if (!restart.empty()) sim.restore(restart);
-  const app::RunSummary summary = sim.run();
+  const sim::RunSummary summary = sim.run();
   Run result;
   result.state64 = sim.fluid().state64();
   result.state32 = sim.fluid().state32();

@@ -9,8 +9,9 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "app/case_checks.hpp"
-#include "app/simulation.hpp"
+#include "sim/checks.hpp"
+#include "sim/setup.hpp"
+#include "sim/simulation.hpp"
 #include "io/case.hpp"
 #include "lbm/diagnostics.hpp"
 
@@ -30,11 +31,11 @@ TEST(StraightDevice, PressureGradientMatchesDuctSeries) {
                              {"output.vtk_interval=0", "output.checkpoint_interval=0",
                               "output.directory=\"" + out + "\""});
   io::prepare_output_directory(out);
-  const app::CaseReport report = app::assess(c);
-  ASSERT_FALSE(report.has_error());
-  app::Simulation sim(c, *report.derived);
+  const sim::Setup report = sim::make_setup(c);
+  ASSERT_FALSE(sim::check_case(c, report).has_error());
+  sim::Simulation sim(c, report);
   sim.run();
-  const Units& u = report.derived->units;
+  const Units& u = report.units;
   const auto& dev = *c.device;
   const double dx = u.dx();
   const double bottom = dev.outlet_length,
@@ -47,7 +48,7 @@ TEST(StraightDevice, PressureGradientMatchesDuctSeries) {
   const auto& last = sim.diagnostics().rows.back();
   const int nz = c.domain.cells[2];
   for (std::size_t g = 0; g < sim.gates().size(); ++g) {
-    const app::Gate& gate = sim.gates()[g];
+    const sim::Gate& gate = sim.gates()[g];
     // each channel's own pressure: the inlet region does not feed the channels evenly
     const double rho_low =
         lbm::window_mean_density(sim.fluid(), {gate.x0, y_low, 0}, {gate.x1, y_low + 1, nz});

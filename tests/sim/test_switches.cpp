@@ -1,14 +1,15 @@
 // A physics term or output a case switches off holds no state (issue 8: "a term that is off
 // allocates nothing"), and the memory `check` estimates before a run is what the run holds.
 // Cases: tests/app/good.toml (fluid only) and cases/connected-demo.toml (resolved particles, DLVO,
-// the feed, the event analysis), built through app::Simulation as `cloglb run` builds them.
+// the feed, the event analysis), built through sim::Simulation as `cloglb run` builds them.
 #include <gtest/gtest.h>
 
 #include <filesystem>
 
-#include "app/case_checks.hpp"
-#include "app/memory_report.hpp"
-#include "app/simulation.hpp"
+#include "sim/setup.hpp"
+#include "sim/memory_report.hpp"
+#include "coupling/unresolved_coupling.hpp"
+#include "sim/simulation.hpp"
 #include "io/case.hpp"
 
 namespace cloglb {
@@ -19,17 +20,17 @@ const char* kDemo = CLOGLB_SOURCE_DIR "/cases/connected-demo.toml";
 
 struct Built {
   io::Case c;
-  app::CaseReport report;
-  std::unique_ptr<app::Simulation> sim;
+  sim::Setup report;
+  std::unique_ptr<sim::Simulation> sim;
 };
 
 Built build(const std::string& file, std::vector<std::string> sets) {
   const auto dir = std::filesystem::temp_directory_path() / "cloglb-switches";
   sets.push_back("output.directory=\"" + dir.string() + "\"");
   Built b{io::load_case(file, sets), {}, nullptr};
-  b.report = app::assess(b.c);
+  b.report = sim::make_setup(b.c);
   io::prepare_output_directory(b.c.output.directory);
-  b.sim = std::make_unique<app::Simulation>(b.c, *b.report.derived);
+  b.sim = std::make_unique<sim::Simulation>(b.c, b.report);
   return b;
 }
 
@@ -43,25 +44,25 @@ TEST(Switches, FluidOnlyCaseHoldsNoParticleCouplingOrForceState) {
   EXPECT_EQ(b.sim->fluid().force_field(), nullptr);
   // 2 x 19 populations of 8 B, flags 1 B, density and velocity 32 B: 337 B per padded cell
   EXPECT_DOUBLE_EQ(b.sim->fluid().memory_use().per_cell, 337.0);
-  EXPECT_DOUBLE_EQ(app::estimated_fluid_memory(b.c).per_cell, 337.0);
-  EXPECT_EQ(app::case_memory(b.c, b.sim->fluid().memory_use(), b.c.domain.dx, 1).size(), 1u);
+  EXPECT_DOUBLE_EQ(sim::estimated_fluid_memory(b.c).per_cell, 337.0);
+  EXPECT_EQ(sim::case_memory(b.c, b.sim->fluid().memory_use(), b.c.domain.dx, 1).size(), 1u);
 }
 
 TEST(Switches, SinglePrecisionHalvesThePopulations) {
   const Built b = build(kGood, {"lbm.precision=\"single\""});
   EXPECT_DOUBLE_EQ(b.sim->fluid().memory_use().per_cell, 2 * 19 * 4 + 1 + 32.0);
-  EXPECT_DOUBLE_EQ(app::estimated_fluid_memory(b.c).per_cell, 2 * 19 * 4 + 1 + 32.0);
+  EXPECT_DOUBLE_EQ(sim::estimated_fluid_memory(b.c).per_cell, 2 * 19 * 4 + 1 + 32.0);
 }
 
 TEST(Switches, ResolvedCaseHoldsWhatCheckEstimates) {
   const Built b = build(kDemo, {});
-  ASSERT_NE(b.sim->coupling(), nullptr);
+  ASSERT_NE(b.sim->resolved(), nullptr);
   EXPECT_EQ(b.sim->unresolved(), nullptr);
   ASSERT_NE(b.sim->fouling(), nullptr);
   // the force field is held from the start: 337 + 24 B per cell
   EXPECT_DOUBLE_EQ(b.sim->fluid().memory_use().per_cell, 361.0);
-  EXPECT_DOUBLE_EQ(app::estimated_fluid_memory(b.c).per_cell, 361.0);
-  const auto parts = app::case_memory(b.c, b.sim->fluid().memory_use(), b.c.domain.dx, 1);
+  EXPECT_DOUBLE_EQ(sim::estimated_fluid_memory(b.c).per_cell, 361.0);
+  const auto parts = sim::case_memory(b.c, b.sim->fluid().memory_use(), b.c.domain.dx, 1);
   ASSERT_EQ(parts.size(), 3u);
   EXPECT_EQ(parts[1].part, "immersed boundary");
   EXPECT_EQ(parts[2].part, "DEM");
@@ -69,9 +70,9 @@ TEST(Switches, ResolvedCaseHoldsWhatCheckEstimates) {
 
 TEST(Switches, UnresolvedCaseHoldsNoImmersedBoundary) {
   const Built b = build(kDemo, {"coupling.method=\"unresolved\"", "domain.dx=\"2.5 um\""});
-  EXPECT_EQ(b.sim->coupling(), nullptr);
+  EXPECT_EQ(b.sim->resolved(), nullptr);
   ASSERT_NE(b.sim->unresolved(), nullptr);
-  const auto parts = app::case_memory(b.c, b.sim->fluid().memory_use(), b.c.domain.dx, 1);
+  const auto parts = sim::case_memory(b.c, b.sim->fluid().memory_use(), b.c.domain.dx, 1);
   ASSERT_EQ(parts.size(), 3u);
   EXPECT_EQ(parts[1].part, "unresolved coupling");
   EXPECT_EQ(b.sim->unresolved()->void_fraction_field().size(),

@@ -1,4 +1,4 @@
-# Issue 8: stability at the extremes.
+# Stability at the extremes.
 set(CLOGLB_TEST_LIBS cloglb_lbm)
 cloglb_test(test_fluid_extremes validation test_fluid_extremes.cpp)
 cloglb_test(test_particle_extremes validation test_particle_extremes.cpp)
@@ -6,5 +6,5 @@ target_link_libraries(test_particle_extremes PRIVATE cloglb_coupling)
 cloglb_test(test_dem_extremes validation test_dem_extremes.cpp)
 target_link_libraries(test_dem_extremes PRIVATE cloglb_dem)
 cloglb_test(test_coupled_extremes validation test_coupled_extremes.cpp)
-target_link_libraries(test_coupled_extremes PRIVATE cloglb_app)
+target_link_libraries(test_coupled_extremes PRIVATE cloglb_sim)
 target_compile_definitions(test_coupled_extremes PRIVATE CLOGLB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -13,8 +13,10 @@
 #include <cmath>
 #include <filesystem>
 
-#include "app/case_checks.hpp"
-#include "app/simulation.hpp"
+#include "sim/checks.hpp"
+#include "sim/setup.hpp"
+#include "sim/particle_flow.hpp"
+#include "sim/simulation.hpp"
 #include "core/error.hpp"
 #include "io/case.hpp"
 #include "io/hdf5_output.hpp"
@@ -37,13 +39,14 @@ io::Case demo_case(std::vector<std::string> sets, const std::string& tag) {
 void check_feed(double fraction) {
   const std::string f = std::to_string(fraction);
   const io::Case c = demo_case({"feed.volume_fraction=" + f, "run.end_time=\"1 ms\""}, "feed");
-  const app::CaseReport r = app::assess(c);
-  ASSERT_FALSE(r.has_error()) << r.first_error();
-  app::Simulation sim(c, *r.derived);
+  const sim::Setup r = sim::make_setup(c);
+  const sim::Findings findings = sim::check_case(c, r);
+  ASSERT_FALSE(findings.has_error()) << findings.first_error();
+  sim::Simulation sim(c, r);
   sim.run();
   const dem::Inserter* in = sim.particle_flow()->inserter();
   ASSERT_NE(in, nullptr);
-  const double t = double(sim.fluid().steps_done()) * r.derived->units.dt();
+  const double t = double(sim.fluid().steps_done()) * r.units.dt();
   const double due = in->config().rate * t;
   const auto& p = sim.dem()->particles();
   double worst_overlap = 0, fastest = 0;
@@ -71,9 +74,10 @@ TEST(CoupledExtremes, RunawayStopsWithADiagnosisAndKeepsTheLastGoodCheckpoint) {
       "particles.density=\"2000 kg/m^3\"", "dem.gravity=[0, \"-2e6 m/s^2\", 0]",
       "run.end_time=\"0.3 ms\"", "output.checkpoint_interval=\"0.02 ms\""};
   const io::Case c = demo_case(sets, "runaway");
-  const app::CaseReport r = app::assess(c);
-  ASSERT_FALSE(r.has_error()) << r.first_error();
-  app::Simulation sim(c, *r.derived);
+  const sim::Setup r = sim::make_setup(c);
+  const sim::Findings findings = sim::check_case(c, r);
+  ASSERT_FALSE(findings.has_error()) << findings.first_error();
+  sim::Simulation sim(c, r);
   std::string message;
   try {
     sim.run();
@@ -93,7 +97,7 @@ TEST(CoupledExtremes, RunawayStopsWithADiagnosisAndKeepsTheLastGoodCheckpoint) {
   EXPECT_LT(cp.step, failed_at);
   EXPECT_NE(message.find("(step " + std::to_string(cp.step) + ")"), std::string::npos);
   for (double f : cp.populations64) ASSERT_TRUE(std::isfinite(f));
-  const double bound = r.derived->units.velocity_to_si(c.run.max_mach / std::sqrt(3.0));
+  const double bound = r.units.velocity_to_si(c.run.max_mach / std::sqrt(3.0));
   const auto& v = cp.state.real.at("dem/velocity");
   for (double x : v) {
     ASSERT_TRUE(std::isfinite(x));
@@ -102,11 +106,11 @@ TEST(CoupledExtremes, RunawayStopsWithADiagnosisAndKeepsTheLastGoodCheckpoint) {
 
   // the same run without the body force continues from the kept checkpoint
   io::Case calm = demo_case({"run.end_time=\"0.3 ms\""}, "runaway-resumed");
-  const app::CaseReport rc = app::assess(calm);
-  app::Simulation resumed(calm, *rc.derived);
+  const sim::Setup rc = sim::make_setup(calm);
+  sim::Simulation resumed(calm, rc);
   resumed.restore(path);
   EXPECT_NO_THROW(resumed.run());
-  EXPECT_EQ(resumed.fluid().steps_done(), rc.derived->steps);
+  EXPECT_EQ(resumed.fluid().steps_done(), rc.steps);
 }
 
 }  // namespace

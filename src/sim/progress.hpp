@@ -5,7 +5,7 @@
 #include <cstdio>
 #include <string>
 
-namespace cloglb::app {
+namespace cloglb::sim {
 
 class Progress {
  public:
@@ -57,4 +57,4 @@ class Progress {
   Clock::time_point start_, last_;
 };
 
-}  // namespace cloglb::app
+}  // namespace cloglb::sim

@@ -1,4 +1,4 @@
-#include "app/memory_report.hpp"
+#include "sim/memory_report.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -9,7 +9,7 @@
 #include "dem/dem_system.hpp"
 #include "lbm/fluid.hpp"
 
-namespace cloglb::app {
+namespace cloglb::sim {
 
 MemoryUse estimated_fluid_memory(const io::Case& c) {
   MemoryUse m;
@@ -70,4 +70,4 @@ void print_memory(std::ostream& os, const std::vector<MemoryUse>& parts, double 
   }
 }
 
-}  // namespace cloglb::app
+}  // namespace cloglb::sim

@@ -1,10 +1,9 @@
-#include "app/particle_flow.hpp"
+#include "sim/particle_flow.hpp"
 
 #include <cmath>
 
-#include "kernels/ibm.hpp"
 
-namespace cloglb::app {
+namespace cloglb::sim {
 
 using Vec3 = Eigen::Vector3d;
 
@@ -17,15 +16,12 @@ double feed_rate(const io::Case& c) {
   return c.feed->volume_fraction * c.inlet.mean_velocity * area / (4.0 / 3.0 * M_PI * r * r * r);
 }
 
-ParticleFlow::ParticleFlow(const io::Case& c, const Units& u) : units_(u) {
+ParticleFlow::ParticleFlow(const io::Case& c, const Setup& s) : units_(s.units) {
   const auto& faces = c.domain.faces;
-  const double dx = u.dx(), r = c.particles->radius;
+  const double dx = s.units.dx(), r = c.particles->radius;
   Vec3 size;
   for (int a = 0; a < 3; ++a) size[a] = c.domain.cells[a] * dx;
-  // a sphere's forcing reaches its radius plus the kernel's half-width: keep it off open faces
-  const double kernel_cells =
-      c.coupling->resolved ? 0.5 * kernels::delta_support(c.coupling->kernel) + 0.5 : 2.0;
-  const double margin = r + kernel_cells * dx;
+  const double margin = s.drain_margin_m;
   const int out = lbm::find_face(faces, lbm::FaceKind::pressure_outlet);
   if (out >= 0) {
     outlet_axis_ = out / 2;
@@ -52,7 +48,7 @@ ParticleFlow::ParticleFlow(const io::Case& c, const Units& u) : units_(u) {
     ic.lo[a] = 0;
     ic.hi[a] = size[a];
   }
-  ic.rate = app::feed_rate(c);
+  ic.rate = sim::feed_rate(c);
   inserter_.emplace(ic);
 }
 
@@ -70,7 +66,7 @@ void ParticleFlow::restore_state(const StateMap& s) {
   inserter_->restore(s.get_real("flow/owed").at(0), n.at(0), std::uint64_t(n.at(1)));
 }
 
-void ParticleFlow::apply(dem::DemSystem& dem, coupling::ResolvedCoupling* resolved,
+void ParticleFlow::apply(coupling::Coupling& coupling, dem::DemSystem& dem,
                          const lbm::Fluid& fluid, const geometry::Geometry& walls) {
   if (inserter_) {
     // a new particle takes the velocity of the fluid cell it is placed in
@@ -95,10 +91,7 @@ void ParticleFlow::apply(dem::DemSystem& dem, coupling::ResolvedCoupling* resolv
       leave[i] = any = true;
   if (!any) return;
   for (char l : leave) removed_ += l;
-  if (resolved)
-    resolved->remove_particles(leave);
-  else
-    dem.remove_particles(leave);
+  coupling.remove_particles(leave);
 }
 
-}  // namespace cloglb::app
+}  // namespace cloglb::sim

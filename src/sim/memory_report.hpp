@@ -1,5 +1,5 @@
 #pragma once
-// Bytes per cell and per particle of the parts a case switches on (issue 8), printed by `run` at
+// Bytes per cell and per particle of the parts a case switches on , printed by `run` at
 // its start (the fluid counted from its arrays) and estimated by `check` (from the same element
 // sizes, before anything is allocated).
 #include <ostream>
@@ -8,7 +8,7 @@
 #include "core/memory.hpp"
 #include "io/case.hpp"
 
-namespace cloglb::app {
+namespace cloglb::sim {
 
 // The parts the case switches on, with the fluid's bytes per cell given (measured or estimated).
 std::vector<MemoryUse> case_memory(const io::Case& c, const MemoryUse& fluid, double dx,
@@ -23,4 +23,4 @@ void print_memory(std::ostream& os, const std::vector<MemoryUse>& parts, double 
 double total_bytes(const std::vector<MemoryUse>& parts, double cells, double particles,
                    double pairs_per_particle = 3);
 
-}  // namespace cloglb::app
+}  // namespace cloglb::sim

@@ -1,12 +1,11 @@
-#include "app/fouling_diagnostics.hpp"
+#include "sim/fouling_diagnostics.hpp"
 
 #include <algorithm>
 #include <cstdio>
 #include <map>
 
-#include "app/simulation.hpp"
 
-namespace cloglb::app {
+namespace cloglb::sim {
 
 namespace {
 
@@ -40,44 +39,49 @@ const analysis::EventType kCounted[] = {
 
 }  // namespace
 
-FoulingDiagnostics::FoulingDiagnostics(const io::Case& c, const dem::DemConfig& dem,
+FoulingDiagnostics::FoulingDiagnostics(const io::Case& c, const dem::DemSystem& dem,
                                        const geometry::Geometry& walls,
                                        const std::optional<geometry::Device>& device,
-                                       const std::vector<Gate>& gates)
-    : monitor_(monitor_config(c, device),
-               analysis::pair_wells(dem, c.particles->radius, c.particles->temperature), &walls,
-               dem.box),
+                                       const std::vector<Gate>& gates,
+                                       std::function<double()> clock)
+    : dem_(dem),
+      clock_(std::move(clock)),
+      monitor_(monitor_config(c, device),
+               analysis::pair_wells(dem.config(), c.particles->radius, c.particles->temperature),
+               &walls, dem.config().box),
       spec_(*c.analysis) {
   for (const Gate& g : gates) gate_row_.push_back(g.row);
 }
 
-void FoulingDiagnostics::add_columns(io::TimeSeries& s) const {
-  auto add = [&](const std::string& name, const char* unit) {
-    s.columns.push_back(name);
-    s.units.push_back(unit);
-  };
+void FoulingDiagnostics::add_columns(Diagnostics& d, const double& time,
+                                     const double& pressure_drop,
+                                     const std::vector<double>& gate_flux) {
+  diagnostics_ = &d;
   for (int r = 0; r < 3; ++r)
-    add(std::string("deposits_") + analysis::to_string(analysis::Region(r)), "1");
-  add("clusters_of_two_or_more", "1");
-  for (auto t : kCounted) add(std::string("events_") + analysis::to_string(t), "1");
-  add("pressure_drop_window_Pa", "Pa");
-  add("clogged_gaps", "1");
+    d.add_column(std::string("deposits_") + analysis::to_string(analysis::Region(r)), "1",
+                 [this, r] { return double(monitor_.deposits_by_region()[r]); });
+  d.add_column("clusters_of_two_or_more", "1",
+               [this] { return double(monitor_.clusters_of_two_or_more()); });
+  for (auto t : kCounted)
+    d.add_column(std::string("events_") + analysis::to_string(t), "1",
+                 [this, t] { return double(monitor_.counts()[int(t)]); });
+  d.add_preparation([this, &time, &pressure_drop] { update_pressure_window(time, pressure_drop); });
+  d.add_column("pressure_drop_window_Pa", "Pa", [this] { return window_mean_; });
+  d.add_column("clogged_gaps", "1", [this, &gate_flux] { return double(clogged_gaps(gate_flux)); });
 }
 
-void FoulingDiagnostics::append(std::vector<double>& row, double time, double pressure_drop,
-                                const std::vector<double>& gate_flux) {
-  for (int n : monitor_.deposits_by_region()) row.push_back(n);
-  row.push_back(monitor_.clusters_of_two_or_more());
-  const auto counts = monitor_.counts();
-  for (auto t : kCounted) row.push_back(double(counts[int(t)]));
+void FoulingDiagnostics::update_pressure_window(double time, double pressure_drop) {
   // the initial state (t = 0, fluid at rest or just set) is not a sample of the flow
   if (time > 0) pressure_.emplace_back(time, pressure_drop);
   while (!pressure_.empty() && pressure_.front().first < time - spec_.pressure_window)
     pressure_.pop_front();
   double mean = pressure_.empty() ? pressure_drop : 0.0;
   for (const auto& [t, p] : pressure_) mean += p / double(pressure_.size());
-  row.push_back(mean);
-  // a gap is clogged when its flux is below clog_fraction of the mean of its row's gaps
+  window_mean_ = mean;
+}
+
+// A gap is clogged when its flux is below clog_fraction of the mean of its row's gaps.
+int FoulingDiagnostics::clogged_gaps(const std::vector<double>& gate_flux) const {
   std::map<int, std::pair<double, int>> rows;
   for (std::size_t g = 0; g < gate_flux.size(); ++g) {
     rows[gate_row_[g]].first += gate_flux[g];
@@ -88,16 +92,18 @@ void FoulingDiagnostics::append(std::vector<double>& row, double time, double pr
     const auto& [sum, n] = rows[gate_row_[g]];
     if (n > 1 && gate_flux[g] < spec_.clog_fraction * sum / n) ++clogged;
   }
-  row.push_back(clogged);
+  return clogged;
 }
 
-void FoulingDiagnostics::restore_state(const StateMap& s, const io::TimeSeries& d) {
+void FoulingDiagnostics::restore_state(const StateMap& s) {
   monitor_.restore_state(s);
+  pressure_.clear();
+  if (!diagnostics_) return;
+  const io::TimeSeries& d = diagnostics_->series();
   const auto col = [&](const char* name) {
     return std::size_t(std::find(d.columns.begin(), d.columns.end(), name) - d.columns.begin());
   };
   const std::size_t t = col("time_s"), p = col("pressure_drop_Pa");
-  pressure_.clear();
   if (p >= d.columns.size() || d.rows.empty()) return;
   // the rows a continuous run holds in its window: those within it of the last row
   const double now = d.rows.back()[t];
@@ -141,4 +147,4 @@ std::string FoulingDiagnostics::summary() const {
   return s + line;
 }
 
-}  // namespace cloglb::app
+}  // namespace cloglb::sim

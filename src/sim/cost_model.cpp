@@ -1,4 +1,4 @@
-#include "app/cost_model.hpp"
+#include "sim/cost_model.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -8,7 +8,7 @@
 #include "coupling/markers.hpp"
 #include "coupling/unresolved_coupling.hpp"
 
-namespace cloglb::app {
+namespace cloglb::sim {
 
 namespace {
 
@@ -35,11 +35,11 @@ constexpr double kLadder[] = {4, 6, 8, 12, 16};
 
 }  // namespace
 
-std::vector<RungCost> ladder_costs(const io::Case& c, const CaseReport& r) {
+std::vector<RungCost> ladder_costs(const io::Case& c, const Setup& s) {
   std::vector<RungCost> out;
-  if (!c.coupling || !c.particles || !r.derived || !r.dem) return out;
+  if (!c.coupling || !c.particles) return out;
   const io::CouplingSpec& cs = *c.coupling;
-  const double dx0 = c.domain.dx, dt0 = r.derived->units.dt(), D = 2 * c.particles->radius;
+  const double dx0 = c.domain.dx, dt0 = s.units.dt(), D = 2 * c.particles->radius;
   const double D0 = D / dx0;
   // a rung at another resolution keeps tau and the physical domain
   auto at = [&](double cpd, bool resolved, int iterations) {
@@ -120,4 +120,4 @@ void print_ladder(std::ostream& os, const std::vector<RungCost>& rungs, double p
         "c = 0.343 against Zick & Homsy)\n";
 }
 
-}  // namespace cloglb::app
+}  // namespace cloglb::sim

@@ -1,7 +1,6 @@
 #pragma once
 // What a coupled case costs at its rung of the fidelity ladder and at the rungs next to it
-// (issue 8: "`cloglb check` prints the estimated cost of the case's rung and of its
-// neighbours"). The model is the one fitted on the measured demo runs of
+// (`cloglb check` prints them). The model is the one fitted on the measured demo runs of
 // validation/speed_accuracy (report.md, "Cost model"): CPU seconds per fluid step on one core =
 //   a cells + N (b markers x forcing iterations + c DEM sub-steps)   (resolved)
 //   a cells + N (d smoothing-stencil cells + c DEM sub-steps)        (unresolved)
@@ -10,10 +9,10 @@
 #include <string>
 #include <vector>
 
-#include "app/case_checks.hpp"
+#include "sim/setup.hpp"
 #include "io/case.hpp"
 
-namespace cloglb::app {
+namespace cloglb::sim {
 
 struct RungCost {
   std::string rung;                   // e.g. "resolved, 8 cells/D" or "unresolved, this grid"
@@ -31,9 +30,9 @@ struct RungCost {
 
 // The case's rung and its neighbours (coarser and finer resolution, the other coupling); empty
 // for a case without coupled particles.
-std::vector<RungCost> ladder_costs(const io::Case& c, const CaseReport& r);
+std::vector<RungCost> ladder_costs(const io::Case& c, const Setup& s);
 
 // The table `check` prints, with the totals for `particles` particles.
 void print_ladder(std::ostream& os, const std::vector<RungCost>& rungs, double particles);
 
-}  // namespace cloglb::app
+}  // namespace cloglb::sim

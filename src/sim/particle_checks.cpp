@@ -1,14 +1,14 @@
-// The particle part of `cloglb check`: DEM time-step limits and the initial configuration.
+// The particle part of `cloglb check`: DEM time-step limits, resolution, feed and the initial
+// configuration.
 #include <algorithm>
 #include <cmath>
 #include <sstream>
 
-#include "app/case_checks.hpp"
-#include "app/particle_flow.hpp"
-#include "app/scene.hpp"
+#include "sim/checks.hpp"
+#include "sim/scene.hpp"
 #include "dem/neighbours.hpp"
 
-namespace cloglb::app {
+namespace cloglb::sim {
 
 namespace {
 std::string num(double v) {
@@ -25,36 +25,12 @@ std::string vec(const Eigen::Vector3d& x) {
 }
 }  // namespace
 
-void assess_particles(const io::Case& c, CaseReport& r) {
-  auto add = [&](Severity s, std::string m) { r.findings.push_back({s, std::move(m)}); };
+void check_particles(const io::Case& c, const Setup& s, Findings& out) {
+  auto add = [&](Severity sev, std::string m) { out.add(sev, std::move(m)); };
   const io::ParticleSpec& p = *c.particles;
-  DemDerived d;
-  d.particles = p.positions.size();
-  d.expected_particles = double(d.particles);
+  const ParticleNumbers& d = *s.particles;
   const dem::Material& m = p.material;
-  const double G = m.young / (2 * (1 + m.poisson));
-  d.rayleigh_time = M_PI * p.radius * std::sqrt(m.density / G) / (0.1631 * m.poisson + 0.8766);
-  // the fastest impact to expect: the initial particle speeds, or the fluid's velocity scale
-  for (const auto& v : p.velocities) d.impact_speed = std::max(d.impact_speed, v.norm());
-  if (c.fluid_enabled && r.derived)
-    d.impact_speed = std::max(d.impact_speed, r.derived->char_velocity_m_s);
-  const auto pc = dem::pair_constants(m, m);
-  const double mass = m.density * 4.0 / 3.0 * M_PI * std::pow(p.radius, 3);
-  if (d.impact_speed > 0)
-    d.hertz_time =
-        2.87 *
-        std::pow((mass / 2) * (mass / 2) / (p.radius / 2 * pc.Y * pc.Y * d.impact_speed), 0.2);
-  // with a fluid, dem.dt is an upper bound: the fluid step is split into whole sub-steps
-  double dt = p.dt;
-  if (c.fluid_enabled && r.derived) {
-    d.substeps = double(dem_substeps(r.derived->units.dt(), p.dt));
-    dt = r.derived->units.dt() / d.substeps;
-  }
-  d.dt = dt;
-  d.dt_over_rayleigh = dt / d.rayleigh_time;
-  d.dt_over_hertz = d.hertz_time > 0 ? dt / d.hertz_time : 0;
-  r.dem = d;
-
+  const double dt = d.dt;
   const std::string dt_msg =
       (dt == p.dt ? "dem.dt = " + num(p.dt) + " s"
                   : "the DEM step " + num(dt) + " s (the fluid step over " + num(d.substeps) +
@@ -78,9 +54,9 @@ void assess_particles(const io::Case& c, CaseReport& r) {
   } else if (d.dt_over_rayleigh > 0.1) {
     add(Severity::info, dt_msg + " (0.1-0.3 is the usual range)");
   }
-  if (c.coupling && r.derived) {
+  if (c.coupling) {
     // resolution of the particles on the grid (validation/ibm_drag: drag error by resolution)
-    const double D = 2 * p.radius / r.derived->units.dx();
+    const double D = d.cells_per_diameter;
     const std::string res = "particles span " + num(D) + " cells per diameter";
     if (!c.coupling->resolved) {
       add(Severity::info,
@@ -92,7 +68,7 @@ void assess_particles(const io::Case& c, CaseReport& r) {
                 num(D) + " cells (method = \"resolved\" resolves them)");
     } else if (D < 4 - 1e-6)
       add(Severity::error, io::origin(c, "domain.dx") +
-                               ": domain.dx = " + num(r.derived->units.dx()) +
+                               ": domain.dx = " + num(s.units.dx()) +
                                " m and particles.radius = " + num(p.radius) + " m: " + res +
                                "; the resolved coupling needs at least 4 (8 or more is "
                                "accurate to 1%: validation/ibm_drag/report.md)");
@@ -111,15 +87,9 @@ void assess_particles(const io::Case& c, CaseReport& r) {
               ": coupling.lubrication = false: resolved particles that meet are not kept apart "
               "below the grid; the connected fouling demo without it went unstable at 4.4 ms "
               "(validation/speed_accuracy/report.md)");
-    r.dem->cells_per_diameter = D;
-    // the settling speed to expect: Stokes' law, an upper estimate at finite Re
-    const double g = p.gravity.norm(), mu = c.fluid.density * c.fluid.kinematic_viscosity;
-    r.dem->stokes_settling =
-        2.0 / 9.0 * std::abs(m.density - c.fluid.density) * g * p.radius * p.radius / mu;
-    const double mach =
-        std::sqrt(3.0) * r.derived->units.velocity_to_lattice(r.dem->stokes_settling);
+    const double mach = std::sqrt(3.0) * s.units.velocity_to_lattice(d.stokes_settling);
     if (mach > 0.3)
-      add(Severity::warning, "the Stokes settling speed " + num(r.dem->stokes_settling) +
+      add(Severity::warning, "the Stokes settling speed " + num(d.stokes_settling) +
                                  " m/s is lattice Mach " + num(mach) +
                                  " (an upper estimate; keep the real speed below Mach 0.3)");
     const double ratio = m.density / c.fluid.density;
@@ -128,9 +98,8 @@ void assess_particles(const io::Case& c, CaseReport& r) {
                                  ": the coupling is tested stable down to 0.5 "
                                  "(tests/coupling/test_shear_rotation)");
   }
-  if (c.feed && r.derived) {
-    const double rate = feed_rate(c), duration = double(r.derived->steps) * r.derived->units.dt();
-    r.dem->expected_particles += rate * duration;
+  if (c.feed) {
+    const double rate = d.feed_rate, duration = double(s.steps) * s.units.dt();
     add(Severity::info, "the feed brings " + num(rate) + " particles/s at a volume fraction of " +
                             num(c.feed->volume_fraction) + ": about " + num(rate * duration) +
                             " over the run");
@@ -183,4 +152,4 @@ void assess_particles(const io::Case& c, CaseReport& r) {
   }
 }
 
-}  // namespace cloglb::app
+}  // namespace cloglb::sim

@@ -1,5 +1,5 @@
 #pragma once
-// Particles entering and leaving a coupled run (issue 7): the [feed] places new particles next to
+// Particles entering and leaving a coupled run: the [feed] places new particles next to
 // the velocity inlet at the feed volume fraction of the inflow (dem::Inserter), and particles that
 // reach the pressure outlet leave the run, before the immersed boundary's kernel would touch the
 // outlet face (a sphere there would be cut by the boundary condition). Called after every fluid
@@ -8,12 +8,13 @@
 #include <memory>
 #include <optional>
 
-#include "coupling/resolved_coupling.hpp"
+#include "coupling/coupling.hpp"
 #include "dem/inserter.hpp"
 #include "io/case.hpp"
 #include "lbm/fluid.hpp"
+#include "sim/setup.hpp"
 
-namespace cloglb::app {
+namespace cloglb::sim {
 
 // Particles per second a [feed] brings: the volume fraction of the suspension entering at the
 // mean inlet velocity over the whole inlet face.
@@ -22,9 +23,10 @@ double feed_rate(const io::Case& c);
 class ParticleFlow {
  public:
   // Null inserter without a [feed]; no drain without a pressure outlet.
-  ParticleFlow(const io::Case& c, const Units& u);
-  // Feed due over one fluid step, then the drain. `resolved` removes the particles' spheres too.
-  void apply(dem::DemSystem& dem, coupling::ResolvedCoupling* resolved, const lbm::Fluid& fluid,
+  ParticleFlow(const io::Case& c, const Setup& s);
+  // Feed due over one fluid step, then the drain (through the coupling, which removes its own
+  // per-particle state with the particles).
+  void apply(coupling::Coupling& coupling, dem::DemSystem& dem, const lbm::Fluid& fluid,
              const geometry::Geometry& walls);
   dem::Inserter* inserter() { return inserter_ ? &*inserter_ : nullptr; }
   std::int64_t removed() const { return removed_; }
@@ -42,4 +44,4 @@ class ParticleFlow {
   std::int64_t removed_ = 0;
 };
 
-}  // namespace cloglb::app
+}  // namespace cloglb::sim

@@ -1,0 +1,95 @@
+#include "app/check_report.hpp"
+
+#include <omp.h>
+
+#include <iomanip>
+#include <ostream>
+#include <sstream>
+
+#include "sim/cost_model.hpp"
+#include "sim/memory_report.hpp"
+
+namespace cloglb::app {
+
+namespace {
+
+std::string num(double v, int precision = 4) {
+  std::ostringstream s;
+  s << std::setprecision(precision) << v;
+  return s.str();
+}
+
+double padded_cells(const io::Case& c) {
+  return double(c.domain.cells[0] + 2) * (c.domain.cells[1] + 2) * (c.domain.cells[2] + 2);
+}
+
+}  // namespace
+
+void print_report(std::ostream& os, const io::Case& c, const sim::Setup& s,
+                  const sim::Findings& findings) {
+  auto row = [&](const std::string& k, const std::string& v) {
+    os << "  " << std::left << std::setw(20) << k << v << "\n";
+  };
+  os << "case " << c.name << " (" << c.file << ")\n";
+  const auto& n = c.domain.cells;
+  row("grid", std::to_string(n[0]) + " x " + std::to_string(n[1]) + " x " + std::to_string(n[2]) +
+                  " = " + num(double(n[0]) * n[1] * n[2], 6) + " cells");
+  row("dx", num(c.domain.dx) + " m");
+  if (c.fluid_enabled)
+    row("collision", lbm::to_string(c.lbm.collision.model) +
+                         (c.lbm.collision.model == lbm::CollisionModel::bgk
+                              ? ""
+                              : ", magic " + num(c.lbm.collision.magic)) +
+                         (c.lbm.precision == lbm::Precision::float64 ? ", double" : ", single"));
+  if (c.fluid_enabled) {
+    row("tau", num(s.tau, 6));
+    row("nu", num(c.fluid.kinematic_viscosity) + " m^2/s");
+  } else {
+    row("fluid", "off (DEM only)");
+  }
+  if (s.flow) {
+    const sim::FlowNumbers& d = *s.flow;
+    row("nu (lattice)", num(d.nu_lattice));
+    row("dt", num(s.units.dt()) + " s");
+    row("velocity", num(d.char_velocity_m_s) + " m/s (" +
+                        (d.velocity_source.empty() ? "none" : d.velocity_source) + ")");
+    row("lattice velocity", num(d.u_lattice) + " dx/dt");
+    row("lattice Mach", num(d.mach));
+    row("Reynolds", num(d.reynolds) + " (length " + num(d.char_length_m) + " m)");
+    if (d.density_variation > 0)
+      row("density variation", num(100 * d.density_variation) + " % (estimated)");
+    row("steps", std::to_string(s.steps) + " (" + num(s.steps * s.units.dt()) + " s simulated)");
+  }
+  if (s.particles) {
+    const sim::ParticleNumbers& d = *s.particles;
+    row("particles", std::to_string(d.particles) + " of radius " + num(c.particles->radius) + " m");
+    row("dem dt", num(d.dt) + " s = " + num(d.dt_over_rayleigh) + " Rayleigh time (" +
+                      num(d.rayleigh_time) + " s)");
+    if (d.hertz_time > 0)
+      row("Hertz time", num(d.hertz_time) + " s at " + num(d.impact_speed) +
+                            " m/s (dt = " + num(d.dt_over_hertz) + " of it)");
+    if (d.substeps > 0) row("DEM substeps", num(double(d.substeps)) + " per fluid step");
+    if (d.cells_per_diameter > 0) {
+      row("resolution", num(d.cells_per_diameter) + " cells per particle diameter");
+      if (d.stokes_settling > 0)
+        row("settling speed", num(d.stokes_settling) + " m/s (Stokes' law, upper estimate)");
+    }
+  }
+  if (c.fluid_enabled) {
+    const double particles = s.particles ? s.particles->expected_particles : 0;
+    row("memory", num(s.memory_bytes / 1e6) + " MB (estimated, for " + num(particles) +
+                      " particles)");
+    sim::print_memory(
+        os, sim::case_memory(c, sim::estimated_fluid_memory(c), c.domain.dx, omp_get_max_threads()),
+        padded_cells(c), particles);
+    sim::print_ladder(os, sim::ladder_costs(c, s), particles);
+  }
+  for (const auto& f : findings.list) {
+    const char* tag = f.severity == sim::Severity::error
+                          ? "error"
+                          : (f.severity == sim::Severity::warning ? "warning" : "info");
+    os << "  [" << tag << "] " << f.message << "\n";
+  }
+}
+
+}  // namespace cloglb::app

@@ -1,0 +1,182 @@
+#include "sim/setup.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+
+#include "core/error.hpp"
+#include "dem/time_scales.hpp"
+#include "sim/memory_report.hpp"
+#include "sim/particle_flow.hpp"
+
+namespace cloglb::sim {
+
+namespace {
+
+std::string num(double v, int precision) {
+  std::ostringstream s;
+  s << std::setprecision(precision) << v;
+  return s.str();
+}
+
+// tau from lbm.tau or lbm.dt; a value that gives no positive viscosity forms no time step.
+double relaxation_time(const io::Case& c) {
+  const double tau = c.lbm.tau_given
+                         ? c.lbm.collision.tau
+                         : Units::tau_for(c.domain.dx, c.lbm.dt, c.fluid.kinematic_viscosity);
+  if (!(tau > 0.5)) {
+    const std::string key = c.lbm.tau_given ? "lbm.tau" : "lbm.dt";
+    throw UnsafeError(io::origin(c, key) + ": " + key + ": tau = " + num(tau, 6) +
+                      " <= 0.5 gives a zero or negative lattice viscosity; valid: tau > 0.5 "
+                      "(0.55 .. 2 is the accurate range)" +
+                      (c.lbm.tau_given ? "" : "; increase dt or dx"));
+  }
+  return tau;
+}
+
+FlowNumbers flow_numbers(const io::Case& c, const Units& u, double tau) {
+  FlowNumbers f;
+  const double nu = c.fluid.kinematic_viscosity, dx = c.domain.dx;
+  f.nu_lattice = (tau - 0.5) / 3.0;
+  // characteristic length: the narrowest wall-bounded width, else the smallest side
+  double walled = 0, smallest = 1e300;
+  for (int a = 0; a < 3; ++a) {
+    const double len = c.domain.cells[a] * dx;
+    smallest = std::min(smallest, len);
+    if (lbm::walled_axis(c.domain.faces, a)) walled = walled > 0 ? std::min(walled, len) : len;
+  }
+  f.char_length_m = walled > 0 ? walled : smallest;
+
+  double U = 0;
+  auto consider = [&](double v, const std::string& source) {
+    if (v > U) U = v, f.velocity_source = source;
+  };
+  const auto& u0 = c.initial.velocity;
+  consider(std::sqrt(u0[0] * u0[0] + u0[1] * u0[1] + u0[2] * u0[2]), "initial.velocity");
+  const int inlet = lbm::find_face(c.domain.faces, lbm::FaceKind::velocity_inlet);
+  if (inlet >= 0) {
+    double peak = 1.0;
+    if (c.inlet.profile == lbm::InletProfile::parabolic)
+      for (int a = 0; a < 3; ++a)
+        if (lbm::walled_axis(c.domain.faces, a)) peak *= 1.5;
+    consider(std::abs(c.inlet.mean_velocity) * peak, "inlet.mean_velocity (peak of the profile)");
+  }
+  const auto& G = c.fluid.body_force_density;
+  const double g = std::sqrt(G[0] * G[0] + G[1] * G[1] + G[2] * G[2]);
+  if (g > 0) {
+    if (walled > 0)
+      consider(g * walled * walled / (8.0 * c.fluid.density * nu), "body force (Poiseuille peak)");
+    else
+      f.unbounded_body_force = true;
+  }
+  if (c.fluid.reference_velocity > 0)
+    U = c.fluid.reference_velocity, f.velocity_source = "fluid.reference_velocity";
+  f.char_velocity_m_s = U;
+  f.u_lattice = u.velocity_to_lattice(U);
+  f.mach = f.u_lattice * std::sqrt(3.0);
+  f.reynolds = U * f.char_length_m / nu;
+  if (inlet >= 0 && walled > 0) {
+    const double length = c.domain.cells[inlet / 2] * dx;
+    f.estimated_pressure_drop_Pa =
+        12.0 * c.fluid.density * nu * std::abs(c.inlet.mean_velocity) * length / (walled * walled);
+    f.density_variation = 3.0 * u.pressure_to_lattice(f.estimated_pressure_drop_Pa);
+  }
+  return f;
+}
+
+ParticleNumbers particle_numbers(const io::Case& c, const Setup& s) {
+  const io::ParticleSpec& p = *c.particles;
+  const dem::Material& m = p.material;
+  ParticleNumbers d;
+  d.particles = p.positions.size();
+  d.expected_particles = double(d.particles);
+  d.rayleigh_time = dem::rayleigh_time(p.radius, m);
+  // the fastest impact to expect: the initial particle speeds, or the fluid's velocity scale
+  for (const auto& v : p.velocities) d.impact_speed = std::max(d.impact_speed, v.norm());
+  if (s.flow) d.impact_speed = std::max(d.impact_speed, s.flow->char_velocity_m_s);
+  const auto pc = dem::pair_constants(m, m);
+  const double mass = m.density * 4.0 / 3.0 * M_PI * std::pow(p.radius, 3);
+  if (d.impact_speed > 0)
+    d.hertz_time = dem::hertz_time(mass / 2, p.radius / 2, pc.Y, d.impact_speed);
+  // with a fluid, dem.dt is an upper bound: the fluid step is split into whole sub-steps
+  d.dt = p.dt;
+  if (c.fluid_enabled) {
+    d.substeps = dem_substeps(s.units.dt(), p.dt);
+    d.dt = s.units.dt() / double(d.substeps);
+  }
+  d.dt_over_rayleigh = d.dt / d.rayleigh_time;
+  d.dt_over_hertz = d.hertz_time > 0 ? d.dt / d.hertz_time : 0;
+  if (c.coupling) {
+    d.cells_per_diameter = 2 * p.radius / s.units.dx();
+    const double g = p.gravity.norm(), mu = c.fluid.density * c.fluid.kinematic_viscosity;
+    d.stokes_settling =
+        2.0 / 9.0 * std::abs(m.density - c.fluid.density) * g * p.radius * p.radius / mu;
+  }
+  if (c.feed) {
+    d.feed_rate = feed_rate(c);
+    const double duration = double(s.steps) * s.units.dt();
+    d.expected_particles += d.feed_rate * duration;
+  }
+  return d;
+}
+
+double padded_cells(const io::Case& c) {
+  return double(c.domain.cells[0] + 2) * (c.domain.cells[1] + 2) * (c.domain.cells[2] + 2);
+}
+
+}  // namespace
+
+std::int64_t dem_substeps(double dt_fluid, double dt_dem) {
+  // a relative slack of 1e-9 so that an exact divisor is not rounded up by round-off
+  return std::max<std::int64_t>(1, std::int64_t(std::ceil(dt_fluid / dt_dem * (1 - 1e-9))));
+}
+
+dem::LubricationParams lubrication_params(bool enabled, double dynamic_viscosity, double dx_m,
+                                          double radius_m, double cutoff_cells,
+                                          double roughness_over_radius) {
+  dem::LubricationParams lub;
+  lub.enabled = enabled;
+  lub.viscosity = dynamic_viscosity;
+  lub.cutoff = cutoff_cells * dx_m;
+  lub.min_gap = roughness_over_radius * radius_m;
+  return lub;
+}
+
+Setup make_setup(const io::Case& c) {
+  Setup s;
+  if (c.fluid_enabled) {
+    const double nu = c.fluid.kinematic_viscosity, dx = c.domain.dx;
+    const double tau = relaxation_time(c);
+    s.units = c.lbm.tau_given ? Units::from_tau(dx, nu, tau, c.fluid.density)
+                              : Units(dx, c.lbm.dt, c.fluid.density);
+    // the relaxation time the lattice runs with, consistent with the units' dt to round-off
+    s.tau = Units::tau_for(s.units.dx(), s.units.dt(), nu);
+    s.flow = flow_numbers(c, s.units, tau);
+  } else {  // pure DEM: the DEM step is the time step; the grid only sets the box
+    s.units = Units(c.domain.dx, c.particles->dt, c.particles->material.density);
+  }
+  s.steps = c.run.steps > 0 ? c.run.steps
+                            : std::int64_t(std::ceil(c.run.end_time / s.units.dt() - 1e-9));
+  if (c.particles) s.particles = particle_numbers(c, s);
+  if (c.coupling) {
+    const io::CouplingSpec& cs = *c.coupling;
+    const double r = c.particles->radius, dx = s.units.dx();
+    s.lubrication =
+        lubrication_params(cs.lubrication, c.fluid.density * c.fluid.kinematic_viscosity, dx, r,
+                           cs.lubrication_cutoff_cells, cs.roughness_over_radius);
+    // a sphere's forcing reaches its radius plus the kernel's half-width: keep it off open faces
+    const double kernel_cells =
+        cs.resolved ? 0.5 * kernels::delta_support(cs.kernel) + 0.5 : 2.0;
+    s.drain_margin_m = r + kernel_cells * dx;
+  }
+  if (c.fluid_enabled)
+    s.memory_bytes =
+        total_bytes(case_memory(c, estimated_fluid_memory(c), c.domain.dx, omp_get_max_threads()),
+                    padded_cells(c), s.particles ? s.particles->expected_particles : 0);
+  return s;
+}
+
+}  // namespace cloglb::sim

@@ -1,0 +1,111 @@
+#pragma once
+// The time loop of every case (DESIGN.md section 1): a fluid alone, particles alone (a
+// simulation without a fluid), or both through a coupling. It owns the parts and the order of a
+// step (coupling or fluid or DEM, then the feed and the drain); everything else it does (the
+// diagnostics, VTK, data files, checkpoints, the health check, the fouling monitor, progress)
+// is an Observer registered with it, so that solvers and the loop never call a writer.
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "coupling/coupling.hpp"
+#include "dem/dem_system.hpp"
+#include "geometry/devices.hpp"
+#include "io/case.hpp"
+#include "io/output_files.hpp"
+#include "lbm/fluid.hpp"
+#include "sim/diagnostics.hpp"
+#include "sim/observer.hpp"
+#include "sim/scene.hpp"
+#include "sim/setup.hpp"
+
+namespace cloglb::coupling {
+class ResolvedCoupling;
+class UnresolvedCoupling;
+}  // namespace cloglb::coupling
+
+namespace cloglb::sim {
+
+class ParticleFlow;
+class FoulingDiagnostics;
+class ProgressLine;
+
+struct RunSummary {
+  std::int64_t steps = 0;  // steps taken by this run (after a restart: since the checkpoint)
+  double wall_seconds = 0;
+  double mlups = 0;             // fluid cases
+  std::string fouling_summary;  // counts of the events and deposits (coupled runs with DLVO)
+};
+
+class Simulation {
+ public:
+  Simulation(const io::Case& c, const Setup& s);
+  ~Simulation();
+  // Continues from a checkpoint written by a run of the same case (same grid, dx, dt, precision).
+  void restore(const std::string& checkpoint_path);
+  // Runs to the end; throws InstabilityError with a diagnosis if the run blows up.
+  RunSummary run();
+
+  const io::Case& case_config() const { return case_; }
+  const Setup& setup() const { return setup_; }
+  bool has_fluid() const { return fluid_ != nullptr; }
+  lbm::Fluid& fluid() { return *fluid_; }
+  const lbm::Fluid& fluid() const { return *fluid_; }
+  // The particles (null for a fluid-only case).
+  dem::DemSystem* dem() { return dem_.get(); }
+  const dem::DemSystem* dem() const { return dem_.get(); }
+  // The coupling of a case with a fluid and particles (null otherwise), and its two kinds.
+  coupling::Coupling* coupling() { return coupling_.get(); }
+  coupling::ResolvedCoupling* resolved();
+  coupling::UnresolvedCoupling* unresolved();
+  ParticleFlow* particle_flow() { return flow_.get(); }
+  const FoulingDiagnostics* fouling() const { return fouling_; }
+  const io::TimeSeries& diagnostics() const { return diagnostics_->series(); }
+  const std::vector<Gate>& gates() const { return gates_; }
+  const std::optional<geometry::Device>& device() const { return device_; }
+
+  // Steps done: fluid steps, or DEM steps without a fluid; and the simulated time (s).
+  std::int64_t steps_done() const;
+  double time() const { return double(steps_done()) * setup_.units.dt(); }
+  std::string output_path(const std::string& name) const;
+  // The state a checkpoint holds besides the populations: parts and observers.
+  void save_state(StateMap& s) const;
+  // Step of the last checkpoint written or restored (-1: none), for the instability message.
+  std::int64_t last_checkpoint_step() const { return last_checkpoint_step_; }
+  void set_last_checkpoint_step(std::int64_t n) { last_checkpoint_step_ = n; }
+
+ private:
+  void build_fluid();
+  void build_particles();
+  void add_fluid_columns();
+  void add_particle_columns();
+  void add_dem_columns();
+  void add_observers();
+  void step(bool want_moments);
+  double face_density(int face) const;
+
+  io::Case case_;
+  Setup setup_;
+  std::optional<geometry::Device> device_;
+  std::unique_ptr<lbm::Fluid> fluid_;
+  geometry::Geometry walls_;  // the particles' walls
+  std::unique_ptr<dem::DemSystem> dem_;
+  std::unique_ptr<coupling::Coupling> coupling_;
+  std::unique_ptr<ParticleFlow> flow_;  // feed through the inlet, drain at the outlet
+  std::vector<Gate> gates_;
+  double initial_mass_ = 0;
+  // values several diagnostics columns share, computed once per row
+  struct FlowSample {
+    double time = 0, pressure_drop = 0;
+    std::vector<double> gate_flux;  // m^3/s, in the gates' order
+  } sample_;
+  std::vector<std::unique_ptr<Observer>> observers_;  // called in this order
+  Diagnostics* diagnostics_ = nullptr;                // owned by observers_
+  FoulingDiagnostics* fouling_ = nullptr;             // owned by observers_ ([analysis])
+  ProgressLine* progress_ = nullptr;                  // owned by observers_
+  std::int64_t last_checkpoint_step_ = -1;
+};
+
+}  // namespace cloglb::sim
