@@ -2,7 +2,7 @@ cmake_minimum_required(VERSION 3.21)
 project(cloglb VERSION 0.1.0 LANGUAGES C CXX)
 
 # cloglb: resolved-particle colloidal fouling (D3Q19 LBM + IBM + DEM).
-# Module layout and dependency direction: ../shared/DESIGN.md section 2.
+# Module layout and dependency direction: docs/design.md section 2.
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -15,7 +15,6 @@ endif()
 option(CLOGLB_NATIVE "Tune for the building machine's CPU (-march=native)" ON)
 option(CLOGLB_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
 option(CLOGLB_BUILD_TESTS "Build the test suite" ON)
-option(CLOGLB_BARE_DEM "Compile out the optional DEM pair terms (the baseline of validation/bench_terms)" OFF)
 
 add_library(cloglb_warnings INTERFACE)
 target_compile_options(cloglb_warnings INTERFACE -Wall -Wextra -Wpedantic)

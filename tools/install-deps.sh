@@ -2,10 +2,10 @@
 # Installs cloglb's build and test dependencies from Debian 12 packages (run as root).
 # VTK comes from paraview-dev (VTK 9.2): libvtk9-dev conflicts with ParaView's Python module,
 # and ParaView (pvpython/pvbatch) is the peer the VTK output is tested against
-# (../shared/ENVIRONMENT.md). Already-installed packages make this a quick no-op.
+# Already-installed packages make this a quick no-op.
 set -euo pipefail
 packages=(build-essential cmake libeigen3-dev libhdf5-dev libtomlplusplus-dev libgtest-dev
-          libbenchmark-dev paraview paraview-dev python3-numpy python3-matplotlib python3-h5py
+          libbenchmark-dev libcli11-dev paraview paraview-dev python3-numpy python3-matplotlib python3-h5py
           xvfb xauth)
 missing=()
 for p in "${packages[@]}"; do

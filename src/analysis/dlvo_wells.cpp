@@ -1,13 +1,8 @@
 #include "analysis/dlvo_wells.hpp"
 
 #include <cmath>
-#include <vector>
 
 namespace cloglb::analysis {
-
-const char* to_string(Well w) {
-  return w == Well::primary ? "primary" : w == Well::secondary ? "secondary" : "free";
-}
 
 DlvoWells find_wells(const std::function<double(double)>& energy, double kT, double min_gap,
                      double max_gap) {
@@ -17,6 +12,11 @@ DlvoWells find_wells(const std::function<double(double)>& energy, double kT, dou
     D[k] = min_gap * std::pow(max_gap / min_gap, double(k) / (n - 1));
     E[k] = energy(D[k]);
   }
+  return find_wells(D, E, kT);
+}
+
+DlvoWells find_wells(const std::vector<double>& D, const std::vector<double>& E, double kT) {
+  const int n = int(D.size());
   DlvoWells w;
   int top = 0;
   for (int k = 1; k < n; ++k)

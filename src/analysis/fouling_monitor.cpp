@@ -9,18 +9,6 @@ namespace cloglb::analysis {
 
 using Vec3 = Eigen::Vector3d;
 
-const char* to_string(Region r) {
-  static const char* names[] = {"upstream", "inner", "downstream"};
-  return names[int(r)];
-}
-
-const char* to_string(EventType t) {
-  static const char* names[] = {"transition",      "wall_primary", "collision_assisted",
-                                "edge_adsorption", "glide",        "glide_deposit",
-                                "reentrainment",   "reattachment"};
-  return names[int(t)];
-}
-
 FoulingMonitor::FoulingMonitor(const MonitorConfig& config, const PairWells& wells,
                                const geometry::Geometry* walls, const dem::Box& box)
     : config_(config), wells_(wells), walls_(walls), box_(box) {}

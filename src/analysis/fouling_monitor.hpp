@@ -1,5 +1,5 @@
 #pragma once
-// Fouling metrics and the microscopic events of the reference study (issue 7; Lohaus et al.,
+// Fouling metrics and the microscopic events of the reference study (Lohaus et al.,
 // sections 4-4.4), from the particles and the DLVO wells they sit in (analysis/surface_states):
 // - per particle: its state (bulk, or in the secondary / primary minimum of a wall or of another
 //   particle), its cluster (connected components of particles held in a minimum of each other)
@@ -28,12 +28,15 @@
 #include <vector>
 
 #include "analysis/surface_states.hpp"
+#include "core/names.hpp"
 #include "core/state.hpp"
 
 namespace cloglb::analysis {
 
 enum class Region { upstream = 0, inner = 1, downstream = 2 };
-const char* to_string(Region r);
+inline constexpr Named<Region> kRegionNames[] = {
+    {Region::upstream, "upstream"}, {Region::inner, "inner"}, {Region::downstream, "downstream"}};
+inline const char* to_string(Region r) { return name_of(kRegionNames, r); }
 
 // Per-particle state for the VTK output.
 enum class HeldBy { bulk = 0, wall_secondary, wall_primary, particle_secondary, particle_primary };
@@ -49,7 +52,17 @@ enum class EventType {
   reattachment,        // a detached one became a deposit again
 };
 constexpr int kEventTypes = 8;
-const char* to_string(EventType t);
+inline constexpr Named<EventType> kEventTypeNames[] = {
+    {EventType::transition, "transition"},
+    {EventType::wall_primary, "wall_primary"},
+    {EventType::collision_assisted, "collision_assisted"},
+    {EventType::edge_adsorption, "edge_adsorption"},
+    {EventType::glide, "glide"},
+    {EventType::glide_deposit, "glide_deposit"},
+    {EventType::reentrainment, "reentrainment"},
+    {EventType::reattachment, "reattachment"}};
+static_assert(sizeof(kEventTypeNames) / sizeof(kEventTypeNames[0]) == kEventTypes);
+inline const char* to_string(EventType t) { return name_of(kEventTypeNames, t); }
 
 struct Event {
   double time = 0;

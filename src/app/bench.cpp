@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/error.hpp"
+#include "coupling/lubrication.hpp"
 #include "dem/dem_system.hpp"
 #include "kernels/triad.hpp"
 #include "lbm/fluid.hpp"
@@ -86,7 +87,8 @@ DemRate dem_rate(int threads, int n, int steps, const DemTerms& terms) {
   c.rolling = terms.rolling;
   c.dlvo = terms.dlvo;
   // water, with the cutoff of a resolved run at 8 cells per diameter (dx = 0.625 um)
-  c.lubrication = {terms.lubrication, 1e-3, 0.46 * 0.625e-6, 2.5e-9};
+  c.resistance = coupling::pair_resistance(
+      coupling::lubrication_params(terms.lubrication, 1e-3, 0.625e-6, 2.5e-6));
   c.dlvo_range = 30e-9;
   for (dem::DlvoParams* d : {&c.dlvo_pp, &c.dlvo_pw}) {
     d->kappa = dem::inverse_debye_length(100.0, 298.15, 78.5);
@@ -118,8 +120,7 @@ DemRate dem_rate(int threads, int n, int steps, const DemTerms& terms) {
 }
 
 // `--terms LIST`: one configuration (Hertz plus the listed terms) at the largest size, one
-// thread, best of `--repeat` runs: the cost of each term when on, and (against a build with
-// CLOGLB_BARE_DEM=ON) when off.
+// thread, best of `--repeat` runs: the cost of each term when on.
 int dem_terms_bench(const std::string& list, int n, int steps, int repeat) {
   DemTerms t{false, dem::RollingModel::none, false, false};
   std::string names;
@@ -151,26 +152,14 @@ int dem_terms_bench(const std::string& list, int n, int steps, int repeat) {
   return 0;
 }
 
-int dem_bench(const std::vector<std::string>& args) {
+}  // namespace
+
+int dem_bench(const DemBenchOptions& o) {
   std::vector<int> sizes = {1000, 10000, 100000};
-  int steps = 200, repeat = 3;
-  std::string terms;
-  for (std::size_t i = 1; i < args.size(); ++i) {
-    if (args[i] == "--steps" && i + 1 < args.size())
-      steps = std::stoi(args[++i]);
-    else if (args[i] == "--max" && i + 1 < args.size()) {
-      const int max = std::stoi(args[++i]);
-      std::erase_if(sizes, [&](int n) { return n > max; });
-    } else if (args[i] == "--terms" && i + 1 < args.size())
-      terms = args[++i];
-    else if (args[i] == "--repeat" && i + 1 < args.size())
-      repeat = std::max(1, std::stoi(args[++i]));
-    else
-      throw UsageError("bench dem: unknown option '" + args[i] +
-                       "'; valid: --steps S, --max N, --terms LIST, --repeat R");
-  }
-  if (!terms.empty())
-    return dem_terms_bench(terms, sizes.empty() ? 1000 : sizes.back(), steps, repeat);
+  std::erase_if(sizes, [&](int n) { return n > o.max; });
+  const int steps = o.steps;
+  if (!o.terms.empty())
+    return dem_terms_bench(o.terms, sizes.empty() ? 1000 : sizes.back(), steps, o.repeat);
   std::printf(
       "DEM gas, solid fraction 0.3, 5 um spheres at 0.5 m/s, Table 1, dt = 10 ns, periodic box, %d "
       "steps\n",
@@ -192,26 +181,8 @@ int dem_bench(const std::vector<std::string>& args) {
   return 0;
 }
 
-}  // namespace
-
-int bench_command(const std::vector<std::string>& args) {
-  if (!args.empty() && args[0] == "dem") return dem_bench(args);
-  if (!args.empty() && args[0] == "coupling") return coupling_bench(args);
-  if (args.empty() || args[0] != "lbm")
-    throw UsageError(
-        "usage: cloglb bench lbm [--size N] [--steps S] | cloglb bench dem [--steps S] [--max N] "
-        "[--terms LIST] [--repeat R] | "
-        "cloglb bench coupling [--steps S]");
-  int size = 128, steps = 10;
-  for (std::size_t i = 1; i < args.size(); ++i) {
-    if (args[i] == "--size" && i + 1 < args.size())
-      size = std::stoi(args[++i]);
-    else if (args[i] == "--steps" && i + 1 < args.size())
-      steps = std::stoi(args[++i]);
-    else
-      throw UsageError("bench lbm: unknown option '" + args[i] + "'; valid: --size N, --steps S");
-  }
-  if (size < 4 || steps < 1) throw UsageError("bench lbm: --size must be >= 4 and --steps >= 1");
+int lbm_bench(const LbmBenchOptions& o) {
+  const int size = o.size, steps = o.steps;
   const int max_threads = omp_get_max_threads();
   std::vector<int> thread_counts = {1};
   if (max_threads >= 2) thread_counts.push_back(2);
@@ -225,7 +196,7 @@ int bench_command(const std::vector<std::string>& args) {
     bandwidth.push_back(triad_bandwidth(t, triad_n, 10));
     std::printf("  threads %2d: %.1f GB/s\n", t, bandwidth.back() / 1e9);
   }
-  // The machine is shared and noisy (ENVIRONMENT.md: +-25%): the triad runs again after the LBM
+  // The machine is shared and noisy (+-25% from run to run): the triad runs again after the LBM
   // sweeps and the higher bandwidth is kept, so noise cannot inflate the roofline fraction.
   std::vector<std::vector<double>> rows;  // threads index, walls, precision, mlups, bytes
   for (bool walls : {false, true})

@@ -1,7 +1,8 @@
 #pragma once
+// `cloglb bench`: speed of the fluid sweep, the DEM and the resolved coupling, measured against a
+// reference in the same run (benchmarks, never timed tests).
 #include <chrono>
 #include <string>
-#include <vector>
 
 namespace cloglb::app {
 
@@ -10,10 +11,24 @@ inline double seconds_since(std::chrono::steady_clock::time_point t) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
 }
 
-// `cloglb bench lbm [--size N] [--steps S]`: MLUPS of the fluid sweep against the machine's
-// measured memory bandwidth (roofline = bandwidth / bytes moved per cell update).
-int bench_command(const std::vector<std::string>& args);
-// `cloglb bench coupling [--steps S]`: resolved-coupling cost per particle per fluid step.
-int coupling_bench(const std::vector<std::string>& args);
+struct LbmBenchOptions {
+  int size = 128;  // cells per side of the periodic cube and the channel
+  int steps = 10;
+};
+// MLUPS of the fluid sweep against the machine's measured memory bandwidth (roofline =
+// bandwidth / bytes moved per cell update).
+int lbm_bench(const LbmBenchOptions& o);
+
+struct DemBenchOptions {
+  int steps = 200;
+  int max = 100000;   // the largest particle count (of 10^3, 10^4, 10^5)
+  std::string terms;  // one set of pair terms ("hertz,dlvo,..."); empty: the standard table
+  int repeat = 3;
+};
+// DEM particle-steps per second.
+int dem_bench(const DemBenchOptions& o);
+
+// Resolved-coupling cost per particle per fluid step.
+int coupling_bench(int steps);
 
 }  // namespace cloglb::app

@@ -1,7 +1,7 @@
 // `cloglb bench coupling`: the cost of the resolved coupling (immersed boundary, internal-fluid
 // integrals, DEM step) per particle per fluid step, and its share of a coupled step, for 100 and
 // 1,000 free spheres of 8 cells per diameter at a solid fraction of 0.1 in a periodic box
-// (issue 5, "Cost"). The fluid-only step of the same grid is timed alongside.
+// ("Cost"). The fluid-only step of the same grid is timed alongside.
 #include <omp.h>
 
 #include <algorithm>
@@ -60,7 +60,8 @@ CouplingCost coupling_cost(int n, int steps) {
   dc.dt = units.dt();
   dc.box.hi = Eigen::Vector3d::Constant(L * dx);
   dc.box.periodic = {true, true, true};
-  dc.lubrication = {true, nu * rho, coupling::kLubricationCutoffCells * dx, 1e-3 * dx};
+  dc.resistance =
+      coupling::pair_resistance(coupling::lubrication_params(true, nu * rho, dx, a * dx));
   dem::DemSystem dem(dc);
   // spheres on a jittered lattice, moving slowly
   std::mt19937 rng(3);
@@ -84,14 +85,7 @@ CouplingCost coupling_cost(int n, int steps) {
 
 }  // namespace
 
-int coupling_bench(const std::vector<std::string>& args) {
-  int steps = 20;
-  for (std::size_t i = 1; i < args.size(); ++i) {
-    if (args[i] == "--steps" && i + 1 < args.size())
-      steps = std::stoi(args[++i]);
-    else
-      throw UsageError("bench coupling: unknown option '" + args[i] + "'; valid: --steps S");
-  }
+int coupling_bench(int steps) {
   std::printf(
       "Resolved coupling: free spheres, 8 cells per diameter, solid fraction 0.1, periodic box, "
       "Roma kernel, 3 forcing iterations, lubrication on, 1 DEM step per fluid step; %d steps, "

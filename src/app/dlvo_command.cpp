@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <filesystem>
 
+#include "analysis/dlvo_wells.hpp"
 #include "core/error.hpp"
 #include "dem/dlvo.hpp"
 #include "io/case.hpp"
@@ -15,37 +16,22 @@ namespace cloglb::app {
 
 namespace {
 
-struct Features {
-  double barrier = -1e300, barrier_gap = 0, minimum = 1e300, minimum_gap = 0;
-};
-
-// The barrier is the energy maximum; the secondary minimum the lowest energy beyond it.
-Features features(const std::vector<double>& gap, const std::vector<double>& energy) {
-  Features f;
-  std::size_t top = 0;
-  for (std::size_t i = 0; i < gap.size(); ++i)
-    if (energy[i] > f.barrier) f.barrier = energy[i], f.barrier_gap = gap[i], top = i;
-  for (std::size_t i = top; i < gap.size(); ++i)
-    if (energy[i] < f.minimum) f.minimum = energy[i], f.minimum_gap = gap[i];
-  return f;
+// The study's Figure 3 is drawn by plot_dlvo.py beside the binary (installed or in the build tree).
+std::string plot_script() {
+  std::error_code ec;
+  const auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  for (const char* rel : {"plot_dlvo.py", "../share/cloglb/plot_dlvo.py"}) {
+    const auto p = exe.parent_path() / rel;
+    if (!ec && std::filesystem::exists(p)) return p.string();
+  }
+  throw IoError(
+      "the profiles are written, but the PNG could not be made: plot_dlvo.py is neither beside "
+      "the cloglb binary nor in ../share/cloglb (reinstall, or run from the build tree)");
 }
 
 }  // namespace
 
-int dlvo_command(const std::vector<std::string>& args) {
-  std::string path, out;
-  std::vector<std::string> sets;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    if (args[i] == "--set" && i + 1 < args.size())
-      sets.push_back(args[++i]);
-    else if (args[i] == "--out" && i + 1 < args.size())
-      out = args[++i];
-    else if (path.empty() && args[i][0] != '-')
-      path = args[i];
-    else
-      throw UsageError("usage: cloglb dlvo CASE [--set key=value ...] [--out DIR]");
-  }
-  if (path.empty()) throw UsageError("usage: cloglb dlvo CASE [--set key=value ...] [--out DIR]");
+int dlvo_command(const std::string& path, const std::vector<std::string>& sets, std::string out) {
   const io::Case c = io::load_case(path, sets);
   if (!c.particles)
     throw CaseError(
@@ -68,13 +54,14 @@ int dlvo_command(const std::vector<std::string>& args) {
     epp.push_back(pp.energy / kT);
     epw.push_back(pw.energy / kT);
   }
-  const auto fs = [](const Features& f) {
+  const auto fs = [](const analysis::DlvoWells& f) {
     char b[160];
     std::snprintf(b, sizeof b, "barrier %.1f kT at %.3f nm, secondary minimum %.1f kT at %.3f nm",
-                  f.barrier, f.barrier_gap * 1e9, f.minimum, f.minimum_gap * 1e9);
+                  f.barrier, f.barrier_gap * 1e9, f.secondary, f.secondary_gap * 1e9);
     return std::string(b);
   };
-  const Features pp = features(gap, epp), pw = features(gap, epw);
+  // energies in kT: the wells' outer edge is where the energy rises above -1 kT
+  const auto pp = analysis::find_wells(gap, epp, 1.0), pw = analysis::find_wells(gap, epw, 1.0);
   std::printf("DLVO of %s (r = %.3g m, 1/kappa = %.4g nm, Z_pp = %.4g J/m, Z_pw = %.4g J/m)\n",
               c.name.c_str(), r, 1e9 / cfg.dlvo_pp.kappa, cfg.dlvo_pp.Z, cfg.dlvo_pw.Z);
   std::printf("  particle-particle: %s\n  particle-wall:     %s\n", fs(pp).c_str(), fs(pw).c_str());
@@ -82,11 +69,11 @@ int dlvo_command(const std::vector<std::string>& args) {
   io::write_csv(file("dlvo_profiles.csv"), t);
   io::write_run_data(file("dlvo_profiles.h5"), t, {c.name, 0, 0});
   // the figure: matplotlib through Debian's python3, as the validation scripts do
-  const std::string script = std::string(CLOGLB_SOURCE_DIR) + "/tools/plot_dlvo.py";
+  const std::string script = plot_script();
   char marks[256];
   std::snprintf(marks, sizeof marks, "%.6g %.6g %.6g %.6g %.6g %.6g %.6g %.6g", pp.barrier_gap,
-                pp.barrier, pp.minimum_gap, pp.minimum, pw.barrier_gap, pw.barrier, pw.minimum_gap,
-                pw.minimum);
+                pp.barrier, pp.secondary_gap, pp.secondary, pw.barrier_gap, pw.barrier,
+                pw.secondary_gap, pw.secondary);
   const std::string cmd = "/usr/bin/python3 '" + script + "' '" + file("dlvo_profiles.csv") +
                           "' '" + file("dlvo_profiles.png") + "' " + marks;
   if (std::system(cmd.c_str()) != 0)

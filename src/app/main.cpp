@@ -1,9 +1,10 @@
-// cloglb command-line tool: run, check, bench. Errors are caught here once and turned into the
-// exit codes of core/error.hpp (STYLE.md rule 8).
+// cloglb command-line tool: run, check, dlvo, bench. The command line is parsed by CLI11 (typed
+// options, `--help` per subcommand, usage errors with exit code 2); errors are caught here once
+// and turned into the exit codes of core/error.hpp (docs/style.md rule 8).
 #include <omp.h>
 
+#include <CLI/CLI.hpp>
 #include <cstdio>
-#include <filesystem>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -22,20 +23,9 @@
 namespace cloglb::app {
 namespace {
 
-const char* kUsage =
-    "usage: cloglb <command> [options]\n"
-    "  run CASE [--set key=value ...] [--out DIR] [--threads N] [--restart CHECKPOINT]\n"
-    "                                                             run a case (or continue one)\n"
-    "  check CASE [--set key=value ...]                           print derived numbers, judge "
-    "safety\n"
-    "  dlvo CASE [--set key=value ...] [--out DIR]                 DLVO energy/force profiles, "
-    "CSV, HDF5, PNG\n"
-    "  bench lbm [--size N] [--steps S]                            fluid sweep speed vs memory "
-    "roofline\n"
-    "  bench dem [--steps S] [--max N] [--terms LIST] [--repeat R]  DEM particle-steps/s\n"
-    "  bench coupling [--steps S]                                  resolved-coupling cost per "
-    "particle\n"
-    "exit codes: 0 ok, 1 internal, 2 usage, 3 bad case, 4 unsafe numerics, 5 i/o, 6 unstable run\n";
+const char* kExitCodes =
+    "exit codes: 0 ok, 1 internal error, 2 bad command line, 3 bad case file, 4 numerically "
+    "unsafe case, 5 file could not be read or written, 6 the run went unstable\n";
 
 struct CaseArgs {
   std::string path;
@@ -45,42 +35,14 @@ struct CaseArgs {
   int threads = 0;
 };
 
-CaseArgs parse_case_args(const std::vector<std::string>& a, bool allow_run_options) {
-  CaseArgs c;
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    auto value = [&](const std::string& opt) {
-      if (i + 1 >= a.size()) throw UsageError(opt + " needs a value");
-      return a[++i];
-    };
-    if (a[i] == "--set")
-      c.sets.push_back(value("--set"));
-    else if (a[i].rfind("--set=", 0) == 0)
-      c.sets.push_back(a[i].substr(6));
-    else if (allow_run_options && a[i] == "--out")
-      c.out = value("--out");
-    else if (allow_run_options && a[i] == "--restart")
-      c.restart = value("--restart");
-    else if (allow_run_options && a[i] == "--threads") {
-      const std::string v = value("--threads");
-      try {
-        c.threads = std::stoi(v);
-      } catch (...) {
-        c.threads = -1;
-      }
-      if (c.threads < 1) throw UsageError("--threads " + v + ": expected a positive integer");
-    } else if (!a[i].empty() && a[i][0] == '-')
-      throw UsageError("unknown option '" + a[i] + "'\n" + kUsage);
-    else if (c.path.empty())
-      c.path = a[i];
-    else
-      throw UsageError("more than one case file given ('" + c.path + "', '" + a[i] + "')");
-  }
-  if (c.path.empty()) throw UsageError(std::string("no case file given\n") + kUsage);
-  return c;
+void add_case_options(CLI::App* cmd, CaseArgs& a) {
+  cmd->add_option("CASE", a.path, "the case file (TOML, SI units)")->required();
+  cmd->add_option("--set", a.sets, "override a key of the case: key=value (repeatable)")
+      ->expected(1)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
 }
 
-int check_command(const std::vector<std::string>& args) {
-  const CaseArgs a = parse_case_args(args, false);
+int check_command(const CaseArgs& a) {
   const io::Case c = io::load_case(a.path, a.sets);
   const sim::Setup s = sim::make_setup(c);
   const sim::Findings f = sim::check_case(c, s);
@@ -93,8 +55,7 @@ int check_command(const std::vector<std::string>& args) {
   return 0;
 }
 
-int run_command(const std::vector<std::string>& args) {
-  const CaseArgs a = parse_case_args(args, true);
+int run_command(const CaseArgs& a) {
   io::Case c = io::load_case(a.path, a.sets);
   if (!a.out.empty()) c.output.directory = a.out;
   if (a.threads > 0) omp_set_num_threads(a.threads);
@@ -139,24 +100,85 @@ int run_command(const std::vector<std::string>& args) {
   return 0;
 }
 
+int cli(int argc, char** argv) {
+  CLI::App app{
+      "cloglb: colloidal membrane fouling with resolved particles (D3Q19 lattice "
+      "Boltzmann, immersed-boundary spheres, DEM with DLVO)",
+      "cloglb"};
+  app.footer(kExitCodes);
+  app.require_subcommand(1);
+
+  CaseArgs run_args, check_args, dlvo_args;
+  CLI::App* run = app.add_subcommand("run", "run a case, or continue one from a checkpoint");
+  add_case_options(run, run_args);
+  run->add_option("--out", run_args.out, "output directory (default: the case's output.directory)");
+  run->add_option("--threads", run_args.threads, "OpenMP threads")->check(CLI::Range(1, 4096));
+  run->add_option("--restart", run_args.restart, "continue from this checkpoint.h5");
+
+  CLI::App* check =
+      app.add_subcommand("check", "print the derived numbers, memory and cost; judge safety");
+  add_case_options(check, check_args);
+
+  CLI::App* dlvo = app.add_subcommand("dlvo", "DLVO energy and force profiles: CSV, HDF5, PNG");
+  add_case_options(dlvo, dlvo_args);
+  dlvo->add_option("--out", dlvo_args.out, "output directory");
+
+  CLI::App* bench = app.add_subcommand("bench", "speed benchmarks");
+  bench->require_subcommand(1);
+  LbmBenchOptions lbm_options;
+  CLI::App* bench_lbm = bench->add_subcommand("lbm", "fluid sweep MLUPS against the roofline");
+  bench_lbm->add_option("--size", lbm_options.size, "cells per side")->check(CLI::Range(4, 1024));
+  bench_lbm->add_option("--steps", lbm_options.steps, "steps per timing")
+      ->check(CLI::Range(1, 1 << 20));
+  DemBenchOptions dem_options;
+  CLI::App* bench_dem = bench->add_subcommand("dem", "DEM particle-steps per second");
+  bench_dem->add_option("--steps", dem_options.steps)->check(CLI::Range(1, 1 << 24));
+  bench_dem->add_option("--max", dem_options.max, "largest particle count")
+      ->check(CLI::Range(1, 1 << 24));
+  bench_dem->add_option("--terms", dem_options.terms,
+                        "one set of pair terms: hertz, tangential, rolling, dlvo, lubrication");
+  bench_dem->add_option("--repeat", dem_options.repeat, "best of R runs")
+      ->check(CLI::Range(1, 1000));
+  int coupling_steps = 20;
+  CLI::App* bench_coupling =
+      bench->add_subcommand("coupling", "resolved-coupling cost per particle per fluid step");
+  bench_coupling->add_option("--steps", coupling_steps)->check(CLI::Range(1, 1 << 20));
+
+  if (argc < 2) {
+    std::cout << app.help();
+    return int(ExitCode::usage);
+  }
+  const std::string first = argv[1];
+  bool known = false;
+  std::string names;
+  for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; })) {
+    known = known || sub->check_name(first);
+    names += (names.empty() ? "" : ", ") + sub->get_name();
+  }
+  if (first[0] != '-' && !known)
+    throw UsageError("unknown command '" + first + "'; valid: " + names + " (see cloglb --help)");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help
+    throw UsageError(std::string(e.what()) + " (see cloglb " +
+                     (first[0] == '-' ? std::string() : first + " ") + "--help)");
+  }
+  if (*run) return run_command(run_args);
+  if (*check) return check_command(check_args);
+  if (*dlvo) return dlvo_command(dlvo_args.path, dlvo_args.sets, dlvo_args.out);
+  if (*bench_lbm) return lbm_bench(lbm_options);
+  if (*bench_dem) return dem_bench(dem_options);
+  return coupling_bench(coupling_steps);
+}
+
 }  // namespace
 }  // namespace cloglb::app
 
 int main(int argc, char** argv) {
   using namespace cloglb;
-  std::vector<std::string> args(argv + 1, argv + argc);
   try {
-    if (args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
-      std::cout << app::kUsage;
-      return args.empty() ? int(ExitCode::usage) : 0;
-    }
-    const std::string cmd = args[0];
-    args.erase(args.begin());
-    if (cmd == "run") return app::run_command(args);
-    if (cmd == "check") return app::check_command(args);
-    if (cmd == "bench") return app::bench_command(args);
-    if (cmd == "dlvo") return app::dlvo_command(args);
-    throw UsageError("unknown command '" + cmd + "'\n" + app::kUsage);
+    return app::cli(argc, argv);
   } catch (const Error& e) {
     std::cerr << "cloglb: error: " << e.what() << "\n";
     return int(e.code());

@@ -1,6 +1,6 @@
 #pragma once
-// Errors a user can act on (STYLE.md rule 8): each carries the exit code that `cloglb` returns,
-// and the message says what is wrong, where, and what would be valid.
+// Errors a user can act on (docs/style.md rule 8): each carries the exit code that `cloglb`
+// returns, and the message says what is wrong, where, and what would be valid.
 #include <stdexcept>
 #include <string>
 

@@ -1,5 +1,5 @@
 #pragma once
-// The one converter between SI and lattice units (STYLE.md rule 7).
+// The one converter between SI and lattice units (docs/style.md rule 7).
 //
 // Lattice units take dx, dt and the fluid density as 1. A quantity with SI dimension
 // m^a kg^b s^c becomes q_lattice = q_SI * dx^-a * rho^-b * dt^-c (mass scale rho dx^3).

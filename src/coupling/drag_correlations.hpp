@@ -1,10 +1,18 @@
 #pragma once
 // Drag correlations for a sphere in a random array (suspension), as used by unresolved CFD-DEM
-// (formulas.md). phi = 1 - eps is the solid fraction, Re the particle Reynolds number as each
+// (docs/formulas.md). phi = 1 - eps is the solid fraction, Re the particle Reynolds number as each
 // correlation defines it. Pure functions, no state.
+#include "core/names.hpp"
+
 namespace cloglb::coupling {
 
-// Koch & Hill (2001), Hill, Koch & Ladd (2001), in the reference study's form (formulas.md):
+// The drag closures of the unresolved coupling (drag_force in unresolved_coupling.hpp).
+enum class DragLaw { koch_hill, hill_koch_ladd, beetstra };
+inline constexpr Named<DragLaw> kDragLawNames[] = {{DragLaw::koch_hill, "koch_hill"},
+                                                   {DragLaw::hill_koch_ladd, "hill_koch_ladd"},
+                                                   {DragLaw::beetstra, "beetstra"}};
+
+// Koch & Hill (2001), Hill, Koch & Ladd (2001), in the reference study's form (docs/formulas.md):
 //   phi < 0.4:  F0 = (1 + 3 sqrt(phi/2) + (135/64) phi ln(phi) + 16.14 phi)
 //                    / (1 + 0.681 phi - 8.48 phi^2 + 8.16 phi^3)
 //   phi >= 0.4: F0 = 10 phi / eps^3
@@ -32,7 +40,7 @@ double koch_hill_factor(double phi, double reynolds);
 // this F0 is 2-4% higher at phi = 0.1-0.3.) Same normalisation and Re as koch_hill_factor.
 double hill_koch_ladd_factor(double phi, double reynolds);
 
-// Beetstra, van der Hoef & Kuipers (2007), as F / (3 pi mu d eps U) (formulas.md):
+// Beetstra, van der Hoef & Kuipers (2007), as F / (3 pi mu d eps U) (docs/formulas.md):
 //   10 phi/eps^2 + eps^2 (1 + 1.5 sqrt(phi))
 //   + [0.413 Re / (24 eps^2)] (1/eps + 3 eps phi + 8.4 Re^-0.343) / (1 + 10^(3 phi)
 //   Re^-(1+4phi)/2),

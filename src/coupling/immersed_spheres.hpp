@@ -8,6 +8,8 @@
 #include <Eigen/Core>
 #include <vector>
 
+#include "core/names.hpp"
+#include "coupling/lubrication.hpp"
 #include "coupling/markers.hpp"
 #include "kernels/ibm.hpp"
 #include "lbm/fluid.hpp"
@@ -24,12 +26,8 @@ namespace cloglb::coupling {
 // rotating sphere, the lubrication approach and the settling sphere are the independent checks.
 double calibrated_retraction(double diameter_cells);
 
-// Lubrication cutoff h_c (cells) for the correction (dem/lubrication.hpp) with Roma's kernel and
-// the calibrated retraction: below about one cell the resolved gap flow stops growing as 1/h.
-// Calibrated on the sphere-wall approach at 8 cells per diameter (tests/coupling/
-// test_lubrication_approach.cpp: values from 0.448 to 0.47 keep 2a..0.01a within 10% of Brenner);
-// the two-sphere approach is the independent check.
-constexpr double kLubricationCutoffCells = 0.46;
+inline constexpr Named<kernels::DeltaKernel> kDeltaKernelNames[] = {
+    {kernels::DeltaKernel::roma3, "roma3"}, {kernels::DeltaKernel::peskin4, "peskin4"}};
 
 // Defaults: Roma's 3-point kernel, 3 forcing iterations, the calibrated retraction.
 // Peskin's 4-point kernel would need its own calibration (about 0.55 at 16 cells per diameter).

@@ -1,6 +1,6 @@
 #pragma once
 // Resolved fluid-particle coupling: the DEM's particles are immersed-boundary spheres in the
-// lattice fluid. One call of step() is one fluid time step (DESIGN.md section 1):
+// lattice fluid. One call of step() is one fluid time step (docs/design.md section 1):
 //   1. the spheres take the DEM's positions and velocities; the forcing runs inside the fluid step
 //      (ImmersedSpheres), giving F_ibm and T_ibm;
 //   2. hydrodynamic force and torque with the inertia of the enclosed fluid taken from the grid

@@ -1,8 +1,8 @@
 #pragma once
 // Unresolved (point-particle) fluid-particle coupling, the reference study's method and the
-// cheapest rung of the fidelity ladder (DESIGN.md section 8): each DEM particle is a point that
-// feels a drag correlation (coupling/drag_correlations.hpp) from the fluid velocity and the void
-// fraction interpolated to it, and returns the opposite force to the fluid, smoothed over a
+// cheapest rung of the fidelity ladder (docs/design.md section 8): each DEM particle is a point
+// that feels a drag correlation (coupling/drag_correlations.hpp) from the fluid velocity and the
+// void fraction interpolated to it, and returns the opposite force to the fluid, smoothed over a
 // kernel that may be wider than the particle and the cell (the cell may be larger than the
 // particle, as in the study). One step():
 //   1. solid fraction field from the particles (smoothing kernel), fluid velocity and void
@@ -19,13 +19,12 @@
 
 #include "core/units.hpp"
 #include "coupling/coupling.hpp"
+#include "coupling/drag_correlations.hpp"
 #include "dem/dem_system.hpp"
 #include "kernels/ibm.hpp"
 #include "lbm/fluid.hpp"
 
 namespace cloglb::coupling {
-
-enum class DragLaw { koch_hill, hill_koch_ladd, beetstra };
 
 struct UnresolvedCouplingConfig {
   DragLaw drag = DragLaw::koch_hill;
@@ -37,7 +36,7 @@ struct UnresolvedCouplingConfig {
 };
 
 // Drag on a sphere of diameter d (m) moving at v_p in fluid of velocity u_f, void fraction eps,
-// dynamic viscosity mu, density rho (SI): the chosen correlation, in the form of formulas.md.
+// dynamic viscosity mu, density rho (SI): the chosen correlation, in the form of docs/formulas.md.
 Eigen::Vector3d drag_force(DragLaw law, double d, double eps, double mu, double rho,
                            const Eigen::Vector3d& u_f, const Eigen::Vector3d& v_p);
 

@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <stdexcept>
 
 #include "dem/hertz.hpp"
 #include "dem/rolling_friction.hpp"
@@ -14,28 +13,12 @@ namespace cloglb::dem {
 
 using Vec3 = Eigen::Vector3d;
 
-namespace {
-// A build configured with CLOGLB_BARE_DEM=ON has the optional pair terms (tangential and rolling
-// friction, DLVO, lubrication) compiled out: the baseline against which validation/bench_terms
-// shows that switching a term off costs nothing. Such a build refuses a case that needs them.
-#ifdef CLOGLB_BARE_DEM
-constexpr bool kOptionalTerms = false;
-#else
-constexpr bool kOptionalTerms = true;
-#endif
-}  // namespace
-
 DemSystem::DemSystem(const DemConfig& config, const geometry::Geometry* walls)
     : config_(config),
       walls_(walls),
       pp_(pair_constants(config.particle, config.particle)),
-      pw_(pair_constants(config.particle, config.wall)) {
-  if (!kOptionalTerms && (config.tangential || config.rolling != RollingModel::none ||
-                          config.dlvo || config.lubrication.enabled))
-    throw std::invalid_argument(
-        "this build has the optional DEM terms compiled out (CLOGLB_BARE_DEM=ON); switch off "
-        "tangential and rolling friction, DLVO and lubrication, or use a normal build");
-}
+      pw_(pair_constants(config.particle, config.wall)),
+      resistance_active_(config.resistance.active()) {}
 
 ContactResult DemSystem::contact(int i, int j, const Vec3& n, double overlap, double R, double m,
                                  ContactSprings* springs, double rolling_inertia,
@@ -52,7 +35,7 @@ ContactResult DemSystem::contact(int i, int j, const Vec3& n, double overlap, do
   const NormalContact N = hertz_normal(overlap, approach, R, m, pc);
   ContactResult r;
   r.F = -N.force * n;
-  if (kOptionalTerms && config_.tangential) {
+  if (config_.tangential) {
     const Vec3 vt = vc - approach * n;
     const Vec3 Ft =
         mindlin_tangential(springs->shear, n, vt, overlap, N.force, R, m, config_.dt, pc);
@@ -60,7 +43,7 @@ ContactResult DemSystem::contact(int i, int j, const Vec3& n, double overlap, do
     r.Ti += ri * n.cross(Ft);
     r.Tj += rj * n.cross(Ft);
   }
-  if (kOptionalTerms && config_.rolling != RollingModel::none) {
+  if (config_.rolling != RollingModel::none) {
     Vec3 w_rel = wi - wj;
     w_rel -= w_rel.dot(n) * n;  // projection onto the shear plane
     const Vec3 M = config_.rolling == RollingModel::cdt
@@ -93,12 +76,12 @@ ContactResult DemSystem::pair_force(std::size_t k) {
     pair_active_[k] = 0;  // the contact ended: its history goes
     if (!pair_springs_.empty()) pair_springs_[k] = ContactSprings{};
   }
-  if (kOptionalTerms && config_.dlvo && gap < config_.dlvo_range)
+  if (config_.dlvo && gap < config_.dlvo_range)
     r.F -= dlvo_sphere_sphere(gap, p.radius[i], p.radius[j], config_.dlvo_pp).force * n;
-  if (kOptionalTerms && config_.lubrication.enabled && gap < config_.lubrication.cutoff) {
+  if (resistance_active_ && gap < config_.resistance.range) {
     const double mi = p.mass[i], mj = p.mass[j];
-    r.F += lubrication_force(gap, p.radius[i], p.radius[j], n, p.v(i) - p.v(j), mi * mj / (mi + mj),
-                             config_.dt, config_.lubrication);
+    r.F += resistance_force(config_.resistance.coefficients(gap, p.radius[i], p.radius[j]), n,
+                            p.v(i) - p.v(j), mi * mj / (mi + mj), config_.dt);
   }
   return r;
 }
@@ -108,10 +91,11 @@ void DemSystem::wall_force(int i, std::size_t solid, const geometry::SurfacePoin
   const Vec3 n = -s.normal;  // from the particle towards the wall
   const double r = p.radius[i], gap = s.distance - r;
   Vec3 F = Vec3::Zero(), T = Vec3::Zero();
-  if (kOptionalTerms && config_.dlvo && gap < config_.dlvo_range)
+  if (config_.dlvo && gap < config_.dlvo_range)
     F -= dlvo_sphere_wall(gap, r, config_.dlvo_pw).force * n;
-  if (kOptionalTerms && config_.lubrication.enabled && gap < config_.lubrication.cutoff)
-    F += lubrication_force(gap, r, 0.0, n, p.v(i), p.mass[i], config_.dt, config_.lubrication);
+  if (resistance_active_ && gap < config_.resistance.range)
+    F += resistance_force(config_.resistance.coefficients(gap, r, 0.0), n, p.v(i), p.mass[i],
+                          config_.dt);
   auto& list = wall_history_[i];
   auto it = std::find_if(list.begin(), list.end(), [&](const auto& e) { return e.first == solid; });
   if (gap < 0) {
@@ -315,7 +299,7 @@ std::vector<int> DemSystem::remove_particles(const std::vector<char>& flags) {
 
 double DemSystem::interaction_range() const {
   double range = config_.dlvo ? config_.dlvo_range : 0.0;
-  if (config_.lubrication.enabled) range = std::max(range, config_.lubrication.cutoff);
+  if (resistance_active_) range = std::max(range, config_.resistance.range);
   return range;
 }
 

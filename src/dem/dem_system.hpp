@@ -10,17 +10,20 @@
 #include <vector>
 
 #include "core/memory.hpp"
+#include "core/names.hpp"
 #include "core/state.hpp"
 #include "dem/dlvo.hpp"
-#include "dem/lubrication.hpp"
 #include "dem/material.hpp"
 #include "dem/neighbours.hpp"
+#include "dem/pair_resistance.hpp"
 #include "dem/particles.hpp"
 #include "geometry/primitives.hpp"
 
 namespace cloglb::dem {
 
 enum class RollingModel { none, cdt, epsd };
+inline constexpr Named<RollingModel> kRollingModelNames[] = {
+    {RollingModel::cdt, "cdt"}, {RollingModel::epsd, "epsd"}, {RollingModel::none, "none"}};
 
 struct DemConfig {
   Material particle, wall;
@@ -28,9 +31,9 @@ struct DemConfig {
   RollingModel rolling = RollingModel::cdt;
   double epsd_damping = 0.3;
   bool dlvo = false;
-  DlvoParams dlvo_pp, dlvo_pw;    // Z differs between particle-particle and particle-wall
-  double dlvo_range = 0;          // gap beyond which DLVO is not evaluated (m)
-  LubricationParams lubrication;  // correction below the grid's resolution (resolved coupling)
+  DlvoParams dlvo_pp, dlvo_pw;  // Z differs between particle-particle and particle-wall
+  double dlvo_range = 0;        // gap beyond which DLVO is not evaluated (m)
+  PairResistance resistance;    // e.g. lubrication below the grid (resolved coupling)
   Eigen::Vector3d gravity = Eigen::Vector3d::Zero();
   double viscous_damping = 0;  // F = -c m v (1/s), a plain drag for tests and relaxation
   double dt = 1e-8;            // s
@@ -82,7 +85,7 @@ class DemSystem {
   // Checkpoints (dem_state.cpp): everything a restart needs to continue bit for bit.
   void save_state(StateMap& s) const;
   void restore_state(const StateMap& s);
-  // Gap below which pair and wall forces are evaluated: DLVO range and lubrication cutoff.
+  // Gap below which pair and wall forces are evaluated: DLVO range and the resistance's range.
   double interaction_range() const;
 
   // Bytes per particle and per neighbour pair that the DEM holds (particle columns, per-thread
@@ -126,6 +129,7 @@ class DemSystem {
   std::array<std::vector<double>, 3> external_torque_;  // empty until set_external_torque
   std::int64_t steps_ = 0;
   bool forces_current_ = false;
+  bool resistance_active_ = false;
 };
 
 }  // namespace cloglb::dem

@@ -5,6 +5,8 @@
 // and Aggregation, 1995). D is the surface-to-surface gap (m); force > 0 pushes the surfaces apart
 // and is exactly -dE/dD. Below D_int the force is held at its value at D_int (the study's 0.4 nm)
 // and the energy continues linearly, so the two stay consistent.
+#include "core/names.hpp"
+
 namespace cloglb::dem {
 
 // Physical constants (CODATA 2018, exact SI values where defined).
@@ -22,6 +24,12 @@ enum class DoubleLayer {
   linear_superposition,  // R* Z exp(-kappa D) (eq 9)
   constant_potential,    // Hogg, Healy & Fuerstenau (1966)
 };
+inline constexpr Named<VanDerWaals> kVanDerWaalsNames[] = {{VanDerWaals::hamaker, "hamaker"},
+                                                           {VanDerWaals::derjaguin, "derjaguin"},
+                                                           {VanDerWaals::retarded, "retarded"}};
+inline constexpr Named<DoubleLayer> kDoubleLayerNames[] = {
+    {DoubleLayer::linear_superposition, "linear_superposition"},
+    {DoubleLayer::constant_potential, "constant_potential"}};
 
 struct DlvoParams {
   double hamaker = 1.4e-20;    // A (J), Table 1

@@ -1,6 +1,6 @@
 #pragma once
 // Hertz normal contact with viscoelastic damping (Hertz 1882; damping as in LIGGGHTS after
-// Tsuji et al. 1992, formulas.md): the reference study's eq 5, normal part.
+// Tsuji et al. 1992, docs/formulas.md): the reference study's eq 5, normal part.
 //   S_n = 2 Y* sqrt(R* delta),  k_n = (4/3) Y* sqrt(R* delta),
 //   gamma_n = -2 sqrt(5/6) beta sqrt(S_n m*),  F_n = k_n delta + gamma_n delta_dot
 #include "dem/material.hpp"

@@ -1,5 +1,5 @@
 #pragma once
-// A particle source for a continuous feed (issue 7): at a mean rate (particles per second, from
+// A particle source for a continuous feed: at a mean rate (particles per second, from
 // the feed volume fraction times the inflow), new spheres are placed at random in a region next
 // to the inlet, clear of the other particles and of the walls, with the velocity the caller gives
 // (the local inflow). A placement that finds no room within `attempts` tries is owed to the next

@@ -1,6 +1,6 @@
 #pragma once
 // Material constants of a particle type or a wall (reference study, Table 1), and the effective
-// pair constants of Hertz-Mindlin contact in the conventions of LIGGGHTS (formulas.md).
+// pair constants of Hertz-Mindlin contact in the conventions of LIGGGHTS (docs/formulas.md).
 namespace cloglb::dem {
 
 struct Material {

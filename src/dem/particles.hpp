@@ -1,6 +1,6 @@
 #pragma once
-// Particle data as structure of arrays (STYLE.md rule 4): one contiguous array per component, so
-// force loops stream through memory and port to SIMD/GPU without a redesign.
+// Particle data as structure of arrays (docs/style.md rule 4): one contiguous array per component,
+// so force loops stream through memory and port to SIMD/GPU without a redesign.
 #include <Eigen/Core>
 #include <array>
 #include <cstdint>

@@ -1,6 +1,6 @@
 #pragma once
 // Mindlin tangential spring with history and a Coulomb limit (Mindlin 1949; LIGGGHTS
-// tangential_history, formulas.md): the reference study's eq 5, tangential part.
+// tangential_history, docs/formulas.md): the reference study's eq 5, tangential part.
 //   S_t = 8 G* sqrt(R* delta),  k_t = S_t,  gamma_t = -2 sqrt(5/6) beta sqrt(S_t m*)
 //   F_t = -k_t xi - gamma_t v_t,  |F_t| <= mu_f F_n (xi rescaled when it slips).
 #include <Eigen/Core>

@@ -1,5 +1,5 @@
 #pragma once
-// Time scales that bound the DEM step (formulas.md; LIGGGHTS's and the reference study's
+// Time scales that bound the DEM step (docs/formulas.md; LIGGGHTS's and the reference study's
 // conventions). Pure functions: check, the tests and the studies all take them from here.
 #include <cmath>
 
@@ -18,9 +18,9 @@ inline double rayleigh_time(double radius, const Material& m) {
 // radius R* (m) and effective modulus Y* (Pa):  dt_H = 2.87 (m*^2 / (R* Y*^2 v))^(1/5).
 inline double hertz_time(double reduced_mass, double reduced_radius, double young_star,
                          double speed) {
-  return 2.87 * std::pow(reduced_mass * reduced_mass /
-                             (reduced_radius * young_star * young_star * speed),
-                         0.2);
+  return 2.87 *
+         std::pow(reduced_mass * reduced_mass / (reduced_radius * young_star * young_star * speed),
+                  0.2);
 }
 
 }  // namespace cloglb::dem

@@ -5,18 +5,6 @@
 
 namespace cloglb::geometry {
 
-std::string to_string(DeviceKind k) {
-  switch (k) {
-    case DeviceKind::straight:
-      return "straight";
-    case DeviceKind::connected:
-      return "connected";
-    case DeviceKind::staggered:
-      return "staggered";
-  }
-  return "?";
-}
-
 Device build_device(const DeviceParams& p) {
   if (p.channels < 1 || p.rows < 1 || !(p.pore_width > 0) || !(p.pillar_side > 0) ||
       !(p.depth > 0) || p.inlet_length < 0 || p.outlet_length < 0)

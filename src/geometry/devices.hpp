@@ -2,16 +2,20 @@
 // The three microfluidic devices of the reference study (Lohaus et al., section 3.2, after
 // Bacchin et al. 2014): straight parallel channels, connected channels between aligned square
 // pillars, staggered square pillars. Flow runs "top to bottom", along -y; x spans the channels,
-// z the depth (DESIGN.md section 6). The paper gives no dimensions: every one is a parameter.
+// z the depth (docs/design.md section 6). The paper gives no dimensions: every one is a parameter.
 #include <array>
 #include <string>
 #include <vector>
 
+#include "core/names.hpp"
 #include "geometry/primitives.hpp"
 
 namespace cloglb::geometry {
 
 enum class DeviceKind { straight, connected, staggered };
+inline constexpr Named<DeviceKind> kDeviceKindNames[] = {{DeviceKind::straight, "straight"},
+                                                         {DeviceKind::connected, "connected"},
+                                                         {DeviceKind::staggered, "staggered"}};
 
 struct DeviceParams {
   DeviceKind kind = DeviceKind::connected;
@@ -37,6 +41,6 @@ struct Device {
 
 Device build_device(const DeviceParams& p);
 
-std::string to_string(DeviceKind k);
+inline std::string to_string(DeviceKind k) { return name_of(kDeviceKindNames, k); }
 
 }  // namespace cloglb::geometry

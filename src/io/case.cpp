@@ -13,16 +13,8 @@ namespace cloglb::io {
 
 namespace {
 
-const std::vector<std::string> kFaceKinds = {"periodic", "wall", "velocity_inlet",
-                                             "pressure_outlet"};
-const char* kFaceKeys[6] = {"x_min", "x_max", "y_min", "y_max", "z_min", "z_max"};
-
-lbm::FaceKind face_kind(const std::string& s) {
-  if (s == "periodic") return lbm::FaceKind::periodic;
-  if (s == "wall") return lbm::FaceKind::wall;
-  if (s == "velocity_inlet") return lbm::FaceKind::velocity_inlet;
-  return lbm::FaceKind::pressure_outlet;
-}
+// The key of face f in [boundaries].
+std::string face_key(int f) { return name_of(lbm::kFaceNames, lbm::Face(f)); }
 
 void read_fluid(CaseReader& r, Case& c) {
   r.require_section("fluid", "density and kinematic_viscosity or dynamic_viscosity");
@@ -64,10 +56,7 @@ int cells_of(CaseReader& r, const std::string& key, double length, double dx) {
 
 void read_device(CaseReader& r, Case& c) {
   geometry::DeviceParams p;
-  const std::string kind = r.choice("device.kind", {"straight", "connected", "staggered"});
-  p.kind = kind == "straight" ? geometry::DeviceKind::straight
-                              : (kind == "connected" ? geometry::DeviceKind::connected
-                                                     : geometry::DeviceKind::staggered);
+  p.kind = r.choice("device.kind", geometry::kDeviceKindNames);
   p.pore_width = r.quantity("device.pore_width", dim::length, Range::positive(), p.pore_width);
   p.pillar_side = r.quantity("device.pillar_side", dim::length, Range::positive(), p.pillar_side);
   p.channels = int(r.integer("device.channels", 1, 1000, p.channels));
@@ -110,13 +99,13 @@ void read_domain(CaseReader& r, Case& c) {
   c.domain.cells = r.integer3("domain.cells", 1, 1 << 20);
   r.require_section("boundaries", "x_min, x_max, y_min, y_max, z_min, z_max");
   for (int f = 0; f < 6; ++f)
-    c.domain.faces[f] = face_kind(r.choice(std::string("boundaries.") + kFaceKeys[f], kFaceKinds));
+    c.domain.faces[f] = r.choice(std::string("boundaries.") + face_key(f), lbm::kFaceKindNames);
   for (int a = 0; a < 3; ++a) {
     const bool lo = c.domain.faces[2 * a] == lbm::FaceKind::periodic;
     const bool hi = c.domain.faces[2 * a + 1] == lbm::FaceKind::periodic;
     if (lo != hi)
-      r.fail(std::string("boundaries.") + kFaceKeys[2 * a + (lo ? 1 : 0)],
-             std::string("face ") + kFaceKeys[2 * a + (lo ? 0 : 1)] +
+      r.fail(std::string("boundaries.") + face_key(2 * a + (lo ? 1 : 0)),
+             std::string("face ") + face_key(2 * a + (lo ? 0 : 1)) +
                  " is periodic but its partner is not",
              "both faces of an axis periodic, or neither");
   }
@@ -133,9 +122,8 @@ void read_open_boundaries(CaseReader& r, Case& c) {
   if (lbm::find_face(c.domain.faces, lbm::FaceKind::velocity_inlet) >= 0) {
     r.require_section("inlet", "mean_velocity and profile, for the velocity_inlet face");
     c.inlet.mean_velocity = r.quantity("inlet.mean_velocity", dim::velocity, Range::any());
-    c.inlet.profile = r.choice("inlet.profile", {"plug", "parabolic"}, "parabolic") == "plug"
-                          ? lbm::InletProfile::plug
-                          : lbm::InletProfile::parabolic;
+    c.inlet.profile =
+        r.choice("inlet.profile", lbm::kInletProfileNames, {lbm::InletProfile::parabolic});
   } else if (r.has("inlet")) {
     r.fail("inlet", "an [inlet] section but no face is a velocity_inlet",
            "set one face in [boundaries] to \"velocity_inlet\"");
@@ -150,11 +138,8 @@ void read_open_boundaries(CaseReader& r, Case& c) {
 
 void read_lbm(CaseReader& r, Case& c) {
   r.require_section("lbm", "collision and tau or dt");
-  const std::string model = r.choice("lbm.collision", {"bgk", "trt", "mrt"}, "trt");
   auto& col = c.lbm.collision;
-  col.model = model == "bgk"
-                  ? lbm::CollisionModel::bgk
-                  : (model == "mrt" ? lbm::CollisionModel::mrt : lbm::CollisionModel::trt);
+  col.model = r.choice("lbm.collision", lbm::kCollisionModelNames, {lbm::CollisionModel::trt});
   const bool tau = r.has("lbm.tau"), dt = r.has("lbm.dt");
   if (tau == dt)
     r.fail(tau ? "lbm.dt" : "lbm.tau",
@@ -169,12 +154,10 @@ void read_lbm(CaseReader& r, Case& c) {
   col.mrt.even_ghost = r.number("lbm.mrt.even_ghost_rate", rate, col.mrt.even_ghost);
   col.mrt.q = r.number("lbm.mrt.energy_flux_rate", rate, -1.0);
   col.mrt.m = r.number("lbm.mrt.third_order_rate", rate, -1.0);
-  if (model != "mrt" && r.has("lbm.mrt"))
-    r.fail("lbm.mrt", "MRT rates given but lbm.collision is \"" + model + "\"",
+  if (col.model != lbm::CollisionModel::mrt && r.has("lbm.mrt"))
+    r.fail("lbm.mrt", "MRT rates given but lbm.collision is \"" + lbm::to_string(col.model) + "\"",
            "set lbm.collision = \"mrt\" or remove [lbm.mrt]");
-  c.lbm.precision = r.choice("lbm.precision", {"double", "single"}, "double") == "single"
-                        ? lbm::Precision::float32
-                        : lbm::Precision::float64;
+  c.lbm.precision = r.choice("lbm.precision", lbm::kPrecisionNames, {lbm::Precision::float64});
 }
 
 void read_run(CaseReader& r, Case& c) {

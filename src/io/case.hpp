@@ -1,5 +1,5 @@
 #pragma once
-// A case: one scene in SI units, as read from cases/<name>.toml (DESIGN.md section 1).
+// A case: one scene in SI units, as read from cases/<name>.toml (docs/design.md section 1).
 // The reader checks meaning (types, units, ranges, consistency); numerical safety of the derived
 // lattice parameters (tau, Mach) is judged by app/case_checks.
 #include <array>

@@ -10,7 +10,7 @@ CouplingSpec read_coupling(CaseReader& r) {
   CouplingSpec s;
   s.resolved = r.choice("coupling.method", {"resolved", "unresolved"}, "resolved") == "resolved";
   if (!s.resolved) {
-    s.drag = r.choice("coupling.drag", {"koch_hill", "hill_koch_ladd", "beetstra"}, "koch_hill");
+    s.drag = r.choice("coupling.drag", coupling::kDragLawNames, {coupling::DragLaw::koch_hill});
     s.smoothing_cells = r.number("coupling.smoothing", {1, 2, false, false}, 1.0);
     for (const char* key : {"kernel", "forcing_iterations", "retraction", "lubrication",
                             "lubrication_cutoff", "roughness"})
@@ -25,9 +25,8 @@ CouplingSpec read_coupling(CaseReader& r) {
       r.fail(std::string("coupling.") + key, "a key of the unresolved method",
              "for method = \"resolved\": kernel, forcing_iterations, retraction, lubrication, "
              "lubrication_cutoff, roughness");
-  s.kernel = r.choice("coupling.kernel", {"roma3", "peskin4"}, "roma3") == "roma3"
-                 ? kernels::DeltaKernel::roma3
-                 : kernels::DeltaKernel::peskin4;
+  s.kernel =
+      r.choice("coupling.kernel", coupling::kDeltaKernelNames, {kernels::DeltaKernel::roma3});
   s.forcing_iterations = int(r.integer("coupling.forcing_iterations", 1, 10, 3));
   // absent: calibrated for the resolution (coupling::calibrated_retraction)
   if (r.has("coupling.retraction"))

@@ -4,6 +4,9 @@
 // a drag correlation, the reference study's method).
 #include <string>
 
+#include "coupling/drag_correlations.hpp"
+#include "coupling/immersed_spheres.hpp"
+#include "coupling/lubrication.hpp"
 #include "kernels/ibm.hpp"
 
 namespace cloglb::io {
@@ -12,16 +15,16 @@ class CaseReader;
 
 struct CouplingSpec {
   bool resolved = true;  // "resolved" (immersed boundary) or "unresolved" (point particles)
-  // unresolved drag law: "koch_hill" (the study's, default), "hill_koch_ladd" (the full fit) or
-  // "beetstra" (coupling/drag_correlations.hpp)
-  std::string drag = "koch_hill";
+  // unresolved drag law: koch_hill (the study's, default), hill_koch_ladd (the full fit) or
+  // beetstra (coupling/drag_correlations.hpp)
+  coupling::DragLaw drag = coupling::DragLaw::koch_hill;
   double smoothing_cells = 1.0;  // unresolved: smoothing kernel width (1-2 cells)
   kernels::DeltaKernel kernel = kernels::DeltaKernel::roma3;
   int forcing_iterations = 3;
   double retraction_cells = -1;  // negative: calibrated for the resolution
   bool lubrication = true;
-  double lubrication_cutoff_cells = 0.46;  // h_c in cells (coupling::kLubricationCutoffCells)
-  double roughness_over_radius = 1e-3;     // minimum lubrication gap / particle radius
+  double lubrication_cutoff_cells = coupling::kLubricationCutoffCells;  // h_c in cells
+  double roughness_over_radius = coupling::kRoughnessOverRadius;  // least lubrication gap / radius
 };
 
 CouplingSpec read_coupling(CaseReader& r);

@@ -1,5 +1,5 @@
 #pragma once
-// The fouling sections of a coupled case (issue 7): the particle [feed] through the inlet and the
+// The fouling sections of a coupled case: the particle [feed] through the inlet and the
 // [analysis] of deposits and microscopic events (analysis/fouling_monitor.hpp).
 #include <cstdint>
 
@@ -7,7 +7,7 @@ namespace cloglb::io {
 
 class CaseReader;
 
-// [feed]: a continuous particle feed through the velocity inlet (issue 7): new particles at the
+// [feed]: a continuous particle feed through the velocity inlet: new particles at the
 // feed volume fraction of the inflow, placed at random without overlap in a slab next to the
 // inlet, at the local inflow velocity. (Particles reaching the pressure outlet leave the run in
 // every coupled case, fed or not.)

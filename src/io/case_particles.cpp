@@ -108,10 +108,7 @@ ParticleSpec read_particles(CaseReader& r, const std::string& case_dir) {
   s.dt = r.quantity("dem.dt", dim::time, Range::positive(), s.dt);
   s.allow_large_dt = r.boolean("dem.allow_large_dt", false);
   s.tangential = r.choice("dem.tangential", {"mindlin", "none"}, "mindlin") == "mindlin";
-  const std::string rolling = r.choice("dem.rolling", {"cdt", "epsd", "none"}, "cdt");
-  s.rolling = rolling == "cdt"
-                  ? dem::RollingModel::cdt
-                  : (rolling == "epsd" ? dem::RollingModel::epsd : dem::RollingModel::none);
+  s.rolling = r.choice("dem.rolling", dem::kRollingModelNames, {dem::RollingModel::cdt});
   const auto g =
       r.quantity3("dem.gravity", dim::acceleration, Range::any(), std::array<double, 3>{0, 0, 0});
   s.gravity = {g[0], g[1], g[2]};
@@ -124,15 +121,9 @@ ParticleSpec read_particles(CaseReader& r, const std::string& case_dir) {
   s.eps_r = r.number("dem.dlvo.relative_permittivity", Range::positive(), s.eps_r);
   s.cutoff_gap = r.quantity("dem.dlvo.cutoff_gap", dim::length, Range::positive(), s.cutoff_gap);
   s.dlvo_range = r.quantity("dem.dlvo.range", dim::length, Range::positive(), s.dlvo_range);
-  const std::string vdw =
-      r.choice("dem.dlvo.van_der_waals", {"hamaker", "derjaguin", "retarded"}, "hamaker");
-  s.vdw = vdw == "hamaker"
-              ? dem::VanDerWaals::hamaker
-              : (vdw == "derjaguin" ? dem::VanDerWaals::derjaguin : dem::VanDerWaals::retarded);
-  s.edl = r.choice("dem.dlvo.double_layer", {"linear_superposition", "constant_potential"},
-                   "linear_superposition") == "constant_potential"
-              ? dem::DoubleLayer::constant_potential
-              : dem::DoubleLayer::linear_superposition;
+  s.vdw = r.choice("dem.dlvo.van_der_waals", dem::kVanDerWaalsNames, {dem::VanDerWaals::hamaker});
+  s.edl = r.choice("dem.dlvo.double_layer", dem::kDoubleLayerNames,
+                   {dem::DoubleLayer::linear_superposition});
   return s;
 }
 

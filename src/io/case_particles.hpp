@@ -14,11 +14,11 @@ namespace cloglb::io {
 class CaseReader;
 
 struct ParticleSpec {
-  double radius = 2.5e-6;                              // m: 5 um diameter (DESIGN.md section 6)
-  dem::Material material;                              // particle material (Table 1)
-  dem::Material wall_material;                         // [walls]
-  double zeta_particle = -37e-3;                       // V (polystyrene, Table 1)
-  double zeta_wall = -23e-3;                           // V (PDMS)
+  double radius = 2.5e-6;         // m: 5 um diameter (docs/design.md section 6)
+  dem::Material material;         // particle material (Table 1)
+  dem::Material wall_material;    // [walls]
+  double zeta_particle = -37e-3;  // V (polystyrene, Table 1)
+  double zeta_wall = -23e-3;      // V (PDMS)
   std::vector<Eigen::Vector3d> positions, velocities;  // initial state, m and m/s
 
   double dt = 1e-8;             // DEM time step (s), Table 1

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "core/names.hpp"
 #include "core/quantity.hpp"
 
 namespace cloglb::io {
@@ -50,6 +51,14 @@ class CaseReader {
   // One of `choices`; the error lists them.
   std::string choice(const std::string& path, const std::vector<std::string>& choices,
                      std::optional<std::string> fallback = std::nullopt);
+  // One of an enum's names (core/names.hpp), as its value.
+  template <class E, std::size_t N>
+  E choice(const std::string& path, const Named<E> (&table)[N],
+           std::optional<E> fallback = std::nullopt) {
+    std::optional<std::string> f;
+    if (fallback) f = name_of(table, *fallback);
+    return *value_of(table, choice(path, names_of(table), f));
+  }
 
   // Number of entries of an array (0 when absent); entries are read as "path[i]".
   int array_size(const std::string& path);

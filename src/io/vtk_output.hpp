@@ -1,8 +1,8 @@
 #pragma once
-// ParaView output through the VTK library (DESIGN.md section 7): the fluid as vtkImageData (.vti,
-// cell data), the geometry as polydata once, particles as polydata (.vtp), and one .pvd collection
-// per series so ParaView opens a whole run in one click. Every file is written under a temporary
-// name and renamed when complete. Array names carry their SI units.
+// ParaView output through the VTK library (docs/design.md section 7): the fluid as vtkImageData
+// (.vti, cell data), the geometry as polydata once, particles as polydata (.vtp), and one .pvd
+// collection per series so ParaView opens a whole run in one click. Every file is written under a
+// temporary name and renamed when complete. Array names carry their SI units.
 #include <string>
 #include <utility>
 #include <vector>
@@ -27,7 +27,7 @@ void write_fluid_vti(const std::string& path, const lbm::Fluid& fluid, const Uni
 // Closed surfaces of boxes (the pillars), one polydata.
 void write_boxes_vtp(const std::string& path, const std::vector<geometry::Box>& boxes);
 
-// What the fouling analysis says of each particle, in the particles' order (issue 7): its state
+// What the fouling analysis says of each particle, in the particles' order: its state
 // (0 bulk, 1/2 secondary/primary minimum of a wall, 3/4 of another particle), its cluster (the
 // smallest id of its members) and whether it is deposited.
 struct ParticleNotes {

@@ -75,16 +75,4 @@ MrtMatrices mrt_matrices(const CollisionParams& p) {
   return out;
 }
 
-std::string to_string(CollisionModel m) {
-  switch (m) {
-    case CollisionModel::bgk:
-      return "bgk";
-    case CollisionModel::trt:
-      return "trt";
-    case CollisionModel::mrt:
-      return "mrt";
-  }
-  return "?";
-}
-
 }  // namespace cloglb::lbm

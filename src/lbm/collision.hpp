@@ -3,11 +3,14 @@
 #include <array>
 #include <string>
 
+#include "core/names.hpp"
 #include "kernels/stream_collide.hpp"
 
 namespace cloglb::lbm {
 
 enum class CollisionModel { bgk, trt, mrt };
+inline constexpr Named<CollisionModel> kCollisionModelNames[] = {
+    {CollisionModel::bgk, "bgk"}, {CollisionModel::trt, "trt"}, {CollisionModel::mrt, "mrt"}};
 
 // Relaxation rates of the MRT ghost moments (d'Humieres et al. 2002, Phil. Trans. R. Soc. A
 // 360:437). The shear rate is always 1/tau. Odd ghost rates left negative take the TRT value from
@@ -40,6 +43,6 @@ struct MrtMatrices {
 };
 MrtMatrices mrt_matrices(const CollisionParams& p);
 
-std::string to_string(CollisionModel m);
+inline std::string to_string(CollisionModel m) { return name_of(kCollisionModelNames, m); }
 
 }  // namespace cloglb::lbm

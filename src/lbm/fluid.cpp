@@ -10,25 +10,6 @@ namespace cloglb::lbm {
 
 using namespace d3q19;
 
-std::string to_string(Face f) {
-  static const char* names[6] = {"x_min", "x_max", "y_min", "y_max", "z_min", "z_max"};
-  return names[int(f)];
-}
-
-std::string to_string(FaceKind k) {
-  switch (k) {
-    case FaceKind::periodic:
-      return "periodic";
-    case FaceKind::wall:
-      return "wall";
-    case FaceKind::velocity_inlet:
-      return "velocity_inlet";
-    case FaceKind::pressure_outlet:
-      return "pressure_outlet";
-  }
-  return "?";
-}
-
 int find_face(const Faces& faces, FaceKind kind) {
   for (int f = 0; f < 6; ++f)
     if (faces[f] == kind) return f;

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/memory.hpp"
+#include "core/names.hpp"
 #include "kernels/boundary_links.hpp"
 #include "kernels/stream_collide.hpp"
 #include "lbm/collision.hpp"
@@ -20,12 +21,24 @@ enum class Face { x_min = 0, x_max, y_min, y_max, z_min, z_max };
 enum class FaceKind { periodic, wall, velocity_inlet, pressure_outlet };
 enum class InletProfile { plug, parabolic };
 enum class Precision { float64, float32 };
+inline constexpr Named<Face> kFaceNames[] = {{Face::x_min, "x_min"}, {Face::x_max, "x_max"},
+                                             {Face::y_min, "y_min"}, {Face::y_max, "y_max"},
+                                             {Face::z_min, "z_min"}, {Face::z_max, "z_max"}};
+inline constexpr Named<FaceKind> kFaceKindNames[] = {
+    {FaceKind::periodic, "periodic"},
+    {FaceKind::wall, "wall"},
+    {FaceKind::velocity_inlet, "velocity_inlet"},
+    {FaceKind::pressure_outlet, "pressure_outlet"}};
+inline constexpr Named<InletProfile> kInletProfileNames[] = {
+    {InletProfile::plug, "plug"}, {InletProfile::parabolic, "parabolic"}};
+inline constexpr Named<Precision> kPrecisionNames[] = {{Precision::float64, "double"},
+                                                       {Precision::float32, "single"}};
 enum class CellType : std::uint8_t { fluid = 0, solid = 1, inlet = 2, outlet = 3 };
 
 inline int axis_of(Face f) { return int(f) / 2; }
 inline bool is_high(Face f) { return int(f) % 2 == 1; }
-std::string to_string(Face f);
-std::string to_string(FaceKind k);
+inline std::string to_string(Face f) { return name_of(kFaceNames, f); }
+inline std::string to_string(FaceKind k) { return name_of(kFaceKindNames, k); }
 
 using Faces = std::array<FaceKind, 6>;  // indexed by Face
 // Index of the first face of this kind, or -1.

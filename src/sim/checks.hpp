@@ -1,8 +1,8 @@
 #pragma once
 // The judgement of a case's Setup (`cloglb check`, and the gate in front of `cloglb run`):
 // numerical safety of the derived lattice numbers, the DEM step against its time scales, the
-// resolution of coupled particles, the initial configuration, memory. DESIGN.md section 1 lists
-// what a check prints.
+// resolution of coupled particles, the initial configuration, memory. docs/design.md section 1
+// lists what a check prints.
 #include <string>
 #include <vector>
 

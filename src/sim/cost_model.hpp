@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "sim/setup.hpp"
 #include "io/case.hpp"
+#include "sim/setup.hpp"
 
 namespace cloglb::sim {
 

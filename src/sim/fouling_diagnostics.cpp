@@ -4,7 +4,6 @@
 #include <cstdio>
 #include <map>
 
-
 namespace cloglb::sim {
 
 namespace {

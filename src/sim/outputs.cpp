@@ -25,8 +25,7 @@ void HealthCheck::observe(std::int64_t) {
   }
   const dem::DemSystem& dem = *sim_.dem();
   if (!std::isfinite(dem.kinetic_energy()))
-    throw InstabilityError("the DEM run went unstable at step " +
-                           std::to_string(dem.steps_done()) +
+    throw InstabilityError("the DEM run went unstable at step " + std::to_string(dem.steps_done()) +
                            ": non-finite particle velocities; lower dem.dt (cloglb check shows it "
                            "against the Rayleigh time)");
 }
@@ -73,8 +72,8 @@ void HealthCheck::check_fluid() const {
         std::snprintf(where, sizeof where, " at (%.4g, %.4g, %.4g) m moves at %.4g m/s (Mach %.3g)",
                       p.x(i).x(), p.x(i).y(), p.x(i).z(), p.v(i).norm(),
                       lattice_speed * std::sqrt(3.0));
-        throw unstable(i, std::string(where) +
-                              ", above run.max_mach = " + std::to_string(c.run.max_mach));
+        throw unstable(
+            i, std::string(where) + ", above run.max_mach = " + std::to_string(c.run.max_mach));
       }
     }
   }
@@ -96,7 +95,8 @@ void VtkWriter::observe(std::int64_t) {
     if (sim_.has_fluid())
       fluid_series_ = std::make_unique<io::PvdSeries>(c.output.directory, "fluid");
     particle_series_ = std::make_unique<io::PvdSeries>(c.output.directory, "particles");
-    if (sim_.device()) io::write_boxes_vtp(sim_.output_path("geometry.vtp"), sim_.device()->pillars);
+    if (sim_.device())
+      io::write_boxes_vtp(sim_.output_path("geometry.vtp"), sim_.device()->pillars);
   }
   const long long n = (long long)sim_.steps_done();
   char name[64];
@@ -114,8 +114,8 @@ void VtkWriter::observe(std::int64_t) {
     for (auto h : m.held_by()) state.push_back(int(h));
     notes = {&state, &m.cluster(), &m.deposited(), &m.mean_speed()};
   }
-  io::write_particles_vtp(sim_.output_path(name), t, sim_.dem() ? &sim_.dem()->particles() : nullptr,
-                          notes);
+  io::write_particles_vtp(sim_.output_path(name), t,
+                          sim_.dem() ? &sim_.dem()->particles() : nullptr, notes);
   particle_series_->add(t, name);
 }
 

@@ -39,7 +39,9 @@ class VtkWriter : public Observer {
   VtkWriter(const Simulation& sim, std::int64_t every, const FoulingDiagnostics* fouling)
       : sim_(sim), every_(every), fouling_(fouling) {}
   void start(std::int64_t first) override;
-  bool due(std::int64_t n, bool last) const override { return due_every(n, last, every_, every_ > 0); }
+  bool due(std::int64_t n, bool last) const override {
+    return due_every(n, last, every_, every_ > 0);
+  }
   bool reads_moments() const override { return true; }
   void observe(std::int64_t n) override;
 
@@ -56,7 +58,9 @@ class TrajectoryRecorder : public Observer {
  public:
   TrajectoryRecorder(const Simulation& sim, std::int64_t every) : sim_(sim), every_(every) {}
   void start(std::int64_t first) override;
-  bool due(std::int64_t n, bool last) const override { return due_every(n, last, every_, every_ > 0); }
+  bool due(std::int64_t n, bool last) const override {
+    return due_every(n, last, every_, every_ > 0);
+  }
   void observe(std::int64_t n) override;
   void finish() override;
 
@@ -71,7 +75,9 @@ class TrajectoryRecorder : public Observer {
 class CheckpointWriter : public Observer {
  public:
   CheckpointWriter(Simulation& sim, std::int64_t every) : sim_(sim), every_(every) {}
-  bool due(std::int64_t n, bool last) const override { return due_every(n, last, every_, every_ > 0); }
+  bool due(std::int64_t n, bool last) const override {
+    return due_every(n, last, every_, every_ > 0);
+  }
   bool reads_moments() const override { return true; }
   void observe(std::int64_t n) override;
 

@@ -4,9 +4,9 @@
 #include <cmath>
 #include <sstream>
 
+#include "dem/neighbours.hpp"
 #include "sim/checks.hpp"
 #include "sim/scene.hpp"
-#include "dem/neighbours.hpp"
 
 namespace cloglb::sim {
 
@@ -59,16 +59,15 @@ void check_particles(const io::Case& c, const Setup& s, Findings& out) {
     const double D = d.cells_per_diameter;
     const std::string res = "particles span " + num(D) + " cells per diameter";
     if (!c.coupling->resolved) {
-      add(Severity::info,
-          res + ", coupled unresolved (point particles with " + c.coupling->drag + " drag)");
+      add(Severity::info, res + ", coupled unresolved (point particles with " +
+                              name_of(coupling::kDragLawNames, c.coupling->drag) + " drag)");
       if (D > 1)
         add(Severity::warning,
             "the unresolved coupling treats particles as points, meant for "
             "particles smaller than a cell; these span " +
                 num(D) + " cells (method = \"resolved\" resolves them)");
     } else if (D < 4 - 1e-6)
-      add(Severity::error, io::origin(c, "domain.dx") +
-                               ": domain.dx = " + num(s.units.dx()) +
+      add(Severity::error, io::origin(c, "domain.dx") + ": domain.dx = " + num(s.units.dx()) +
                                " m and particles.radius = " + num(p.radius) + " m: " + res +
                                "; the resolved coupling needs at least 4 (8 or more is "
                                "accurate to 1%: validation/ibm_drag/report.md)");

@@ -2,7 +2,6 @@
 
 #include <cmath>
 
-
 namespace cloglb::sim {
 
 using Vec3 = Eigen::Vector3d;
@@ -66,8 +65,8 @@ void ParticleFlow::restore_state(const StateMap& s) {
   inserter_->restore(s.get_real("flow/owed").at(0), n.at(0), std::uint64_t(n.at(1)));
 }
 
-void ParticleFlow::apply(coupling::Coupling& coupling, dem::DemSystem& dem,
-                         const lbm::Fluid& fluid, const geometry::Geometry& walls) {
+void ParticleFlow::apply(coupling::Coupling& coupling, dem::DemSystem& dem, const lbm::Fluid& fluid,
+                         const geometry::Geometry& walls) {
   if (inserter_) {
     // a new particle takes the velocity of the fluid cell it is placed in
     const auto& g = fluid.grid();

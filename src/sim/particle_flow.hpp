@@ -3,7 +3,8 @@
 // the velocity inlet at the feed volume fraction of the inflow (dem::Inserter), and particles that
 // reach the pressure outlet leave the run, before the immersed boundary's kernel would touch the
 // outlet face (a sphere there would be cut by the boundary condition). Called after every fluid
-// step, so the feed and the drain are part of the time loop's order (DESIGN.md section 1, step 4).
+// step, so the feed and the drain are part of the time loop's order (docs/design.md section 1, step
+// 4).
 #include <cstdint>
 #include <memory>
 #include <optional>

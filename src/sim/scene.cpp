@@ -49,7 +49,7 @@ std::unique_ptr<dem::DemSystem> build_dem(const io::Case& c, const Setup& s,
   dem::DemConfig cfg = io::dem_config(*c.particles);
   cfg.box = case_box(c);
   cfg.dt = s.particles->dt;
-  cfg.lubrication = s.lubrication;
+  cfg.resistance = coupling::pair_resistance(s.lubrication);
   auto system = std::make_unique<dem::DemSystem>(cfg, walls);
   const auto& p = *c.particles;
   for (std::size_t i = 0; i < p.positions.size(); ++i)

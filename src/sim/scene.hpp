@@ -2,7 +2,7 @@
 // Scene assembly of a case: the fluid's lattice configuration, the walls and the box the
 // particles live in (a [device]'s walls, or the faces of the domain that are walls; periodic
 // faces make the DEM box periodic: one source for the fluid's flags and the particles' walls,
-// DESIGN.md section 2), the particle system, and the gaps where fluxes are measured.
+// docs/design.md section 2), the particle system, and the gaps where fluxes are measured.
 #include <memory>
 #include <string>
 #include <vector>

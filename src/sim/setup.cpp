@@ -134,17 +134,6 @@ std::int64_t dem_substeps(double dt_fluid, double dt_dem) {
   return std::max<std::int64_t>(1, std::int64_t(std::ceil(dt_fluid / dt_dem * (1 - 1e-9))));
 }
 
-dem::LubricationParams lubrication_params(bool enabled, double dynamic_viscosity, double dx_m,
-                                          double radius_m, double cutoff_cells,
-                                          double roughness_over_radius) {
-  dem::LubricationParams lub;
-  lub.enabled = enabled;
-  lub.viscosity = dynamic_viscosity;
-  lub.cutoff = cutoff_cells * dx_m;
-  lub.min_gap = roughness_over_radius * radius_m;
-  return lub;
-}
-
 Setup make_setup(const io::Case& c) {
   Setup s;
   if (c.fluid_enabled) {
@@ -158,18 +147,17 @@ Setup make_setup(const io::Case& c) {
   } else {  // pure DEM: the DEM step is the time step; the grid only sets the box
     s.units = Units(c.domain.dx, c.particles->dt, c.particles->material.density);
   }
-  s.steps = c.run.steps > 0 ? c.run.steps
-                            : std::int64_t(std::ceil(c.run.end_time / s.units.dt() - 1e-9));
+  s.steps =
+      c.run.steps > 0 ? c.run.steps : std::int64_t(std::ceil(c.run.end_time / s.units.dt() - 1e-9));
   if (c.particles) s.particles = particle_numbers(c, s);
   if (c.coupling) {
     const io::CouplingSpec& cs = *c.coupling;
     const double r = c.particles->radius, dx = s.units.dx();
     s.lubrication =
-        lubrication_params(cs.lubrication, c.fluid.density * c.fluid.kinematic_viscosity, dx, r,
-                           cs.lubrication_cutoff_cells, cs.roughness_over_radius);
+        coupling::lubrication_params(cs.lubrication, c.fluid.density * c.fluid.kinematic_viscosity,
+                                     dx, r, cs.lubrication_cutoff_cells, cs.roughness_over_radius);
     // a sphere's forcing reaches its radius plus the kernel's half-width: keep it off open faces
-    const double kernel_cells =
-        cs.resolved ? 0.5 * kernels::delta_support(cs.kernel) + 0.5 : 2.0;
+    const double kernel_cells = cs.resolved ? 0.5 * kernels::delta_support(cs.kernel) + 0.5 : 2.0;
     s.drain_margin_m = r + kernel_cells * dx;
   }
   if (c.fluid_enabled)

@@ -1,6 +1,6 @@
 #pragma once
-// Everything a case implies, derived once (DESIGN.md section 1): the unit converter, tau and the
-// step count, the DEM step and its sub-steps, the lubrication parameters, the drain margin and
+// Everything a case implies, derived once (docs/design.md section 1): the unit converter, tau and
+// the step count, the DEM step and its sub-steps, the lubrication parameters, the drain margin and
 // the numbers `check` judges. The time loop, `check`, the cost model and the tests all take them
 // from a Setup, so that no derived number has a second home.
 #include <cstdint>
@@ -8,7 +8,7 @@
 #include <string>
 
 #include "core/units.hpp"
-#include "dem/lubrication.hpp"
+#include "coupling/lubrication.hpp"
 #include "io/case.hpp"
 
 namespace cloglb::sim {
@@ -29,7 +29,7 @@ struct FlowNumbers {
 // The particles' time scales and resolution (cases with [particles]).
 struct ParticleNumbers {
   double rayleigh_time = 0, hertz_time = 0, impact_speed = 0;  // dem/time_scales.hpp
-  double dt = 0;             // the DEM step used: dem.dt, or the fluid step over the sub-steps
+  double dt = 0;              // the DEM step used: dem.dt, or the fluid step over the sub-steps
   std::int64_t substeps = 0;  // DEM sub-steps per fluid step (0 without a fluid)
   double dt_over_rayleigh = 0, dt_over_hertz = 0;
   double cells_per_diameter = 0;  // coupled cases
@@ -41,13 +41,13 @@ struct ParticleNumbers {
 
 struct Setup {
   Units units{1, 1, 1};
-  double tau = 0;            // the lattice's relaxation time (0 without a fluid)
-  std::int64_t steps = 0;    // time steps of the run: fluid steps, or DEM steps without a fluid
+  double tau = 0;          // the lattice's relaxation time (0 without a fluid)
+  std::int64_t steps = 0;  // time steps of the run: fluid steps, or DEM steps without a fluid
   std::optional<FlowNumbers> flow;
   std::optional<ParticleNumbers> particles;
-  dem::LubricationParams lubrication;  // resolved coupling (disabled otherwise)
-  double drain_margin_m = 0;           // a centre closer than this to the outlet leaves
-  double memory_bytes = 0;             // estimated for the expected particles (with a fluid)
+  coupling::LubricationParams lubrication;  // resolved coupling (disabled otherwise)
+  double drain_margin_m = 0;                // a centre closer than this to the outlet leaves
+  double memory_bytes = 0;                  // estimated for the expected particles (with a fluid)
 };
 
 // Derives the case's Setup. Throws UnsafeError when no time step can be formed (tau <= 1/2);
@@ -56,11 +56,5 @@ Setup make_setup(const io::Case& c);
 
 // Sub-steps of a fluid step dt_f for a DEM step of at most dt_dem: ceil(dt_f / dt_dem).
 std::int64_t dem_substeps(double dt_fluid, double dt_dem);
-
-// The lubrication correction of resolved particles of radius `radius_m`: the cutoff in cells of
-// dx_m, the roughness floor as a fraction of the radius (io::CouplingSpec's defaults).
-dem::LubricationParams lubrication_params(bool enabled, double dynamic_viscosity, double dx_m,
-                                          double radius_m, double cutoff_cells,
-                                          double roughness_over_radius);
 
 }  // namespace cloglb::sim

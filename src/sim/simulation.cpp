@@ -75,9 +75,7 @@ void Simulation::build_particles() {
   flow_ = std::make_unique<ParticleFlow>(case_, setup_);
   if (!cs.resolved) {
     coupling::UnresolvedCouplingConfig uc;
-    uc.drag = cs.drag == "beetstra"         ? coupling::DragLaw::beetstra
-              : cs.drag == "hill_koch_ladd" ? coupling::DragLaw::hill_koch_ladd
-                                            : coupling::DragLaw::koch_hill;
+    uc.drag = cs.drag;
     uc.smoothing_cells = cs.smoothing_cells;
     uc.dem_substeps = substeps;
     coupling_ = std::make_unique<coupling::UnresolvedCoupling>(
@@ -154,16 +152,14 @@ void Simulation::add_particle_columns() {
     const dem::Inserter* in = flow_ ? flow_->inserter() : nullptr;
     return in ? double(in->inserted()) : 0.0;
   });
-  d.add_column("particles_removed", "1",
-               [this] { return flow_ ? double(flow_->removed()) : 0.0; });
+  d.add_column("particles_removed", "1", [this] { return flow_ ? double(flow_->removed()) : 0.0; });
 }
 
 void Simulation::add_dem_columns() {
   Diagnostics& d = *diagnostics_;
   const auto& p = dem_->particles();
   d.add_column("step", "1", [this] { return double(dem_->steps_done()); });
-  d.add_column("time_s", "s",
-               [this] { return dem_->steps_done() * case_.particles->dt; });
+  d.add_column("time_s", "s", [this] { return dem_->steps_done() * case_.particles->dt; });
   d.add_column("kinetic_energy_J", "J", [this] { return dem_->kinetic_energy(); });
   d.add_column("max_speed_m_s", "m/s", [&p] {
     double vmax = 0;
@@ -176,8 +172,7 @@ void Simulation::add_dem_columns() {
 void Simulation::add_observers() {
   const io::Case::Output& o = case_.output;
   auto steps_for = [&](double interval) {
-    return interval > 0 ? std::max<std::int64_t>(1, std::llround(interval / setup_.units.dt()))
-                        : 0;
+    return interval > 0 ? std::max<std::int64_t>(1, std::llround(interval / setup_.units.dt())) : 0;
   };
   // the health check comes right after the monitor (which reads only positions and speeds) and
   // before every observer that reads the fluid

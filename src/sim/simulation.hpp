@@ -1,5 +1,5 @@
 #pragma once
-// The time loop of every case (DESIGN.md section 1): a fluid alone, particles alone (a
+// The time loop of every case (docs/design.md section 1): a fluid alone, particles alone (a
 // simulation without a fluid), or both through a coupling. It owns the parts and the order of a
 // step (coupling or fluid or DEM, then the feed and the drain); everything else it does (the
 // diagnostics, VTK, data files, checkpoints, the health check, the fouling monitor, progress)

@@ -2,7 +2,7 @@
 // study's DLVO (Table 1: 5 um polystyrene, PDMS, 0.1 M, zeta -37 / -23 mV, A = 1.4e-20 J), loads
 // standing in for the flow:
 // - the wells: barrier 96.1 kT at 0.905 nm and secondary minimum -292.9 kT at 3.515 nm for the
-//   particle-wall pair with Derjaguin's vdW (formulas.md's check values, within 1%);
+//   particle-wall pair with Derjaguin's vdW (docs/formulas.md's check values, within 1%);
 // - a particle in the secondary minimum of a wall, pushed through the barrier by a second one:
 //   one collision-assisted transition; the same particle pushed by a load alone: one unassisted;
 // - a particle in the secondary minimum dragged along the wall: it glides (one radius), stays in
@@ -12,8 +12,8 @@
 // - adsorption next to a pillar's vertical edge is flagged, in the middle of a face it is not.
 #include <gtest/gtest.h>
 
-#include "analysis/fouling_monitor.hpp"
 #include "../dem/dem_scenes.hpp"
+#include "analysis/fouling_monitor.hpp"
 #include "dem/dem_system.hpp"
 
 namespace cloglb {

@@ -54,7 +54,7 @@ cloglb_expect(dem_overlap 4 "particles 0 and 1 overlap by 2e-06 m at the start" 
 cloglb_expect(dem_inside_pillar 4 "particle 0 at \\(3e-05, 0.00021, 1e-05\\) m is inside a wall or pillar" check ${BAD}/dem_inside_pillar.toml)
 cloglb_expect(dem_negative_radius 3 "key 'particles.radius': value -2.5e-06 \\(SI\\) is out of range. Valid: > 0" check ${BAD}/dem_negative_radius.toml)
 cloglb_expect(dem_dt_too_large 4 "dem.dt = 1e-07 s is 0.4262 of the Rayleigh time .*valid: at most 0.3 of it" check ${BAD}/dem_dt_too_large.toml)
-# issue 8's extremes: half the limit (0.15 of the Rayleigh time) passes, twice it (0.6) is refused
+# the extremes: half the limit (0.15 of the Rayleigh time) passes, twice it (0.6) is refused
 cloglb_expect(dem_dt_half_the_limit 0 "= 0.15 Rayleigh time.*check: ok" check ${BAD}/dem_dt_too_large.toml --set "dem.dt=\"35.19 ns\"")
 cloglb_expect(dem_dt_twice_the_limit 4 "dem.dt = 1.408e-07 s is 0.6 of the Rayleigh time .*valid: at most 0.3 of it" check ${BAD}/dem_dt_too_large.toml --set "dem.dt=\"140.8 ns\"")
 cloglb_expect(dem_dt_allowed 0 "above 0.3, allowed by dem.allow_large_dt" check ${BAD}/dem_dt_too_large.toml --set dem.allow_large_dt=true)
@@ -73,7 +73,7 @@ cloglb_expect(unresolved_hill_koch_ladd 0 "Hill.Koch.Ladd|hill_koch_ladd" check 
 cloglb_expect(unresolved_drag_unknown 3 "key 'coupling.drag': \"ergun\" is not an option. Valid: one of \"koch_hill\", \"hill_koch_ladd\", \"beetstra\"" check ${SEDI} --set "coupling.drag=\"ergun\"")
 cloglb_expect(coupling_method_unknown 3 "key 'coupling.method': \"hybrid\" is not an option. Valid: one of \"resolved\", \"unresolved\"" check ${SEDI} --set "coupling.method=\"hybrid\"")
 cloglb_expect(coupling_without_fluid 3 "a \\[coupling\\] section without both \\[fluid\\] and \\[particles\\]" check ${PROJECT_SOURCE_DIR}/cases/dem-collisions.toml --set "coupling.method=\"resolved\"")
-# DLVO profiles (formulas.md check values with the Derjaguin form: barrier 96 kT at 0.91 nm, secondary minimum -293 kT at 3.5 nm)
+# DLVO profiles (docs/formulas.md check values with the Derjaguin form: barrier 96 kT at 0.91 nm, secondary minimum -293 kT at 3.5 nm)
 cloglb_expect(dlvo_profiles 0 "particle-wall: +barrier 96.1 kT at 0.905 nm, secondary minimum -292.9 kT at 3.515 nm.*wrote .*dlvo_profiles.png" dlvo ${PROJECT_SOURCE_DIR}/cases/dem-collisions.toml --out ${CMAKE_CURRENT_BINARY_DIR}/out-dlvo --set "dem.dlvo.van_der_waals=\"derjaguin\"")
 cloglb_expect(dlvo_needs_particles 3 "no \\[particles\\] section" dlvo ${GOOD})
 # fouling runs: the feed and the analysis (cases/connected-demo.toml)
@@ -86,7 +86,7 @@ cloglb_expect(analysis_unknown_key 3 "key 'analysis.deposit_sped': unknown key \
 cloglb_expect(analysis_without_particles 3 "an \\[analysis\\] section in a case without both" check ${PROJECT_SOURCE_DIR}/cases/connected-flow.toml --set analysis.enabled=false)
 cloglb_expect(fouling_demo_runs 0 "particles_inserted +[1-9].*deposits_upstream.*fouling events" run ${FOUL} --set "run.end_time=\"0.5 ms\"" --out ${CMAKE_CURRENT_BINARY_DIR}/out-fouling)
 cloglb_expect(adhesion_jitter_warning 0 "particles held in a DLVO primary minimum jitter at this step" check ${FOUL} --set "dem.dt=\"50 ns\"")
-# issue 8: what check prints of the memory and the cost ladder, and the lubrication warning
+# what check prints of the memory and the cost ladder, and the lubrication warning
 cloglb_expect(check_prints_memory 0 "memory fluid +361 B/cell.*memory immersed boundary +25 B/cell +[0-9]+ B/particle.*memory DEM" check ${FOUL})
 cloglb_expect(check_prints_ladder 0 "cost \\(one core, estimated.*resolved, 4 cells/D.*> resolved, 6 cells/D.*resolved, 8 cells/D.*unresolved, this grid" check ${FOUL})
 cloglb_expect(lubrication_off_warns 0 "coupling.lubrication = false: resolved particles that meet are not kept apart" check ${FOUL} --set coupling.lubrication=false)

@@ -1,4 +1,4 @@
-// SI <-> lattice conversion: nu_lattice = (tau - 1/2)/3 (formulas.md, LBM) and round trips.
+// SI <-> lattice conversion: nu_lattice = (tau - 1/2)/3 (docs/formulas.md, LBM) and round trips.
 #include <gtest/gtest.h>
 
 #include "core/units.hpp"

@@ -5,6 +5,8 @@ cloglb_test(test_internal_fluid unit test_internal_fluid.cpp)
 cloglb_test(test_sphere_drag validation test_sphere_drag.cpp)
 cloglb_test(test_rotating_sphere validation test_rotating_sphere.cpp)
 cloglb_test(test_shear_rotation validation test_shear_rotation.cpp)
+cloglb_test(test_lubrication unit test_lubrication.cpp)
+target_include_directories(test_lubrication PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 cloglb_test(test_lubrication_approach validation test_lubrication_approach.cpp)
 target_compile_definitions(test_lubrication_approach PRIVATE
   CLOGLB_REFERENCE_DIR="${PROJECT_SOURCE_DIR}/validation/reference")

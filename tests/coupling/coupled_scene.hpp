@@ -47,8 +47,9 @@ inline CoupledScene coupled_scene(const lbm::FluidConfig& fluid_config, dem::Dem
 
 // The lubrication correction of a resolved scene (the cutoff calibrated in cells, the roughness
 // floor at 1e-3 of the particle radius), in the scene's SI units.
-inline dem::LubricationParams scene_lubrication(double radius_m) {
-  return {true, kRhoFluid * kNu, coupling::kLubricationCutoffCells * kDx, 1e-3 * radius_m};
+inline dem::PairResistance scene_lubrication(double radius_m) {
+  return coupling::pair_resistance(
+      coupling::lubrication_params(true, kRhoFluid * kNu, kDx, radius_m));
 }
 
 // Call after the particles are added and the fluid initialised.

@@ -27,10 +27,7 @@ double rms_speed(int substeps) {
   geometry::Geometry walls;
   walls.add(geometry::HalfSpace{{0, 0, 0}, {0, 0, 1}});
   dem::DemConfig dc = testing::study_dlvo_config(units.dt() / substeps);
-  dc.lubrication.enabled = true;
-  dc.lubrication.viscosity = rho * nu;
-  dc.lubrication.cutoff = coupling::kLubricationCutoffCells * dx;
-  dc.lubrication.min_gap = 1e-3 * r;
+  dc.resistance = coupling::pair_resistance(coupling::lubrication_params(true, rho * nu, dx, r));
   dc.box.hi = {n * dx, n * dx, n * dx};
   dc.box.periodic = {true, true, false};
   dem::DemSystem dem(dc, &walls);

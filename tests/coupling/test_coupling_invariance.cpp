@@ -1,4 +1,4 @@
-// Issue 5, item 7: a free, neutrally buoyant sphere carried by Stokes flow in a straight channel
+// a free, neutrally buoyant sphere carried by Stokes flow in a straight channel
 // (walls in z, periodic in x and y, driven by a body force). Its hydrodynamic force after 400
 // fluid steps is the same
 // - for 1, 10 and 50 DEM sub-steps per fluid step (the force is held over a fluid step and

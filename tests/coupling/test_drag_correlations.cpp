@@ -1,7 +1,7 @@
-// Drag correlations (coupling/drag_correlations.hpp) against the values of formulas.md:
+// Drag correlations (coupling/drag_correlations.hpp) against the values of docs/formulas.md:
 // Koch-Hill F0 = 2.823, 5.216, 9.437, 18.52 at phi = 0.1, 0.2, 0.3, 0.4 (tolerance 5e-4 relative,
 // the table's rounding), the dilute limit F0 -> 1, and the 135/64 that a widely used
-// implementation writes as the integer 2 (formulas.md: about 1% high below phi = 0.4).
+// implementation writes as the integer 2 (docs/formulas.md: about 1% high below phi = 0.4).
 // Beetstra et al.: the Stokes limit 1 at phi -> 0, and growth with Re. Hill-Koch-Ladd: below.
 #include <gtest/gtest.h>
 
@@ -52,7 +52,7 @@ TEST(Beetstra, StokesLimitAndReynoldsGrowth) {
 }
 
 // The full Hill-Koch-Ladd fit (drag_correlations.hpp). References: the dense limit 10 phi/eps^3
-// (18.52 at phi = 0.4, formulas.md), Oseen's 1 + (3/16) Re in the dilute limit, the published
+// (18.52 at phi = 0.4, docs/formulas.md), Oseen's 1 + (3/16) Re in the dilute limit, the published
 // continuity of its pieces (F1 at phi = 0.1, F3 at phi = 0.0953, the two Re ranges where they
 // meet: tolerance 1e-3, the coefficients' four digits), and the Koch-Hill F3 slope above Re ~ 10.
 TEST(HillKochLadd, DenseLimitAndStokesValue) {

@@ -1,13 +1,14 @@
-// Issue 7's gliding scene with the fluid instead of a load: a resolved 5 um polystyrene particle
-// (8 cells per diameter) held in the secondary DLVO minimum of the PDMS floor (Table 1: 0.1 M,
-// zeta -37 / -23 mV, A = 1.4e-20 J, lubrication on) in a simple shear flow (the lid moves at
-// 10 cm/s over 15 um, shear rate 6,667 1/s). The fluid's drag carries it along the floor without
-// pulling it out of the well: the FoulingMonitor sees it held in the secondary minimum at every
-// update, logs one glide after one radius of travel, and no transition to the primary minimum.
-// Reference for the speed: a free sphere almost touching a wall in shear translates at
-// U / (gamma a) = 0.7431 / (0.6376 - 0.200 ln(h/a)) (Goldman, Cox & Brenner 1967, the near-contact
-// asymptote), 0.38 at the secondary minimum's h/a = 1.4e-3; within 30% (measured: 0.32, -16%,
-// with the lubrication correction's roughness floor at 1e-3 a and the DLVO well holding it).
+// The gliding scene of the fouling monitor's tests with the fluid instead of a load: a resolved 5
+// um polystyrene particle (8 cells per diameter) held in the secondary DLVO minimum of the PDMS
+// floor (Table 1: 0.1 M, zeta -37 / -23 mV, A = 1.4e-20 J, lubrication on) in a simple shear flow
+// (the lid moves at 10 cm/s over 15 um, shear rate 6,667 1/s). The fluid's drag carries it along
+// the floor without pulling it out of the well: the FoulingMonitor sees it held in the secondary
+// minimum at every update, logs one glide after one radius of travel, and no transition to the
+// primary minimum. Reference for the speed: a free sphere almost touching a wall in shear
+// translates at U / (gamma a) = 0.7431 / (0.6376 - 0.200 ln(h/a)) (Goldman, Cox & Brenner 1967, the
+// near-contact asymptote), 0.38 at the secondary minimum's h/a = 1.4e-3; within 30% (measured:
+// 0.32, -16%, with the lubrication correction's roughness floor at 1e-3 a and the DLVO well holding
+// it).
 #include <gtest/gtest.h>
 
 #include "../dem/dem_scenes.hpp"
@@ -36,10 +37,7 @@ TEST(GlideInShear, SecondaryMinimumParticleGlidesAlongTheFloor) {
   walls.add(geometry::HalfSpace{{0, 0, 0}, {0, 0, 1}});
   walls.add(geometry::HalfSpace{{0, 0, H}, {0, 0, -1}});
   dem::DemConfig dc = testing::study_dlvo_config(1e-9);
-  dc.lubrication.enabled = true;
-  dc.lubrication.viscosity = rho * nu;
-  dc.lubrication.cutoff = coupling::kLubricationCutoffCells * dx;
-  dc.lubrication.min_gap = 1e-3 * r;
+  dc.resistance = coupling::pair_resistance(coupling::lubrication_params(true, rho * nu, dx, r));
   const int substeps = 2;
   dc.dt = units.dt() / substeps;
   dc.box.hi = {nx * dx, ny * dx, H};

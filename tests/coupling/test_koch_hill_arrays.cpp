@@ -1,4 +1,4 @@
-// Issue 6, short version of validation/koch_hill/ (8 cells per diameter, Stokes flow):
+// Short version of validation/koch_hill/ (8 cells per diameter, Stokes flow):
 // - the ordered (simple cubic) array at phi = 0.125 against Zick & Homsy (1982), K = 4.292, within
 //   3%: the calibration of the method;
 // - a random array of 64 spheres at phi = 0.2 (hard-sphere Monte Carlo, melted from the lattice,

@@ -8,7 +8,7 @@
 // (9/40) 2 ln(1/xi) + 1.35, Jeffrey & Onishi 1984). Stokes flow is quasi-steady, so each gap is a
 // steady state of a sphere held at that position with the approach velocity imposed on its surface.
 // The periodic box and the far wall add a nearly constant drag; it is measured at h = 4a and
-// subtracted (box correction, printed). Issue 5 asks for 10% from 2a down to 0.01a with the
+// subtracted (box correction, printed). The target is 10% from 2a down to 0.01a with the
 // correction; without it the force saturates below about one cell (printed, and asserted to be
 // under-resolved by more than a factor of 3 at 0.01a). The cutoff h_c = 0.46 cells was calibrated
 // on the sphere-wall case (coupling::kLubricationCutoffCells); the two spheres are the
@@ -58,7 +58,7 @@ TEST(LubricationApproach, TwoEqualSpheresWithinTenPercentOfBrenner) { check(fals
 // of the lubrication law of Jeffrey & Onishi (1984) for unequal spheres,
 //   dF = 6 pi mu [R*^2 (1/h - 1/h_ref) + A_n ln(h_ref/h)] v,  R* = a1 a2 / (a1 + a2),
 // in which the O(1) resistance terms and the box correction cancel. A solver that put (a1 + a2)^2
-// into R* (formulas.md's warning) would be off by a factor 2.25 at a2 = 2 a1. Tolerance 10% in
+// into R* (docs/formulas.md's warning) would be off by a factor 2.25 at a2 = 2 a1. Tolerance 10% in
 // the lubrication range h <= a1/20; at h = a1/10 (printed, not asserted) the increment is small
 // and the asymptotic law's neglected O(xi ln xi) terms are of the size of the tolerance.
 TEST(LubricationApproach, UnequalSpheresFollowTheLaw) {
@@ -75,7 +75,7 @@ TEST(LubricationApproach, UnequalSpheresFollowTheLaw) {
   const std::vector<double> gaps = {0.25, 0.1, 0.05, 0.02, 0.01};  // in units of a1
   ibm.add({centre1(gaps[0] * a1), a1, v});
   ibm.add({z2, a2});
-  dem::LubricationParams lub{true, nu, coupling::kLubricationCutoffCells, 1e-3};
+  const auto lub = coupling::lubrication_params(true, nu, 1.0, a1);  // lattice units: dx = 1
   double F_ref = 0;
   std::printf(
       "unequal spheres a2 = 2 a1: force increase from h = a1/4\n  h/a1    law      IBM+lub  "
@@ -84,7 +84,7 @@ TEST(LubricationApproach, UnequalSpheresFollowTheLaw) {
     const double h = g * a1;
     ibm.set_motion(0, centre1(h), v, Eigen::Vector3d::Zero());
     double F = steady_normal_force(ibm);
-    F += dem::lubrication_resistance(h, a1, a2, lub).normal * kSpeed;
+    F += coupling::lubrication_resistance(h, a1, a2, lub).normal * kSpeed;
     if (g == gaps[0]) {
       F_ref = F;
       continue;

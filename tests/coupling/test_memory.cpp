@@ -54,7 +54,7 @@ TEST(Memory, DemHoldsWhatItEstimates) {
 }
 
 // With tangential and rolling friction off a contact carries no springs: the pairs hold their
-// lists and a contact flag only (issue 8: a term that is off allocates nothing).
+// lists and a contact flag only (a term that is off allocates nothing).
 TEST(Memory, NoContactSpringsWithoutTangentialOrRollingFriction) {
   for (bool springs : {true, false}) {
     dem::DemConfig c;

@@ -3,7 +3,7 @@
 // correction. The 1/(1 - phi) follows from the rotlet lattice sum: the k != 0 modes of the images
 // give the fluid at the sphere a counter-rotation -T/(6 mu V) (the mean vorticity of a periodic
 // field is zero), so T = 8 pi mu a^3 (Omega + T/(6 mu V)); the next terms are O(phi^(10/3)).
-// Issue 5 asks for 3% at 16 cells per diameter; tested at 16 (phi = 0.019 and 0.065) and, as a
+// The target is 3% at 16 cells per diameter; tested at 16 (phi = 0.019 and 0.065) and, as a
 // record of the trend, 8 cells per diameter (10%).
 #include <gtest/gtest.h>
 

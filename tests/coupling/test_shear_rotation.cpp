@@ -2,8 +2,8 @@
 // shear between two moving walls, coupled through ResolvedCoupling (IBM forces with the inertia of
 // the internal fluid taken from the grid, Kempe & Froehlich 2012):
 // - it rotates at Omega = gamma_dot / 2 (Stokes limit, Re_p = gamma_dot a^2 / nu = 0.04; Jeffery
-//   1922 for a sphere), within 2% as issue 5 asks, at 12 cells per diameter;
-// - at density ratios 1.0, 0.5 and 10 (issue 8) it stays stable for 10^5 fluid steps (coarse, 6
+//   1922 for a sphere), within 2% (the target), at 12 cells per diameter;
+// - at density ratios 1.0, 0.5 and 10 it stays stable for 10^5 fluid steps (coarse, 6
 // cells per
 //   diameter): no NaN, it stays on the centre plane (wall-normal drift < 0.25 cell, 4% of D, over
 //   50 strain units: the Fibonacci markers are not mirror-symmetric; along the

@@ -1,7 +1,7 @@
 // Stokes drag on a fixed sphere in a periodic simple cubic array, resolved by the immersed
 // boundary: K = F / (6 pi mu a U), U the superficial velocity, against Zick & Homsy (1982),
-// J. Fluid Mech. 115:13, Table 2 (shared/reference/zick_homsy_1982_simple_cubic.csv).
-// Issue 5 asks for 3% at 16 cells per diameter. The default marker retraction was calibrated on
+// J. Fluid Mech. 115:13, Table 2 (validation/reference/zick_homsy_1982_simple_cubic.csv).
+// The target is 3% at 16 cells per diameter. The default marker retraction was calibrated on
 // c = 0.064 and 0.216 (coupling/immersed_spheres.hpp); c = 0.027, 0.125, 0.343 and 0.45 are
 // independent.
 // At 8 cells per diameter (the coarse rung the coupled validations use) the fractions up to 0.343

@@ -1,6 +1,6 @@
 // ten Cate et al. (2002) settling sphere, cases E1-E4 (validation/reference/
 // ten_cate_2002_settling_sphere.csv): the peak settling velocity within 5% of the paper's
-// measurements (issue 5), coarse: 8 cells per diameter (the full study, with trajectories, is
+// measurements, coarse: 8 cells per diameter (the full study, with trajectories, is
 // validation/ten_cate/). Density ratio 1.15-1.17: the free-particle coupling with the internal
 // fluid's inertia, DEM sub-steps and gravity with buoyancy.
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// Unresolved (point-particle) coupling (coupling/unresolved_coupling.hpp), issue 6:
+// Unresolved (point-particle) coupling (coupling/unresolved_coupling.hpp):
 // - momentum: particles launched through resting fluid in a periodic box give all their momentum
 //   to it, and fluid + particle momentum stays constant to round-off: 1e-9 of the initial
 //   particle momentum, which is 3e-4 in lattice units against a fluid momentum summed from

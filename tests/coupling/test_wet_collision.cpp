@@ -1,7 +1,7 @@
 // Sphere-wall wet collision (tests/coupling/wet_collision.hpp) against the Gondret/Joseph trend
-// (formulas.md): no rebound below St ~ 10, and e_eff / e_dry above 0.8 near St ~ 200 (issue 5,
-// item 6). Dry restitution 0.97, roughness (minimum lubrication gap) 1e-3 a. The whole curve
-// against e_dry exp(-35/St) is validation/wet_collision/.
+// (docs/formulas.md): no rebound below St ~ 10, and e_eff / e_dry above 0.8 near St ~ 200. Dry
+// restitution 0.97, roughness (minimum lubrication gap) 1e-3 a. The whole curve against e_dry
+// exp(-35/St) is validation/wet_collision/.
 #include <gtest/gtest.h>
 
 #include <cstdio>

@@ -40,8 +40,9 @@ inline WetCollision wet_collision(double stokes, double e_dry, double min_gap_ov
   const double Y = m / (std::sqrt(a * dx * v_si) * std::pow(tc / 2.87, 2.5));
   const double poisson = dc.particle.poisson;
   dc.particle.young = dc.wall.young = 2 * (1 - poisson * poisson) * Y;  // Y* of two equal bodies
-  dc.lubrication = {true, nu * dx * dx / dt * kRhoFluid, coupling::kLubricationCutoffCells * dx,
-                    min_gap_over_a * a * dx};
+  dc.resistance = coupling::pair_resistance(
+      coupling::lubrication_params(true, nu * dx * dx / dt * kRhoFluid, dx, a * dx,
+                                   coupling::kLubricationCutoffCells, min_gap_over_a));
   dc.dt = dt / substeps;
   geometry::Geometry floor;
   floor.add(geometry::HalfSpace{{0, 0, 0}, {0, 0, 1}});

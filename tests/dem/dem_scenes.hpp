@@ -10,7 +10,7 @@
 
 namespace cloglb::testing {
 
-constexpr double kRadius = 2.5e-6;  // 5 um diameter polystyrene (DESIGN.md section 6)
+constexpr double kRadius = 2.5e-6;  // 5 um diameter polystyrene (docs/design.md section 6)
 
 inline dem::DemConfig table1_config(double dt = 1e-9) {
   dem::DemConfig c;
@@ -110,7 +110,7 @@ inline HertzImpact hertz_pair_impact(double v) {
   return {delta, hertz_duration_factor() * delta / v};
 }
 
-// Rayleigh time of a Table 1 sphere of radius kRadius (formulas.md).
+// Rayleigh time of a Table 1 sphere of radius kRadius (docs/formulas.md).
 inline double rayleigh_time(const dem::Material& m = {}) {
   const double G = m.young / (2 * (1 + m.poisson));
   return M_PI * kRadius * std::sqrt(m.density / G) / (0.1631 * m.poisson + 0.8766);

@@ -2,8 +2,9 @@
 // Hertz (Johnson, Contact Mechanics, 1985, sec. 11.4): delta_max = (15 m* v^2 / (16 Y*
 // sqrt(R*)))^(2/5),
 //   t_c = 2 (delta_max / v) int_0^1 dx / sqrt(1 - x^(5/2)) = 2.9432 delta_max / v; tolerance 1%.
-// Restitution 0.95 +- 0.005 over impact speeds 1e-3 .. 1e-1 m/s (Table 1, damping of formulas.md).
-// Sliding to rolling (e.g. Brilliantov & Poeschel, Kinetic Theory of Granular Gases, 2004):
+// Restitution 0.95 +- 0.005 over impact speeds 1e-3 .. 1e-1 m/s (Table 1, damping of
+// docs/formulas.md). Sliding to rolling (e.g. Brilliantov & Poeschel, Kinetic Theory of Granular
+// Gases, 2004):
 //   t = 2 v0 / (7 mu g), v = 5/7 v0; rolling with CDT friction decelerates at 5/7 mu_r g.
 #include <gtest/gtest.h>
 

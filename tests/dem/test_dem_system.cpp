@@ -6,7 +6,7 @@
 // - Without walls, linear and angular momentum (orbital + spin) are conserved to round-off with
 //   friction and rolling friction on (all pair forces and torques are equal and opposite).
 // - DLVO: a sphere released near a wall with damping settles in the secondary minimum at the gap
-//   where the Derjaguin profile of formulas.md has it (3.51 nm; tolerance 1%).
+//   where the Derjaguin profile of docs/formulas.md has it (3.51 nm; tolerance 1%).
 #include <gtest/gtest.h>
 
 #include <cmath>

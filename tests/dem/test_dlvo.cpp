@@ -1,4 +1,4 @@
-// DLVO against the check values of shared/reference/formulas.md (Table 1: A = 1.4e-20 J, 0.1 M,
+// DLVO against the check values of docs/formulas.md (Table 1: A = 1.4e-20 J, 0.1 M,
 // psi_p = -37 mV, psi_w = -23 mV, 298.15 K, r = 2.5 um, Derjaguin vdW): Debye length, Z, barrier
 // and secondary minimum within 1%; force = -dE/dD within 1e-6 relative for every variant.
 #include <gtest/gtest.h>
@@ -63,7 +63,7 @@ TEST(Dlvo, ParticleParticleProfileMatchesCheckValues) {
 }
 
 TEST(Dlvo, HamakerFormsDifferByAFewPercent) {
-  // formulas.md: "The Hamaker forms above change these by a few per cent."
+  // docs/formulas.md: "The Hamaker forms above change these by a few per cent."
   const DlvoParams d = table1(-37e-3, -23e-3), h = table1(-37e-3, -23e-3, VanDerWaals::hamaker);
   const Extrema ed = extrema([&](double D) { return dlvo_sphere_wall(D, r, d).energy; });
   const Extrema eh = extrema([&](double D) { return dlvo_sphere_wall(D, r, h).energy; });

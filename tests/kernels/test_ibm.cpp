@@ -104,7 +104,7 @@ TEST(Ibm, SpreadingConservesForceAndIsAdjointToInterpolation) {
 
 // A marker half a cell from a non-periodic face and next to a block of solid cells: the force it
 // spreads stays whole (sum equals F V), none lands on solid cells or beyond the face, and
-// interpolation remains the adjoint of spreading (Issue 5: no marker loss, no force into solids).
+// interpolation remains the adjoint of spreading (no marker loss, no force into solids).
 TEST(Ibm, MarkersNextToSolidsKeepTheirForceOutOfTheSolid) {
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> u01(0, 1);

@@ -1,4 +1,4 @@
-// A physics term or output a case switches off holds no state (issue 8: "a term that is off
+// A physics term or output a case switches off holds no state ("a term that is off
 // allocates nothing"), and the memory `check` estimates before a run is what the run holds.
 // Cases: tests/app/good.toml (fluid only) and cases/connected-demo.toml (resolved particles, DLVO,
 // the feed, the event analysis), built through sim::Simulation as `cloglb run` builds them.
@@ -6,11 +6,11 @@
 
 #include <filesystem>
 
-#include "sim/setup.hpp"
-#include "sim/memory_report.hpp"
 #include "coupling/unresolved_coupling.hpp"
-#include "sim/simulation.hpp"
 #include "io/case.hpp"
+#include "sim/memory_report.hpp"
+#include "sim/setup.hpp"
+#include "sim/simulation.hpp"
 
 namespace cloglb {
 namespace {

@@ -1,4 +1,4 @@
-// Issue 8, stability at the extremes, in whole coupled runs of the connected fouling demo
+// Stability at the extremes, in whole coupled runs of the connected fouling demo
 // (cases/connected-demo.toml: resolved particles, Table 1, DLVO, 6 cells per diameter):
 // - feeds of 20% and 40% by volume for 1 ms (2,880 fluid steps): the feed brings exactly what
 //   its rate says (placed plus owed = rate x time, to one particle), no two particles overlap by
@@ -13,13 +13,13 @@
 #include <cmath>
 #include <filesystem>
 
-#include "sim/checks.hpp"
-#include "sim/setup.hpp"
-#include "sim/particle_flow.hpp"
-#include "sim/simulation.hpp"
 #include "core/error.hpp"
 #include "io/case.hpp"
 #include "io/hdf5_output.hpp"
+#include "sim/checks.hpp"
+#include "sim/particle_flow.hpp"
+#include "sim/setup.hpp"
+#include "sim/simulation.hpp"
 
 namespace cloglb {
 namespace {

@@ -1,4 +1,4 @@
-// Issue 8, stability at the extremes (DEM part).
+// Stability at the extremes (DEM part).
 // - The DEM step at half the limit `check` enforces (0.3 of the Rayleigh time, so 0.15): a head-on
 //   impact of two Table 1 spheres at 10 mm/s still gives Hertz theory's duration and maximum
 //   overlap (Johnson 1985, sec. 11.4; the formula in tests/dem/test_contact.cpp) within 3% and 1%,

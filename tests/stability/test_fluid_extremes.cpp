@@ -1,4 +1,4 @@
-// Issue 8, stability at the extremes (fluid part): each runs within a stated tolerance.
+// Stability at the extremes (fluid part): each runs within a stated tolerance.
 // - tau = 0.501, 0.51 and 5: planar Poiseuille flow between halfway bounce-back walls (TRT with
 //   Lambda = 3/16 makes the parabola exact on the lattice at any tau: Ginzburg & d'Humieres 2003),
 //   started from the exact profile (equilibrium populations, so the stress is missing at first and

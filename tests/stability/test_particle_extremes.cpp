@@ -1,4 +1,4 @@
-// Issue 8, stability at the extremes (particle part): two resolved spheres (8 cells per diameter,
+// Stability at the extremes (particle part): two resolved spheres (8 cells per diameter,
 // neutrally buoyant, Table 1 contact) half a cell apart, moving towards each other at 1% of the
 // lattice speed of sound, with the lubrication correction (10 DEM sub-steps per fluid step): no
 // NaN, no speed above the initial one at any step, no overlap beyond what a Hertz contact allows
@@ -26,7 +26,7 @@ TEST(ParticleExtremes, TwoSpheresHalfACellApartCollideStably) {
   dc.particle.young = dc.wall.young = 3.6e6;
   dc.particle.poisson = dc.wall.poisson = 0.45;
   const double a = 4.0;  // cells
-  dc.lubrication = testing::scene_lubrication(a * testing::kDx);
+  dc.resistance = testing::scene_lubrication(a * testing::kDx);
   auto s = testing::coupled_scene(cfg, dc, 10);
   s.fluid->initialize([](int, int, int, double&, double*) {});
   const double v0 = s.units.velocity_to_si(0.01 / std::sqrt(3.0));
@@ -63,7 +63,7 @@ TEST(ParticleExtremes, SphereHalfACellFromAWallApproachesStably) {
   dc.particle.young = dc.wall.young = 3.6e6;
   dc.particle.poisson = dc.wall.poisson = 0.45;
   const double a = 4.0;  // cells
-  dc.lubrication = testing::scene_lubrication(a * testing::kDx);
+  dc.resistance = testing::scene_lubrication(a * testing::kDx);
   auto floor = std::make_unique<geometry::Geometry>();
   floor->add(geometry::HalfSpace{{0, 0, 0}, {0, 0, 1}});
   auto s = testing::coupled_scene(cfg, dc, 10, std::move(floor));

@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 """What each physics term and output costs when it is on, and that a term switched off costs
-nothing against a build without it (issue 8, "model only what a scene needs").
+nothing against a build without it ("model only what a scene needs").
 
 1. DEM (`cloglb bench dem --terms ...`): the periodic gas of 10^4 Table 1 spheres at solid
    fraction 0.3 (10 ns steps, one thread), Hertz alone and Hertz plus each optional pair term,

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Fouling in the three pillar devices (issue 7): runs cases/{straight,connected,staggered}-demo.toml
+"""Fouling in the three pillar devices: runs cases/{straight,connected,staggered}-demo.toml
 (resolved colloids fed at the inlet), and writes beside this script
   deposits.png   the particles at the end over the pillars (like the study's Figure 5: deposits
                  are the particles slower than 800 um/s held by a wall or a deposit),

@@ -1,7 +1,7 @@
-// Issue 6, item 3 (pillar-corner part): a fixed sphere near the upstream corner of a square
+// (pillar-corner part): a fixed sphere near the upstream corner of a square
 // pillar in the devices' flow, resolved at 8 cells per diameter, against the drag that an
 // unresolved CFD-DEM code predicts from the local fluid velocity. The cell is a periodic unit of
-// an aligned pillar array at the devices' proportions (DESIGN.md section 6: pillar side = pore
+// an aligned pillar array at the devices' proportions (docs/design.md section 6: pillar side = pore
 // width = depth = 4 particle diameters), between a floor and a lid, in Stokes flow driven along
 // +y; the sphere sits at mid-depth on the bisector of the pillar's upstream corner, its surface at
 // a gap h from the corner edge. Predictions from the undisturbed flow (the same cell without the

@@ -1,4 +1,4 @@
-// Issue 6, item 3 (wall part): a fixed sphere at a gap h from a wall of a plane channel in
+// (wall part): a fixed sphere at a gap h from a wall of a plane channel in
 // Poiseuille flow (Stokes, the devices' regime near a PDMS wall), resolved by the immersed
 // boundary at 8 cells per diameter, against the Koch-Hill drag at phi -> 0 (Stokes drag
 // 3 pi mu d u_f) with u_f taken as an unresolved CFD-DEM code would: the undisturbed velocity at

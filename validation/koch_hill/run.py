@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Koch-Hill drag against resolved forces (issue 6): random arrays of fixed spheres, near a wall,
+"""Koch-Hill drag against resolved forces: random arrays of fixed spheres, near a wall,
 near a pillar corner. Writes report.md, drag.png and drag_reynolds.png beside this script.
 
 Runs build/release/validation/koch_hill/random_arrays (or reads rows it wrote earlier, --csv),

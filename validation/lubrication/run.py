@@ -70,7 +70,7 @@ with open(os.path.join(here, "report.md"), "w") as rep:
               "box and the far boundaries add a nearly constant drag, measured at h = 4a and "
               "subtracted (the box correction below). The lubrication cutoff h_c = 0.46 cells was "
               "calibrated on the sphere-wall case; the two-sphere cases are independent checks. "
-              "Issue 5: within 10% from 2a down to 0.01a with the correction.\n\n")
+              "Target: within 10% from 2a down to 0.01a with the correction.\n\n")
     for name in ("sphere-wall", "sphere-sphere"):
         box, rows = tables[name]
         rep.write(f"## {name} (box correction {box:.4f})\n\n| h/a | Brenner | IBM only | error | "

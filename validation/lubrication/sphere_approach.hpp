@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "coupling/immersed_spheres.hpp"
-#include "dem/lubrication.hpp"
+#include "coupling/lubrication.hpp"
 #include "lbm/fluid.hpp"
 #include "numerics.hpp"
 
@@ -76,7 +76,8 @@ inline std::vector<Approach> approach(bool wall, const std::vector<double>& gaps
   };
   ibm.add({centre(gaps[0], 0), a, v});
   if (!wall) ibm.add({centre(gaps[0], 1), a, -v});
-  const dem::LubricationParams lub{numerics.lubrication, nu, cutoff_cells, 1e-3};
+  // lattice units: dx = 1
+  const auto lub = coupling::lubrication_params(numerics.lubrication, nu, 1.0, a, cutoff_cells);
   std::vector<Approach> out;
   for (double h : gaps) {
     ibm.set_motion(0, centre(h, 0), v, Eigen::Vector3d::Zero());
@@ -84,10 +85,11 @@ inline std::vector<Approach> approach(bool wall, const std::vector<double>& gaps
     const double F = steady_normal_force(ibm);
     const double scale = 6 * M_PI * nu * a * kApproachSpeed;
     const double relative_speed = wall ? kApproachSpeed : 2 * kApproachSpeed;
-    const double lam_lub = numerics.lubrication
-                               ? dem::lubrication_resistance(h * a, a, wall ? 0.0 : a, lub).normal *
-                                     relative_speed / scale
-                               : 0.0;
+    const double lam_lub =
+        numerics.lubrication
+            ? coupling::lubrication_resistance(h * a, a, wall ? 0.0 : a, lub).normal *
+                  relative_speed / scale
+            : 0.0;
     out.push_back({h, F / scale, F / scale + lam_lub, brenner(wall ? h : 0.5 * h, wall)});
   }
   return out;

@@ -151,7 +151,7 @@ def write(results, outdir):
               "written %s UTC. Results: `results.json` beside this file.\n" % (
                   results.get("_machine", "?"),
                   datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d %H:%M")))
-    md.append("""The rungs (DESIGN.md section 8): unresolved point particles with the study's Koch-Hill drag;
+    md.append("""The rungs (docs/design.md section 8): unresolved point particles with the study's Koch-Hill drag;
 resolved by the immersed boundary at 4, 6, 8, 12, 16 cells per diameter; and, at the base rung
 of 6 cells per diameter (the demo's), one change at a time: no lubrication correction, the DEM
 step at 5% and 30% of the Rayleigh time (10% is the base), single-precision storage of the

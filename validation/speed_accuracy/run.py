@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Speed against accuracy: the rungs of the fidelity ladder (DESIGN.md section 8), each measured
+"""Speed against accuracy: the rungs of the fidelity ladder (docs/design.md section 8), each measured
 for its error against the references and for its cost.
 
 Rungs: unresolved (Koch-Hill); resolved at 4, 6, 8, 12, 16 cells per diameter; and, at the base

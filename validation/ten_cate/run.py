@@ -21,7 +21,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 
-READING = ("Reading: all eight runs are within 3% of the measured peak velocity (issue 5: 5%). E2-E4 are within 1.6% (E3 and E4 move towards the measurement from 8 to 12 cells per diameter, E2 stays within 0.6%); E1 (Re 1.5) is 2.6-2.9% low at both resolutions, so its error is not resolution-bound: at this Re the sphere's disturbance reaches the walls and the bottom (the box is 6.7 diameters wide), and the release height and wall distances matter at the per-cent level (codes that match the plots shift the release, see the reference table's note). The trajectories follow the paper's shape: acceleration over about 0.3 s (E4) to 0.8 s (E1), a plateau, and the deceleration in the last diameter above the bottom.")
+READING = ("Reading: all eight runs are within 3% of the measured peak velocity (5%). E2-E4 are within 1.6% (E3 and E4 move towards the measurement from 8 to 12 cells per diameter, E2 stays within 0.6%); E1 (Re 1.5) is 2.6-2.9% low at both resolutions, so its error is not resolution-bound: at this Re the sphere's disturbance reaches the walls and the bottom (the box is 6.7 diameters wide), and the release height and wall distances matter at the per-cent level (codes that match the plots shift the release, see the reference table's note). The trajectories follow the paper's shape: acceleration over about 0.3 s (E4) to 0.8 s (E1), a plateau, and the deceleration in the last diameter above the bottom.")
 
 here = os.path.dirname(os.path.abspath(__file__))
 root = os.path.abspath(os.path.join(here, "..", ".."))
@@ -72,7 +72,7 @@ with open(os.path.join(here, "report.md"), "w") as rep:
               "retraction, the fluid in a control sphere moving with the particle, DEM "
               "sub-steps at <= 0.2 of the Rayleigh time, gravity with buoyancy, lubrication "
               "on). Time step: the reference peak speed is a lattice velocity of 0.05. "
-              "Issue 5 asks for the peak settling velocity within 5%.\n\n")
+              "The target is the peak settling velocity within 5%.\n\n")
     rep.write("| case | cells/D | grid | tau | DEM sub-steps | u_max (m/s) | ten Cate (m/s) | "
               "error | s per fluid step |\n|---|---|---|---|---|---|---|---|---|\n")
     for name, D, nx, nz, tau, sub, umax, ref, sps in rows:

@@ -64,7 +64,8 @@ inline SettlingResult settle(const TenCateCase& c, double cells_per_diameter,
   dc.rolling = dem::RollingModel::none;
   dc.particle.density = rho_s;
   dc.box.hi = {r.nx * dx, r.nx * dx, r.nz * dx};
-  dc.lubrication = {numerics.lubrication, c.mu, coupling::kLubricationCutoffCells * dx, 1e-3 * dx};
+  dc.resistance = coupling::pair_resistance(
+      coupling::lubrication_params(numerics.lubrication, c.mu, dx, 0.5 * d));
   // sub-steps: the DEM step at most a fraction (0.2) of the Rayleigh time of the (Table 1)
   // sphere material
   const double G = dc.particle.young / (2 * (1 + dc.particle.poisson));

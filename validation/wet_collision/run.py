@@ -3,7 +3,7 @@
 
 Runs build/release/validation/wet_collision/wet_collision_study (8 cells per diameter,
 rho_p/rho_f = 40, e_dry = 0.97, two roughness values) and writes report.md and restitution.png
-beside this script, against the Gondret/Joseph trend e_eff = e_dry exp(-35/St) (formulas.md).
+beside this script, against the Gondret/Joseph trend e_eff = e_dry exp(-35/St) (docs/formulas.md).
 
     /usr/bin/python3 validation/wet_collision/run.py
 """
@@ -54,7 +54,7 @@ with open(os.path.join(here, "report.md"), "w") as rep:
               "from 1.25 D above a wall; Hertz contact with e_dry = 0.97 resolved by 50 DEM "
               "sub-steps per fluid step; lubrication correction with h_c = 0.46 cells and the "
               "gap floored at the roughness. St is set by the viscosity and measured with the "
-              "speed at a gap of D/2. Issue 5: no rebound below St ~ 10, e_eff/e_dry above 0.8 "
+              "speed at a gap of D/2. Target: no rebound below St ~ 10, e_eff/e_dry above 0.8 "
               "near St ~ 200.\n\n")
     rep.write("| roughness (a) | St | e_eff / e_dry | exp(-35/St) | tau |\n|---|---|---|---|---|\n")
     for r in rows:

@@ -10,10 +10,21 @@
 //   tangential: F = -6 pi mu A_t ln(h_c/h) v_t,
 //               A_t = 4 a1 a2 (2 a1^2 + a1 a2 + 2 a2^2) / (15 (a1 + a2)^3)  (wall: 8 a1/15)
 // The gap is floored at a minimum (surface roughness), so contact does not make it singular.
-// The rotational (torque) lubrication terms are not included.
+// The rotational (torque) lubrication terms are not included. The DEM applies the correction as
+// a pair resistance (dem/pair_resistance.hpp).
 #include <Eigen/Core>
 
-namespace cloglb::dem {
+#include "dem/pair_resistance.hpp"
+
+namespace cloglb::coupling {
+
+// The cutoff h_c in cells, with Roma's kernel and the calibrated retraction (below about one cell
+// the resolved gap flow stops growing as 1/h). Calibrated on the sphere-wall approach at 8 cells
+// per diameter (tests/coupling/test_lubrication_approach.cpp: values from 0.448 to 0.47 keep
+// 2a..0.01a within 10% of Brenner); the two-sphere approach is the independent check.
+constexpr double kLubricationCutoffCells = 0.46;
+// The roughness floor of the gap as a fraction of the particle radius.
+constexpr double kRoughnessOverRadius = 1e-3;
 
 struct LubricationParams {
   bool enabled = false;
@@ -22,21 +33,23 @@ struct LubricationParams {
   double min_gap = 0;       // h is floored here (m)
 };
 
+// The one constructor of a resolved run's parameters: the cutoff in cells of dx (m), the floor a
+// fraction of the radius (m).
+LubricationParams lubrication_params(bool enabled, double dynamic_viscosity, double dx,
+                                     double radius, double cutoff_cells = kLubricationCutoffCells,
+                                     double roughness_over_radius = kRoughnessOverRadius);
+
 // Resistance coefficients at gap h (m) of the correction, F = -c_n v_n n - c_t v_t (kg/s).
 // a2 <= 0 means a plane wall. Zero for h >= h_c.
-struct LubricationResistance {
-  double normal = 0, tangential = 0;
-};
-LubricationResistance lubrication_resistance(double h, double a1, double a2,
-                                             const LubricationParams& p);
+dem::Resistance lubrication_resistance(double h, double a1, double a2, const LubricationParams& p);
 
-// Force on body 1 (sphere a1) from the correction, given the unit normal n from body 1 towards
-// body 2 and the velocity v12 = v1 - v2 of body 1 relative to body 2 (centres). Each coefficient
-// is capped at m*/dt: a larger one would reverse the relative motion within one explicit DEM step
-// (the physical law stops it within one step anyway), which is how the explicit update stays
-// stable at vanishing gaps. `capped` reports whether the cap acted.
+// The correction as the DEM's pair resistance (inactive when disabled).
+dem::PairResistance pair_resistance(const LubricationParams& p);
+
+// Force on body 1 as the DEM applies the correction (dem::resistance_force): n from body 1
+// towards body 2, v12 = v1 - v2 (centres).
 Eigen::Vector3d lubrication_force(double h, double a1, double a2, const Eigen::Vector3d& n,
                                   const Eigen::Vector3d& v12, double reduced_mass, double dt,
                                   const LubricationParams& p, bool* capped = nullptr);
 
-}  // namespace cloglb::dem
+}  // namespace cloglb::coupling

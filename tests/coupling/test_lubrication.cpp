@@ -1,8 +1,8 @@
-// Lubrication correction (dem/lubrication.hpp) against the asymptotic laws it is built from:
+// Lubrication correction (coupling/lubrication.hpp) against the asymptotic laws it is built from:
 // - sphere-wall normal 6 pi mu a^2 / h and sphere-sphere (3/2) pi mu a^2 / h for equal spheres
-//   (formulas.md; Brenner 1961), in general 6 pi mu (a1 a2/(a1 + a2))^2 / h, checked at
+//   (docs/formulas.md; Brenner 1961), in general 6 pi mu (a1 a2/(a1 + a2))^2 / h, checked at
 //   a2/a1 = 1, 2, 5 against the direct evaluation of that expression (the test for the wrong
-//   (a1 + a2)^2 denominator that formulas.md warns of);
+//   (a1 + a2)^2 denominator that docs/formulas.md warns of);
 // - log coefficients of Jeffrey & Onishi (1984): 9/40 a (normal) and 1/6 a (tangential) for equal
 //   spheres, 1/5 a and 8/15 a at a wall;
 // - the correction vanishes at the cutoff, is symmetric in the two radii, floors the gap, and
@@ -11,15 +11,15 @@
 
 #include <cmath>
 
-#include "dem/lubrication.hpp"
-#include "dem_scenes.hpp"
+#include "coupling/lubrication.hpp"
+#include "dem/dem_scenes.hpp"
 
 namespace cloglb {
 namespace {
 
 constexpr double mu = 1e-3, a = 2.5e-6;
 
-dem::LubricationParams params(double cutoff, double min_gap = 0) {
+coupling::LubricationParams params(double cutoff, double min_gap = 0) {
   return {true, mu, cutoff, min_gap};
 }
 
@@ -28,10 +28,10 @@ TEST(Lubrication, LeadingNormalTermsMatchTheLaws) {
   const auto p = params(1.0);  // 1 m cutoff: 1/h_c and the log difference at two gaps known
   auto leading = [&](double a1, double a2) {
     const double h1 = 1e-12, h2 = 2e-12;
-    const auto r1 = dem::lubrication_resistance(h1, a1, a2, p),
-               r2 = dem::lubrication_resistance(h2, a1, a2, p);
+    const auto r1 = coupling::lubrication_resistance(h1, a1, a2, p),
+               r2 = coupling::lubrication_resistance(h2, a1, a2, p);
     // r = k R*^2 (1/h - 1/hc) + k A ln(hc/h): r1 - r2 = k R*^2 (1/h1 - 1/h2) + k A ln 2
-    const auto r4 = dem::lubrication_resistance(4e-12, a1, a2, p);
+    const auto r4 = coupling::lubrication_resistance(4e-12, a1, a2, p);
     // eliminate A with a third gap: (r1 - r2) - (r2 - r4) = k R*^2 (1/h1 - 2/h2 + 1/h4)
     return ((r1.normal - r2.normal) - (r2.normal - r4.normal)) /
            (1.0 / h1 - 2.0 / h2 + 1.0 / 4e-12) / (6 * M_PI * mu);
@@ -48,15 +48,15 @@ TEST(Lubrication, LogCoefficientsOfJeffreyAndOnishi) {
   const double hc = 1e-7, h = 1e-9;
   const auto p = params(hc);
   const double k = 6 * M_PI * mu, L = std::log(hc / h);
-  const auto eq = dem::lubrication_resistance(h, a, a, p);
+  const auto eq = coupling::lubrication_resistance(h, a, a, p);
   const double R = a / 2;
   EXPECT_NEAR(eq.normal, k * (R * R * (1 / h - 1 / hc) + 9.0 / 40.0 * a * L), 1e-12 * eq.normal);
   EXPECT_NEAR(eq.tangential, k * a / 6.0 * L, 1e-12 * eq.tangential);
-  const auto wall = dem::lubrication_resistance(h, a, 0, p);
+  const auto wall = coupling::lubrication_resistance(h, a, 0, p);
   EXPECT_NEAR(wall.normal, k * (a * a * (1 / h - 1 / hc) + a / 5.0 * L), 1e-12 * wall.normal);
   EXPECT_NEAR(wall.tangential, k * 8.0 / 15.0 * a * L, 1e-12 * wall.tangential);
   // a very large partner tends to the wall
-  const auto big = dem::lubrication_resistance(h, a, 1e6 * a, p);
+  const auto big = coupling::lubrication_resistance(h, a, 1e6 * a, p);
   EXPECT_NEAR(big.normal / wall.normal, 1.0, 1e-5);
   EXPECT_NEAR(big.tangential / wall.tangential, 1.0, 1e-5);
 }
@@ -64,28 +64,28 @@ TEST(Lubrication, LogCoefficientsOfJeffreyAndOnishi) {
 TEST(Lubrication, SymmetricZeroAtCutoffFlooredAndCapped) {
   const double hc = 5e-7;
   const auto p = params(hc, 1e-9);
-  const auto r12 = dem::lubrication_resistance(3e-8, a, 3 * a, p),
-             r21 = dem::lubrication_resistance(3e-8, 3 * a, a, p);
+  const auto r12 = coupling::lubrication_resistance(3e-8, a, 3 * a, p),
+             r21 = coupling::lubrication_resistance(3e-8, 3 * a, a, p);
   EXPECT_NEAR(r12.normal, r21.normal, 1e-14 * r12.normal);
   EXPECT_NEAR(r12.tangential, r21.tangential, 1e-14 * r12.tangential);
-  EXPECT_EQ(dem::lubrication_resistance(hc, a, a, p).normal, 0.0);
-  EXPECT_NEAR(dem::lubrication_resistance(hc * (1 - 1e-9), a, a, p).normal, 0.0, 1e-15);
+  EXPECT_EQ(coupling::lubrication_resistance(hc, a, a, p).normal, 0.0);
+  EXPECT_NEAR(coupling::lubrication_resistance(hc * (1 - 1e-9), a, a, p).normal, 0.0, 1e-15);
   // below the floor (and in contact) the gap is the floor
-  EXPECT_EQ(dem::lubrication_resistance(1e-10, a, a, p).normal,
-            dem::lubrication_resistance(1e-9, a, a, p).normal);
-  EXPECT_EQ(dem::lubrication_resistance(-1e-8, a, a, p).normal,
-            dem::lubrication_resistance(1e-9, a, a, p).normal);
-  EXPECT_EQ(dem::lubrication_resistance(1e-9, a, a, {false, mu, hc, 1e-9}).normal, 0.0);
+  EXPECT_EQ(coupling::lubrication_resistance(1e-10, a, a, p).normal,
+            coupling::lubrication_resistance(1e-9, a, a, p).normal);
+  EXPECT_EQ(coupling::lubrication_resistance(-1e-8, a, a, p).normal,
+            coupling::lubrication_resistance(1e-9, a, a, p).normal);
+  EXPECT_EQ(coupling::lubrication_resistance(1e-9, a, a, {false, mu, hc, 1e-9}).normal, 0.0);
   // the cap: resistance at most m*/dt
   const Eigen::Vector3d n(0, 0, 1), v(0.1, 0, 1e-3);
   const double m = 1e-13, dt = 1e-6;
   bool capped = false;
-  const Eigen::Vector3d F = dem::lubrication_force(1e-9, a, a, n, v, m, dt, p, &capped);
+  const Eigen::Vector3d F = coupling::lubrication_force(1e-9, a, a, n, v, m, dt, p, &capped);
   EXPECT_TRUE(capped);
   EXPECT_NEAR(F.z(), -m / dt * v.z(), 1e-12 * std::abs(F.z()));
-  const Eigen::Vector3d G = dem::lubrication_force(1e-9, a, a, n, v, m, 1e-12, p, &capped);
+  const Eigen::Vector3d G = coupling::lubrication_force(1e-9, a, a, n, v, m, 1e-12, p, &capped);
   EXPECT_FALSE(capped);
-  const auto r = dem::lubrication_resistance(1e-9, a, a, p);
+  const auto r = coupling::lubrication_resistance(1e-9, a, a, p);
   EXPECT_NEAR(G.z(), -r.normal * v.z(), 1e-12 * std::abs(G.z()));
   EXPECT_NEAR(G.x(), -r.tangential * v.x(), 1e-12 * std::abs(G.x()));
 }
@@ -94,7 +94,8 @@ TEST(Lubrication, SymmetricZeroAtCutoffFlooredAndCapped) {
 // the law at their gap.
 TEST(Lubrication, DemPairForceIsTheLawAndEqualAndOpposite) {
   auto c = testing::table1_config(1e-9);
-  c.lubrication = params(1e-6, 1e-9);
+  const auto lub = params(1e-6, 1e-9);
+  c.resistance = coupling::pair_resistance(lub);
   dem::DemSystem s(c);
   const double gap = 2e-7, a2 = 2 * a;
   s.particles().add({0, 0, 0}, {0, 0, 1e-3}, a, 1000);
@@ -104,7 +105,7 @@ TEST(Lubrication, DemPairForceIsTheLawAndEqualAndOpposite) {
   const Eigen::Vector3d F0(p.force[0][0], p.force[1][0], p.force[2][0]),
       F1(p.force[0][1], p.force[1][1], p.force[2][1]);
   EXPECT_NEAR((F0 + F1).norm(), 0.0, 1e-12 * F0.norm());
-  const auto r = dem::lubrication_resistance(gap, a, a2, c.lubrication);
+  const auto r = coupling::lubrication_resistance(gap, a, a2, lub);
   EXPECT_NEAR(F0.z(), -r.normal * 2e-3, 1e-9 * std::abs(F0.z()));
   EXPECT_NEAR(F0.x(), r.tangential * 2e-4, 1e-9 * std::abs(F0.x()));
 }
