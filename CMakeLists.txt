@@ -42,6 +42,7 @@ add_subdirectory(src/analysis)
 add_subdirectory(src/io)
 add_subdirectory(src/sim)
 add_subdirectory(src/app)
+add_subdirectory(tests/support)
 
 if(CLOGLB_BUILD_TESTS)
   enable_testing()

@@ -4,7 +4,8 @@ include(GoogleTest)
 # ("unit": seconds; "validation": coarse but real physics, minutes).
 function(cloglb_test name label)
   add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE ${CLOGLB_TEST_LIBS} GTest::gtest_main cloglb_warnings)
+  target_link_libraries(${name} PRIVATE ${CLOGLB_TEST_LIBS} cloglb_test_support GTest::gtest_main
+                        cloglb_warnings)
   gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
 endfunction()
 

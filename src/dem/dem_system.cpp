@@ -16,13 +16,24 @@ using Vec3 = Eigen::Vector3d;
 DemSystem::DemSystem(const DemConfig& config, const geometry::Geometry* walls)
     : config_(config),
       walls_(walls),
-      pp_(pair_constants(config.particle, config.particle)),
-      pw_(pair_constants(config.particle, config.wall)),
+      table_(contact_table(config)),
       resistance_active_(config.resistance.active()) {}
+
+ContactTable contact_table(const DemConfig& c) {
+  ContactModel pp;
+  pp.tangential = c.tangential ? TangentialModel::mindlin : TangentialModel::none;
+  pp.rolling = c.rolling;
+  pp.epsd_damping = c.epsd_damping;
+  ContactModel pw = pp;
+  pp.constants = pair_constants(c.particle, c.particle);
+  pw.constants = pair_constants(c.particle, c.wall);
+  return ContactTable(1, pp, pw);
+}
 
 ContactResult DemSystem::contact(int i, int j, const Vec3& n, double overlap, double R, double m,
                                  ContactSprings* springs, double rolling_inertia,
-                                 const PairConstants& pc) const {
+                                 const ContactModel& model) const {
+  const PairConstants& pc = model.constants;
   const auto& p = particles_;
   // lever arms to the contact point at mid-overlap: they add up to the centre distance, so the
   // contact torques conserve angular momentum exactly; walls use the same r - delta/2, as
@@ -35,7 +46,7 @@ ContactResult DemSystem::contact(int i, int j, const Vec3& n, double overlap, do
   const NormalContact N = hertz_normal(overlap, approach, R, m, pc);
   ContactResult r;
   r.F = -N.force * n;
-  if (config_.tangential) {
+  if (model.tangential == TangentialModel::mindlin) {
     const Vec3 vt = vc - approach * n;
     const Vec3 Ft =
         mindlin_tangential(springs->shear, n, vt, overlap, N.force, R, m, config_.dt, pc);
@@ -43,14 +54,14 @@ ContactResult DemSystem::contact(int i, int j, const Vec3& n, double overlap, do
     r.Ti += ri * n.cross(Ft);
     r.Tj += rj * n.cross(Ft);
   }
-  if (config_.rolling != RollingModel::none) {
+  if (model.rolling != RollingModel::none) {
     Vec3 w_rel = wi - wj;
     w_rel -= w_rel.dot(n) * n;  // projection onto the shear plane
-    const Vec3 M = config_.rolling == RollingModel::cdt
-                       ? rolling_cdt(w_rel, pc.rolling_friction, N.elastic, R)
-                       : rolling_epsd(springs->rolling, w_rel, N.elastic / overlap, N.force, R,
-                                      rolling_inertia, config_.dt,
-                                      {pc.rolling_friction, config_.epsd_damping});
+    const Vec3 M =
+        model.rolling == RollingModel::cdt
+            ? rolling_cdt(w_rel, pc.rolling_friction, N.elastic, R)
+            : rolling_epsd(springs->rolling, w_rel, N.elastic / overlap, N.force, R,
+                           rolling_inertia, config_.dt, {pc.rolling_friction, model.epsd_damping});
     r.Ti += M;
     r.Tj -= M;
   }
@@ -70,7 +81,7 @@ ContactResult DemSystem::pair_force(std::size_t k) {
     const double Ii = mi * ri * ri, Ij = mj * rj * rj;
     ContactSprings* springs = pair_springs_.empty() ? nullptr : &pair_springs_[k];
     r = contact(i, j, n, -gap, ri * rj / (ri + rj), mi * mj / (mi + mj), springs,
-                1.4 * Ii * Ij / (Ii + Ij), pp_);
+                1.4 * Ii * Ij / (Ii + Ij), table_.pair(p.type[i], p.type[j]));
     pair_active_[k] = 1;
   } else if (pair_active_[k]) {
     pair_active_[k] = 0;  // the contact ended: its history goes
@@ -100,8 +111,8 @@ void DemSystem::wall_force(int i, std::size_t solid, const geometry::SurfacePoin
   auto it = std::find_if(list.begin(), list.end(), [&](const auto& e) { return e.first == solid; });
   if (gap < 0) {
     if (it == list.end()) it = list.insert(list.end(), {solid, ContactHistory{}});
-    const ContactResult c =
-        contact(i, -1, n, -gap, r, p.mass[i], &it->second.springs, 1.4 * p.mass[i] * r * r, pw_);
+    const ContactResult c = contact(i, -1, n, -gap, r, p.mass[i], &it->second.springs,
+                                    1.4 * p.mass[i] * r * r, table_.wall(p.type[i]));
     it->second.active = true;
     F += c.F;
     T += c.Ti;
@@ -152,7 +163,12 @@ void DemSystem::compute_forces() {
     neighbours_.emplace(range, config_.skin > 0 ? config_.skin : 0.1 * r_min);
   }
   if (neighbours_) {
-    if (neighbours_->update(p, config_.box)) carry_histories(neighbours_->previous_pairs());
+    if (neighbours_->update(p, config_.box)) {
+      carry_histories(neighbours_->previous_pairs());
+      wall_candidate_start_.clear();
+    }
+    if (walls_ && wall_candidate_start_.size() != p.size() + 1)
+      find_wall_candidates(range + neighbours_->skin());
   }
   const std::size_t npairs = neighbours_ ? neighbours_->pairs().size() : 0;
   // pair forces into per-thread buffers, summed in thread order: deterministic for a given
@@ -191,16 +207,40 @@ void DemSystem::compute_forces() {
       }
       if (walls_) {
         const Vec3 x = p.x(i);
-        for (std::size_t s = 0; s < walls_->solids().size(); ++s) {
-          const geometry::SurfacePoint sp = geometry::query(walls_->solids()[s], x);
-          if (sp.distance - p.radius[i] < range || sp.distance < p.radius[i] ||
-              !wall_history_[i].empty())
-            wall_force(i, s, sp);
+        const auto& solids = walls_->solids();
+        if (!wall_history_[i].empty()) {
+          // a particle in contact visits every solid: the contacts that ended leave its history
+          for (std::size_t s = 0; s < solids.size(); ++s)
+            wall_force(i, s, geometry::query(solids[s], x));
+        } else {
+          for (std::uint32_t k = wall_candidate_start_[i]; k < wall_candidate_start_[i + 1]; ++k) {
+            const std::size_t s = wall_candidates_[k];
+            const geometry::SurfacePoint sp = geometry::query(solids[s], x);
+            if (sp.distance - p.radius[i] < range || sp.distance < p.radius[i])
+              wall_force(i, s, sp);
+          }
         }
       }
     }
   }
   forces_current_ = true;
+}
+
+// A solid further than range + skin from a particle's surface now cannot come within the range
+// before the neighbour list is rebuilt: the rebuild comes before any particle has moved half a
+// skin from where the list was built, and it was within half a skin of there now.
+void DemSystem::find_wall_candidates(double margin) {
+  const auto& p = particles_;
+  const auto& solids = walls_->solids();
+  wall_candidates_.clear();
+  wall_candidate_start_.assign(1, 0);
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const Vec3 x = p.x(i);
+    for (std::size_t s = 0; s < solids.size(); ++s)
+      if (geometry::query(solids[s], x).distance - p.radius[i] < margin)
+        wall_candidates_.push_back(std::uint32_t(s));
+    wall_candidate_start_.push_back(std::uint32_t(wall_candidates_.size()));
+  }
 }
 
 void DemSystem::step() {
@@ -209,11 +249,14 @@ void DemSystem::step() {
   const double dt = config_.dt;
   const int n = int(p.size());
   half_kick();
-#pragma omp parallel for schedule(static) if (n > 4096)
+  bool wrapped = false;
+#pragma omp parallel for schedule(static) if (n > 4096) reduction(|| : wrapped)
   for (int i = 0; i < n; ++i) {
     for (int d = 0; d < 3; ++d) p.position[d][i] += dt * p.velocity[d][i];
     Vec3 x = p.x(i);
     config_.box.wrap(x);
+    // across a periodic face the distances to the walls jump: the candidates are found again
+    wrapped = wrapped || x != p.x(i);
     for (int d = 0; d < 3; ++d) p.position[d][i] = x[d];
     // orientation: dq/dt = 1/2 (0, omega) q
     const double w[3] = {p.omega[0][i], p.omega[1][i], p.omega[2][i]};
@@ -229,6 +272,7 @@ void DemSystem::step() {
     }
     for (int k = 0; k < 4; ++k) p.orientation[k][i] = q[k] / std::sqrt(norm);
   }
+  if (wrapped) wall_candidate_start_.clear();
   ++steps_;
   compute_forces();
   half_kick();
@@ -288,6 +332,7 @@ std::vector<int> DemSystem::remove_particles(const std::vector<char>& flags) {
     v.resize(n);
   };
   compact(wall_history_);
+  wall_candidate_start_.clear();  // found again at the next force evaluation
   for (int d = 0; d < 3; ++d) {
     compact(external_force_[d]);
     compact(external_torque_[d]);
@@ -319,12 +364,14 @@ double DemSystem::elastic_energy() const {
   double e = 0;
   for (const auto& [i, j] : NeighbourList::pairs_within(p, config_.box, 0.0)) {
     const double gap = config_.box.separation(p.x(i), p.x(j)).norm() - p.radius[i] - p.radius[j];
-    e += hertz_energy(-gap, p.radius[i] * p.radius[j] / (p.radius[i] + p.radius[j]), pp_.Y);
+    e += hertz_energy(-gap, p.radius[i] * p.radius[j] / (p.radius[i] + p.radius[j]),
+                      table_.pair(p.type[i], p.type[j]).constants.Y);
   }
   if (walls_)
     for (std::size_t i = 0; i < p.size(); ++i)
       for (const auto& s : walls_->solids())
-        e += hertz_energy(p.radius[i] - geometry::query(s, p.x(i)).distance, p.radius[i], pw_.Y);
+        e += hertz_energy(p.radius[i] - geometry::query(s, p.x(i)).distance, p.radius[i],
+                          table_.wall(p.type[i]).constants.Y);
   return e;
 }
 
@@ -333,8 +380,9 @@ MemoryUse DemSystem::memory_use(int threads, bool external_loads, bool springs) 
   m.part = "DEM";
   const double columns = Particles::bytes_per_particle();
   const double buffers = 6.0 * sizeof(double) * threads;
+  // wall contacts, Verlet reference position, candidate walls (about two each)
   const double lists = sizeof(std::vector<std::pair<std::size_t, ContactHistory>>) +
-                       3 * sizeof(double);  // wall contacts, Verlet reference position
+                       3 * sizeof(double) + 3 * sizeof(std::uint32_t);
   const double loads = external_loads ? 6.0 * sizeof(double) : 0.0;
   m.per_particle = columns + buffers + lists + loads;
   // the list, the previous list (to carry the histories), the contact flag, the springs
@@ -358,7 +406,7 @@ double DemSystem::held_bytes() const {
   b += bytes_held(p.radius) + bytes_held(p.mass) + bytes_held(p.inertia) + bytes_held(p.id) +
        bytes_held(p.type);
   b += bytes_held(thread_forces_) + bytes_held(wall_history_) + bytes_held(pair_active_) +
-       bytes_held(pair_springs_);
+       bytes_held(pair_springs_) + bytes_held(wall_candidates_) + bytes_held(wall_candidate_start_);
   for (const auto& list : wall_history_) b += bytes_held(list);
   if (neighbours_) {
     b += bytes_held(neighbours_->pairs()) + bytes_held(neighbours_->previous_pairs());

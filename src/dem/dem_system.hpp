@@ -1,7 +1,9 @@
 #pragma once
 // The discrete-element system: particles, their pair and wall forces composed from the sub-models
-// a case switches on (Hertz normal always; Mindlin tangential, CDT or EPSD rolling friction, DLVO,
-// gravity optional), and the velocity-Verlet integrator (translation and rotation).
+// a case switches on (the contact table: Hertz normal always; Mindlin tangential, CDT or EPSD
+// rolling friction; DLVO, a pair resistance, gravity optional), and the velocity-Verlet
+// integrator (translation and rotation). Walls are found among each particle's candidate solids,
+// those within the interaction range plus the Verlet skin when the neighbour list was built.
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <cstdint>
@@ -12,6 +14,7 @@
 #include "core/memory.hpp"
 #include "core/names.hpp"
 #include "core/state.hpp"
+#include "dem/contact_table.hpp"
 #include "dem/dlvo.hpp"
 #include "dem/material.hpp"
 #include "dem/neighbours.hpp"
@@ -20,10 +23,6 @@
 #include "geometry/primitives.hpp"
 
 namespace cloglb::dem {
-
-enum class RollingModel { none, cdt, epsd };
-inline constexpr Named<RollingModel> kRollingModelNames[] = {
-    {RollingModel::cdt, "cdt"}, {RollingModel::epsd, "epsd"}, {RollingModel::none, "none"}};
 
 struct DemConfig {
   Material particle, wall;
@@ -40,6 +39,9 @@ struct DemConfig {
   double skin = 0;             // Verlet skin (m); 0: 0.1 of the smallest radius
   Box box;
 };
+
+// The case's contact laws as a table by type pair (one particle type for now).
+ContactTable contact_table(const DemConfig& c);
 
 // The springs a contact carries from step to step; reset when the contact ends. Kept only when a
 // model needs them (tangential friction, EPSD rolling friction): with both off a pair holds none.
@@ -107,9 +109,12 @@ class DemSystem {
   void wall_force(int i, std::size_t solid, const geometry::SurfacePoint& s);
   ContactResult contact(int i, int j, const Eigen::Vector3d& n, double overlap, double R, double m,
                         ContactSprings* springs, double rolling_inertia,
-                        const PairConstants& pc) const;
+                        const ContactModel& model) const;
   // Whether contacts carry springs (tangential friction or EPSD rolling friction).
-  bool keeps_springs() const { return config_.tangential || config_.rolling == RollingModel::epsd; }
+  bool keeps_springs() const { return table_.keeps_springs(); }
+  // Each particle's candidate solids (CSR: candidates_[start_[i] .. start_[i + 1])), in solid
+  // order.
+  void find_wall_candidates(double margin);
   void half_kick();
   // After a neighbour-list rebuild, moves each pair's history to the pair's new slot.
   void carry_histories(const std::vector<std::pair<int, int>>& old_pairs);
@@ -118,7 +123,9 @@ class DemSystem {
   const geometry::Geometry* walls_;
   Particles particles_;
   std::optional<NeighbourList> neighbours_;
-  PairConstants pp_, pw_;
+  ContactTable table_;
+  std::vector<std::uint32_t> wall_candidates_;
+  std::vector<std::uint32_t> wall_candidate_start_;  // empty: to be found again
   // one per neighbour-list pair, same order: in contact, and the springs (if kept)
   std::vector<char> pair_active_;
   std::vector<ContactSprings> pair_springs_;

@@ -37,6 +37,8 @@ class NeighbourList {
   // The list before the last rebuild (to carry per-pair data over).
   const std::vector<std::pair<int, int>>& previous_pairs() const { return previous_; }
   int builds() const { return builds_; }
+  double range() const { return range_; }
+  double skin() const { return skin_; }
   // Positions at the last build, and a list restored from a checkpoint as it was.
   const std::array<std::vector<double>, 3>& reference() const { return reference_; }
   void restore(std::vector<std::pair<int, int>> pairs, std::array<std::vector<double>, 3> reference,

@@ -107,7 +107,8 @@ ParticleSpec read_particles(CaseReader& r, const std::string& case_dir) {
 
   s.dt = r.quantity("dem.dt", dim::time, Range::positive(), s.dt);
   s.allow_large_dt = r.boolean("dem.allow_large_dt", false);
-  s.tangential = r.choice("dem.tangential", {"mindlin", "none"}, "mindlin") == "mindlin";
+  s.tangential = r.choice("dem.tangential", dem::kTangentialModelNames,
+                          {dem::TangentialModel::mindlin}) == dem::TangentialModel::mindlin;
   s.rolling = r.choice("dem.rolling", dem::kRollingModelNames, {dem::RollingModel::cdt});
   const auto g =
       r.quantity3("dem.gravity", dim::acceleration, Range::any(), std::array<double, 3>{0, 0, 0});

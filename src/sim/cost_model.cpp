@@ -7,30 +7,12 @@
 #include "coupling/immersed_spheres.hpp"
 #include "coupling/markers.hpp"
 #include "coupling/unresolved_coupling.hpp"
+#include "sim/cost_model_constants.hpp"
 
 namespace cloglb::sim {
 
 namespace {
 
-// From validation/speed_accuracy/report.md ("Cost model"), on one core of the project's 2-core
-// machine (the runs' CPU time): seconds per cell, per marker and forcing iteration (a proxy for
-// all the per-particle work of a resolved step: forcing, enclosed fluid, feed, event analysis),
-// per particle and smoothing-stencil cell, fitted on the demo runs at 4-16 cells per diameter
-// (within 20% of each, where identical runs spread by 29%); per particle and DEM sub-step from
-// the DEM benchmark (validation/bench_terms).
-constexpr double kPerCell = 5.445e-08, kPerMarkerIteration = 5.176e-07, kPerSubstep = 1.830e-07,
-                 kPerStencilCell = 3.008e-08;
-
-// The resolved drag's error on simple cubic arrays against Zick & Homsy (1982) at c = 0.125
-// and 0.343, measured by the same study (rungs.cpp array), by cells per diameter.
-struct DragError {
-  double cells_per_diameter, dilute, dense;
-};
-constexpr DragError kDragErrors[] = {{4, -0.3302, -0.3152},
-                                     {6, -0.0080, -0.0558},
-                                     {8, 0.0020, -0.0018},
-                                     {12, -0.0024, -0.0008},
-                                     {16, -0.0009, 0.0022}};
 constexpr double kLadder[] = {4, 6, 8, 12, 16};
 
 }  // namespace

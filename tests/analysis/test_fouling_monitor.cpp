@@ -12,7 +12,7 @@
 // - adsorption next to a pillar's vertical edge is flagged, in the middle of a face it is not.
 #include <gtest/gtest.h>
 
-#include "../dem/dem_scenes.hpp"
+#include "support/dem_scenes.hpp"
 #include "analysis/fouling_monitor.hpp"
 #include "dem/dem_system.hpp"
 

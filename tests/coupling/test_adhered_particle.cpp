@@ -8,7 +8,7 @@
 
 #include <cmath>
 
-#include "../dem/dem_scenes.hpp"
+#include "support/dem_scenes.hpp"
 #include "coupling/resolved_coupling.hpp"
 
 namespace cloglb {

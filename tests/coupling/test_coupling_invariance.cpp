@@ -10,7 +10,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "coupled_scene.hpp"
+#include "support/coupled_scene.hpp"
 
 namespace cloglb {
 namespace {

@@ -11,7 +11,7 @@
 // it).
 #include <gtest/gtest.h>
 
-#include "../dem/dem_scenes.hpp"
+#include "support/dem_scenes.hpp"
 #include "analysis/fouling_monitor.hpp"
 #include "coupling/resolved_coupling.hpp"
 

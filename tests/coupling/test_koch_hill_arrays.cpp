@@ -10,7 +10,7 @@
 #include <cstdio>
 
 #include "coupling/drag_correlations.hpp"
-#include "koch_hill/random_array.hpp"
+#include "support/random_array.hpp"
 
 namespace cloglb {
 namespace {

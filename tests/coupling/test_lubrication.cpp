@@ -12,7 +12,7 @@
 #include <cmath>
 
 #include "coupling/lubrication.hpp"
-#include "dem/dem_scenes.hpp"
+#include "support/dem_scenes.hpp"
 
 namespace cloglb {
 namespace {

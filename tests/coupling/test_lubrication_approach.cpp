@@ -21,7 +21,7 @@
 #include <string>
 #include <vector>
 
-#include "lubrication/sphere_approach.hpp"
+#include "support/sphere_approach.hpp"
 
 namespace cloglb {
 namespace {

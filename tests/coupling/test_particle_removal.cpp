@@ -7,7 +7,7 @@
 // sphere's wake adds a little).
 #include <gtest/gtest.h>
 
-#include "coupled_scene.hpp"
+#include "support/coupled_scene.hpp"
 
 namespace cloglb {
 namespace {

@@ -12,7 +12,7 @@
 #include <cstdio>
 #include <initializer_list>
 
-#include "koch_hill/random_array.hpp"
+#include "support/random_array.hpp"
 
 namespace cloglb {
 namespace {

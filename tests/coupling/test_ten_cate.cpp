@@ -8,7 +8,7 @@
 #include <chrono>
 #include <cstdio>
 
-#include "ten_cate/settling_sphere.hpp"
+#include "support/settling_sphere.hpp"
 
 namespace cloglb {
 namespace {

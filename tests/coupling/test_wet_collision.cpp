@@ -6,7 +6,7 @@
 
 #include <cstdio>
 
-#include "wet_collision.hpp"
+#include "support/wet_collision.hpp"
 
 namespace cloglb {
 namespace {

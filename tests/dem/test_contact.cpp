@@ -10,7 +10,7 @@
 
 #include <cmath>
 
-#include "dem_scenes.hpp"
+#include "support/dem_scenes.hpp"
 
 namespace cloglb {
 namespace {

@@ -12,7 +12,7 @@
 #include <cmath>
 #include <random>
 
-#include "dem_scenes.hpp"
+#include "support/dem_scenes.hpp"
 
 namespace cloglb {
 namespace {

@@ -7,7 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "dem/inserter.hpp"
-#include "dem_scenes.hpp"
+#include "support/dem_scenes.hpp"
 
 namespace cloglb {
 namespace {

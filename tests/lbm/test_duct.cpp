@@ -7,7 +7,7 @@
 #include <cstdio>
 
 #include "lbm/fluid.hpp"
-#include "steady_state.hpp"
+#include "support/steady_state.hpp"
 
 namespace cloglb {
 namespace {

@@ -10,7 +10,7 @@
 
 #include "lbm/diagnostics.hpp"
 #include "lbm/fluid.hpp"
-#include "steady_state.hpp"
+#include "support/steady_state.hpp"
 
 namespace cloglb {
 namespace {

@@ -7,7 +7,7 @@
 #include <cmath>
 
 #include "lbm/fluid.hpp"
-#include "steady_state.hpp"
+#include "support/steady_state.hpp"
 
 namespace cloglb {
 namespace {

@@ -8,3 +8,8 @@ cloglb_test(test_switches unit test_switches.cpp)
 target_compile_definitions(test_switches PRIVATE CLOGLB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 cloglb_test(test_cost_model unit test_cost_model.cpp)
 target_compile_definitions(test_cost_model PRIVATE CLOGLB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# the cost model's compiled-in constants against the speed/accuracy study's fit
+add_test(NAME sim.cost_constants_match_the_study
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_cost_constants.py $<TARGET_FILE:cloglb>
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(sim.cost_constants_match_the_study PROPERTIES LABELS unit)

@@ -13,7 +13,7 @@
 
 #include <cmath>
 
-#include "../dem/dem_scenes.hpp"
+#include "support/dem_scenes.hpp"
 
 namespace cloglb {
 namespace {

@@ -13,7 +13,7 @@
 
 #include <cmath>
 
-#include "../coupling/coupled_scene.hpp"
+#include "support/coupled_scene.hpp"
 
 namespace cloglb {
 namespace {

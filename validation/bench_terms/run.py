@@ -1,15 +1,18 @@
 #!/usr/bin/python3
-"""What each physics term and output costs when it is on, and that a term switched off costs
-nothing against a build without it ("model only what a scene needs").
+"""What each physics term and output costs when it is on ("model only what a scene needs"), and
+this build against a reference build (the previous commit's, for a change that must not cost).
 
 1. DEM (`cloglb bench dem --terms ...`): the periodic gas of 10^4 Table 1 spheres at solid
    fraction 0.3 (10 ns steps, one thread), Hertz alone and Hertz plus each optional pair term,
-   best of 5; the same Hertz-only scene in the build with the optional terms compiled out
-   (`cmake --preset bare && cmake --build --preset bare`, CLOGLB_BARE_DEM=ON).
+   best of 5; Hertz alone and all five terms in the reference build too.
 2. The fouling demo (cases/connected-demo.toml, resolved, 0.5 ms on one thread, CPU time of
    the process): everything on (lubrication, DLVO, tangential and rolling friction, the event
    analysis, VTK every 0.05 ms, checkpoints every 0.1 ms, HDF5 and CSV data) and each of them
-   off in turn; then all of them off in the normal and in the bare build, alternated.
+   off in turn; then everything on and everything off in this and in the reference build,
+   alternated (medians of the rounds).
+The reference binary: CLOGLB_REFERENCE (default build/reference/cloglb), made from the commit
+to compare with, e.g. `git worktree add /tmp/ref HEAD~1 && cmake -S /tmp/ref -B build/reference
+-DCMAKE_BUILD_TYPE=Release -DCLOGLB_BUILD_TESTS=OFF && cmake --build build/reference -t cloglb`.
 
     /usr/bin/python3 validation/bench_terms/run.py [--rounds R]
 
@@ -28,13 +31,13 @@ import sys
 
 here = os.path.dirname(os.path.abspath(__file__))
 root = os.path.abspath(os.path.join(here, "..", ".."))
-# CLOGLB_BENCH_BIN: a directory with copies `cloglb` and `cloglb-bare`, so that rebuilding during
-# the benchmark does not change the programs it compares
+# CLOGLB_BENCH_BIN: a directory with a copy of `cloglb`, so that rebuilding during the benchmark
+# does not change the program it measures
 bin_dir = os.environ.get("CLOGLB_BENCH_BIN")
 normal = os.path.join(bin_dir, "cloglb") if bin_dir else os.path.join(root, "build", "release",
                                                                       "cloglb")
-bare = os.path.join(bin_dir, "cloglb-bare") if bin_dir else os.path.join(root, "build", "bare",
-                                                                         "cloglb")
+reference = os.environ.get("CLOGLB_REFERENCE",
+                           os.path.join(root, "build", "reference", "cloglb"))
 DEMO = "cases/connected-demo.toml"
 
 
@@ -52,9 +55,9 @@ def cpu_of(cmd):
 # Builds without -march=native (CLOGLB_NATIVE=OFF) for the instruction counts: valgrind does not
 # run AVX-512 code. Made by
 #   cmake -S . -B build/count-normal -DCMAKE_BUILD_TYPE=Release -DCLOGLB_NATIVE=OFF \
-#         -DCLOGLB_BUILD_TESTS=OFF [-DCLOGLB_BARE_DEM=ON for build/count-bare]
+#         -DCLOGLB_BUILD_TESTS=OFF   (and from the reference commit into build/count-reference)
 count_normal = os.path.join(root, "build", "count-normal", "cloglb")
-count_bare = os.path.join(root, "build", "count-bare", "cloglb")
+count_reference = os.path.join(root, "build", "count-reference", "cloglb")
 
 
 def instructions(cmd):
@@ -107,9 +110,9 @@ def main():
                     help="only the instruction counts (cached in counts.json)")
     ap.add_argument("--recount", action="store_true", help="count again")
     a = ap.parse_args()
-    for b in (normal, bare):
+    for b in (normal, reference):
         if not os.path.exists(b):
-            sys.exit("missing %s: build it first (cmake --preset release / bare)" % b)
+            sys.exit("missing %s: build it first (see the docstring)" % b)
     started = datetime.datetime.now(datetime.timezone.utc)
     lines = []
 
@@ -136,8 +139,9 @@ def times(a, lines):
                       "hertz,lubrication", "hertz,tangential,rolling,dlvo,lubrication"):
             r = dem_rate(normal, terms, 5)
             dem[terms] = max(dem.get(terms, (0, 0)), r)
-        r = dem_rate(bare, "hertz", 5)
-        dem["bare"] = max(dem.get("bare", (0, 0)), r)
+        for terms in ("hertz", "hertz,tangential,rolling,dlvo,lubrication"):
+            r = dem_rate(reference, terms, 5)
+            dem["reference " + terms] = max(dem.get("reference " + terms, (0, 0)), r)
         print("DEM round", rnd + 1, flush=True)
     base = dem["hertz"][0]
     lines.append("### DEM pair terms (10^4 particles, one thread, best of %d x 5)\n" % a.rounds)
@@ -150,11 +154,11 @@ def times(a, lines):
         rate, contacts = dem[terms]
         lines.append("| %s | %.3e | %.1f | %+.1f%% | %.3f |" % (
             label, rate, 1e9 / rate, 100 * (base / rate - 1), contacts))
-    bare_rate = dem["bare"][0]
-    lines.append("| Hertz, optional terms compiled out (bare build) | %.3e | %.1f | %+.1f%% | "
-                 "%.3f |" % (bare_rate, 1e9 / bare_rate, 100 * (base / bare_rate - 1),
-                             dem["bare"][1]))
-    dem_off_cost = bare_rate / base - 1  # time(normal, off) / time(bare) - 1
+    for terms, label in (("hertz", "Hertz"), ("hertz,tangential,rolling,dlvo,lubrication",
+                                              "all five")):
+        rate, contacts = dem["reference " + terms]
+        lines.append("| %s, reference build | %.3e | %.1f | %+.1f%% | %.3f |" % (
+            label, rate, 1e9 / rate, 100 * (base / rate - 1), contacts))
 
     # 2. the fouling demo
     cpu = {}
@@ -163,7 +167,8 @@ def times(a, lines):
         for name, sets in TERMS_OFF.items():
             cpu.setdefault(name, []).append(demo_cpu(normal, ALL_ON + sets, "off"))
         cpu.setdefault("normal, all off", []).append(demo_cpu(normal, EVERYTHING_OFF, "n"))
-        cpu.setdefault("bare, all off", []).append(demo_cpu(bare, EVERYTHING_OFF, "b"))
+        cpu.setdefault("reference, all off", []).append(demo_cpu(reference, EVERYTHING_OFF, "r"))
+        cpu.setdefault("reference, all on", []).append(demo_cpu(reference, ALL_ON, "ro"))
         print("demo round", rnd + 1, flush=True)
     best = {k: min(v) for k, v in cpu.items()}
     on = best["all on"]
@@ -177,18 +182,21 @@ def times(a, lines):
         lines.append("| %s | %.2f | %+.1f%% | %s |" % (
             name, best[name], 100 * (on - best[name]) / on,
             ", ".join("%.2f" % x for x in cpu[name])))
-    n_off, b_off = best["normal, all off"], best["bare, all off"]
-    lines.append("\nAll of them off: %.2f s in the normal build, %.2f s in the bare build "
-                 "(runs: %s / %s): switched off, they cost %+.1f%% against a build without "
-                 "them. In the DEM scene: %+.1f%%." % (
-                     n_off, b_off, ", ".join("%.2f" % x for x in cpu["normal, all off"]),
-                     ", ".join("%.2f" % x for x in cpu["bare, all off"]),
-                     100 * (n_off / b_off - 1), 100 * dem_off_cost))
+    med = {k: sorted(v)[len(v) // 2] for k, v in cpu.items()}
+    lines.append("\nThis build against the reference build, medians of %d alternating runs:\n"
+                 % a.rounds)
+    lines.append("| demo | this build (s) | reference (s) | difference | all runs: this / reference |"
+                 "\n|---|---|---|---|---|")
+    for this, ref, label in (("all on", "reference, all on", "everything on"),
+                             ("normal, all off", "reference, all off", "everything off")):
+        lines.append("| %s | %.2f | %.2f | %+.1f%% | %s / %s |" % (
+            label, med[this], med[ref], 100 * (med[this] / med[ref] - 1),
+            ", ".join("%.2f" % x for x in cpu[this]), ", ".join("%.2f" % x for x in cpu[ref])))
 
 
 def counts_section(a, lines):
-    # 3. instruction counts, switched off against compiled out
-    if os.path.exists(count_normal) and os.path.exists(count_bare):
+    # 3. instruction counts, this build against the reference build
+    if os.path.exists(count_normal) and os.path.exists(count_reference):
         dem_cmd = ["bench", "dem", "--terms", "hertz", "--max", "10000", "--steps", "50",
                    "--repeat", "1"]
         demo_cmd = ["run", DEMO, "--threads", "1", "--set", "run.end_time=\"0.2 ms\""]
@@ -196,26 +204,31 @@ def counts_section(a, lines):
             demo_cmd += ["--set", s]
         cache = os.path.join(here, "counts.json")
         counts = json.load(open(cache)) if os.path.exists(cache) and not a.recount else {}
+        dem_all = list(dem_cmd)
+        dem_all[dem_all.index("--terms") + 1] = "hertz,tangential,rolling,dlvo,lubrication"
+        demo_on = ["run", DEMO, "--threads", "1", "--set", "run.end_time=\"0.2 ms\""]
         for label, cmd in (("DEM gas, 10^4 particles, 450 steps", dem_cmd),
-                           ("fouling demo, 0.2 ms, everything off", demo_cmd)):
+                           ("DEM gas, all five terms", dem_all),
+                           ("fouling demo, 0.2 ms, everything off", demo_cmd),
+                           ("fouling demo, 0.2 ms, everything on", demo_on)):
             if label in counts:
                 continue
             n_ir = instructions([count_normal] + cmd + (
                 ["--set", "output.directory=\"%s\"" % os.path.join(here, "out-cn")]
-                if cmd is demo_cmd else []))
-            b_ir = instructions([count_bare] + cmd + (
+                if cmd[0] == "run" else []))
+            b_ir = instructions([count_reference] + cmd + (
                 ["--set", "output.directory=\"%s\"" % os.path.join(here, "out-cb")]
-                if cmd is demo_cmd else []))
+                if cmd[0] == "run" else []))
             counts[label] = (n_ir, b_ir)
             with open(cache, "w") as f:
                 json.dump(counts, f, indent=1)
             print("counted", label, flush=True)
-        lines.append("\n### Switched off against compiled out: instructions executed\n")
+        lines.append("\n### This build against the reference build: instructions executed\n")
         lines.append("valgrind's callgrind, one thread, builds without -march=native "
-                     "(`build/count-normal`, `build/count-bare`; valgrind does not run AVX-512). "
-                     "The count is the same in every run, so it resolves differences that the "
-                     "times above cannot.\n")
-        lines.append("| scene | normal build, terms off | bare build (compiled out) | "
+                     "(`build/count-normal`, `build/count-reference`; valgrind does not run "
+                     "AVX-512). The count is the same in every run, so it resolves differences "
+                     "that the times above cannot.\n")
+        lines.append("| scene | this build | reference build | "
                      "difference |\n|---|---|---|---|")
         for label, (n_ir, b_ir) in counts.items():
             if label.startswith("term "):

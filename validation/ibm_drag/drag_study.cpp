@@ -5,7 +5,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "koch_hill/random_array.hpp"
+#include "support/random_array.hpp"
 
 using namespace cloglb;
 

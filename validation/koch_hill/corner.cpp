@@ -17,7 +17,7 @@
 
 #include "coupling/drag_correlations.hpp"
 #include "coupling/immersed_spheres.hpp"
-#include "koch_hill/fixed_sphere.hpp"
+#include "support/fixed_sphere.hpp"
 #include "lbm/fluid.hpp"
 
 using namespace cloglb;

@@ -10,7 +10,7 @@
 #include <cstdio>
 
 #include "coupling/immersed_spheres.hpp"
-#include "koch_hill/fixed_sphere.hpp"
+#include "support/fixed_sphere.hpp"
 #include "lbm/fluid.hpp"
 
 using namespace cloglb;

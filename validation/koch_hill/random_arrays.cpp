@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "koch_hill/random_array.hpp"
+#include "support/random_array.hpp"
 
 // Optional: --D 8,12 and --phi 0.05,0.1 restrict the resolutions and fractions.
 std::vector<double> list(const char* s) {

@@ -1,6 +1,8 @@
 """Writes report.md and pareto.png of the speed/accuracy study from results.json (run.py).
 
-Also fits the cost model that `cloglb check` prints (src/app/cost_model.cpp): CPU seconds per
+Also fits the cost model that `cloglb check` prints (src/sim/cost_model.cpp) and writes its
+constants to src/sim/cost_model_constants.hpp (tests/sim/check_cost_constants.py fails when the
+compiled-in constants and this fit disagree): CPU seconds per
 fluid step = a * cells + N * (b * markers * forcing iterations + c * DEM sub-steps) for the
 resolved rungs and a * cells + N * (d * stencil cells + c * sub-steps) for the unresolved one,
 N the mean number of particles: c from the DEM benchmark, a, b and d by least squares over the
@@ -20,6 +22,7 @@ import numpy as np
 here = os.path.dirname(os.path.abspath(__file__))
 root = os.path.abspath(os.path.join(here, "..", ".."))
 FINEST_DEMO = "r8"
+CLOGLB = os.path.join(root, "build", "release", "cloglb")  # the binary `check` runs
 DEM_SECONDS_PER_PARTICLE_STEP = 1.83e-7  # validation/bench_terms/report.md, "all five"
 ORDER = ["unresolved", "r4", "r6", "r6_seed", "r6_seed3", "r6_seed4", "r8", "r12", "r16",
          "r6_nolub", "r6_dt5", "r6_dt30", "r6_single", "r6_mdf2"]
@@ -53,7 +56,7 @@ def errors(entry):
 
 def check_numbers(sets):
     """Cells, steps per ms, DEM sub-steps and markers per particle from `cloglb check`."""
-    cmd = [os.path.join(root, "build", "release", "cloglb"), "check", "cases/connected-demo.toml"]
+    cmd = [CLOGLB, "check", "cases/connected-demo.toml"]
     for s in sets:
         cmd += ["--set", s]
     out = subprocess.run(cmd, capture_output=True, text=True, cwd=root).stdout
@@ -113,6 +116,45 @@ def estimated_demo_cost(fit, cpd):
     return per_step * n["steps_per_ms"] / N, n
 
 
+RUNGS = [(4, "r4"), (6, "r6"), (8, "r8"), (12, "r12"), (16, "r16")]
+
+
+def drag_errors(results):
+    """The resolved drag's errors on the simple cubic arrays (c = 0.125, 0.343), by rung."""
+    out = []
+    for cpd, name in RUNGS:
+        arr = errors(results.get(name, {})).get("array")
+        if arr:
+            out.append((cpd, arr[0], arr[1]))
+    return out
+
+
+def constants_header(fit, drags):
+    """The C++ header with the cost model's constants, as cloglb compiles them in."""
+    lines = [
+        "#pragma once",
+        "// Written by validation/speed_accuracy/report.py from results.json: do not edit by hand",
+        "// (tests/sim/check_cost_constants.py recomputes them and fails when they disagree).",
+        "// CPU seconds on one core of the project's 2-core machine: per cell update, per marker and",
+        "// forcing iteration (a proxy for all the per-particle work of a resolved step), per particle",
+        "// and DEM sub-step (the DEM benchmark), per particle and smoothing-stencil cell.",
+        "namespace cloglb::sim {",
+        "",
+        "constexpr double kPerCell = %.3e, kPerMarkerIteration = %.3e," % (fit["a"], fit["b"]),
+        "                 kPerSubstep = %.3e, kPerStencilCell = %.3e;" % (fit["c"], fit.get("d", 0.0)),
+        "",
+        "// The resolved drag's error on simple cubic arrays against Zick & Homsy (1982) at c = 0.125",
+        "// and 0.343, measured by the same study (rungs.cpp array), by cells per diameter.",
+        "struct DragError {",
+        "  double cells_per_diameter, dilute, dense;",
+        "};",
+        "constexpr DragError kDragErrors[] = {",
+    ]
+    lines += ["    {%g, %.4f, %.4f}," % d for d in drags]
+    lines += ["};", "", "}  // namespace cloglb::sim", ""]
+    return "\n".join(lines)
+
+
 def pareto(points):
     """Indices of the points no other point beats in both cost and error."""
     keep = []
@@ -124,6 +166,10 @@ def pareto(points):
 
 def write(results, outdir):
     fit = fit_cost(results)
+    header = os.path.join(root, "src", "sim", "cost_model_constants.hpp")
+    with open(header + ".tmp", "w") as f:
+        f.write(constants_header(fit, drag_errors(results)))
+    os.replace(header + ".tmp", header)
     finest = results.get(FINEST_DEMO, {}).get("demo")
     table = []
     for name in ORDER:

@@ -22,11 +22,11 @@
 #include <vector>
 
 #include "coupling/drag_correlations.hpp"
-#include "dem_scenes.hpp"
-#include "koch_hill/random_array.hpp"
-#include "lubrication/sphere_approach.hpp"
-#include "numerics.hpp"
-#include "ten_cate/settling_sphere.hpp"
+#include "support/dem_scenes.hpp"
+#include "support/random_array.hpp"
+#include "support/sphere_approach.hpp"
+#include "support/numerics.hpp"
+#include "support/settling_sphere.hpp"
 
 using namespace cloglb;
 

@@ -6,7 +6,7 @@
 #include <cstdlib>
 #include <string>
 
-#include "ten_cate/settling_sphere.hpp"
+#include "support/settling_sphere.hpp"
 
 int main(int argc, char** argv) {
   if (argc < 3) {

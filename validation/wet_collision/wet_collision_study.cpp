@@ -3,7 +3,7 @@
 // (min_gap_over_a, St_nominal, St, e_eff / e_dry, tau). Run by validation/wet_collision/run.py.
 #include <cstdio>
 
-#include "wet_collision.hpp"
+#include "support/wet_collision.hpp"
 
 int main() {
   const double e_dry = 0.97;

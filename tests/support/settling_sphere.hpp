@@ -13,7 +13,7 @@
 #include "dem/dem_system.hpp"
 #include "geometry/primitives.hpp"
 #include "lbm/fluid.hpp"
-#include "numerics.hpp"
+#include "support/numerics.hpp"
 
 namespace cloglb::validation {
 

@@ -13,7 +13,7 @@
 #include "coupling/immersed_spheres.hpp"
 #include "coupling/lubrication.hpp"
 #include "lbm/fluid.hpp"
-#include "numerics.hpp"
+#include "support/numerics.hpp"
 
 namespace cloglb::validation {
 

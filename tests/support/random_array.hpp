@@ -11,7 +11,7 @@
 #include "coupling/drag_correlations.hpp"
 #include "coupling/immersed_spheres.hpp"
 #include "lbm/fluid.hpp"
-#include "numerics.hpp"
+#include "support/numerics.hpp"
 
 namespace cloglb::validation {
 

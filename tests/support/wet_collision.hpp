@@ -8,7 +8,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "coupled_scene.hpp"
+#include "support/coupled_scene.hpp"
 #include "geometry/primitives.hpp"
 
 namespace cloglb::testing {
