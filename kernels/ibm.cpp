@@ -121,29 +121,4 @@ void spread(const Stencils& s, std::int64_t ncell, const double* const force[3],
   }
 }
 
-void interpolate(const MarkerGrid& g, DeltaKernel k, const double* cell_field,
-                 const double* const x[3], std::int64_t markers, double* const out[3]) {
-#pragma omp parallel for schedule(static) if (markers > 256)
-  for (std::int64_t m = 0; m < markers; ++m) {
-    Stencil s;
-    const double xm[3] = {x[0][m], x[1][m], x[2][m]};
-    stencil(g, k, xm, s);
-    double u[3];
-    gather(s.count, s.cell, s.w, g.ncell, cell_field, u);
-    for (int d = 0; d < 3; ++d) out[d][m] = u[d];
-  }
-}
-
-void spread(const MarkerGrid& g, DeltaKernel k, const double* const force[3], const double* volume,
-            const double* const x[3], std::int64_t markers, double* cell_field) {
-  // serial: markers of neighbouring spheres share cells
-  for (std::int64_t m = 0; m < markers; ++m) {
-    Stencil s;
-    const double xm[3] = {x[0][m], x[1][m], x[2][m]};
-    stencil(g, k, xm, s);
-    const double f[3] = {force[0][m], force[1][m], force[2][m]};
-    scatter(s.count, s.cell, s.w, g.ncell, f, volume[m], cell_field);
-  }
-}
-
 }  // namespace cloglb::kernels

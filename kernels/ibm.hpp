@@ -28,19 +28,10 @@ struct MarkerGrid {
   const std::uint8_t* solid = nullptr;
 };
 
-// u_marker[3][m] = sum over the stencil of w * u_cell[3][ncell] at marker positions x[3][m].
-void interpolate(const MarkerGrid& g, DeltaKernel k, const double* cell_field,
-                 const double* const x[3], std::int64_t markers, double* const out[3]);
-
-// cell_field[3][ncell] += sum over markers of w * F_marker * volume (force per marker volume ->
-// density).
-void spread(const MarkerGrid& g, DeltaKernel k, const double* const force[3], const double* volume,
-            const double* const x[3], std::int64_t markers, double* cell_field);
-
-// The same with the stencils computed once and reused (the multi-direct forcing interpolates and
-// spreads several times per step at the same marker positions). Marker m's stencil occupies
-// slots [m * stencil_size(k), (m + 1) * stencil_size(k)) of `cells` and `weights`, of which the
-// first count[m] are used; the caller owns the arrays.
+// Interpolation and spreading run over stencils computed once per set of marker positions (the
+// multi-direct forcing interpolates and spreads several times per step at the same positions).
+// Marker m's stencil occupies slots [m * stencil_size(k), (m + 1) * stencil_size(k)) of `cells`
+// and `weights`, of which the first count[m] are used; the caller owns the arrays.
 inline int stencil_size(DeltaKernel k) { return int(k) * int(k) * int(k); }
 struct Stencils {
   int size;             // stencil_size(k)
@@ -50,8 +41,11 @@ struct Stencils {
 };
 void build_stencils(const MarkerGrid& g, DeltaKernel k, const double* const x[3],
                     std::int64_t markers, const Stencils& out);
+// u_marker[3][m] = sum over the stencil of w * u_cell[3][ncell].
 void interpolate(const Stencils& s, std::int64_t ncell, const double* cell_field,
                  std::int64_t markers, double* const out[3]);
+// cell_field[3][ncell] += sum over markers of w * F_marker * volume (force per marker volume ->
+// density).
 void spread(const Stencils& s, std::int64_t ncell, const double* const force[3],
             const double* volume, std::int64_t markers, double* cell_field);
 

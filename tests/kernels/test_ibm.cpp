@@ -2,7 +2,8 @@
 // Roma, Peskin & Berger 1999, J. Comput. Phys. 153:509): on the lattice the weights sum to 1, have
 // zero first moment, and sum of squares 1/2 (3-point) or 3/8 (4-point) for every offset; hence
 // linear fields interpolate exactly, spreading conserves the total force, and interpolation and
-// spreading are adjoint. Tolerance: round-off (1e-12).
+// spreading are adjoint. Tested through the API the immersed boundary uses: stencils built once
+// (build_stencils), then interpolate and spread over them. Tolerance: round-off (1e-12).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -45,6 +46,31 @@ struct Field {
     return data[d * ncell + (i + 1) + sx * (j + 1) + sxy * (k + 1)];
   }
 };
+
+// The stencils of markers at x[3][m], held for the calls below.
+struct MarkerStencils {
+  std::vector<int> count;
+  std::vector<std::int64_t> cells;
+  std::vector<double> weights;
+  Stencils view;
+  MarkerStencils(const MarkerGrid& g, DeltaKernel k, const double* const x[3], std::int64_t m)
+      : count(m), cells(m * stencil_size(k)), weights(m * stencil_size(k)) {
+    view = {stencil_size(k), count.data(), cells.data(), weights.data()};
+    build_stencils(g, k, x, m, view);
+  }
+};
+
+void interpolate(const MarkerGrid& g, DeltaKernel k, const double* field, const double* const x[3],
+                 std::int64_t m, double* const out[3]) {
+  const MarkerStencils s(g, k, x, m);
+  interpolate(s.view, g.ncell, field, m, out);
+}
+
+void spread(const MarkerGrid& g, DeltaKernel k, const double* const force[3], const double* volume,
+            const double* const x[3], std::int64_t m, double* field) {
+  const MarkerStencils s(g, k, x, m);
+  spread(s.view, g.ncell, force, volume, m, field);
+}
 
 TEST(Ibm, InterpolatesLinearFieldsExactly) {
   Field f;
