@@ -3,8 +3,8 @@
 // int_V m dV and angular momentum int_V r x m dV about the centre (lattice units), with m the
 // post-collision momentum density rho u + F/2 of the last step (Guo forcing; F the body force
 // plus the force field). With m, the change between two steps is exactly the force inside plus
-// the momentum flux through the surface; rho u alone would mix in half of each step's force
-// (that lag made a free sphere oscillate and diverge).
+// the momentum flux through the surface; rho u alone would mix in half of each step's force, a
+// lag that destabilises a free sphere (docs/coupling-notes.md).
 // The particle equations need their rate of change (Kempe & Froehlich 2012, J. Comput. Phys.
 // 231:3663, eqs 19-20; Breugem 2012): taken from the grid rather than from the rigid-body
 // approximation V du_p/dt, the update stays stable at the density ratio 1 of the reference study.

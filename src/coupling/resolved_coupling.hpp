@@ -10,13 +10,9 @@
 //        F_c = F_ibm + rho_f d/dt int_Vc u dV,   T_c = T_ibm + rho_f d/dt int_Vc r x u dV
 //      with V_c moving with the particle (the integral at the new position after the step minus
 //      the one at the old position after the last step), is then the force the outer fluid
-//      exerts through the surface of V_c. (Taken over a fixed volume, the momentum the flow
-//      carries through the shell entered the balance: the E4 settling sphere, Re ~ 30, fell 60%
-//      too fast.) Over the particle
-//      volume alone (R_c = R) the forcing that the kernel spreads outside R is missing from the
-//      balance; it acts as an explicit stiffness that made a free sphere of 6 cells radius
-//      in shear oscillate and diverge at rho_p = rho_f (the rotation rate changed sign every
-//      step, growing by a factor of about 1.2 per step). The shell fluid
+//      exerts through the surface of V_c. A fixed volume would count the momentum the flow carries
+//      through the shell; a volume of radius R alone would miss the forcing spread outside R,
+//      an explicit stiffness (docs/coupling-notes.md has the measurements). The shell fluid
 //      between R and R_c is treated as moving with the particle (no slip at the surface), so
 //      particle and shell share F_c:
 //        (m_p + m_s) du/dt = F_c + F_other  =>  F_h = (m_p F_c - m_s F_other) / (m_p + m_s),

@@ -54,6 +54,13 @@ void check_particles(const io::Case& c, const Setup& s, Findings& out) {
   } else if (d.dt_over_rayleigh > 0.1) {
     add(Severity::info, dt_msg + " (0.1-0.3 is the usual range)");
   }
+  // the coupling counts its sub-steps in an int, and a million per fluid step is already slow
+  if (d.substeps > 1000000)
+    add(Severity::error,
+        io::origin(c, "dem.dt") + ": dem.dt = " + num(p.dt) + " s splits the fluid step " +
+            num(s.units.dt()) + " s into " + num(double(d.substeps)) +
+            " DEM sub-steps; valid: at most 10^6 sub-steps (dem.dt >= " + num(s.units.dt() / 1e6) +
+            " s)");
   if (c.coupling) {
     // resolution of the particles on the grid (validation/ibm_drag: drag error by resolution)
     const double D = d.cells_per_diameter;

@@ -139,6 +139,13 @@ Setup make_setup(const io::Case& c) {
   if (c.fluid_enabled) {
     const double nu = c.fluid.kinematic_viscosity, dx = c.domain.dx;
     const double tau = relaxation_time(c);
+    const double dt = c.lbm.tau_given ? (tau - 0.5) / 3.0 * dx * dx / nu : c.lbm.dt;
+    if (!(dt > 0) || !std::isfinite(dt) || !std::isfinite(tau))
+      throw UnsafeError(io::origin(c, "domain.dx") + ": domain.dx = " + num(dx, 6) +
+                        " m, tau = " + num(tau, 6) + " and nu = " + num(nu, 6) +
+                        " m^2/s give the time step " + num(dt, 6) +
+                        " s, which a double cannot hold; valid: dx and tau that give "
+                        "a finite positive dt");
     s.units = c.lbm.tau_given ? Units::from_tau(dx, nu, tau, c.fluid.density)
                               : Units(dx, c.lbm.dt, c.fluid.density);
     // the relaxation time the lattice runs with, consistent with the units' dt to round-off

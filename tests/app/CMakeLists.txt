@@ -90,3 +90,18 @@ cloglb_expect(adhesion_jitter_warning 0 "particles held in a DLVO primary minimu
 cloglb_expect(check_prints_memory 0 "memory fluid +361 B/cell.*memory immersed boundary +25 B/cell +[0-9]+ B/particle.*memory DEM" check ${FOUL})
 cloglb_expect(check_prints_ladder 0 "cost \\(one core, estimated.*resolved, 4 cells/D.*> resolved, 6 cells/D.*resolved, 8 cells/D.*unresolved, this grid" check ${FOUL})
 cloglb_expect(lubrication_off_warns 0 "coupling.lubrication = false: resolved particles that meet are not kept apart" check ${FOUL} --set coupling.lubrication=false)
+# derived numbers a double cannot hold, and sub-steps past what a run can take
+cloglb_expect(dx_too_small_for_a_time_step 4 "give the time step 0 s, which a double cannot hold" check ${GOOD} --set "domain.dx=\"1e-300 m\"")
+cloglb_expect(dem_dt_too_many_substeps 4 "DEM sub-steps; valid: at most 10\\^6 sub-steps" check ${FOUL} --set "dem.dt=\"1e-20 s\"")
+# the command line: typed options, help per command
+cloglb_expect(bench_size_not_a_number 2 "--size: Value x not in range 4 to 1024" bench lbm --size x)
+cloglb_expect(run_help 0 "Usage: cloglb run \\[OPTIONS\\] CASE.*--restart" run --help)
+cloglb_expect(no_command 2 "Usage: cloglb" )
+# an installed cloglb draws the DLVO figure with the script installed beside it, not the sources'
+set(INSTALLED ${CMAKE_CURRENT_BINARY_DIR}/installed)
+add_test(NAME app.installed_dlvo_draws_its_figure
+         COMMAND ${CMAKE_COMMAND}
+                 "-DCMD=sh;-c;${CMAKE_COMMAND} --install ${PROJECT_BINARY_DIR} --prefix ${INSTALLED} > /dev/null && cd / && ${INSTALLED}/bin/cloglb dlvo ${INSTALLED}/share/cloglb/cases/dem-collisions.toml --out ${CMAKE_CURRENT_BINARY_DIR}/out-installed-dlvo"
+                 -DCODE=0 "-DMATCH=wrote .*out-installed-dlvo/dlvo_profiles.png"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+set_tests_properties(app.installed_dlvo_draws_its_figure PROPERTIES LABELS unit)

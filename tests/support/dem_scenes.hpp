@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "dem/dem_system.hpp"
+#include "dem/time_scales.hpp"
 #include "geometry/primitives.hpp"
 
 namespace cloglb::testing {
@@ -110,10 +111,7 @@ inline HertzImpact hertz_pair_impact(double v) {
   return {delta, hertz_duration_factor() * delta / v};
 }
 
-// Rayleigh time of a Table 1 sphere of radius kRadius (docs/formulas.md).
-inline double rayleigh_time(const dem::Material& m = {}) {
-  const double G = m.young / (2 * (1 + m.poisson));
-  return M_PI * kRadius * std::sqrt(m.density / G) / (0.1631 * m.poisson + 0.8766);
-}
+// Rayleigh time of a Table 1 sphere of radius kRadius.
+inline double rayleigh_time(const dem::Material& m = {}) { return dem::rayleigh_time(kRadius, m); }
 
 }  // namespace cloglb::testing

@@ -11,6 +11,7 @@
 
 #include "coupling/resolved_coupling.hpp"
 #include "dem/dem_system.hpp"
+#include "dem/time_scales.hpp"
 #include "geometry/primitives.hpp"
 #include "lbm/fluid.hpp"
 #include "support/numerics.hpp"
@@ -68,9 +69,7 @@ inline SettlingResult settle(const TenCateCase& c, double cells_per_diameter,
       coupling::lubrication_params(numerics.lubrication, c.mu, dx, 0.5 * d));
   // sub-steps: the DEM step at most a fraction (0.2) of the Rayleigh time of the (Table 1)
   // sphere material
-  const double G = dc.particle.young / (2 * (1 + dc.particle.poisson));
-  const double rayleigh =
-      M_PI * 0.5 * d * std::sqrt(rho_s / G) / (0.1631 * dc.particle.poisson + 0.8766);
+  const double rayleigh = dem::rayleigh_time(0.5 * d, dc.particle);
   r.substeps = std::max(1, int(std::ceil(dt / (numerics.dem_dt_over_rayleigh * rayleigh))));
   dc.dt = dt / r.substeps;
   dem::DemSystem dem(dc, &bottom);
