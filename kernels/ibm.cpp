@@ -18,36 +18,40 @@ double delta_weight(DeltaKernel k, double r) {
 
 namespace {
 
+constexpr int kMaxTaps = 9;  // the 4-point kernel at width 2
+
 inline int wrap(int c, int n, bool periodic) {
   if (!periodic) return c;
   c %= n;
   return c < 0 ? c + n : c;
 }
 
-// The 3-D stencil of one marker: padded cell indices and normalised weights (at most 4^3).
-struct Stencil {
-  int count = 0;
-  std::int64_t cell[64];
-  double w[64];
-};
+// Taps per axis of a kernel stretched to `width`: the cell centres within its support.
+inline int taps(DeltaKernel k, double width) {
+  return int(std::ceil(width * delta_support(k) - 1e-12));
+}
 
-void stencil(const MarkerGrid& g, DeltaKernel k, const double x[3], Stencil& s) {
-  const int support = delta_support(k);
+// The 3-D stencil of one marker: padded cell indices and normalised weights, written to `cell`
+// and `w` (room for taps^3); returns how many.
+int stencil(const MarkerGrid& g, DeltaKernel k, double width, const double x[3],
+            std::int64_t* cell_out, double* w_out) {
+  const int support = taps(k, width);
   int first[3];
-  double w1[3][4];
-  bool inside[3][4];
-  int idx[3][4];
+  double w1[3][kMaxTaps];
+  bool inside[3][kMaxTaps];
+  int idx[3][kMaxTaps];
   for (int a = 0; a < 3; ++a) {
     // cell centres at c + 0.5; the first cell whose centre lies within the support
-    first[a] = int(std::ceil(x[a] - 0.5 - 0.5 * support));
+    first[a] = int(std::ceil(x[a] - 0.5 - 0.5 * width * delta_support(k)));
     for (int t = 0; t < support; ++t) {
       const int c = first[a] + t;
-      w1[a][t] = delta_weight(k, c + 0.5 - x[a]);
+      w1[a][t] = width == 1.0 ? delta_weight(k, c + 0.5 - x[a])
+                              : delta_weight(k, (c + 0.5 - x[a]) / width) / width;
       inside[a][t] = g.periodic[a] || (c >= 0 && c < g.n[a]);
       idx[a][t] = wrap(c, g.n[a], g.periodic[a]) + 1;
     }
   }
-  s.count = 0;
+  int count = 0;
   double total = 0, full = 0;
   for (int c = 0; c < support; ++c)
     for (int b = 0; b < support; ++b)
@@ -57,16 +61,14 @@ void stencil(const MarkerGrid& g, DeltaKernel k, const double x[3], Stencil& s) 
         if (w == 0.0 || !(inside[0][a] && inside[1][b] && inside[2][c])) continue;
         const std::int64_t cell = idx[0][a] + g.sx * idx[1][b] + g.sxy * idx[2][c];
         if (g.solid && g.solid[cell]) continue;
-        s.cell[s.count] = cell;
-        s.w[s.count++] = w;
+        cell_out[count] = cell;
+        w_out[count++] = w;
         total += w;
       }
-  if (total < 1e-12 * full) {
-    s.count = 0;
-    return;
-  }
+  if (total < 1e-12 * full) return 0;
   if (total != full)
-    for (int t = 0; t < s.count; ++t) s.w[t] /= total;
+    for (int t = 0; t < count; ++t) w_out[t] /= total;
+  return count;
 }
 
 inline void gather(int count, const std::int64_t* cell, const double* w, std::int64_t ncell,
@@ -86,18 +88,17 @@ inline void scatter(int count, const std::int64_t* cell, const double* w, std::i
 
 }  // namespace
 
-void build_stencils(const MarkerGrid& g, DeltaKernel k, const double* const x[3],
+int stencil_size(DeltaKernel k, double width) {
+  const int t = taps(k, width);
+  return t * t * t;
+}
+
+void build_stencils(const MarkerGrid& g, DeltaKernel k, double width, const double* const x[3],
                     std::int64_t markers, const Stencils& out) {
 #pragma omp parallel for schedule(static) if (markers > 256)
   for (std::int64_t m = 0; m < markers; ++m) {
-    Stencil s;
     const double xm[3] = {x[0][m], x[1][m], x[2][m]};
-    stencil(g, k, xm, s);
-    out.count[m] = s.count;
-    for (int t = 0; t < s.count; ++t) {
-      out.cells[m * out.size + t] = s.cell[t];
-      out.weights[m * out.size + t] = s.w[t];
-    }
+    out.count[m] = stencil(g, k, width, xm, out.cells + m * out.size, out.weights + m * out.size);
   }
 }
 

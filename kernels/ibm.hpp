@@ -33,14 +33,24 @@ struct MarkerGrid {
 // Marker m's stencil occupies slots [m * stencil_size(k), (m + 1) * stencil_size(k)) of `cells`
 // and `weights`, of which the first count[m] are used; the caller owns the arrays.
 inline int stencil_size(DeltaKernel k) { return int(k) * int(k) * int(k); }
+// Cells of the stencil of kernel k stretched to `width` cells per kernel unit (1 <= width <= 2).
+int stencil_size(DeltaKernel k, double width);
 struct Stencils {
   int size;             // stencil_size(k)
   int* count;           // [markers]
   std::int64_t* cells;  // [markers * size] padded cell indices
   double* weights;      // [markers * size] normalised weights
 };
-void build_stencils(const MarkerGrid& g, DeltaKernel k, const double* const x[3],
+// `width` stretches the kernel to width cells per kernel unit (weights w(r / width) / width per
+// axis, support width * delta_support(k)): 1 for the immersed boundary, 1-2 for the unresolved
+// coupling's smoothing. Weights of cells beyond non-periodic faces and of solid cells are
+// dropped and the rest renormalised.
+void build_stencils(const MarkerGrid& g, DeltaKernel k, double width, const double* const x[3],
                     std::int64_t markers, const Stencils& out);
+inline void build_stencils(const MarkerGrid& g, DeltaKernel k, const double* const x[3],
+                           std::int64_t markers, const Stencils& out) {
+  build_stencils(g, k, 1.0, x, markers, out);
+}
 // u_marker[3][m] = sum over the stencil of w * u_cell[3][ncell].
 void interpolate(const Stencils& s, std::int64_t ncell, const double* cell_field,
                  std::int64_t markers, double* const out[3]);

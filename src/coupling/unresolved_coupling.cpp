@@ -23,9 +23,7 @@ Vec3 drag_force(DragLaw law, double d, double eps, double mu, double rho, const 
 }
 
 int smoothing_stencil_cells(double smoothing_cells) {
-  // the kernel's support is 4 smoothing widths across
-  const int per_axis = int(std::ceil(4.0 * smoothing_cells)) + 1;
-  return per_axis * per_axis * per_axis;
+  return kernels::stencil_size(kernels::DeltaKernel::peskin4, smoothing_cells);
 }
 
 UnresolvedCoupling::UnresolvedCoupling(lbm::Fluid& fluid, dem::DemSystem& dem, const Units& units,
@@ -51,66 +49,41 @@ MemoryUse UnresolvedCoupling::memory_use(const UnresolvedCouplingConfig& config)
   m.per_cell = sizeof(double);
   const int stencil = smoothing_stencil_cells(config.smoothing_cells);
   m.per_particle = sizeof(int) + stencil * (sizeof(std::int64_t) + sizeof(double)) +
-                   sizeof(double) + 2 * sizeof(Vec3);
+                   sizeof(double) + 2 * sizeof(Vec3) + 3 * sizeof(double);
   m.detail = "void fraction 8 B per cell; smoothing stencil of " + std::to_string(stencil) +
              " cells per particle";
   return m;
 }
 
-double UnresolvedCoupling::weight_axis(double r) const {
-  const double s = config_.smoothing_cells;
-  return kernels::delta_weight(kernels::DeltaKernel::peskin4, r / s) / s;
-}
-
-// Smoothing stencils of all particles (cells beyond non-periodic faces and solid cells dropped,
-// the rest renormalised so that every particle's weights add up to one: the exchanged force is
-// conserved) and the void fraction field they give.
+// Smoothing stencils of all particles (the immersed boundary's stencil builder with the kernel
+// stretched to the smoothing width: cells beyond non-periodic faces and solid cells dropped, the
+// rest renormalised, so the exchanged force is conserved) and the void fraction field they give.
 void UnresolvedCoupling::stencils() {
   const auto& g = fluid_.grid();
   const auto& p = dem_.particles();
   const std::size_t n = p.size();
-  const int per_axis = int(std::ceil(4.0 * config_.smoothing_cells)) + 1;
   count_.assign(n, 0);
   cells_.resize(n * stencil_size_);
   weights_.resize(n * stencil_size_);
+  for (int a = 0; a < 3; ++a) {
+    lattice_x_[a].resize(n);
+    for (std::size_t i = 0; i < n; ++i)
+      lattice_x_[a][i] = (p.position[a][i] - config_.origin[a]) / units_.dx();
+  }
+  kernels::MarkerGrid mg{g.ncell, g.sx, g.sxy, {g.n[0], g.n[1], g.n[2]}, {}, fluid_.flags()};
+  for (int a = 0; a < 3; ++a)
+    mg.periodic[a] = fluid_.config().faces[2 * a] == lbm::FaceKind::periodic;
+  const double* x[3] = {lattice_x_[0].data(), lattice_x_[1].data(), lattice_x_[2].data()};
+  kernels::build_stencils(mg, kernels::DeltaKernel::peskin4, config_.smoothing_cells, x,
+                          std::int64_t(n),
+                          {stencil_size_, count_.data(), cells_.data(), weights_.data()});
   if (eps_.empty()) eps_.assign(g.ncell, 1.0);
   for (std::int64_t c : touched_) eps_[c] = 1.0;
   touched_.clear();
-  const std::uint8_t* solid = fluid_.flags();
   for (std::size_t i = 0; i < n; ++i) {
-    const Vec3 x = (p.x(i) - config_.origin) / units_.dx();
-    int idx[3][9];
-    double w[3][9];
-    bool inside[3][9];
-    for (int a = 0; a < 3; ++a) {
-      const bool periodic = fluid_.config().faces[2 * a] == lbm::FaceKind::periodic;
-      const int first = int(std::ceil(x[a] - 0.5 - 2.0 * config_.smoothing_cells));
-      for (int t = 0; t < per_axis; ++t) {
-        int c = first + t;
-        w[a][t] = weight_axis(c + 0.5 - x[a]);
-        inside[a][t] = periodic || (c >= 0 && c < g.n[a]);
-        if (periodic) c = ((c % g.n[a]) + g.n[a]) % g.n[a];
-        idx[a][t] = c + 1;
-      }
-    }
-    double total = 0;
-    int k = 0;
-    const std::size_t base = i * stencil_size_;
-    for (int c = 0; c < per_axis; ++c)
-      for (int b = 0; b < per_axis; ++b)
-        for (int a = 0; a < per_axis; ++a) {
-          const double wt = w[0][a] * w[1][b] * w[2][c];
-          if (wt <= 0 || !(inside[0][a] && inside[1][b] && inside[2][c])) continue;
-          const std::int64_t cell = idx[0][a] + g.sx * idx[1][b] + g.sxy * idx[2][c];
-          if (solid[cell]) continue;
-          cells_[base + k] = cell;
-          weights_[base + k++] = wt;
-          total += wt;
-        }
-    count_[i] = total > 0 ? k : 0;
     const double volume = M_PI / 6.0 * std::pow(2.0 * p.radius[i] / units_.dx(), 3);
+    const std::size_t base = i * stencil_size_;
     for (int t = 0; t < count_[i]; ++t) {
-      weights_[base + t] /= total;
       const std::int64_t cell = cells_[base + t];
       if (eps_[cell] == 1.0) touched_.push_back(cell);
       eps_[cell] -= volume * weights_[base + t];

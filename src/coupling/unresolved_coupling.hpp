@@ -15,6 +15,7 @@
 // The fluid equations are not volume-averaged (no void fraction in the lattice Boltzmann
 // equation): valid for dilute suspensions; the drag correlations carry the crowding.
 #include <Eigen/Core>
+#include <array>
 #include <vector>
 
 #include "core/units.hpp"
@@ -72,7 +73,6 @@ class UnresolvedCoupling : public Coupling {
 
  private:
   void stencils();
-  double weight_axis(double r) const;
 
   lbm::Fluid& fluid_;
   dem::DemSystem& dem_;
@@ -85,6 +85,7 @@ class UnresolvedCoupling : public Coupling {
   std::vector<int> count_;  // per particle: cells and weights of its smoothing stencil
   std::vector<std::int64_t> cells_;
   std::vector<double> weights_;
+  std::array<std::vector<double>, 3> lattice_x_;  // particle centres in lattice units
   int stencil_size_ = 0;
   std::vector<double> eps_p_;
   std::vector<Eigen::Vector3d> u_p_, mean_drag_;

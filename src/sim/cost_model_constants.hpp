@@ -7,7 +7,7 @@
 namespace cloglb::sim {
 
 constexpr double kPerCell = 5.445e-08, kPerMarkerIteration = 5.176e-07,
-                 kPerSubstep = 1.830e-07, kPerStencilCell = 3.008e-08;
+                 kPerSubstep = 1.830e-07, kPerStencilCell = 5.874e-08;
 
 // The resolved drag's error on simple cubic arrays against Zick & Homsy (1982) at c = 0.125
 // and 0.343, measured by the same study (rungs.cpp array), by cells per diameter.
