@@ -33,7 +33,7 @@ Simulation::Simulation(const io::Case& c, const Setup& s) : case_(c), setup_(s) 
   }
   observers_.push_back(std::move(diagnostics));
   add_observers();
-  if (!fluid_) observers_[0]->observe(0);  // the DEM's health check: a finite start
+  if (!fluid_) health_->observe(0);  // a pure-DEM run starts from a finite state
   diagnostics_->sample();
 }
 
@@ -186,8 +186,9 @@ void Simulation::add_observers() {
     guarded.push_back(checkpoints.get());
   }
   const Observer* checkpoint_view = checkpoints.get();
-  observers_.insert(observers_.begin() + std::ptrdiff_t(health_slot),
-                    std::make_unique<HealthCheck>(*this, guarded));
+  auto health = std::make_unique<HealthCheck>(*this, guarded);
+  health_ = health.get();
+  observers_.insert(observers_.begin() + std::ptrdiff_t(health_slot), std::move(health));
   const std::int64_t vtk_every = steps_for(o.vtk_interval);
   observers_.push_back(std::move(vtk));
   if (!fluid_) observers_.push_back(std::make_unique<TrajectoryRecorder>(*this, vtk_every));

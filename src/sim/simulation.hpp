@@ -105,6 +105,7 @@ class Simulation {
   Diagnostics* diagnostics_ = nullptr;                // owned by observers_
   FoulingDiagnostics* fouling_ = nullptr;             // owned by observers_ ([analysis])
   ProgressLine* progress_ = nullptr;                  // owned by observers_
+  Observer* health_ = nullptr;                        // owned by observers_
   std::int64_t last_checkpoint_step_ = -1;
 };
 
