@@ -51,6 +51,21 @@ void check_fluid(const io::Case& c, const Setup& s, Findings& out) {
   else if (f.mach > 0.1)
     out.add(Severity::warning,
             mach + " > 0.1: compressibility error ~ Mach^2; lower dt/tau for accuracy");
+  if (lbm::find_face(c.domain.faces, lbm::FaceKind::pressure_outlet) >= 0) {
+    // the outlet's pressure is the lattice density there: only differences drive the flow, and
+    // the weakly compressible scheme holds for deviations well below the reference density 1
+    const double deviation = s.units.density_for_pressure(c.outlet.pressure) - 1.0;
+    const std::string what =
+        io::origin(c, "outlet.pressure") + ": outlet.pressure = " + num(c.outlet.pressure) +
+        " Pa is a lattice density deviation of " + num(deviation) + " at the outlet";
+    const std::string valid =
+        "valid: |outlet.pressure| <= " + num(s.units.pressure_to_si(0.1 / 3.0)) +
+        " Pa (deviation 0.1); 0 is the natural choice";
+    if (std::abs(deviation) > 0.1)
+      out.add(Severity::error, what + "; " + valid);
+    else if (std::abs(deviation) > 0.01)
+      out.add(Severity::warning, what + " (above 0.01: compressibility errors); " + valid);
+  }
   if (f.density_variation > 0.01)
     out.add(Severity::warning,
             "the estimated pressure drop " + num(f.estimated_pressure_drop_Pa) +

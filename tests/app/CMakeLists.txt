@@ -105,3 +105,5 @@ add_test(NAME app.installed_dlvo_draws_its_figure
                  -DCODE=0 "-DMATCH=wrote .*out-installed-dlvo/dlvo_profiles.png"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
 set_tests_properties(app.installed_dlvo_draws_its_figure PROPERTIES LABELS unit)
+# an outlet pressure the weakly compressible fluid cannot carry is refused before the run
+cloglb_expect(outlet_pressure_too_high 4 "outlet.pressure = 1e\\+09 Pa is a lattice density deviation of .*valid: \\|outlet.pressure\\| <=" check ${GOOD} --set "outlet.pressure=\"1e9 Pa\"")
