@@ -6,18 +6,13 @@
 #include <ostream>
 #include <sstream>
 
+#include "core/format.hpp"
 #include "sim/cost_model.hpp"
 #include "sim/memory_report.hpp"
 
 namespace cloglb::app {
 
 namespace {
-
-std::string num(double v, int precision = 4) {
-  std::ostringstream s;
-  s << std::setprecision(precision) << v;
-  return s.str();
-}
 
 double padded_cells(const io::Case& c) {
   return double(c.domain.cells[0] + 2) * (c.domain.cells[1] + 2) * (c.domain.cells[2] + 2);
@@ -77,8 +72,8 @@ void print_report(std::ostream& os, const io::Case& c, const sim::Setup& s,
   }
   if (c.fluid_enabled) {
     const double particles = s.particles ? s.particles->expected_particles : 0;
-    row("memory", num(s.memory_bytes / 1e6) + " MB (estimated, for " + num(particles) +
-                      " particles)");
+    row("memory",
+        num(s.memory_bytes / 1e6) + " MB (estimated, for " + num(particles) + " particles)");
     sim::print_memory(
         os, sim::case_memory(c, sim::estimated_fluid_memory(c), c.domain.dx, omp_get_max_threads()),
         padded_cells(c), particles);

@@ -7,15 +7,11 @@
 #include <iomanip>
 #include <sstream>
 
+#include "core/format.hpp"
+
 namespace cloglb::sim {
 
 namespace {
-
-std::string num(double v, int precision = 4) {
-  std::ostringstream s;
-  s << std::setprecision(precision) << v;
-  return s.str();
-}
 
 double physical_memory_bytes() {
   const long pages = sysconf(_SC_PHYS_PAGES), size = sysconf(_SC_PAGE_SIZE);

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "core/format.hpp"
 #include "dem/neighbours.hpp"
 #include "sim/checks.hpp"
 #include "sim/scene.hpp"
@@ -11,12 +12,6 @@
 namespace cloglb::sim {
 
 namespace {
-std::string num(double v) {
-  std::ostringstream s;
-  s.precision(4);
-  s << v;
-  return s.str();
-}
 std::string vec(const Eigen::Vector3d& x) {
   std::ostringstream s;  // a stream, not "(" + ...: GCC 12 warns falsely on that (PR 105329)
   s.precision(4);

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "core/error.hpp"
+#include "core/format.hpp"
 #include "dem/time_scales.hpp"
 #include "sim/memory_report.hpp"
 #include "sim/particle_flow.hpp"
@@ -15,12 +16,6 @@
 namespace cloglb::sim {
 
 namespace {
-
-std::string num(double v, int precision) {
-  std::ostringstream s;
-  s << std::setprecision(precision) << v;
-  return s.str();
-}
 
 // tau from lbm.tau or lbm.dt; a value that gives no positive viscosity forms no time step.
 double relaxation_time(const io::Case& c) {
