@@ -12,14 +12,6 @@
 
 namespace cloglb::app {
 
-namespace {
-
-double padded_cells(const io::Case& c) {
-  return double(c.domain.cells[0] + 2) * (c.domain.cells[1] + 2) * (c.domain.cells[2] + 2);
-}
-
-}  // namespace
-
 void print_report(std::ostream& os, const io::Case& c, const sim::Setup& s,
                   const sim::Findings& findings) {
   auto row = [&](const std::string& k, const std::string& v) {
@@ -76,7 +68,7 @@ void print_report(std::ostream& os, const io::Case& c, const sim::Setup& s,
         num(s.memory_bytes / 1e6) + " MB (estimated, for " + num(particles) + " particles)");
     sim::print_memory(
         os, sim::case_memory(c, sim::estimated_fluid_memory(c), c.domain.dx, omp_get_max_threads()),
-        padded_cells(c), particles);
+        sim::padded_cells(c), particles);
     sim::print_ladder(os, sim::ladder_costs(c, s), particles);
   }
   for (const auto& f : findings.list) {

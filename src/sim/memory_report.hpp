@@ -18,6 +18,11 @@ MemoryUse estimated_fluid_memory(const io::Case& c);
 
 // One line per part: bytes per cell and per particle, and the total for `cells` padded cells
 // and `particles` particles (with `pairs_per_particle` neighbour pairs each).
+// Cells of the case's grid with its ghost layer, as the fluid allocates them.
+inline double padded_cells(const io::Case& c) {
+  return double(c.domain.cells[0] + 2) * (c.domain.cells[1] + 2) * (c.domain.cells[2] + 2);
+}
+
 void print_memory(std::ostream& os, const std::vector<MemoryUse>& parts, double cells,
                   double particles, double pairs_per_particle = 3);
 double total_bytes(const std::vector<MemoryUse>& parts, double cells, double particles,

@@ -118,10 +118,6 @@ ParticleNumbers particle_numbers(const io::Case& c, const Setup& s) {
   return d;
 }
 
-double padded_cells(const io::Case& c) {
-  return double(c.domain.cells[0] + 2) * (c.domain.cells[1] + 2) * (c.domain.cells[2] + 2);
-}
-
 }  // namespace
 
 std::int64_t dem_substeps(double dt_fluid, double dt_dem) {

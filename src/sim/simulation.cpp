@@ -177,7 +177,8 @@ void Simulation::add_observers() {
   // the health check comes right after the monitor (which reads only positions and speeds) and
   // before every observer that reads the fluid
   const std::size_t health_slot = fouling_ ? 1 : 0;
-  auto vtk = std::make_unique<VtkWriter>(*this, steps_for(o.vtk_interval), fouling_);
+  const std::int64_t vtk_every = steps_for(o.vtk_interval);
+  auto vtk = std::make_unique<VtkWriter>(*this, vtk_every, fouling_);
   std::vector<const Observer*> guarded = {diagnostics_};
   if (fluid_) guarded.push_back(vtk.get());
   std::unique_ptr<CheckpointWriter> checkpoints;
@@ -189,7 +190,6 @@ void Simulation::add_observers() {
   auto health = std::make_unique<HealthCheck>(*this, guarded);
   health_ = health.get();
   observers_.insert(observers_.begin() + std::ptrdiff_t(health_slot), std::move(health));
-  const std::int64_t vtk_every = steps_for(o.vtk_interval);
   observers_.push_back(std::move(vtk));
   if (!fluid_) observers_.push_back(std::make_unique<TrajectoryRecorder>(*this, vtk_every));
   if (checkpoints) observers_.push_back(std::move(checkpoints));
