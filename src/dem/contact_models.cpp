@@ -1,8 +1,10 @@
 // Hertz-Mindlin contact, tangential friction and rolling friction (see the headers for the
 // equations and their sources).
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 
+#include "dem/contact.hpp"
 #include "dem/hertz.hpp"
 #include "dem/material.hpp"
 #include "dem/rolling_friction.hpp"
@@ -78,6 +80,42 @@ Eigen::Vector3d rolling_epsd(Eigen::Vector3d& spring, const Eigen::Vector3d& ome
   }
   const double C_r = p.damping_ratio * 2 * std::sqrt(I_r * k_r);
   return spring - C_r * omega_rel;
+}
+
+ContactResult contact_force(const ContactBodies& b, const Eigen::Vector3d& n, double overlap,
+                            double R, double m, ContactSprings* springs, double rolling_inertia,
+                            const ContactModel& model, double dt) {
+  using Vec3 = Eigen::Vector3d;
+  const PairConstants& pc = model.constants;
+  // lever arms to the contact point at mid-overlap: they add up to the centre distance, so the
+  // contact torques conserve angular momentum exactly; walls use the same r - delta/2, as
+  // LIGGGHTS does (validation/liggghts: 4x closer trajectories in oblique wall impacts)
+  const bool wall = b.radius_j <= 0;
+  const double ri = b.radius_i - 0.5 * overlap, rj = wall ? 0.0 : b.radius_j - 0.5 * overlap;
+  // velocity of i's surface relative to j's at the contact point
+  const Vec3 vc = b.v_i - b.v_j + ri * b.w_i.cross(n) + rj * b.w_j.cross(n);
+  const double approach = vc.dot(n);
+  const NormalContact N = hertz_normal(overlap, approach, R, m, pc);
+  ContactResult r;
+  r.F = -N.force * n;
+  if (model.tangential == TangentialModel::mindlin) {
+    const Vec3 vt = vc - approach * n;
+    const Vec3 Ft = mindlin_tangential(springs->shear, n, vt, overlap, N.force, R, m, dt, pc);
+    r.F += Ft;
+    r.Ti += ri * n.cross(Ft);
+    r.Tj += rj * n.cross(Ft);
+  }
+  if (model.rolling != RollingModel::none) {
+    Vec3 w_rel = b.w_i - b.w_j;
+    w_rel -= w_rel.dot(n) * n;  // projection onto the shear plane
+    const Vec3 M = model.rolling == RollingModel::cdt
+                       ? rolling_cdt(w_rel, pc.rolling_friction, N.elastic, R)
+                       : rolling_epsd(springs->rolling, w_rel, N.elastic / overlap, N.force, R,
+                                      rolling_inertia, dt, {pc.rolling_friction, model.epsd_damping});
+    r.Ti += M;
+    r.Tj -= M;
+  }
+  return r;
 }
 
 }  // namespace cloglb::dem

@@ -5,9 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "dem/hertz.hpp"
-#include "dem/rolling_friction.hpp"
-#include "dem/tangential.hpp"
+#include "kernels/dem_pairs.hpp"
 
 namespace cloglb::dem {
 
@@ -30,73 +28,6 @@ ContactTable contact_table(const DemConfig& c) {
   return ContactTable(1, pp, pw);
 }
 
-ContactResult DemSystem::contact(int i, int j, const Vec3& n, double overlap, double R, double m,
-                                 ContactSprings* springs, double rolling_inertia,
-                                 const ContactModel& model) const {
-  const PairConstants& pc = model.constants;
-  const auto& p = particles_;
-  // lever arms to the contact point at mid-overlap: they add up to the centre distance, so the
-  // contact torques conserve angular momentum exactly; walls use the same r - delta/2, as
-  // LIGGGHTS does (validation/liggghts: 4x closer trajectories in oblique wall impacts)
-  const double ri = p.radius[i] - 0.5 * overlap, rj = j >= 0 ? p.radius[j] - 0.5 * overlap : 0.0;
-  const Vec3 wi = p.w(i), wj = j >= 0 ? p.w(j) : Vec3::Zero();
-  // velocity of i's surface relative to j's at the contact point
-  const Vec3 vc = p.v(i) - (j >= 0 ? p.v(j) : Vec3::Zero()) + ri * wi.cross(n) + rj * wj.cross(n);
-  const double approach = vc.dot(n);
-  const NormalContact N = hertz_normal(overlap, approach, R, m, pc);
-  ContactResult r;
-  r.F = -N.force * n;
-  if (model.tangential == TangentialModel::mindlin) {
-    const Vec3 vt = vc - approach * n;
-    const Vec3 Ft =
-        mindlin_tangential(springs->shear, n, vt, overlap, N.force, R, m, config_.dt, pc);
-    r.F += Ft;
-    r.Ti += ri * n.cross(Ft);
-    r.Tj += rj * n.cross(Ft);
-  }
-  if (model.rolling != RollingModel::none) {
-    Vec3 w_rel = wi - wj;
-    w_rel -= w_rel.dot(n) * n;  // projection onto the shear plane
-    const Vec3 M =
-        model.rolling == RollingModel::cdt
-            ? rolling_cdt(w_rel, pc.rolling_friction, N.elastic, R)
-            : rolling_epsd(springs->rolling, w_rel, N.elastic / overlap, N.force, R,
-                           rolling_inertia, config_.dt, {pc.rolling_friction, model.epsd_damping});
-    r.Ti += M;
-    r.Tj -= M;
-  }
-  return r;
-}
-
-ContactResult DemSystem::pair_force(std::size_t k) {
-  const auto& p = particles_;
-  const auto [i, j] = neighbours_->pairs()[k];
-  const Vec3 d = config_.box.separation(p.x(i), p.x(j));
-  const double dist = d.norm();
-  const Vec3 n = d / dist;
-  const double gap = dist - p.radius[i] - p.radius[j];
-  ContactResult r;
-  if (gap < 0) {
-    const double ri = p.radius[i], rj = p.radius[j], mi = p.mass[i], mj = p.mass[j];
-    const double Ii = mi * ri * ri, Ij = mj * rj * rj;
-    ContactSprings* springs = pair_springs_.empty() ? nullptr : &pair_springs_[k];
-    r = contact(i, j, n, -gap, ri * rj / (ri + rj), mi * mj / (mi + mj), springs,
-                1.4 * Ii * Ij / (Ii + Ij), table_.pair(p.type[i], p.type[j]));
-    pair_active_[k] = 1;
-  } else if (pair_active_[k]) {
-    pair_active_[k] = 0;  // the contact ended: its history goes
-    if (!pair_springs_.empty()) pair_springs_[k] = ContactSprings{};
-  }
-  if (config_.dlvo && gap < config_.dlvo_range)
-    r.F -= dlvo_sphere_sphere(gap, p.radius[i], p.radius[j], config_.dlvo_pp).force * n;
-  if (resistance_active_ && gap < config_.resistance.range) {
-    const double mi = p.mass[i], mj = p.mass[j];
-    r.F += resistance_force(config_.resistance.coefficients(gap, p.radius[i], p.radius[j]), n,
-                            p.v(i) - p.v(j), mi * mj / (mi + mj), config_.dt);
-  }
-  return r;
-}
-
 void DemSystem::wall_force(int i, std::size_t solid, const geometry::SurfacePoint& s) {
   auto& p = particles_;
   const Vec3 n = -s.normal;  // from the particle towards the wall
@@ -111,8 +42,10 @@ void DemSystem::wall_force(int i, std::size_t solid, const geometry::SurfacePoin
   auto it = std::find_if(list.begin(), list.end(), [&](const auto& e) { return e.first == solid; });
   if (gap < 0) {
     if (it == list.end()) it = list.insert(list.end(), {solid, ContactHistory{}});
-    const ContactResult c = contact(i, -1, n, -gap, r, p.mass[i], &it->second.springs,
-                                    1.4 * p.mass[i] * r * r, table_.wall(p.type[i]));
+    const ContactResult c =
+        contact_force({p.v(i), Vec3::Zero(), p.w(i), Vec3::Zero(), r, 0.0}, n, -gap, r,
+                      p.mass[i], &it->second.springs, 1.4 * p.mass[i] * r * r,
+                      table_.wall(p.type[i]), config_.dt);
     it->second.active = true;
     F += c.F;
     T += c.Ti;
@@ -171,6 +104,16 @@ void DemSystem::compute_forces() {
       find_wall_candidates(range + neighbours_->skin());
   }
   const std::size_t npairs = neighbours_ ? neighbours_->pairs().size() : 0;
+  const kernels::DemBodies bodies{{p.position[0].data(), p.position[1].data(), p.position[2].data()},
+                                  {p.velocity[0].data(), p.velocity[1].data(), p.velocity[2].data()},
+                                  {p.omega[0].data(), p.omega[1].data(), p.omega[2].data()},
+                                  p.radius.data(), p.mass.data(), p.type.data()};
+  const kernels::DemPairs pairs{npairs ? neighbours_->pairs().data() : nullptr, npairs,
+                                pair_active_.data(),
+                                pair_springs_.empty() ? nullptr : pair_springs_.data()};
+  const kernels::DemPairLaws laws{&table_, &config_.box, config_.dlvo ? &config_.dlvo_pp : nullptr,
+                                  config_.dlvo_range,
+                                  resistance_active_ ? &config_.resistance : nullptr, config_.dt};
   // pair forces into per-thread buffers, summed in thread order: deterministic for a given
   // thread count, and no two threads ever write the same number (small systems stay serial:
   // a parallel region costs more than they do)
@@ -180,17 +123,7 @@ void DemSystem::compute_forces() {
 #pragma omp single
     thread_forces_.assign(std::size_t(threads) * 6 * n, 0.0);
     double* buf = thread_forces_.data() + std::size_t(t) * 6 * n;
-#pragma omp for schedule(static)
-    for (std::size_t k = 0; k < npairs; ++k) {
-      const ContactResult r = pair_force(k);
-      const auto [i, j] = neighbours_->pairs()[k];
-      for (int d = 0; d < 3; ++d) {
-        buf[d * n + i] += r.F[d];
-        buf[d * n + j] -= r.F[d];
-        buf[(3 + d) * n + i] += r.Ti[d];
-        buf[(3 + d) * n + j] += r.Tj[d];
-      }
-    }
+    kernels::accumulate_dem_pair_forces(bodies, pairs, laws, n, buf);
 #pragma omp for schedule(static)
     for (int i = 0; i < n; ++i) {
       for (int d = 0; d < 3; ++d) {

@@ -14,6 +14,7 @@
 #include "core/memory.hpp"
 #include "core/names.hpp"
 #include "core/state.hpp"
+#include "dem/contact.hpp"
 #include "dem/contact_table.hpp"
 #include "dem/dlvo.hpp"
 #include "dem/material.hpp"
@@ -43,23 +44,10 @@ struct DemConfig {
 // The case's contact laws as a table by type pair (one particle type for now).
 ContactTable contact_table(const DemConfig& c);
 
-// The springs a contact carries from step to step; reset when the contact ends. Kept only when a
-// model needs them (tangential friction, EPSD rolling friction): with both off a pair holds none.
-struct ContactSprings {
-  Eigen::Vector3d shear = Eigen::Vector3d::Zero();    // Mindlin tangential displacement
-  Eigen::Vector3d rolling = Eigen::Vector3d::Zero();  // EPSD spring torque
-};
-
 // Contact history of one pair or one particle-wall contact (the wall lists, checkpoints).
 struct ContactHistory {
   ContactSprings springs;
   bool active = false;  // in contact at the last force evaluation
-};
-
-// Force and torques of one contact: F on the first body (-F on the second).
-struct ContactResult {
-  Eigen::Vector3d F = Eigen::Vector3d::Zero(), Ti = Eigen::Vector3d::Zero(),
-                  Tj = Eigen::Vector3d::Zero();
 };
 
 class DemSystem {
@@ -103,13 +91,8 @@ class DemSystem {
   std::size_t contacts() const;
 
  private:
-  // Force of pair k of the neighbour list on its first particle (DLVO and contact).
-  ContactResult pair_force(std::size_t k);
   // Adds the force of one wall on particle i.
   void wall_force(int i, std::size_t solid, const geometry::SurfacePoint& s);
-  ContactResult contact(int i, int j, const Eigen::Vector3d& n, double overlap, double R, double m,
-                        ContactSprings* springs, double rolling_inertia,
-                        const ContactModel& model) const;
   // Whether contacts carry springs (tangential friction or EPSD rolling friction).
   bool keeps_springs() const { return table_.keeps_springs(); }
   // Each particle's candidate solids (CSR: candidates_[start_[i] .. start_[i + 1])), in solid

@@ -8,18 +8,10 @@
 #include <utility>
 #include <vector>
 
+#include "dem/box.hpp"
 #include "dem/particles.hpp"
 
 namespace cloglb::dem {
-
-struct Box {
-  Eigen::Vector3d lo{0, 0, 0}, hi{1, 1, 1};
-  std::array<bool, 3> periodic{false, false, false};
-  // Separation x_j - x_i, by the minimum image along periodic axes.
-  Eigen::Vector3d separation(const Eigen::Vector3d& xi, const Eigen::Vector3d& xj) const;
-  // Wraps a position into the box along periodic axes.
-  void wrap(Eigen::Vector3d& x) const;
-};
 
 class NeighbourList {
  public:
