@@ -4,8 +4,8 @@ target_include_directories(cloglb_kernels PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(cloglb_kernels PUBLIC OpenMP::OpenMP_CXX PRIVATE cloglb_warnings)
 target_compile_options(cloglb_kernels PRIVATE -O3 -fno-math-errno)
 
-# The DEM pair loop, over the contact laws (src/dem's cloglb_dem_laws); compiled like the rest of
+# The DEM pair loop, over the contact laws, and the implicit resistance solve (src/dem's cloglb_dem_laws); compiled like the rest of
 # the DEM (no -fno-math-errno), so that moving the loop here changed no result.
-add_library(cloglb_dem_kernels STATIC dem_pairs.cpp)
+add_library(cloglb_dem_kernels STATIC dem_pairs.cpp resistance_solve.cpp)
 target_include_directories(cloglb_dem_kernels PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(cloglb_dem_kernels PUBLIC cloglb_dem_laws OpenMP::OpenMP_CXX PRIVATE cloglb_warnings)

@@ -32,12 +32,6 @@ dem::ContactResult dem_pair_force(const DemBodies& b, const DemPairs& pairs,
   }
   if (laws.dlvo && gap < laws.dlvo_range)
     r.F -= dem::dlvo_sphere_sphere(gap, b.radius[i], b.radius[j], *laws.dlvo).force * n;
-  if (laws.resistance && gap < laws.resistance->range) {
-    const double mi = b.mass[i], mj = b.mass[j];
-    r.F += dem::resistance_force(laws.resistance->coefficients(gap, b.radius[i], b.radius[j]), n,
-                                 at(b.velocity, i) - at(b.velocity, j), mi * mj / (mi + mj),
-                                 laws.dt);
-  }
   return r;
 }
 

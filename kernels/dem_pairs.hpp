@@ -1,9 +1,10 @@
 #pragma once
 // The DEM's pair-force loop over plain arrays: the particle columns (structure of arrays), the
 // neighbour list's pairs and their contact histories. Each pair's force is the contact's (when
-// the spheres overlap, dem/contact.hpp), DLVO's (below its range) and the pair resistance's (below
-// its range), summed in that order; it goes into a per-thread buffer of forces and torques. No
-// allocation, no I/O.
+// the spheres overlap, dem/contact.hpp) and DLVO's (below its range), summed in that order; it
+// goes into a per-thread buffer of forces and torques. The pair resistance (lubrication) is not a
+// force here: the integrator solves it implicitly (kernels/resistance_solve.hpp). No allocation,
+// no I/O.
 #include <cstddef>
 #include <utility>
 
@@ -11,7 +12,6 @@
 #include "dem/contact.hpp"
 #include "dem/contact_table.hpp"
 #include "dem/dlvo.hpp"
-#include "dem/pair_resistance.hpp"
 
 namespace cloglb::kernels {
 
@@ -38,8 +38,7 @@ struct DemPairLaws {
   const dem::ContactTable* table;
   const dem::Box* box;
   const dem::DlvoParams* dlvo;             // null: no DLVO
-  double dlvo_range;                       // m
-  const dem::PairResistance* resistance;   // null: no pair resistance
+  double dlvo_range;                       // m: DLVO is zero beyond (its switch-off's end)
   double dt;                               // DEM step (s)
 };
 

@@ -7,9 +7,9 @@ PairWells pair_wells(const dem::DemConfig& c, double r, double temperature) {
   PairWells w;
   w.particle =
       find_wells([&](double D) { return dem::dlvo_sphere_sphere(D, r, r, c.dlvo_pp).energy; }, kT,
-                 lo, c.dlvo_range);
+                 lo, c.dlvo_pp.switch_off);
   w.wall = find_wells([&](double D) { return dem::dlvo_sphere_wall(D, r, c.dlvo_pw).energy; }, kT,
-                      lo, c.dlvo_range);
+                      lo, c.dlvo_pw.switch_off);
   return w;
 }
 

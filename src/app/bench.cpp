@@ -89,12 +89,14 @@ DemRate dem_rate(int threads, int n, int steps, const DemTerms& terms) {
   // water, with the cutoff of a resolved run at 8 cells per diameter (dx = 0.625 um)
   c.resistance = coupling::pair_resistance(
       coupling::lubrication_params(terms.lubrication, 1e-3, 0.625e-6, 2.5e-6));
-  c.dlvo_range = 30e-9;
+  const double r = 2.5e-6;
   for (dem::DlvoParams* d : {&c.dlvo_pp, &c.dlvo_pw}) {
     d->kappa = dem::inverse_debye_length(100.0, 298.15, 78.5);
     d->Z = dem::interaction_constant(-37e-3, -37e-3, 298.15, 78.5);
+    // switched off where a case in water switches it off (at the deposit speed)
+    dem::set_dlvo_switch(*d, dem::dlvo_force_reach(dem::dlvo_drag_floor(1e-3, r, 800e-6), r, r, *d));
   }
-  const double r = 2.5e-6, pitch = std::cbrt(4.0 / 3.0 * M_PI * r * r * r / 0.3);
+  const double pitch = std::cbrt(4.0 / 3.0 * M_PI * r * r * r / 0.3);
   const int side = int(std::ceil(std::cbrt(double(n))));
   c.box.hi = Eigen::Vector3d::Constant(side * pitch);
   c.box.periodic = {true, true, true};

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "core/format.hpp"
+#include "dem/dlvo.hpp"
 #include "sim/cost_model.hpp"
 #include "sim/memory_report.hpp"
 
@@ -56,6 +57,22 @@ void print_report(std::ostream& os, const io::Case& c, const sim::Setup& s,
       row("Hertz time", num(d.hertz_time) + " s at " + num(d.impact_speed) +
                             " m/s (dt = " + num(d.dt_over_hertz) + " of it)");
     if (d.substeps > 0) row("DEM substeps", num(double(d.substeps)) + " per fluid step");
+    if (d.dlvo_onset_pp > 0) {
+      const io::ParticleSpec& p = *c.particles;
+      row("DLVO", std::string("van der Waals ") + name_of(dem::kVanDerWaalsNames, p.vdw) +
+                      (p.vdw == dem::VanDerWaals::retarded ? "" : " (unretarded)") +
+                      ", double layer " + name_of(dem::kDoubleLayerNames, p.edl));
+      const auto band = [](double on) {
+        return num(on * 1e9) + " -> " + num(2 * on * 1e9) + " nm";
+      };
+      row("DLVO range", "switched off smoothly over " + band(d.dlvo_onset_pw) +
+                            " (sphere-wall), " + band(d.dlvo_onset_pp) + " (sphere-sphere)" +
+                            (d.dlvo_force_floor > 0
+                                 ? ", from where |F| < " + num(d.dlvo_force_floor) +
+                                       " N, " + num(100 * dem::kDlvoDragShare) +
+                                       "% of the Stokes drag at the deposit speed"
+                                 : std::string(", from dem.dlvo.range")));
+    }
     if (d.cells_per_diameter > 0) {
       row("resolution", num(d.cells_per_diameter) + " cells per particle diameter");
       if (d.stokes_settling > 0)

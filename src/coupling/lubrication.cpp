@@ -45,11 +45,4 @@ dem::PairResistance pair_resistance(const LubricationParams& p) {
   return r;
 }
 
-Eigen::Vector3d lubrication_force(double h, double a1, double a2, const Eigen::Vector3d& n,
-                                  const Eigen::Vector3d& v12, double reduced_mass, double dt,
-                                  const LubricationParams& p, bool* capped) {
-  return dem::resistance_force(lubrication_resistance(h, a1, a2, p), n, v12, reduced_mass, dt,
-                               capped);
-}
-
 }  // namespace cloglb::coupling

@@ -9,7 +9,8 @@
 //               A_n = a1 a2 (a1^2 + 7 a1 a2 + a2^2) / (5 (a1 + a2)^3)     (wall: a1/5)
 //   tangential: F = -6 pi mu A_t ln(h_c/h) v_t,
 //               A_t = 4 a1 a2 (2 a1^2 + a1 a2 + 2 a2^2) / (15 (a1 + a2)^3)  (wall: 8 a1/15)
-// The gap is floored at a minimum (surface roughness), so contact does not make it singular.
+// The gap is floored at a minimum (surface roughness), so contact does not make it singular; the
+// DEM integrates the resistance implicitly (kernels/resistance_solve.hpp), so it needs no cap.
 // The rotational (torque) lubrication terms are not included. The DEM applies the correction as
 // a pair resistance (dem/pair_resistance.hpp).
 #include <Eigen/Core>
@@ -46,10 +47,5 @@ dem::Resistance lubrication_resistance(double h, double a1, double a2, const Lub
 // The correction as the DEM's pair resistance (inactive when disabled).
 dem::PairResistance pair_resistance(const LubricationParams& p);
 
-// Force on body 1 as the DEM applies the correction (dem::resistance_force): n from body 1
-// towards body 2, v12 = v1 - v2 (centres).
-Eigen::Vector3d lubrication_force(double h, double a1, double a2, const Eigen::Vector3d& n,
-                                  const Eigen::Vector3d& v12, double reduced_mass, double dt,
-                                  const LubricationParams& p, bool* capped = nullptr);
 
 }  // namespace cloglb::coupling

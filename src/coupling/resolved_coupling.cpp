@@ -149,11 +149,13 @@ void ResolvedCoupling::step() {
   substeps_.run(
       dem_, [](int) {},
       [&](int) {
-        for (std::size_t i = 0; i < n; ++i)
+        for (std::size_t i = 0; i < n; ++i) {
+          const Vec3 resistance = dem_.resistance_force(i);  // implicit: not in p.force
           for (int d = 0; d < 3; ++d) {
-            other_force_[i][d] += share * (p.force[d][i] - force_[i][d]);
+            other_force_[i][d] += share * (p.force[d][i] + resistance[d] - force_[i][d]);
             other_torque_[i][d] += share * (p.torque[d][i] - torque_[i][d]);
           }
+        }
       });
   ++steps_;
 }

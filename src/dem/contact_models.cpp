@@ -42,29 +42,29 @@ NormalContact hertz_normal(double overlap, double approach_speed, double R, doub
 Eigen::Vector3d mindlin_tangential(Eigen::Vector3d& xi, const Eigen::Vector3d& n,
                                    const Eigen::Vector3d& v_t, double overlap, double normal_force,
                                    double R, double m, double dt, const PairConstants& c) {
-  // keep the history in the current tangent plane, preserving its length (contact rotation)
-  const double len = xi.norm();
-  xi -= xi.dot(n) * n;
-  const double len_proj = xi.norm();
-  if (len_proj > 0) xi *= len / len_proj;
   xi += v_t * dt;
+  xi -= xi.dot(n) * n;  // into the current tangent plane
   const double k_t = 8 * c.G * std::sqrt(R * overlap);
   const double gamma_t = -kDampingFactor * c.beta * std::sqrt(k_t * m);
-  Eigen::Vector3d F = -k_t * xi - gamma_t * v_t;
-  const double limit = c.friction * std::max(normal_force, 0.0);
-  const double Fmag = F.norm();
-  if (Fmag > limit) {  // sliding: cap at Coulomb, and make the spring consistent with the cap
-    F *= limit / Fmag;
-    xi = k_t > 0 ? Eigen::Vector3d(-(F + gamma_t * v_t) / k_t) : Eigen::Vector3d::Zero();
+  Eigen::Vector3d F = -k_t * xi;
+  const double limit = c.friction * std::abs(normal_force);
+  const double spring = k_t * xi.norm();
+  if (spring > limit) {  // sliding: the spring capped at Coulomb's limit, the history with it
+    F *= limit / spring;
+    xi = -F / k_t;
+  } else {
+    F -= gamma_t * v_t;
   }
   return F;
 }
 
-Eigen::Vector3d rolling_cdt(const Eigen::Vector3d& omega_rel, double mu_r, double elastic_force,
-                            double R) {
+Eigen::Vector3d rolling_cdt(const Eigen::Vector3d& omega_rel, const Eigen::Vector3d& n,
+                            double mu_r, double elastic_force, double R) {
   const double w = omega_rel.norm();
-  if (w < 1e-300) return Eigen::Vector3d::Zero();
-  return -mu_r * std::max(elastic_force, 0.0) * R * omega_rel / w;
+  if (w == 0) return Eigen::Vector3d::Zero();
+  Eigen::Vector3d M = -mu_r * elastic_force * R * omega_rel / w;
+  M -= M.dot(n) * n;
+  return M;
 }
 
 Eigen::Vector3d rolling_epsd(Eigen::Vector3d& spring, const Eigen::Vector3d& omega_rel, double k_n,
@@ -106,12 +106,12 @@ ContactResult contact_force(const ContactBodies& b, const Eigen::Vector3d& n, do
     r.Tj += rj * n.cross(Ft);
   }
   if (model.rolling != RollingModel::none) {
-    Vec3 w_rel = b.w_i - b.w_j;
-    w_rel -= w_rel.dot(n) * n;  // projection onto the shear plane
+    const Vec3 w_rel = b.w_i - b.w_j;
     const Vec3 M = model.rolling == RollingModel::cdt
-                       ? rolling_cdt(w_rel, pc.rolling_friction, N.elastic, R)
-                       : rolling_epsd(springs->rolling, w_rel, N.elastic / overlap, N.force, R,
-                                      rolling_inertia, dt, {pc.rolling_friction, model.epsd_damping});
+                       ? rolling_cdt(w_rel, n, pc.rolling_friction, N.elastic, R)
+                       : rolling_epsd(springs->rolling, w_rel - w_rel.dot(n) * n,
+                                      N.elastic / overlap, N.force, R, rolling_inertia, dt,
+                                      {pc.rolling_friction, model.epsd_damping});
     r.Ti += M;
     r.Tj -= M;
   }

@@ -139,6 +139,7 @@ void DemSystem::restore_state(const StateMap& s) {
   const auto& keys = s.get_integer("dem/wall_keys");
   wall_history_.assign(n, {});
   wall_candidate_start_.clear();
+  links_current_ = false;  // the resistance links are found again from the restored positions
   for (std::size_t k = 0; k < wall.size(); ++k)
     wall_history_[std::size_t(keys[2 * k])].emplace_back(std::size_t(keys[2 * k + 1]), wall[k]);
 }

@@ -4,18 +4,30 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
+#include "core/error.hpp"
 #include "kernels/dem_pairs.hpp"
+#include "kernels/resistance_solve.hpp"
 
 namespace cloglb::dem {
 
 using Vec3 = Eigen::Vector3d;
 
+namespace {
+// Relative residual of the implicit resistance solve: far below the round-off that the explicit
+// forces carry into the velocities, so the solve adds no error of its own.
+constexpr double kResistanceTolerance = 1e-12;
+}  // namespace
+
 DemSystem::DemSystem(const DemConfig& config, const geometry::Geometry* walls)
     : config_(config),
       walls_(walls),
       table_(contact_table(config)),
-      resistance_active_(config.resistance.active()) {}
+      resistance_active_(config.resistance.active()) {
+  if (config.dlvo && !(config.dlvo_pp.switch_off > 0 && config.dlvo_pw.switch_off > 0))
+    throw std::invalid_argument("DemSystem: DLVO without its switch-off (dem::set_dlvo_switch)");
+}
 
 ContactTable contact_table(const DemConfig& c) {
   ContactModel pp;
@@ -33,11 +45,8 @@ void DemSystem::wall_force(int i, std::size_t solid, const geometry::SurfacePoin
   const Vec3 n = -s.normal;  // from the particle towards the wall
   const double r = p.radius[i], gap = s.distance - r;
   Vec3 F = Vec3::Zero(), T = Vec3::Zero();
-  if (config_.dlvo && gap < config_.dlvo_range)
+  if (config_.dlvo && gap < config_.dlvo_pw.switch_off)
     F -= dlvo_sphere_wall(gap, r, config_.dlvo_pw).force * n;
-  if (resistance_active_ && gap < config_.resistance.range)
-    F += resistance_force(config_.resistance.coefficients(gap, r, 0.0), n, p.v(i), p.mass[i],
-                          config_.dt);
   auto& list = wall_history_[i];
   auto it = std::find_if(list.begin(), list.end(), [&](const auto& e) { return e.first == solid; });
   if (gap < 0) {
@@ -112,8 +121,7 @@ void DemSystem::compute_forces() {
                                 pair_active_.data(),
                                 pair_springs_.empty() ? nullptr : pair_springs_.data()};
   const kernels::DemPairLaws laws{&table_, &config_.box, config_.dlvo ? &config_.dlvo_pp : nullptr,
-                                  config_.dlvo_range,
-                                  resistance_active_ ? &config_.resistance : nullptr, config_.dt};
+                                  config_.dlvo_pp.switch_off, config_.dt};
   // pair forces into per-thread buffers, summed in thread order: deterministic for a given
   // thread count, and no two threads ever write the same number (small systems stay serial:
   // a parallel region costs more than they do)
@@ -157,6 +165,62 @@ void DemSystem::compute_forces() {
     }
   }
   forces_current_ = true;
+  links_current_ = false;
+  if (resistance_active_) find_resistance_links();
+}
+
+void DemSystem::find_resistance_links() {
+  links_current_ = true;
+  link_first_.clear();
+  link_second_.clear();
+  link_normal_.clear();
+  link_cn_.clear();
+  link_ct_.clear();
+  linked_.clear();
+  const auto& p = particles_;
+  local_of_.assign(p.size(), -1);
+  if (!resistance_active_ || p.size() == 0) return;
+  const double range = config_.resistance.range;
+  auto local = [&](int i) {
+    if (local_of_[std::size_t(i)] < 0) {
+      local_of_[std::size_t(i)] = int(linked_.size());
+      linked_.push_back(i);
+    }
+    return local_of_[std::size_t(i)];
+  };
+  auto link = [&](int a, int b, const Vec3& n, const Resistance& r) {
+    link_first_.push_back(local(a));
+    link_second_.push_back(b >= 0 ? local(b) : -1);
+    link_normal_.insert(link_normal_.end(), n.data(), n.data() + 3);
+    link_cn_.push_back(r.normal);
+    link_ct_.push_back(r.tangential);
+  };
+  if (neighbours_)
+    for (const auto& [i, j] : neighbours_->pairs()) {
+      const Vec3 d = config_.box.separation(p.x(i), p.x(j));
+      const double dist = d.norm(), gap = dist - p.radius[i] - p.radius[j];
+      if (!(gap < range)) continue;
+      const Resistance r = config_.resistance.coefficients(gap, p.radius[i], p.radius[j]);
+      if (r.normal > 0 || r.tangential > 0) link(i, j, d / dist, r);
+    }
+  if (walls_ && neighbours_) {
+    if (wall_candidate_start_.size() != p.size() + 1)
+      find_wall_candidates(interaction_range() + neighbours_->skin());
+    const auto& solids = walls_->solids();
+    for (std::size_t i = 0; i < p.size(); ++i)
+      for (std::uint32_t k = wall_candidate_start_[i]; k < wall_candidate_start_[i + 1]; ++k) {
+        const geometry::SurfacePoint sp = geometry::query(solids[wall_candidates_[k]], p.x(i));
+        const double gap = sp.distance - p.radius[i];
+        if (!(gap < range)) continue;
+        const Resistance r = config_.resistance.coefficients(gap, p.radius[i], 0.0);
+        if (r.normal > 0 || r.tangential > 0) link(int(i), -1, -sp.normal, r);
+      }
+  }
+}
+
+Vec3 DemSystem::resistance_force(std::size_t i) const {
+  if (resistance_force_[0].size() <= i) return Vec3::Zero();
+  return {resistance_force_[0][i], resistance_force_[1][i], resistance_force_[2][i]};
 }
 
 // A solid further than range + skin from a particle's surface now cannot come within the range
@@ -212,16 +276,65 @@ void DemSystem::step() {
 }
 
 // v += F/m dt/2 and omega += T/I dt/2: the two half steps of velocity Verlet.
+// The bodies the pair resistance links get their velocities from the implicit solve instead:
+//   (M + h R) v = M v_old + h F,  and their resistance force is -(R v) = (M v - M v_old)/h - F.
 void DemSystem::half_kick() {
   auto& p = particles_;
   const double h = 0.5 * config_.dt;
   const int n = int(p.size());
+  if (resistance_active_ && !links_current_) find_resistance_links();
+  const std::size_t K = linked_.size();
+  if (resistance_active_)
+    for (auto& f : resistance_force_) f.assign(p.size(), 0.0);
+  if (K > 0) {
+    solve_mass_.resize(K);
+    solve_b_.resize(3 * K);
+    for (std::size_t k = 0; k < K; ++k) {
+      const int i = linked_[k];
+      solve_mass_[k] = p.mass[i];
+      for (int d = 0; d < 3; ++d)
+        solve_b_[3 * k + d] = p.mass[i] * p.velocity[d][i] + h * p.force[d][i];
+    }
+  }
 #pragma omp parallel for schedule(static) if (n > 4096)
   for (int i = 0; i < n; ++i) {
     const double im = 1.0 / p.mass[i], iI = 1.0 / p.inertia[i];
     for (int d = 0; d < 3; ++d) {
       p.velocity[d][i] += h * p.force[d][i] * im;
       p.omega[d][i] += h * p.torque[d][i] * iI;
+    }
+  }
+  last_solve_iterations_ = 0;
+  if (K == 0) return;
+  solve_v_.resize(3 * K);
+  for (std::size_t k = 0; k < K; ++k)  // the explicit kick as the first guess
+    for (int d = 0; d < 3; ++d) solve_v_[3 * k + d] = p.velocity[d][linked_[k]];
+  solve_work_.resize(kernels::resistance_workspace(int(K)));
+  kernels::ResistanceSystem s;
+  s.bodies = int(K);
+  s.mass = solve_mass_.data();
+  s.links = link_first_.size();
+  s.first = link_first_.data();
+  s.second = link_second_.data();
+  s.normal = link_normal_.data();
+  s.c_normal = link_cn_.data();
+  s.c_tangent = link_ct_.data();
+  s.h = h;
+  const kernels::SolveResult r = kernels::solve_resistance(
+      s, solve_b_.data(), solve_v_.data(), solve_work_.data(), kResistanceTolerance,
+      100 + 10 * int(K));
+  last_solve_iterations_ = r.iterations;
+  if (!r.converged)
+    throw InstabilityError("the implicit pair-resistance solve did not converge in " +
+                           std::to_string(r.iterations) + " iterations (relative residual " +
+                           std::to_string(r.residual) + ") for " + std::to_string(K) +
+                           " linked particles at step " + std::to_string(steps_));
+  for (std::size_t k = 0; k < K; ++k) {
+    const int i = linked_[k];
+    for (int d = 0; d < 3; ++d) {
+      const double v = solve_v_[3 * k + d];
+      p.velocity[d][i] = v;
+      resistance_force_[d][i] = (p.mass[i] * v - solve_b_[3 * k + d]) / h;
     }
   }
 }
@@ -266,6 +379,7 @@ std::vector<int> DemSystem::remove_particles(const std::vector<char>& flags) {
   };
   compact(wall_history_);
   wall_candidate_start_.clear();  // found again at the next force evaluation
+  links_current_ = false;         // likewise the resistance links (at the next kick)
   for (int d = 0; d < 3; ++d) {
     compact(external_force_[d]);
     compact(external_torque_[d]);
@@ -276,7 +390,7 @@ std::vector<int> DemSystem::remove_particles(const std::vector<char>& flags) {
 }
 
 double DemSystem::interaction_range() const {
-  double range = config_.dlvo ? config_.dlvo_range : 0.0;
+  double range = config_.dlvo_range();
   if (resistance_active_) range = std::max(range, config_.resistance.range);
   return range;
 }
@@ -352,7 +466,7 @@ double DemSystem::dlvo_energy() const {
   if (!config_.dlvo) return 0;
   const auto& p = particles_;
   double e = 0;
-  for (const auto& [i, j] : NeighbourList::pairs_within(p, config_.box, config_.dlvo_range)) {
+  for (const auto& [i, j] : NeighbourList::pairs_within(p, config_.box, config_.dlvo_pp.switch_off)) {
     const double gap = config_.box.separation(p.x(i), p.x(j)).norm() - p.radius[i] - p.radius[j];
     e += dlvo_sphere_sphere(gap, p.radius[i], p.radius[j], config_.dlvo_pp).energy;
   }
@@ -360,7 +474,7 @@ double DemSystem::dlvo_energy() const {
     for (std::size_t i = 0; i < p.size(); ++i)
       for (const auto& s : walls_->solids()) {
         const double gap = geometry::query(s, p.x(i)).distance - p.radius[i];
-        if (gap < config_.dlvo_range)
+        if (gap < config_.dlvo_pw.switch_off)
           e += dlvo_sphere_wall(gap, p.radius[i], config_.dlvo_pw).energy;
       }
   return e;

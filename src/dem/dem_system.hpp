@@ -2,10 +2,13 @@
 // The discrete-element system: particles, their pair and wall forces composed from the sub-models
 // a case switches on (the contact table: Hertz normal always; Mindlin tangential, CDT or EPSD
 // rolling friction; DLVO, a pair resistance, gravity optional), and the velocity-Verlet
-// integrator (translation and rotation). Walls are found among each particle's candidate solids,
+// integrator (translation and rotation). The pair resistance is integrated implicitly: each half
+// kick solves (M + dt/2 R) v = M v_old + dt/2 F for the bodies it links (kernels/
+// resistance_solve.hpp), R found at the positions of the force evaluation. Walls are found among each particle's candidate solids,
 // those within the interaction range plus the Verlet skin when the neighbour list was built.
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cstdint>
 #include <optional>
 #include <unordered_map>
@@ -32,13 +35,16 @@ struct DemConfig {
   double epsd_damping = 0.3;
   bool dlvo = false;
   DlvoParams dlvo_pp, dlvo_pw;  // Z differs between particle-particle and particle-wall
-  double dlvo_range = 0;        // gap beyond which DLVO is not evaluated (m)
   PairResistance resistance;    // e.g. lubrication below the grid (resolved coupling)
   Eigen::Vector3d gravity = Eigen::Vector3d::Zero();
   double viscous_damping = 0;  // F = -c m v (1/s), a plain drag for tests and relaxation
   double dt = 1e-8;            // s
   double skin = 0;             // Verlet skin (m); 0: 0.1 of the smallest radius
   Box box;
+  // Gap beyond which DLVO is zero (the outer end of its switch-off, dem/dlvo.hpp).
+  double dlvo_range() const {
+    return dlvo ? std::max(dlvo_pp.switch_off, dlvo_pw.switch_off) : 0.0;
+  }
 };
 
 // The case's contact laws as a table by type pair (one particle type for now).
@@ -85,6 +91,12 @@ class DemSystem {
   // What it holds now (capacities of its arrays), for the test of memory_use.
   double held_bytes() const;
 
+  // Force of the pair resistance on particle i in the last half kick, -(R v)_i at the velocities it
+  // gave; zero without one. Not part of particles().force (the other forces).
+  Eigen::Vector3d resistance_force(std::size_t i) const;
+  // Conjugate-gradient iterations of the last implicit solve (0: none was needed).
+  int last_solve_iterations() const { return last_solve_iterations_; }
+
   double kinetic_energy() const;  // translational + rotational
   double elastic_energy() const;  // stored in Hertz contacts: (8/15) Y* sqrt(R*) delta^(5/2)
   double dlvo_energy() const;
@@ -99,6 +111,9 @@ class DemSystem {
   // order.
   void find_wall_candidates(double margin);
   void half_kick();
+  // The bodies the pair resistance links at the current positions (pairs and walls within its
+  // range), in pair order, then particle and solid order.
+  void find_resistance_links();
   // After a neighbour-list rebuild, moves each pair's history to the pair's new slot.
   void carry_histories(const std::vector<std::pair<int, int>>& old_pairs);
 
@@ -117,6 +132,13 @@ class DemSystem {
   std::vector<double> thread_forces_;  // per-thread force/torque buffers, [thread][6][N]
   std::array<std::vector<double>, 3> external_force_;   // empty until set_external_force
   std::array<std::vector<double>, 3> external_torque_;  // empty until set_external_torque
+  // the resistance links: local body indices, normals (3 per link), coefficients
+  std::vector<int> link_first_, link_second_, linked_, local_of_;
+  std::vector<double> link_normal_, link_cn_, link_ct_;
+  std::vector<double> solve_mass_, solve_b_, solve_v_, solve_work_;
+  std::array<std::vector<double>, 3> resistance_force_;
+  bool links_current_ = false;
+  int last_solve_iterations_ = 0;
   std::int64_t steps_ = 0;
   bool forces_current_ = false;
   bool resistance_active_ = false;

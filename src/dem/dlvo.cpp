@@ -1,5 +1,6 @@
 #include "dem/dlvo.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace cloglb::dem {
@@ -50,7 +51,7 @@ Interaction double_layer(double D, double r1, double r2, const DlvoParams& p) {
   return {E, -dE};
 }
 
-Interaction dlvo(double gap, double r1, double r2, const DlvoParams& p) {
+Interaction unswitched(double gap, double r1, double r2, const DlvoParams& p) {
   const double D = std::max(gap, p.cutoff_gap);
   const Interaction v = van_der_waals(D, r1, r2, p), e = double_layer(D, r1, r2, p);
   Interaction out{v.energy + e.energy, v.force + e.force};
@@ -58,7 +59,48 @@ Interaction dlvo(double gap, double r1, double r2, const DlvoParams& p) {
   return out;
 }
 
+Interaction dlvo(double gap, double r1, double r2, const DlvoParams& p) {
+  if (p.switch_off > 0 && gap >= p.switch_off) return {0, 0};
+  Interaction out = unswitched(gap, r1, r2, p);
+  if (p.switch_off > 0 && gap > p.switch_on) {
+    const double w = p.switch_off - p.switch_on, t = (gap - p.switch_on) / w;
+    const double S = 1 - t * t * t * (10 - 15 * t + 6 * t * t);
+    const double dS = -30 * t * t * (1 - t) * (1 - t) / w;
+    out = {out.energy * S, out.force * S - out.energy * dS};
+  }
+  return out;
+}
+
 }  // namespace
+
+double dlvo_force_reach(double force_floor, double r1, double r2, const DlvoParams& p) {
+  const double r2_or_wall = r2 > 0 ? r2 : -1.0;
+  auto above = [&](double D) {
+    return std::abs(unswitched(D, r1, r2_or_wall, p).force) >= force_floor;
+  };
+  // the outermost of 100 gaps per decade out to 1 mm where the force reaches the floor, then
+  // bisection between it and the next
+  const double lo = p.cutoff_gap, ratio = std::pow(10.0, 0.01);
+  double inside = 0;
+  for (double D = lo; D < 1e-3; D *= ratio)
+    if (above(D)) inside = D;
+  if (inside == 0) return lo;
+  double a = inside, b = inside * ratio;
+  for (int k = 0; k < 60; ++k) {
+    const double m = 0.5 * (a + b);
+    (above(m) ? a : b) = m;
+  }
+  return b;
+}
+
+double dlvo_drag_floor(double mu, double radius, double speed) {
+  return kDlvoDragShare * 6 * M_PI * mu * radius * speed;
+}
+
+void set_dlvo_switch(DlvoParams& p, double onset) {
+  p.switch_on = onset;
+  p.switch_off = 2 * onset;
+}
 
 double inverse_debye_length(double c, double T, double eps_r) {
   return std::sqrt(2 * kAvogadro * kElementaryCharge * kElementaryCharge * c /

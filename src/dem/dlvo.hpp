@@ -5,6 +5,10 @@
 // and Aggregation, 1995). D is the surface-to-surface gap (m); force > 0 pushes the surfaces apart
 // and is exactly -dE/dD. Below D_int the force is held at its value at D_int (the study's 0.4 nm)
 // and the energy continues linearly, so the two stay consistent.
+// Far out the interaction is switched off smoothly, not cut: beyond D_on the energy is multiplied
+// by S, the quintic step from 1 at D_on to 0 at D_off (S' = S'' = 0 at both ends), and the force
+// stays its exact derivative, F S - E S'. Inside D_on nothing changes (the barrier and the
+// secondary minimum keep their gaps and depths); energy is conserved; nothing jumps at D_off.
 #include "core/names.hpp"
 
 namespace cloglb::dem {
@@ -39,6 +43,7 @@ struct DlvoParams {
   double eps_r = 78.5;         // relative permittivity of water
   double cutoff_gap = 0.4e-9;  // D_int (m): the force is constant below it (Table 1)
   double retardation_length = 100e-9;  // lambda (m), Gregory (1981)
+  double switch_on = 0, switch_off = 0;  // D_on, D_off (m); switch_off = 0: not switched
   VanDerWaals vdw = VanDerWaals::hamaker;
   DoubleLayer edl = DoubleLayer::linear_superposition;
 };
@@ -53,6 +58,18 @@ double inverse_debye_length(double ionic_strength_mol_m3, double temperature_K, 
 
 // Z = 64 pi eps0 eps_r (kT/e)^2 tanh(e psi1 / 4kT) tanh(e psi2 / 4kT) (Israelachvili eq. 14.36).
 double interaction_constant(double psi1_V, double psi2_V, double temperature_K, double eps_r);
+
+// The gap beyond which the unswitched force's magnitude stays below `force_floor` (N), between
+// spheres of radii r1 and r2 (r2 <= 0: a sphere and a plane wall); the cutoff gap if it never
+// reaches the floor.
+double dlvo_force_reach(double force_floor, double r1, double r2, const DlvoParams& p);
+// The switch-off the cases use: from D_on = onset to D_off = 2 onset.
+void set_dlvo_switch(DlvoParams& p, double onset);
+// The cases' onset: where the force falls below this share of the Stokes drag 6 pi mu a v on a
+// particle of radius a moving at v (the deposit speed). The model has no Brownian motion, so the
+// reach is judged against the flow, not against kT.
+inline constexpr double kDlvoDragShare = 0.01;
+double dlvo_drag_floor(double dynamic_viscosity, double radius, double speed);
 
 // Sphere-sphere of radii r1, r2 at gap D.
 Interaction dlvo_sphere_sphere(double gap, double r1, double r2, const DlvoParams& p);

@@ -1,9 +1,11 @@
 #pragma once
-// A resistance between near surfaces that the DEM applies with the contact forces: on body 1,
+// A resistance between near surfaces: on body 1,
 //   F = -R_n (v12 . n) n - R_t (v12 - (v12 . n) n),
 // with v12 the velocity of body 1 relative to body 2 and n the unit normal from 1 towards 2. The
-// DEM knows no fluid: the coefficients come from whoever owns the physics (the lubrication
-// correction of the resolved coupling, coupling/lubrication.hpp).
+// DEM integrates it implicitly, over all linked bodies at once (kernels/resistance_solve.hpp), so
+// no coefficient needs a cap however large it grows near contact. The DEM knows no fluid: the
+// coefficients come from whoever owns the physics (the lubrication correction of the resolved
+// coupling, coupling/lubrication.hpp).
 #include <Eigen/Core>
 #include <functional>
 
@@ -20,11 +22,5 @@ struct PairResistance {
   std::function<Resistance(double h, double a1, double a2)> coefficients;
   bool active() const { return range > 0 && bool(coefficients); }
 };
-
-// The force on body 1 as the explicit DEM step applies it: each coefficient capped at m*/dt, since
-// a larger one would reverse the relative motion within one step (the resistance itself would
-// stop it within the step). `capped` reports whether the cap acted.
-Eigen::Vector3d resistance_force(Resistance r, const Eigen::Vector3d& n, const Eigen::Vector3d& v12,
-                                 double reduced_mass, double dt, bool* capped = nullptr);
 
 }  // namespace cloglb::dem

@@ -1,17 +1,20 @@
 #pragma once
 // Rolling resistance torques on the first body of a contact.
-//   CDT (constant directional torque; the reference study's eq 6):
-//     M_r = -mu_r F_el R* omega_r / |omega_r|
+//   CDT (constant directional torque; the reference study's eq 6), as LIGGGHTS 3.8's
+//   rolling_model_cdt: the torque along the whole relative rotation, its component along the
+//   contact normal removed (no torsion torque):
+//     M = -mu_r F_el R* omega_r / |omega_r|,  M_r = M - (M . n) n
 //   EPSD (elastic-plastic spring-dashpot, Ai et al. 2011, Powder Technol. 206:269):
 //     k_r = 2.25 k_n mu_r^2 R*^2,  M_r,k += -k_r omega_r dt, |M_r,k| <= mu_r R* F_n,
 //     damping C_r = eta_r 2 sqrt(I_r k_r) while not fully mobilised.
-// omega_r is the relative angular velocity projected onto the tangent plane (the "shear plane").
+// For CDT omega_r is the whole relative angular velocity; for EPSD it is projected onto the
+// tangent plane (the "shear plane").
 #include <Eigen/Core>
 
 namespace cloglb::dem {
 
-Eigen::Vector3d rolling_cdt(const Eigen::Vector3d& omega_rel, double rolling_friction,
-                            double elastic_force, double R_eff);
+Eigen::Vector3d rolling_cdt(const Eigen::Vector3d& omega_rel, const Eigen::Vector3d& normal,
+                            double rolling_friction, double elastic_force, double R_eff);
 
 struct EpsdParams {
   double rolling_friction;

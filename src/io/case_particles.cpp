@@ -135,7 +135,6 @@ dem::DemConfig dem_config(const ParticleSpec& s) {
   c.tangential = s.tangential;
   c.rolling = s.rolling;
   c.dlvo = s.dlvo;
-  c.dlvo_range = s.dlvo_range;
   c.gravity = s.gravity;
   c.dt = s.dt;
   const double kappa = dem::inverse_debye_length(s.ionic_strength, s.temperature, s.eps_r);

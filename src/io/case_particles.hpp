@@ -28,7 +28,8 @@ struct ParticleSpec {
   bool dlvo = true;
   double hamaker = 1.4e-20, ionic_strength = 100, temperature = 298.15,
          eps_r = 78.5;                             // J, mol/m^3, K
-  double cutoff_gap = 0.4e-9, dlvo_range = 30e-9;  // m
+  double cutoff_gap = 0.4e-9;  // m
+  double dlvo_range = 0;  // m: DLVO switched off over [range/2, range]; 0: from the drag (sim/setup)
   dem::VanDerWaals vdw = dem::VanDerWaals::hamaker;
   dem::DoubleLayer edl = dem::DoubleLayer::linear_superposition;
   Eigen::Vector3d gravity = Eigen::Vector3d::Zero();

@@ -50,6 +50,10 @@ std::unique_ptr<dem::DemSystem> build_dem(const io::Case& c, const Setup& s,
   cfg.box = case_box(c);
   cfg.dt = s.particles->dt;
   cfg.resistance = coupling::pair_resistance(s.lubrication);
+  if (cfg.dlvo) {
+    dem::set_dlvo_switch(cfg.dlvo_pp, s.particles->dlvo_onset_pp);
+    dem::set_dlvo_switch(cfg.dlvo_pw, s.particles->dlvo_onset_pw);
+  }
   auto system = std::make_unique<dem::DemSystem>(cfg, walls);
   const auto& p = *c.particles;
   for (std::size_t i = 0; i < p.positions.size(); ++i)

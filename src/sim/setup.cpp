@@ -9,6 +9,7 @@
 
 #include "core/error.hpp"
 #include "core/format.hpp"
+#include "dem/dlvo.hpp"
 #include "dem/time_scales.hpp"
 #include "sim/memory_report.hpp"
 #include "sim/particle_flow.hpp"
@@ -109,6 +110,24 @@ ParticleNumbers particle_numbers(const io::Case& c, const Setup& s) {
     const double g = p.gravity.norm(), mu = c.fluid.density * c.fluid.kinematic_viscosity;
     d.stokes_settling =
         2.0 / 9.0 * std::abs(m.density - c.fluid.density) * g * p.radius * p.radius / mu;
+  }
+  if (p.dlvo) {
+    const dem::DemConfig cfg = io::dem_config(p);
+    if (p.dlvo_range > 0) {
+      d.dlvo_onset_pp = d.dlvo_onset_pw = 0.5 * p.dlvo_range;
+    } else {
+      if (!c.fluid_enabled)
+        throw CaseError(io::origin(c, "dem.dlvo") +
+                        ": without a fluid there is no drag to judge DLVO's reach against; "
+                        "valid: give dem.dlvo.range (the force is switched off smoothly over "
+                        "its outer half), e.g. range = \"250 nm\"");
+      const double speed =
+          c.analysis ? c.analysis->deposit_speed : io::AnalysisSpec{}.deposit_speed;
+      d.dlvo_force_floor = dem::dlvo_drag_floor(c.fluid.density * c.fluid.kinematic_viscosity,
+                                                p.radius, speed);
+      d.dlvo_onset_pp = dem::dlvo_force_reach(d.dlvo_force_floor, p.radius, p.radius, cfg.dlvo_pp);
+      d.dlvo_onset_pw = dem::dlvo_force_reach(d.dlvo_force_floor, p.radius, 0.0, cfg.dlvo_pw);
+    }
   }
   if (c.feed) {
     d.feed_rate = feed_rate(c);

@@ -37,6 +37,10 @@ struct ParticleNumbers {
   std::size_t particles = 0;      // placed at the start
   double feed_rate = 0;           // particles per second the [feed] brings
   double expected_particles = 0;  // the initial ones plus what the feed brings over the run
+  // DLVO's switch-off onsets D_on (switched to zero at 2 D_on), particle-particle and -wall: given
+  // as dem.dlvo.range / 2, or where the force falls below dlvo_force_floor (N), the drag share of
+  // dem/dlvo.hpp at the deposit speed; 0 without DLVO
+  double dlvo_onset_pp = 0, dlvo_onset_pw = 0, dlvo_force_floor = 0;
 };
 
 struct Setup {

@@ -79,9 +79,12 @@ TEST(DlvoWells, MatchTheStudysProfile) {
   EXPECT_GT(w.wall.outer_gap, w.wall.secondary_gap);
   EXPECT_EQ(analysis::classify(0.5e-9, w.wall), analysis::Well::primary);
   EXPECT_EQ(analysis::classify(3.5e-9, w.wall), analysis::Well::secondary);
-  // the well is still 49 kT deep at the DLVO range (30 nm): it ends there
-  EXPECT_EQ(analysis::classify(29e-9, w.wall), analysis::Well::secondary);
-  EXPECT_EQ(analysis::classify(31e-9, w.wall), analysis::Well::free);
+  // the well is still about 12 kT deep where the switch-off begins (~120 nm): it ends inside the
+  // switch-off, where the switched energy rises above -kT
+  EXPECT_EQ(analysis::classify(0.99 * c.dlvo_pw.switch_on, w.wall), analysis::Well::secondary);
+  EXPECT_GT(w.wall.outer_gap, c.dlvo_pw.switch_on);
+  EXPECT_LT(w.wall.outer_gap, c.dlvo_pw.switch_off);
+  EXPECT_EQ(analysis::classify(c.dlvo_pw.switch_off, w.wall), analysis::Well::free);
 }
 
 TEST(FoulingMonitor, CollisionPushesThroughTheBarrier) {

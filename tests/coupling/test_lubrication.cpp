@@ -5,8 +5,11 @@
 //   (a1 + a2)^2 denominator that docs/formulas.md warns of);
 // - log coefficients of Jeffrey & Onishi (1984): 9/40 a (normal) and 1/6 a (tangential) for equal
 //   spheres, 1/5 a and 8/15 a at a wall;
-// - the correction vanishes at the cutoff, is symmetric in the two radii, floors the gap, and
-//   caps the resistance at m*/dt; in a DEM pair it is equal and opposite.
+// - the correction vanishes at the cutoff, is symmetric in the two radii and floors the gap; in a
+//   DEM pair it is equal and opposite;
+// - integrated implicitly, no cap: a sphere pushed onto a wall by a constant force approaches at
+//   the quasi-static speed F / c(h) (the law) down to the floor, where c dt / m reaches 12 (an
+//   explicit step would need a cap there and would move at F dt / m instead).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -61,7 +64,7 @@ TEST(Lubrication, LogCoefficientsOfJeffreyAndOnishi) {
   EXPECT_NEAR(big.tangential / wall.tangential, 1.0, 1e-5);
 }
 
-TEST(Lubrication, SymmetricZeroAtCutoffFlooredAndCapped) {
+TEST(Lubrication, SymmetricZeroAtCutoffAndFloored) {
   const double hc = 5e-7;
   const auto p = params(hc, 1e-9);
   const auto r12 = coupling::lubrication_resistance(3e-8, a, 3 * a, p),
@@ -76,18 +79,6 @@ TEST(Lubrication, SymmetricZeroAtCutoffFlooredAndCapped) {
   EXPECT_EQ(coupling::lubrication_resistance(-1e-8, a, a, p).normal,
             coupling::lubrication_resistance(1e-9, a, a, p).normal);
   EXPECT_EQ(coupling::lubrication_resistance(1e-9, a, a, {false, mu, hc, 1e-9}).normal, 0.0);
-  // the cap: resistance at most m*/dt
-  const Eigen::Vector3d n(0, 0, 1), v(0.1, 0, 1e-3);
-  const double m = 1e-13, dt = 1e-6;
-  bool capped = false;
-  const Eigen::Vector3d F = coupling::lubrication_force(1e-9, a, a, n, v, m, dt, p, &capped);
-  EXPECT_TRUE(capped);
-  EXPECT_NEAR(F.z(), -m / dt * v.z(), 1e-12 * std::abs(F.z()));
-  const Eigen::Vector3d G = coupling::lubrication_force(1e-9, a, a, n, v, m, 1e-12, p, &capped);
-  EXPECT_FALSE(capped);
-  const auto r = coupling::lubrication_resistance(1e-9, a, a, p);
-  EXPECT_NEAR(G.z(), -r.normal * v.z(), 1e-12 * std::abs(G.z()));
-  EXPECT_NEAR(G.x(), -r.tangential * v.x(), 1e-12 * std::abs(G.x()));
 }
 
 // Two unequal spheres approaching in the DEM: the pair forces are equal and opposite and equal
@@ -97,17 +88,50 @@ TEST(Lubrication, DemPairForceIsTheLawAndEqualAndOpposite) {
   const auto lub = params(1e-6, 1e-9);
   c.resistance = coupling::pair_resistance(lub);
   dem::DemSystem s(c);
-  const double gap = 2e-7, a2 = 2 * a;
+  const double a2 = 2 * a;
   s.particles().add({0, 0, 0}, {0, 0, 1e-3}, a, 1000);
-  s.particles().add({0, 0, a + a2 + gap}, {2e-4, 0, -1e-3}, a2, 1000);
-  s.compute_forces();
+  s.particles().add({0, 0, a + a2 + 2e-7}, {2e-4, 0, -1e-3}, a2, 1000);
+  s.step();
   const auto& p = s.particles();
-  const Eigen::Vector3d F0(p.force[0][0], p.force[1][0], p.force[2][0]),
-      F1(p.force[0][1], p.force[1][1], p.force[2][1]);
+  const Eigen::Vector3d F0 = s.resistance_force(0), F1 = s.resistance_force(1);
   EXPECT_NEAR((F0 + F1).norm(), 0.0, 1e-12 * F0.norm());
+  // the law at the new gap and the velocities the implicit kick gave
+  const double gap = p.position[2][1] - p.position[2][0] - a - a2;
   const auto r = coupling::lubrication_resistance(gap, a, a2, lub);
-  EXPECT_NEAR(F0.z(), -r.normal * 2e-3, 1e-9 * std::abs(F0.z()));
-  EXPECT_NEAR(F0.x(), r.tangential * 2e-4, 1e-9 * std::abs(F0.x()));
+  const Eigen::Vector3d v12 = p.v(0) - p.v(1);
+  // to the solve's precision: its residual (1e-12 of m v) over the half step
+  const double precision = 1e-9 * p.mass[0] * p.v(0).norm() / (0.5 * c.dt);
+  EXPECT_NEAR(F0.z(), -r.normal * v12.z(), precision);
+  EXPECT_NEAR(F0.x(), -r.tangential * v12.x(), precision);
+  EXPECT_GT(s.last_solve_iterations(), 0);
+}
+
+TEST(Lubrication, ImplicitDrainageIsQuasiStaticDownToTheFloor) {
+  auto c = testing::table1_config(1e-8);
+  c.tangential = false;
+  c.rolling = dem::RollingModel::none;
+  const auto lub = params(1e-6, 1e-9);
+  c.resistance = coupling::pair_resistance(lub);
+  auto floor = testing::floor_wall();
+  dem::DemSystem s(c, floor.get());
+  s.particles().add({0, a + 0.5e-6, 0}, Eigen::Vector3d::Zero(), a, 1000);
+  const double F = 1e-9, m = s.particles().mass[0];
+  s.set_external_force(0, {0, -F, 0});
+  std::vector<double> targets = {100e-9, 30e-9, 10e-9, 3e-9, 1.5e-9};
+  std::size_t next = 0;
+  for (int step = 0; step < 2000000 && next < targets.size(); ++step) {
+    s.step();
+    const double gap = s.particles().position[1][0] - a;
+    if (gap < targets[next]) {
+      const double cn = coupling::lubrication_resistance(gap, a, 0.0, lub).normal;
+      const double v = -s.particles().velocity[1][0];
+      EXPECT_NEAR(v / (F / cn), 1.0, 0.01) << "at " << gap * 1e9 << " nm, c dt/m = "
+                                           << cn * c.dt / m;
+      ++next;
+    }
+  }
+  EXPECT_EQ(next, targets.size()) << "the floor was not reached";
+  EXPECT_GT(coupling::lubrication_resistance(1.5e-9, a, 0.0, lub).normal * c.dt / m, 10.0);
 }
 
 }  // namespace

@@ -141,7 +141,8 @@ TEST(DemSystem, SphereSettlesInTheSecondaryMinimum) {
     d->kappa = dem::inverse_debye_length(100.0, 298.15, 78.5);
   }
   c.dlvo_pw.Z = dem::interaction_constant(-37e-3, -23e-3, 298.15, 78.5);
-  c.dlvo_range = 30e-9;
+  dem::set_dlvo_switch(c.dlvo_pp, 15e-9);  // well outside the 3.5 nm minimum
+  dem::set_dlvo_switch(c.dlvo_pw, 15e-9);
   c.viscous_damping = 2e6;  // about critical for the well's curvature
   auto floor = testing::floor_wall();
   dem::DemSystem s(c, floor.get());

@@ -1,6 +1,8 @@
 // DLVO against the check values of docs/formulas.md (Table 1: A = 1.4e-20 J, 0.1 M,
 // psi_p = -37 mV, psi_w = -23 mV, 298.15 K, r = 2.5 um, Derjaguin vdW): Debye length, Z, barrier
-// and secondary minimum within 1%; force = -dE/dD within 1e-6 relative for every variant.
+// and secondary minimum within 1%; force = -dE/dD within 1e-6 relative for every variant. The
+// switch-off: the reach against the Derjaguin far field F = A R* / (6 D^2) (Israelachvili ch. 13)
+// within 5%, the wells untouched (< 0.5%: exactly), -dE/dD kept in the switch, nothing jumping.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -106,6 +108,50 @@ TEST(Dlvo, ForceIsConstantBelowTheCutoff) {
   EXPECT_EQ(dlvo_sphere_wall(-1 * nm, r, p).force,
             F0);  // overlapping: Hertz takes over, DLVO stays finite
   EXPECT_TRUE(std::isfinite(dlvo_sphere_wall(0.0, r, p).energy));
+}
+
+// The study's particles in water at the deposit speed (800 um/s): the floor is 3.77e-13 N.
+TEST(DlvoSwitch, ReachIsWhereTheFarFieldFallsBelowTheDragShare) {
+  const double floor = dlvo_drag_floor(1e-3, r, 800e-6);
+  EXPECT_NEAR(floor, 0.01 * 6 * M_PI * 1e-3 * r * 800e-6, 1e-25);
+  for (bool wall : {true, false}) {
+    const DlvoParams p = table1(-37e-3, wall ? -23e-3 : -37e-3, VanDerWaals::hamaker);
+    const double R = wall ? r : r / 2;
+    const double derjaguin = std::sqrt(p.hamaker * R / (6 * floor));  // 124 nm wall, 88 nm pair
+    const double reach = dlvo_force_reach(floor, r, wall ? 0.0 : r, p);
+    EXPECT_NEAR(reach / derjaguin, 1.0, 0.05) << (wall ? "wall" : "pair");
+  }
+}
+
+TEST(DlvoSwitch, WellsAreUntouchedAndForceStaysTheEnergyDerivative) {
+  for (bool wall : {true, false}) {
+    const DlvoParams raw = table1(-37e-3, wall ? -23e-3 : -37e-3, VanDerWaals::hamaker);
+    DlvoParams p = raw;
+    set_dlvo_switch(p, 120 * nm);
+    auto at = [&](double D, const DlvoParams& q) {
+      return wall ? dlvo_sphere_wall(D, r, q) : dlvo_sphere_sphere(D, r, r, q);
+    };
+    const Extrema a = extrema([&](double D) { return at(D, raw).energy; });
+    const Extrema b = extrema([&](double D) { return at(D, p).energy; });
+    EXPECT_LT(std::abs(b.barrier / a.barrier - 1), 0.005);
+    EXPECT_LT(std::abs(b.minimum / a.minimum - 1), 0.005);
+    EXPECT_EQ(b.barrier_gap, a.barrier_gap);
+    EXPECT_EQ(b.minimum_gap, a.minimum_gap);
+    double largest = 0;
+    for (double D = 120 * nm; D < 240 * nm; D += 1 * nm) {
+      const double h = 1e-4 * nm;
+      const double dE = (at(D + h, p).energy - at(D - h, p).energy) / (2 * h);
+      largest = std::max(largest, std::abs(at(D, p).force));
+      EXPECT_NEAR(at(D, p).force, -dE, 1e-5 * std::abs(at(D, raw).force) + 1e-20)
+          << (wall ? "wall" : "pair") << " at " << D / nm << " nm";
+    }
+    // continuous at both ends: no jump at the onset, zero at the end
+    EXPECT_NEAR(at(120 * nm + 1e-3 * nm, p).force, at(120 * nm, raw).force,
+                1e-4 * std::abs(at(120 * nm, raw).force));
+    EXPECT_LT(std::abs(at(240 * nm - 1e-3 * nm, p).force), 1e-6 * largest);
+    EXPECT_EQ(at(240 * nm, p).force, 0.0);
+    EXPECT_EQ(at(240 * nm, p).energy, 0.0);
+  }
 }
 
 }  // namespace

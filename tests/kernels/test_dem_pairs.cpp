@@ -39,7 +39,7 @@ struct TwoSpheres {
             radius, mass, type};
   }
   kernels::DemPairs pairs() { return {ij, 1, active, springs}; }
-  kernels::DemPairLaws laws() const { return {&table, &box, nullptr, 0.0, nullptr, 1e-9}; }
+  kernels::DemPairLaws laws() const { return {&table, &box, nullptr, 0.0, 1e-9}; }
 };
 
 TEST(DemPairKernel, HertzForceIsEqualAndOppositeInTheBuffer) {

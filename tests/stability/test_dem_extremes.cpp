@@ -61,7 +61,7 @@ Settled settle_into_contact(bool wall) {
   Settled r{0, dlvo(params.cutoff_gap), dlvo(0.0),
             dem::pair_constants(c.particle, wall ? c.wall : c.particle), 0};
   double barrier = 0;
-  for (double gap = params.cutoff_gap; gap < c.dlvo_range; gap += 0.01e-9)
+  for (double gap = params.cutoff_gap; gap < params.switch_off; gap += 0.01e-9)
     barrier = std::max(barrier, dlvo(gap));
   const double mass = 1000 * 4.0 / 3.0 * M_PI * std::pow(kRadius, 3);
   r.load = 2 * barrier;
@@ -69,7 +69,7 @@ Settled settle_into_contact(bool wall) {
   auto floor = testing::floor_wall();
   dem::DemSystem s(c, wall ? floor.get() : nullptr);
   auto& p = s.particles();
-  const double start = 25e-9;  // gap, inside the 30 nm DLVO range
+  const double start = 25e-9;  // gap, inside DLVO's unswitched range
   if (wall) {
     p.add({0, kRadius + start, 0}, {0, 0, 0}, kRadius, 1000);
   } else {

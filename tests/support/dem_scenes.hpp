@@ -22,14 +22,13 @@ inline dem::DemConfig table1_config(double dt = 1e-9) {
 }
 
 // Table 1 materials with the study's DLVO: 0.1 M, zeta -37 mV (polystyrene) and -23 mV (PDMS),
-// A = 1.4e-20 J, 298.15 K, range 30 nm.
+// A = 1.4e-20 J, 298.15 K, switched off where the cases switch it off.
 inline dem::DemConfig study_dlvo_config(double dt) {
   dem::DemConfig c;
   c.particle.young = c.wall.young = 3.6e6;
   c.particle.poisson = c.wall.poisson = 0.45;
   c.dt = dt;
   c.dlvo = true;
-  c.dlvo_range = 30e-9;
   const double T = 298.15, kappa = dem::inverse_debye_length(100, T, 78.5);
   for (auto [d, z2] : {std::pair{&c.dlvo_pp, -37e-3}, std::pair{&c.dlvo_pw, -23e-3}}) {
     d->kappa = kappa;
@@ -37,6 +36,10 @@ inline dem::DemConfig study_dlvo_config(double dt) {
     d->psi2 = z2;
     d->Z = dem::interaction_constant(-37e-3, z2, T, 78.5);
   }
+  // switched off as the cases are: water, the study's 2.5 um particles at the deposit speed
+  const double floor = dem::dlvo_drag_floor(1e-3, 2.5e-6, 800e-6);
+  dem::set_dlvo_switch(c.dlvo_pp, dem::dlvo_force_reach(floor, 2.5e-6, 2.5e-6, c.dlvo_pp));
+  dem::set_dlvo_switch(c.dlvo_pw, dem::dlvo_force_reach(floor, 2.5e-6, 0.0, c.dlvo_pw));
   return c;
 }
 

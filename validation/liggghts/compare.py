@@ -29,6 +29,9 @@ root = os.path.abspath(os.path.join(here, "..", ".."))
 parser = argparse.ArgumentParser()
 parser.add_argument("--cloglb", default=os.path.join(root, "build", "release", "cloglb"))
 parser.add_argument("--out", default=os.path.join(root, "out", "liggghts"))
+parser.add_argument("--check", type=float, default=None,
+                    help="as a test: fail when a position differs by more than this fraction of a "
+                         "radius; writes no report")
 args = parser.parse_args()
 os.makedirs(args.out, exist_ok=True)
 
@@ -48,6 +51,7 @@ radius, density = si(P["radius"]), si(P["density"])
 box = [case["domain"]["cells"][a] * si(case["domain"]["dx"]) for a in range(3)]
 dt = si(case["dem"]["dt"])
 every = 200  # output interval in steps, both codes
+TARGET = 1e-3  # agreement asked for: 0.1% of a radius on every trajectory
 
 
 def liggghts_input(positions, velocities, steps, dump_every, name):
@@ -166,7 +170,7 @@ ax[0].plot([], [], "k--", lw=1, label="cloglb")
 ax[0].legend()
 fig.suptitle("dem-collisions: four spheres, Table 1, Hertz + history + CDT (solid: LIGGGHTS, dashed: cloglb)")
 fig.tight_layout()
-fig.savefig(os.path.join(here, "trajectories.png"), dpi=110)
+fig.savefig(os.path.join(args.out if args.check is not None else here, "trajectories.png"), dpi=110)
 
 version = open(os.path.join(args.out, "scene.log")).readline().strip()
 lines = [
@@ -194,13 +198,17 @@ lines += ["", "## Scene B: head-on pair at 0.1 m/s relative speed, output every 
           "| quantity | LIGGGHTS | cloglb | difference |", "|---|---|---|---|",
           f"| contact duration (s) | {tl:.4e} | {tc:.4e} | {100 * (tc / tl - 1):+.2f}% |",
           f"| restitution (rebound / impact speed) | {el:.5f} | {ec:.5f} | {100 * (ec / el - 1):+.3f}% |",
-          "", "Reading: head-on impacts (normal contact only) agree to the output precision, contact duration and",
-          "restitution included. Oblique wall impacts, where the tangential history and the rolling torque act,",
-          "agree to within 3% of a radius in position and 1% of v0 in velocity over 0.4 ms, with single rebound speeds up to",
-          "2% apart. Both codes use the same laws. Using LIGGGHTS's lever arm r - delta/2 at walls too (cloglb first used",
-          "r - delta) brought particle 2 four times closer; particle 3, the most oblique impact (tangential speed 0.8 of",
-          "the normal one), keeps its difference: the cause is not identified yet. Candidates: how the",
-          "shear history is projected when the contact plane turns, and the order of the Coulomb cap and the damping.",
+          "", f"Reading: head-on impacts (normal contact only) agree to {abs(100 * (tc / tl - 1)):.2f}% in contact duration",
+          f"and {abs(100 * (ec / el - 1)):.3f}% in restitution. Over the {steps * dt * 1e3:.2f} ms of scene A, with oblique wall impacts where",
+          f"the tangential history and the rolling torque act, the largest position difference is {dx.max() / radius:.1e} of a radius",
+          f"(target: {TARGET:.0e}) and the largest velocity difference {dv.max() / v0:.1e} of v0; rebound speeds differ by at most",
+          f"{max([abs(100 * (sc / sl - 1)) for _, _, sl, sc in speed_changes] or [0]):.3f}%. cloglb follows LIGGGHTS's conventions (tangential_model_history: history added, then",
+          "projected onto the contact plane; Coulomb's limit on the spring alone, mu |F_n|, no damping while sliding;",
+          "rolling_model_cdt: the torque along the whole relative rotation, its normal part removed; lever arms r - delta/2).",
           "", "![trajectories](trajectories.png)", ""]
+worst = dx.max() / radius
+if args.check is not None:
+    print(f"largest position difference {worst:.2e} of a radius (limit {args.check:.0e})")
+    raise SystemExit(0 if worst <= args.check else 1)
 open(os.path.join(here, "report.md"), "w").write("\n".join(lines))
 print("\n".join(lines))
