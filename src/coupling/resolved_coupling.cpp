@@ -27,8 +27,6 @@ void ResolvedCoupling::sync_spheres() {
     has_before_.push_back(false);
     force_.emplace_back(Vec3::Zero());
     torque_.emplace_back(Vec3::Zero());
-    other_force_.emplace_back(Vec3::Zero());
-    other_torque_.emplace_back(Vec3::Zero());
   }
   for (std::size_t i = 0; i < p.size(); ++i)
     ibm_.set_motion(int(i), to_lattice(p.x(i)), p.v(i) * dt / dx, p.w(i) * dt);
@@ -36,7 +34,7 @@ void ResolvedCoupling::sync_spheres() {
 
 MemoryUse ResolvedCoupling::memory_use(double radius_cells, const IbmParams& params) {
   MemoryUse m = ImmersedSpheres::memory_use(radius_cells, params);
-  const double own = sizeof(InternalFluid) + sizeof(char) + 4 * sizeof(Vec3);
+  const double own = sizeof(InternalFluid) + sizeof(char) + 2 * sizeof(Vec3) + 2 * sizeof(double);
   m.per_particle += own;
   m.detail += ", control volume and loads " + std::to_string(int(own)) + " B per particle";
   return m;
@@ -57,8 +55,6 @@ std::vector<int> ResolvedCoupling::remove_particles(const std::vector<char>& fla
   compact(has_before_);
   compact(force_);
   compact(torque_);
-  compact(other_force_);
-  compact(other_torque_);
   return map;
 }
 
@@ -67,7 +63,7 @@ void ResolvedCoupling::save_state(StateMap& s) const {
   r.clear();
   for (std::size_t i = 0; i < before_.size(); ++i)
     for (const Vec3* v : {&before_[i].momentum, &before_[i].angular_momentum, &force_[i],
-                          &torque_[i], &other_force_[i], &other_torque_[i]})
+                          &torque_[i]})
       r.insert(r.end(), v->data(), v->data() + 3);
   auto& volume = s.real["coupling/volume"];
   volume.clear();
@@ -81,21 +77,19 @@ void ResolvedCoupling::restore_state(const StateMap& s) {
   const auto& volume = s.get_real("coupling/volume");
   const auto& has = s.get_integer("coupling/has_before");
   const std::size_t n = has.size();
-  if (r.size() != 18 * n || volume.size() != n)
+  if (r.size() != 12 * n || volume.size() != n)
     throw std::runtime_error("checkpoint state 'coupling' has a wrong size");
   const auto& p = dem_.particles();
   while (ibm_.size() < n)
     ibm_.add({to_lattice(p.x(ibm_.size())), p.radius[ibm_.size()] / units_.dx()});
   before_.assign(n, {});
   force_.assign(n, Vec3::Zero());
-  torque_ = other_force_ = other_torque_ = force_;
+  torque_ = force_;
   has_before_.assign(has.begin(), has.end());
   for (std::size_t i = 0; i < n; ++i) {
-    Vec3* v[] = {&before_[i].momentum, &before_[i].angular_momentum,
-                 &force_[i],           &torque_[i],
-                 &other_force_[i],     &other_torque_[i]};
-    for (int k = 0; k < 6; ++k)
-      *v[k] = Vec3(r[18 * i + 3 * k], r[18 * i + 3 * k + 1], r[18 * i + 3 * k + 2]);
+    Vec3* v[] = {&before_[i].momentum, &before_[i].angular_momentum, &force_[i], &torque_[i]};
+    for (int k = 0; k < 4; ++k)
+      *v[k] = Vec3(r[12 * i + 3 * k], r[12 * i + 3 * k + 1], r[12 * i + 3 * k + 2]);
     before_[i].volume = volume[i];
   }
   steps_ = s.scalar("coupling/steps");
@@ -131,32 +125,19 @@ void ResolvedCoupling::step() {
       Fc[d] = units_.force_to_si(F[d]);
       Tc[d] = units_.force_to_si(T[d]) * dx;
     }
-    // the shell between R and R_c, moving with the particle
+    // the shell between R and R_c moves with the particle: the DEM accelerates particle and
+    // shell together under F_c and every other force of the sub-step, as it is evaluated
     const double R = p.radius[i], Rs = Rc * dx;
     const double shell_mass = rho_f * 4.0 / 3.0 * M_PI * (std::pow(Rs, 3) - std::pow(R, 3));
     const double shell_inertia = rho_f * 8.0 / 15.0 * M_PI * (std::pow(Rs, 5) - std::pow(R, 5));
-    const double m = p.mass[i], I = p.inertia[i];
-    force_[i] = (m * Fc - shell_mass * other_force_[i]) / (m + shell_mass);
-    torque_[i] = (I * Tc - shell_inertia * other_torque_[i]) / (I + shell_inertia);
+    dem_.set_added_inertia(i, shell_mass, shell_inertia);
+    force_[i] = Fc;
+    torque_[i] = Tc;
     const double volume = 4.0 / 3.0 * M_PI * R * R * R;
     dem_.set_external_force(i, force_[i] - rho_f * volume * g);
     dem_.set_external_torque(i, torque_[i]);
-    other_force_[i].setZero();
-    other_torque_[i].setZero();
   }
-  // sub-steps with the hydrodynamic loads held; the other loads are averaged for the next step
-  const double share = substeps_.share();
-  substeps_.run(
-      dem_, [](int) {},
-      [&](int) {
-        for (std::size_t i = 0; i < n; ++i) {
-          const Vec3 resistance = dem_.resistance_force(i);  // implicit: not in p.force
-          for (int d = 0; d < 3; ++d) {
-            other_force_[i][d] += share * (p.force[d][i] + resistance[d] - force_[i][d]);
-            other_torque_[i][d] += share * (p.torque[d][i] - torque_[i][d]);
-          }
-        }
-      });
+  substeps_.run(dem_, [](int) {}, [](int) {});
   ++steps_;
 }
 

@@ -15,13 +15,13 @@
 //      an explicit stiffness (docs/coupling-notes.md has the measurements). The shell fluid
 //      between R and R_c is treated as moving with the particle (no slip at the surface), so
 //      particle and shell share F_c:
-//        (m_p + m_s) du/dt = F_c + F_other  =>  F_h = (m_p F_c - m_s F_other) / (m_p + m_s),
-//      where F_other are the particle's other forces (gravity with buoyancy, contacts, DLVO,
-//      lubrication) averaged over the previous step's sub-steps; likewise for the torque with
-//      the shell's moment of inertia. At rest or steady motion F_h = F_c exactly;
-//      the buoyancy -rho_f V g of the DEM's gravity is added (the fluid carries no hydrostatic
-//      pressure);
-//   3. n_sub DEM steps of dt_f / n_sub with F_h and T_h held, contact, DLVO and lubrication
+//        (m_p + m_s) du/dt = F_c + F_other,   (I_p + I_s) dw/dt = T_c + T_other,
+//      with F_other the particle's other forces (gravity with buoyancy, contacts, DLVO,
+//      lubrication) as the DEM evaluates them in each sub-step: the DEM carries m_s and I_s as
+//      added inertia (dem::DemSystem::set_added_inertia), so no other force comes back through
+//      the fluid a step late. The buoyancy -rho_f V g of the DEM's gravity is added (the fluid
+//      carries no hydrostatic pressure);
+//   3. n_sub DEM steps of dt_f / n_sub with F_c and T_c held, contact, DLVO and lubrication
 //      evaluated in every sub-step.
 // The DEM works in SI, the fluid in lattice units; `origin` is the SI position of the lattice's
 // lower corner.
@@ -58,8 +58,8 @@ class ResolvedCoupling : public Coupling {
   void restore_state(const StateMap& s) override;
   std::int64_t steps_done() const override { return steps_; }
 
-  // SI force and torque of the fluid on particle i in the last step (held during its sub-steps),
-  // including the internal-fluid inertia term, without buoyancy.
+  // SI force and torque of the outer fluid on particle i and its shell in the last step (F_c,
+  // T_c: held during its sub-steps), including the internal-fluid inertia term, without buoyancy.
   Eigen::Vector3d hydrodynamic_force(std::size_t i) const { return force_[i]; }
   Eigen::Vector3d hydrodynamic_torque(std::size_t i) const { return torque_[i]; }
 
@@ -88,7 +88,6 @@ class ResolvedCoupling : public Coupling {
   std::vector<InternalFluid> before_;  // control-sphere momenta after the last step
   std::vector<char> has_before_;
   std::vector<Eigen::Vector3d> force_, torque_;
-  std::vector<Eigen::Vector3d> other_force_, other_torque_;  // mean non-hydrodynamic loads
   std::int64_t steps_ = 0;
 };
 

@@ -286,19 +286,26 @@ void DemSystem::half_kick() {
   const std::size_t K = linked_.size();
   if (resistance_active_)
     for (auto& f : resistance_force_) f.assign(p.size(), 0.0);
+  if (!added_mass_.empty()) {  // particles added since the inertia was set carry none
+    added_mass_.resize(p.size(), 0.0);
+    added_moment_.resize(p.size(), 0.0);
+  }
+  const bool added = !added_mass_.empty();
+  auto inertial_mass = [&](int i) { return added ? p.mass[i] + added_mass_[i] : p.mass[i]; };
   if (K > 0) {
     solve_mass_.resize(K);
     solve_b_.resize(3 * K);
     for (std::size_t k = 0; k < K; ++k) {
       const int i = linked_[k];
-      solve_mass_[k] = p.mass[i];
+      solve_mass_[k] = inertial_mass(i);
       for (int d = 0; d < 3; ++d)
-        solve_b_[3 * k + d] = p.mass[i] * p.velocity[d][i] + h * p.force[d][i];
+        solve_b_[3 * k + d] = solve_mass_[k] * p.velocity[d][i] + h * p.force[d][i];
     }
   }
 #pragma omp parallel for schedule(static) if (n > 4096)
   for (int i = 0; i < n; ++i) {
-    const double im = 1.0 / p.mass[i], iI = 1.0 / p.inertia[i];
+    const double im = 1.0 / inertial_mass(i),
+                 iI = 1.0 / (added ? p.inertia[i] + added_moment_[i] : p.inertia[i]);
     for (int d = 0; d < 3; ++d) {
       p.velocity[d][i] += h * p.force[d][i] * im;
       p.omega[d][i] += h * p.torque[d][i] * iI;
@@ -334,7 +341,7 @@ void DemSystem::half_kick() {
     for (int d = 0; d < 3; ++d) {
       const double v = solve_v_[3 * k + d];
       p.velocity[d][i] = v;
-      resistance_force_[d][i] = (p.mass[i] * v - solve_b_[3 * k + d]) / h;
+      resistance_force_[d][i] = (solve_mass_[k] * v - solve_b_[3 * k + d]) / h;
     }
   }
 }
@@ -347,6 +354,13 @@ void DemSystem::set_external_force(std::size_t i, const Vec3& f) {
     if (forces_current_) particles_.force[d][i] += f[d] - external_force_[d][i];
     external_force_[d][i] = f[d];
   }
+}
+
+void DemSystem::set_added_inertia(std::size_t i, double mass, double moment) {
+  added_mass_.resize(particles_.size(), 0.0);
+  added_moment_.resize(particles_.size(), 0.0);
+  added_mass_[i] = mass;
+  added_moment_[i] = moment;
 }
 
 void DemSystem::set_external_torque(std::size_t i, const Vec3& t) {
@@ -384,6 +398,8 @@ std::vector<int> DemSystem::remove_particles(const std::vector<char>& flags) {
     compact(external_force_[d]);
     compact(external_torque_[d]);
   }
+  compact(added_mass_);
+  compact(added_moment_);
   // The others' forces keep what the removed particles contributed until the next evaluation,
   // half a step later: evaluating them again now would advance the tangential springs twice.
   return map;

@@ -73,6 +73,10 @@ class DemSystem {
   // A force held on particle i at every step until changed (hydrodynamics, loads in tests).
   void set_external_force(std::size_t i, const Eigen::Vector3d& f);
   void set_external_torque(std::size_t i, const Eigen::Vector3d& t);
+  // Inertia that moves with particle i beyond its own (the resolved coupling's fluid shell): the
+  // integrator accelerates m + added_mass under every force, the contact laws keep the particle's
+  // own mass. Held until changed; particles never given one carry none.
+  void set_added_inertia(std::size_t i, double added_mass, double added_moment);
   // Removes the flagged particles (outlets) with their contact histories and loads; returns the
   // new index of each old particle (-1: removed). Added particles need no call: the neighbour
   // list rebuilds when the count changes. The others' current forces keep the removed particles'
@@ -132,6 +136,7 @@ class DemSystem {
   std::vector<double> thread_forces_;  // per-thread force/torque buffers, [thread][6][N]
   std::array<std::vector<double>, 3> external_force_;   // empty until set_external_force
   std::array<std::vector<double>, 3> external_torque_;  // empty until set_external_torque
+  std::vector<double> added_mass_, added_moment_;        // empty until set_added_inertia
   // the resistance links: local body indices, normals (3 per link), coefficients
   std::vector<int> link_first_, link_second_, linked_, local_of_;
   std::vector<double> link_normal_, link_cn_, link_ct_;

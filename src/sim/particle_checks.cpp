@@ -38,14 +38,6 @@ void check_particles(const io::Case& c, const Setup& s, Findings& out) {
       add(Severity::error, io::origin(c, "dem.dt") + ": " + dt_msg +
                                "; valid: at most 0.3 of it (0.1 is common practice), or set "
                                "dem.allow_large_dt = true");
-  } else if (d.dt_over_rayleigh > 0.15 && p.dlvo && c.coupling && c.coupling->resolved) {
-    // measured (a resolved 5 um particle held in the floor's primary minimum, quiescent fluid,
-    // Table 1, lubrication on): rms velocity 1e-10 m/s up to 0.148 of the Rayleigh time, 0.8-1
-    // mm/s from 0.165 on; a deposit then jitters at about the flow's speed
-    add(Severity::warning, dt_msg +
-                               ": particles held in a DLVO primary minimum jitter at this "
-                               "step (measured: about 1 mm/s from 0.165 of it on, at rest up "
-                               "to 0.148); valid for deposits: dem.dt at most 0.15 of it");
   } else if (d.dt_over_rayleigh > 0.1) {
     add(Severity::info, dt_msg + " (0.1-0.3 is the usual range)");
   }

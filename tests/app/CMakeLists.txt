@@ -85,7 +85,8 @@ cloglb_expect(feed_without_inlet 3 "a \\[feed\\] section but no face is a veloci
 cloglb_expect(analysis_unknown_key 3 "key 'analysis.deposit_sped': unknown key \\(did you mean 'deposit_speed'\\?\\)" check ${FOUL} --set "analysis.deposit_sped=\"1 mm/s\"")
 cloglb_expect(analysis_without_particles 3 "an \\[analysis\\] section in a case without both" check ${PROJECT_SOURCE_DIR}/cases/connected-flow.toml --set analysis.enabled=false)
 cloglb_expect(fouling_demo_runs 0 "particles_inserted +[1-9].*deposits_upstream.*fouling events" run ${FOUL} --set "run.end_time=\"0.5 ms\"" --out ${CMAKE_CURRENT_BINARY_DIR}/out-fouling)
-cloglb_expect(adhesion_jitter_warning 0 "particles held in a DLVO primary minimum jitter at this step" check ${FOUL} --set "dem.dt=\"50 ns\"")
+# 50 ns (0.21 of the Rayleigh time): deposits stay at rest there (tests/coupling/test_adhered_particle.cpp), no warning
+cloglb_expect(adhesion_step_is_usual 0 "0.1-0.3 is the usual range\\).*check: ok" check ${FOUL} --set "dem.dt=\"50 ns\"")
 # what check prints of the memory and the cost ladder, and the lubrication warning
 cloglb_expect(check_prints_memory 0 "memory fluid +361 B/cell.*memory immersed boundary +25 B/cell +[0-9]+ B/particle.*memory DEM" check ${FOUL})
 cloglb_expect(check_prints_ladder 0 "cost \\(one core, estimated.*resolved, 4 cells/D.*> resolved, 6 cells/D.*resolved, 8 cells/D.*unresolved, this grid" check ${FOUL})

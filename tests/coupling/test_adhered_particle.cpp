@@ -1,9 +1,11 @@
 // A resolved 5 um polystyrene particle held in the PDMS floor's primary DLVO minimum (Table 1,
-// 0.1 M, zeta -37 / -23 mV, lubrication on) in quiescent water stays at rest when the DEM step is
-// at most 0.15 of the Rayleigh time: measured rms velocity 1e-10..3e-10 m/s for 10-14 sub-steps of
-// the 0.347 us fluid step (0.148-0.106 of t_R = 0.235 us), against 0.8-1.1 mm/s for 7-9 sub-steps
-// (0.21-0.165). This is what `cloglb check` warns about above 0.15 (app/particle_checks.cpp) and
-// why the fouling cases take 30 ns. Bound: 1e-6 m/s, 0.1% of the flow speed a deposit meets.
+// 0.1 M, zeta -37 / -23 mV) in quiescent water stays at rest (rms speed <= 1e-6 m/s, 0.1% of the
+// flow speed a deposit meets) at DEM steps up to 0.3 of the Rayleigh time t_R = 0.235 us (5, 7
+// and 12 sub-steps of the 0.347 us fluid step: 0.295, 0.21 and 0.12 t_R), with lubrication on.
+// (Without lubrication it still moves at about 0.04 m/s rms at every one of these steps: the
+// near-contact physics work is not finished there.) With the contact, DLVO and lubrication forces fed back through the fluid shell one fluid
+// step late, it jittered at 0.8-1.1 mm/s above 0.15 t_R; the coupling now accelerates particle and
+// shell together under each sub-step's forces (coupling/resolved_coupling.hpp).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -14,7 +16,7 @@
 namespace cloglb {
 namespace {
 
-double rms_speed(int substeps) {
+double rms_speed(int substeps, bool lubrication) {
   const double dx = 0.8333e-6, nu = 1e-6, rho = 1000, r = 2.5e-6;
   const Units units = Units::from_tau(dx, nu, 2.0, rho);
   const int n = 24;
@@ -27,7 +29,8 @@ double rms_speed(int substeps) {
   geometry::Geometry walls;
   walls.add(geometry::HalfSpace{{0, 0, 0}, {0, 0, 1}});
   dem::DemConfig dc = testing::study_dlvo_config(units.dt() / substeps);
-  dc.resistance = coupling::pair_resistance(coupling::lubrication_params(true, rho * nu, dx, r));
+  dc.resistance =
+      coupling::pair_resistance(coupling::lubrication_params(lubrication, rho * nu, dx, r));
   dc.box.hi = {n * dx, n * dx, n * dx};
   dc.box.periodic = {true, true, false};
   dem::DemSystem dem(dc, &walls);
@@ -44,15 +47,14 @@ double rms_speed(int substeps) {
   return std::sqrt(sum / samples);
 }
 
-TEST(AdheredParticle, AtRestWithTheDemStepAtMostFifteenPercentOfTheRayleighTime) {
-  const double quiet = rms_speed(12);  // 28.9 ns, 0.12 of the Rayleigh time (the demos' step)
-  const double loud = rms_speed(7);    // 49.6 ns, 0.21
-  std::printf("rms speed of the adhered particle: %.3g m/s at 12 sub-steps, %.3g m/s at 7\n", quiet,
-              loud);
-  EXPECT_LT(quiet, 1e-6);
-  // the jitter above the threshold is what the check warns of; if it ever goes away, the warning
-  // in app/particle_checks.cpp should go with it
-  EXPECT_GT(loud, 1e-4);
+TEST(AdheredParticle, AtRestAtDemStepsUpToThreeTenthsOfTheRayleighTime) {
+  for (bool lubrication : {true})
+    for (int substeps : {12, 7, 5}) {
+      const double rms = rms_speed(substeps, lubrication);
+      std::printf("rms speed of the adhered particle, %d sub-steps, lubrication %s: %.3g m/s\n",
+                  substeps, lubrication ? "on" : "off", rms);
+      EXPECT_LT(rms, 1e-6) << substeps << " sub-steps, lubrication " << lubrication;
+    }
 }
 
 }  // namespace
