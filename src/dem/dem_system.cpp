@@ -317,16 +317,11 @@ void DemSystem::half_kick() {
   for (std::size_t k = 0; k < K; ++k)  // the explicit kick as the first guess
     for (int d = 0; d < 3; ++d) solve_v_[3 * k + d] = p.velocity[d][linked_[k]];
   solve_work_.resize(kernels::resistance_workspace(int(K)));
-  kernels::ResistanceSystem s;
-  s.bodies = int(K);
-  s.mass = solve_mass_.data();
-  s.links = link_first_.size();
-  s.first = link_first_.data();
-  s.second = link_second_.data();
-  s.normal = link_normal_.data();
-  s.c_normal = link_cn_.data();
-  s.c_tangent = link_ct_.data();
-  s.h = h;
+  const kernels::ResistanceSystem s{.bodies = int(K), .mass = solve_mass_.data(),
+                                    .links = link_first_.size(), .first = link_first_.data(),
+                                    .second = link_second_.data(), .normal = link_normal_.data(),
+                                    .c_normal = link_cn_.data(), .c_tangent = link_ct_.data(),
+                                    .h = h};
   const kernels::SolveResult r = kernels::solve_resistance(
       s, solve_b_.data(), solve_v_.data(), solve_work_.data(), kResistanceTolerance,
       100 + 10 * int(K));

@@ -12,6 +12,10 @@
 namespace cloglb::sim {
 
 namespace {
+// The shortest dem.dlvo.range accepted: the switch then starts at 10 nm, twice the outermost
+// secondary minimum of the study's pairs (4.4 nm sphere-sphere, docs/formulas.md).
+constexpr double kShortestDlvoRange = 20e-9;
+
 std::string vec(const Eigen::Vector3d& x) {
   std::ostringstream s;  // a stream, not "(" + ...: GCC 12 warns falsely on that (PR 105329)
   s.precision(4);
@@ -48,6 +52,15 @@ void check_particles(const io::Case& c, const Setup& s, Findings& out) {
             num(s.units.dt()) + " s into " + num(double(d.substeps)) +
             " DEM sub-steps; valid: at most 10^6 sub-steps (dem.dt >= " + num(s.units.dt() / 1e6) +
             " s)");
+  // a given DLVO range switches the force off over its outer half: that must lie outside the
+  // wells (barrier near 1 nm, secondary minimum 3-5 nm for the study's colloids), or the switch
+  // reshapes them
+  if (p.dlvo && p.dlvo_range > 0 && p.dlvo_range < kShortestDlvoRange)
+    add(Severity::error, io::origin(c, "dem.dlvo.range") + ": dem.dlvo.range = " +
+                             num(p.dlvo_range) + " m would switch DLVO off from " +
+                             num(0.5 * p.dlvo_range) +
+                             " m, inside its barrier and secondary minimum; valid: at least " +
+                             num(kShortestDlvoRange) + " m, or leave it out to derive it");
   if (c.coupling) {
     // resolution of the particles on the grid (validation/ibm_drag: drag error by resolution)
     const double D = d.cells_per_diameter;

@@ -53,6 +53,7 @@ cloglb_expect(dem_runs 0 "done: 40000 DEM steps" run ${PROJECT_SOURCE_DIR}/cases
 cloglb_expect(dem_overlap 4 "particles 0 and 1 overlap by 2e-06 m at the start" check ${BAD}/dem_overlap.toml)
 cloglb_expect(dem_inside_pillar 4 "particle 0 at \\(3e-05, 0.00021, 1e-05\\) m is inside a wall or pillar" check ${BAD}/dem_inside_pillar.toml)
 cloglb_expect(dem_negative_radius 3 "key 'particles.radius': value -2.5e-06 \\(SI\\) is out of range. Valid: > 0" check ${BAD}/dem_negative_radius.toml)
+cloglb_expect(dlvo_range_inside_the_wells 4 "dem.dlvo.range = 5e-09 m would switch DLVO off from 2.5e-09 m, inside its barrier and secondary minimum; valid: at least 2e-08 m" check ${BAD}/dem_dt_too_large.toml --set "dem.dlvo.range=\"5 nm\"")
 cloglb_expect(dem_dt_too_large 4 "dem.dt = 1e-07 s is 0.4262 of the Rayleigh time .*valid: at most 0.3 of it" check ${BAD}/dem_dt_too_large.toml)
 # the extremes: half the limit (0.15 of the Rayleigh time) passes, twice it (0.6) is refused
 cloglb_expect(dem_dt_half_the_limit 0 "= 0.15 Rayleigh time.*check: ok" check ${BAD}/dem_dt_too_large.toml --set "dem.dt=\"35.19 ns\"")

@@ -46,16 +46,8 @@ TEST(ResistanceSolve, MatchesADirectSolveOfTheAssembledSystem) {
   std::vector<int> first = {0, 1, 2, 3}, second = {1, 2, 3, -1};
   std::vector<double> normal = {1, 0, 0, 0.6, 0.8, 0, 0, 0, 1, 0, -1, 0};
   std::vector<double> cn = {1e-2, 1e-5, 1e-8, 5e-3}, ct = {1e-4, 3e-6, 1e-9, 1e-3};
-  kernels::ResistanceSystem s;
-  s.bodies = K;
-  s.mass = mass.data();
-  s.links = first.size();
-  s.first = first.data();
-  s.second = second.data();
-  s.normal = normal.data();
-  s.c_normal = cn.data();
-  s.c_tangent = ct.data();
-  s.h = h;
+  const kernels::ResistanceSystem s{K, mass.data(), first.size(), first.data(), second.data(),
+                                    normal.data(), cn.data(), ct.data(), h};
 
   Eigen::Matrix<double, 12, 12> A = Eigen::Matrix<double, 12, 12>::Zero();
   for (int k = 0; k < K; ++k) A.block<3, 3>(3 * k, 3 * k) += mass[k] * Eigen::Matrix3d::Identity();
