@@ -3,6 +3,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "coupling/substep_drag.hpp"
+
 namespace cloglb::coupling {
 
 using Vec3 = Eigen::Vector3d;
@@ -113,6 +115,7 @@ void ResolvedCoupling::step() {
   fluid_.step(true, [this] { ibm_.forcing(); });
   auto& p = dem_.particles();
   const double rho_f = units_.density(), dx = units_.dx();
+  const double nu = (fluid_.config().collision.tau - 0.5) / 3 * dx * dx / units_.dt();
   const Vec3 g = dem_.config().gravity;
   for (std::size_t i = 0; i < n; ++i) {
     const double Rc = control_radius(i);
@@ -136,6 +139,9 @@ void ResolvedCoupling::step() {
     const double volume = 4.0 / 3.0 * M_PI * R * R * R;
     dem_.set_external_force(i, force_[i] - rho_f * volume * g);
     dem_.set_external_torque(i, torque_[i]);
+    // the motion the grid will only see in later steps meets its drag in the sub-steps
+    const SubstepDrag drag = substep_drag(rho_f * nu, nu, R, units_.dt());
+    dem_.set_relative_drag(i, drag.translational, drag.rotational, p.v(i), p.w(i));
   }
   substeps_.run(dem_, [](int) {}, [](int) {});
   ++steps_;

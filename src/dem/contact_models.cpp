@@ -3,6 +3,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "dem/contact.hpp"
 #include "dem/hertz.hpp"
@@ -59,10 +60,11 @@ Eigen::Vector3d mindlin_tangential(Eigen::Vector3d& xi, const Eigen::Vector3d& n
 }
 
 Eigen::Vector3d rolling_cdt(const Eigen::Vector3d& omega_rel, const Eigen::Vector3d& n,
-                            double mu_r, double elastic_force, double R) {
+                            double mu_r, double elastic_force, double R, double I_over_dt) {
   const double w = omega_rel.norm();
   if (w == 0) return Eigen::Vector3d::Zero();
-  Eigen::Vector3d M = -mu_r * elastic_force * R * omega_rel / w;
+  const double magnitude = std::min(mu_r * elastic_force * R, I_over_dt * w);
+  Eigen::Vector3d M = -magnitude * omega_rel / w;
   M -= M.dot(n) * n;
   return M;
 }
@@ -106,9 +108,14 @@ ContactResult contact_force(const ContactBodies& b, const Eigen::Vector3d& n, do
     r.Tj += rj * n.cross(Ft);
   }
   if (model.rolling != RollingModel::none) {
+    // rolling_inertia is 1.4 (m_i r_i^2 m_j r_j^2) / (m_i r_i^2 + m_j r_j^2); the bare rotational
+    // inertia of the pair, 0.4 times the same, is rolling_inertia / 3.5
     const Vec3 w_rel = b.w_i - b.w_j;
-    const Vec3 M = model.rolling == RollingModel::cdt
-                       ? rolling_cdt(w_rel, n, pc.rolling_friction, N.elastic, R)
+    const bool cdt = model.rolling != RollingModel::epsd;
+    const double stopping = model.rolling == RollingModel::cdt
+                                ? rolling_inertia / (3.5 * dt)
+                                : std::numeric_limits<double>::infinity();
+    const Vec3 M = cdt ? rolling_cdt(w_rel, n, pc.rolling_friction, N.elastic, R, stopping)
                        : rolling_epsd(springs->rolling, w_rel - w_rel.dot(n) * n,
                                       N.elastic / overlap, N.force, R, rolling_inertia, dt,
                                       {pc.rolling_friction, model.epsd_damping});

@@ -13,11 +13,17 @@ namespace cloglb::dem {
 
 enum class NormalModel { hertz };
 enum class TangentialModel { none, mindlin };
-enum class RollingModel { none, cdt, epsd };
+// cdt: the study's constant directional torque, bounded so that it never reverses the relative
+// rotation within a step (no chatter about rest); cdt_liggghts: the same law taken explicitly as
+// LIGGGHTS 3.8 takes it (dem/rolling_friction.hpp).
+enum class RollingModel { none, cdt, cdt_liggghts, epsd };
 inline constexpr Named<TangentialModel> kTangentialModelNames[] = {
     {TangentialModel::mindlin, "mindlin"}, {TangentialModel::none, "none"}};
 inline constexpr Named<RollingModel> kRollingModelNames[] = {
-    {RollingModel::cdt, "cdt"}, {RollingModel::epsd, "epsd"}, {RollingModel::none, "none"}};
+    {RollingModel::cdt, "cdt"},
+    {RollingModel::cdt_liggghts, "cdt_liggghts"},
+    {RollingModel::epsd, "epsd"},
+    {RollingModel::none, "none"}};
 
 struct ContactModel {
   NormalModel normal = NormalModel::hertz;

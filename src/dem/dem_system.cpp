@@ -275,9 +275,22 @@ void DemSystem::step() {
   half_kick();
 }
 
-// v += F/m dt/2 and omega += T/I dt/2: the two half steps of velocity Verlet.
+// The mass a kick divides by so that a relative drag -c (v - v_ref) under a constant force is
+// integrated exactly over the half step h: v(h) = v + phi(x) (h F + h c (v_ref - v)) / m with
+// x = h c / m and phi(x) = (1 - exp(-x)) / x, which is that update's form with m + h c' in the
+// denominator, h c' = m (1/phi - 1). Exact, the drag's effect over a fluid step does not depend on
+// how many sub-steps it is cut into (the coupling holds the force and the reference over it).
+static double drag_inertia(double m, double hc) {
+  const double x = hc / m;
+  if (x < 1e-8) return m + 0.5 * hc;  // 1/phi - 1 = x/2 + O(x^2)
+  return m * x / -std::expm1(-x);
+}
+
+// v += F/m dt/2 and omega += T/I dt/2: the two half steps of velocity Verlet, with a relative drag
+// integrated exactly (drag_inertia).
 // The bodies the pair resistance links get their velocities from the implicit solve instead:
-//   (M + h R) v = M v_old + h F,  and their resistance force is -(R v) = (M v - M v_old)/h - F.
+//   (M' + h R) v = (M' - h c) v_old + h F + h c v_ref,  M' = drag_inertia(M, h c),
+// and their resistance force is -(R v) = (M' v - (M' - h c) v_old - h c v_ref)/h - F.
 void DemSystem::half_kick() {
   auto& p = particles_;
   const double h = 0.5 * config_.dt;
@@ -291,24 +304,42 @@ void DemSystem::half_kick() {
     added_moment_.resize(p.size(), 0.0);
   }
   const bool added = !added_mass_.empty();
+  if (!drag_c_.empty()) {  // likewise no drag
+    drag_c_.resize(p.size(), 0.0);
+    drag_cr_.resize(p.size(), 0.0);
+    for (int d = 0; d < 3; ++d) drag_v_[d].resize(p.size(), 0.0), drag_w_[d].resize(p.size(), 0.0);
+  }
+  const bool dragged = !drag_c_.empty();
   auto inertial_mass = [&](int i) { return added ? p.mass[i] + added_mass_[i] : p.mass[i]; };
   if (K > 0) {
     solve_mass_.resize(K);
     solve_b_.resize(3 * K);
     for (std::size_t k = 0; k < K; ++k) {
       const int i = linked_[k];
-      solve_mass_[k] = inertial_mass(i);
+      const double hc = dragged ? h * drag_c_[i] : 0.0;
+      solve_mass_[k] = hc > 0 ? drag_inertia(inertial_mass(i), hc) : inertial_mass(i);
       for (int d = 0; d < 3; ++d)
-        solve_b_[3 * k + d] = solve_mass_[k] * p.velocity[d][i] + h * p.force[d][i];
+        solve_b_[3 * k + d] = hc > 0 ? (solve_mass_[k] - hc) * p.velocity[d][i] +
+                                           h * p.force[d][i] + hc * drag_v_[d][i]
+                                     : solve_mass_[k] * p.velocity[d][i] + h * p.force[d][i];
     }
   }
 #pragma omp parallel for schedule(static) if (n > 4096)
   for (int i = 0; i < n; ++i) {
-    const double im = 1.0 / inertial_mass(i),
-                 iI = 1.0 / (added ? p.inertia[i] + added_moment_[i] : p.inertia[i]);
+    const double M = inertial_mass(i), I = added ? p.inertia[i] + added_moment_[i] : p.inertia[i];
+    if (!dragged) {
+      const double im = 1.0 / M, iI = 1.0 / I;
+      for (int d = 0; d < 3; ++d) {
+        p.velocity[d][i] += h * p.force[d][i] * im;
+        p.omega[d][i] += h * p.torque[d][i] * iI;
+      }
+      continue;
+    }
+    const double hc = h * drag_c_[i], hcr = h * drag_cr_[i];
+    const double Md = drag_inertia(M, hc), Id = drag_inertia(I, hcr);
     for (int d = 0; d < 3; ++d) {
-      p.velocity[d][i] += h * p.force[d][i] * im;
-      p.omega[d][i] += h * p.torque[d][i] * iI;
+      p.velocity[d][i] += (h * p.force[d][i] + hc * (drag_v_[d][i] - p.velocity[d][i])) / Md;
+      p.omega[d][i] += (h * p.torque[d][i] + hcr * (drag_w_[d][i] - p.omega[d][i])) / Id;
     }
   }
   last_solve_iterations_ = 0;
@@ -358,6 +389,21 @@ void DemSystem::set_added_inertia(std::size_t i, double mass, double moment) {
   added_moment_[i] = moment;
 }
 
+void DemSystem::set_relative_drag(std::size_t i, double c, double c_r, const Vec3& v_ref,
+                                  const Vec3& w_ref) {
+  const std::size_t n = particles_.size();
+  drag_c_.resize(n, 0.0);
+  drag_cr_.resize(n, 0.0);
+  for (int d = 0; d < 3; ++d) {
+    drag_v_[d].resize(n, 0.0);
+    drag_w_[d].resize(n, 0.0);
+    drag_v_[d][i] = v_ref[d];
+    drag_w_[d][i] = w_ref[d];
+  }
+  drag_c_[i] = c;
+  drag_cr_[i] = c_r;
+}
+
 void DemSystem::set_external_torque(std::size_t i, const Vec3& t) {
   for (int d = 0; d < 3; ++d) {
     external_torque_[d].resize(particles_.size(), 0.0);
@@ -395,6 +441,9 @@ std::vector<int> DemSystem::remove_particles(const std::vector<char>& flags) {
   }
   compact(added_mass_);
   compact(added_moment_);
+  compact(drag_c_);
+  compact(drag_cr_);
+  for (int d = 0; d < 3; ++d) compact(drag_v_[d]), compact(drag_w_[d]);
   // The others' forces keep what the removed particles contributed until the next evaluation,
   // half a step later: evaluating them again now would advance the tangential springs twice.
   return map;

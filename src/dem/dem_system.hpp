@@ -76,6 +76,10 @@ class DemSystem {
   // Inertia that moves with particle i beyond its own (the resolved coupling's fluid shell): the
   // integrator accelerates m + added_mass under every force, the contact laws keep the particle's
   // own mass. Held until changed; particles never given one carry none.
+  // A linear drag -c (v - v_ref), -c_r (omega - omega_ref) on particle i, integrated implicitly
+  // in every kick (a coupling sets it for the part of the motion its fluid step cannot see).
+  void set_relative_drag(std::size_t i, double c, double c_r, const Eigen::Vector3d& v_ref,
+                         const Eigen::Vector3d& w_ref);
   void set_added_inertia(std::size_t i, double added_mass, double added_moment);
   // Removes the flagged particles (outlets) with their contact histories and loads; returns the
   // new index of each old particle (-1: removed). Added particles need no call: the neighbour
@@ -137,6 +141,9 @@ class DemSystem {
   std::array<std::vector<double>, 3> external_force_;   // empty until set_external_force
   std::array<std::vector<double>, 3> external_torque_;  // empty until set_external_torque
   std::vector<double> added_mass_, added_moment_;        // empty until set_added_inertia
+  // empty until set_relative_drag: c, c_r, v_ref (3), w_ref (3) per particle
+  std::vector<double> drag_c_, drag_cr_;
+  std::array<std::vector<double>, 3> drag_v_, drag_w_;
   // the resistance links: local body indices, normals (3 per link), coefficients
   std::vector<int> link_first_, link_second_, linked_, local_of_;
   std::vector<double> link_normal_, link_cn_, link_ct_;

@@ -9,12 +9,25 @@
 //     damping C_r = eta_r 2 sqrt(I_r k_r) while not fully mobilised.
 // For CDT omega_r is the whole relative angular velocity; for EPSD it is projected onto the
 // tangent plane (the "shear plane").
+// CDT as a Coulomb-type law holds a contact at rest with any torque up to its limit; taken
+// explicitly, as LIGGGHTS does, its direction flips with omega_r at every step once the rotation
+// has stopped, and the bodies chatter about rest at +-mu_r F R* dt / I (Ai et al. 2011, the
+// reason EPSD exists; here +-15 rad/s for an adhered colloid at 12 sub-steps, which a coupling
+// then sees as motion). So CDT's magnitude is at most what stops the relative rotation within one
+// step, I |omega_r| / dt, with I the bare rotational inertia of the pair (I_i I_j / (I_i + I_j),
+// I_i at a wall: the smallest the contact can meet, so that the torque never reverses omega_r).
+// While the contact rolls the bound does not bind; it acts in the steps in which the relative
+// rotation would stop or reverse, and there only (validation/liggghts reports how far this moves
+// the trajectories of its scene from LIGGGHTS's explicit form).
 #include <Eigen/Core>
 
 namespace cloglb::dem {
 
+// `stopping_inertia_rate` is I / dt (infinity: unbounded, as LIGGGHTS; the case key
+// dem.rolling = "cdt_liggghts").
 Eigen::Vector3d rolling_cdt(const Eigen::Vector3d& omega_rel, const Eigen::Vector3d& normal,
-                            double rolling_friction, double elastic_force, double R_eff);
+                            double rolling_friction, double elastic_force, double R_eff,
+                            double stopping_inertia_rate);
 
 struct EpsdParams {
   double rolling_friction;

@@ -1,15 +1,18 @@
 // A resolved 5 um polystyrene particle held in the PDMS floor's primary DLVO minimum (Table 1,
 // 0.1 M, zeta -37 / -23 mV) in quiescent water stays at rest (rms speed <= 1e-6 m/s, 0.1% of the
 // flow speed a deposit meets) at DEM steps up to 0.3 of the Rayleigh time t_R = 0.235 us (5, 7
-// and 12 sub-steps of the 0.347 us fluid step: 0.295, 0.21 and 0.12 t_R), with lubrication on.
-// (Without lubrication it still moves at about 0.04 m/s rms at every one of these steps: the
-// near-contact physics work is not finished there.) With the contact, DLVO and lubrication forces fed back through the fluid shell one fluid
-// step late, it jittered at 0.8-1.1 mm/s above 0.15 t_R; the coupling now accelerates particle and
-// shell together under each sub-step's forces (coupling/resolved_coupling.hpp).
+// and 12 sub-steps of the 0.347 us fluid step: 0.295, 0.21 and 0.12 t_R), with lubrication on
+// and off. With the contact, DLVO and lubrication forces fed back through the fluid shell one
+// fluid step late, it jittered at 0.8-1.1 mm/s above 0.15 t_R; without lubrication, where nothing
+// else damps its ringing on the Hertz/DLVO contact (period about six fluid steps), the held fluid
+// force pumped it to 0.04 m/s rms at every step. The sub-steps now carry the drag of the motion
+// the fluid step has not seen (coupling/substep_drag.hpp), and the CDT rolling torque no longer
+// chatters about rest (dem/rolling_friction.hpp), which that drag turned into a steady roll.
 #include <gtest/gtest.h>
 
 #include <cmath>
 
+#include "support/colloid_fluid.hpp"
 #include "support/dem_scenes.hpp"
 #include "coupling/resolved_coupling.hpp"
 
@@ -17,14 +20,11 @@ namespace cloglb {
 namespace {
 
 double rms_speed(int substeps, bool lubrication) {
-  const double dx = 0.8333e-6, nu = 1e-6, rho = 1000, r = 2.5e-6;
-  const Units units = Units::from_tau(dx, nu, 2.0, rho);
   const int n = 24;
-  lbm::FluidConfig cfg;
-  cfg.cells = {n, n, n};
-  cfg.collision.tau = 2.0;
-  cfg.faces[4] = cfg.faces[5] = lbm::FaceKind::wall;
-  lbm::Fluid fluid(cfg);
+  const testing::ColloidFluid cf = testing::colloid_fluid(n, true);
+  const double dx = cf.dx, nu = cf.nu, rho = cf.rho, r = cf.radius;
+  const Units units = cf.units;
+  lbm::Fluid fluid(cf.config);
   fluid.initialize([](int, int, int, double&, double*) {});
   geometry::Geometry walls;
   walls.add(geometry::HalfSpace{{0, 0, 0}, {0, 0, 1}});
@@ -48,7 +48,7 @@ double rms_speed(int substeps, bool lubrication) {
 }
 
 TEST(AdheredParticle, AtRestAtDemStepsUpToThreeTenthsOfTheRayleighTime) {
-  for (bool lubrication : {true})
+  for (bool lubrication : {true, false})
     for (int substeps : {12, 7, 5}) {
       const double rms = rms_speed(substeps, lubrication);
       std::printf("rms speed of the adhered particle, %d sub-steps, lubrication %s: %.3g m/s\n",

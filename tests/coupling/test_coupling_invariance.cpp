@@ -1,8 +1,10 @@
 // a free, neutrally buoyant sphere carried by Stokes flow in a straight channel
 // (walls in z, periodic in x and y, driven by a body force). Its hydrodynamic force after 400
 // fluid steps is the same
-// - for 1, 10 and 50 DEM sub-steps per fluid step (the force is held over a fluid step and
-//   velocity Verlet integrates a constant force exactly: relative difference below 1e-9), and
+// - for 1, 10 and 50 DEM sub-steps per fluid step (the force is held over a fluid step, velocity
+//   Verlet integrates a constant force exactly, and the sub-step drag's velocity exactly
+//   (dem::DemSystem::set_relative_drag); Verlet's drift follows that drag's exponential to second
+//   order in c dt / m, 3.5e-9 of the force at one sub-step: relative difference below 1e-8), and
 // - for 1 and 2 OpenMP threads (every reduction has a fixed order: below 1e-13).
 #include <gtest/gtest.h>
 #include <omp.h>
@@ -41,7 +43,7 @@ TEST(CouplingInvariance, ForceIndependentOfSubStepsAndThreads) {
   for (int n : {10, 50}) {
     const Eigen::Vector3d fn = channel_force(n, 2);
     std::printf("sub-steps %d: |dF|/|F| = %.2e\n", n, (fn - f1).norm() / f1.norm());
-    EXPECT_LT((fn - f1).norm(), 1e-9 * f1.norm()) << n << " sub-steps";
+    EXPECT_LT((fn - f1).norm(), 1e-8 * f1.norm()) << n << " sub-steps";
   }
   const Eigen::Vector3d serial = channel_force(10, 1), parallel = channel_force(10, 2);
   std::printf("threads 1 vs 2: |dF|/|F| = %.2e\n", (serial - parallel).norm() / serial.norm());

@@ -118,18 +118,42 @@ TEST(RollingFriction, CdtDeceleratesAtFiveSeventhsMuRG) {
   EXPECT_NEAR(a / (5.0 / 7.0 * mu_r * g), 1.0, 0.02);
 }
 
-TEST(RollingFriction, EpsdBringsARollingSphereToRest) {
+// A sphere on the floor rolling without slipping at v0 = 1e-4 m/s under g = 1000 m/s^2, advanced
+// 200000 steps of 1 ns; `largest` is the largest |omega| R over the second half.
+struct Rolled {
+  double v, omega_R, largest;
+};
+Rolled roll(dem::RollingModel model) {
   const double g = 1000, v0 = 1e-4;
   auto floor = testing::floor_wall();
-  dem::DemSystem s = resting_sphere(g, dem::RollingModel::epsd, floor);
+  dem::DemSystem s = resting_sphere(g, model, floor);
   auto& p = s.particles();
   p.set_v(0, {v0, 0, 0});
   p.set_w(0, {0, 0, -v0 / kRadius});
-  for (int n = 0; n < 200000; ++n) s.step();
-  EXPECT_LT(std::abs(p.velocity[0][0]), 1e-3 * v0) << "at rest, not creeping";
-  EXPECT_LT(std::abs(p.omega[2][0]) * kRadius, 1e-3 * v0);
-  // CDT under the same conditions keeps oscillating about rest instead of settling (the reason
-  // EPSD exists, Ai et al. 2011); not asserted here.
+  double largest = 0;
+  for (int n = 0; n < 200000; ++n) {
+    s.step();
+    if (n >= 100000) largest = std::max(largest, std::abs(p.omega[2][0]) * kRadius);
+  }
+  return {p.velocity[0][0], p.omega[2][0] * kRadius, largest};
+}
+
+TEST(RollingFriction, EpsdBringsARollingSphereToRest) {
+  const double v0 = 1e-4;
+  const Rolled r = roll(dem::RollingModel::epsd);
+  EXPECT_LT(std::abs(r.v), 1e-3 * v0) << "at rest, not creeping";
+  EXPECT_LT(std::abs(r.omega_R), 1e-3 * v0);
+}
+
+// CDT explicit, as LIGGGHTS takes it, keeps chattering about rest once the rolling has stopped
+// (Ai et al. 2011); with its magnitude bounded by what stops the rotation within a step
+// (dem/rolling_friction.hpp) the sphere of the test above comes to rest and stays there, after
+// decelerating at the law's 5/7 mu_r g (the test before). Its rotation stops within a step once
+// the rolling has; what remains is the Mindlin spring's own damped oscillation of the centre,
+// which halves about every 40 us.
+TEST(RollingFriction, CdtStopsRollingWithoutChatter) {
+  const double v0 = 1e-4;
+  EXPECT_LT(roll(dem::RollingModel::cdt).largest, 1e-3 * v0) << "no chatter over the second half";
 }
 
 }  // namespace

@@ -106,13 +106,13 @@ def run_liggghts(positions, velocities, steps, dump_every, name):
     return {s * dt: frames[s] for s in sorted(frames)}
 
 
-def run_cloglb(positions, velocities, steps, dump_every, name):
-    out = os.path.join(args.out, name + "-cloglb")
+def run_cloglb(positions, velocities, steps, dump_every, name, rolling="cdt_liggghts"):
+    out = os.path.join(args.out, name + "-cloglb-" + rolling)
     fmt = lambda vs: "[" + ",".join("[" + ",".join(repr(float(c)) for c in v) + "]" for v in vs) + "]"
     cmd = [args.cloglb, "run", os.path.join(root, "cases", "dem-collisions.toml"), "--out", out,
            "--set", "dem.dlvo.enabled=false", "--set", f"run.end_time={steps * dt!r}",
            "--set", f"output.vtk_interval={dump_every * dt}", "--set", f"particles.positions={fmt(positions)}",
-           "--set", f"particles.velocities={fmt(velocities)}"]
+           "--set", f"particles.velocities={fmt(velocities)}", "--set", f"dem.rolling={rolling}"]
     subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     frames = {}
     for row in csv.DictReader(open(os.path.join(out, "trajectories.csv"))):
@@ -128,11 +128,15 @@ velocities = [[si(c) for c in v] for v in P["velocities"]]
 steps = int(round(si(case["run"]["end_time"]) / dt))
 lig = run_liggghts(positions, velocities, steps, every, "scene")
 clo = run_cloglb(positions, velocities, steps, every, "scene")
+# cloglb's default CDT is bounded so that it never reverses a contact's rotation within a step
+clo_bounded = run_cloglb(positions, velocities, steps, every, "scene", rolling="cdt")
 times = sorted(set(lig) & set(clo))
 n = len(positions)
 v0 = max(np.linalg.norm(v) for v in velocities)
 dx = np.array([[np.linalg.norm(clo[t][i][:3] - lig[t][i][:3]) for i in range(n)] for t in times])
 dv = np.array([[np.linalg.norm(clo[t][i][3:6] - lig[t][i][3:6]) for i in range(n)] for t in times])
+dx_bounded = np.array([[np.linalg.norm(clo_bounded[t][i][:3] - lig[t][i][:3]) for i in range(n)]
+                       for t in times])
 speed_changes = []  # rebounds: frames where a particle's velocity changed by more than 10% of v0
 for i in range(n):
     for a, b in zip(times, times[1:]):
@@ -205,6 +209,10 @@ lines += ["", "## Scene B: head-on pair at 0.1 m/s relative speed, output every 
           f"{max([abs(100 * (sc / sl - 1)) for _, _, sl, sc in speed_changes] or [0]):.3f}%. cloglb follows LIGGGHTS's conventions (tangential_model_history: history added, then",
           "projected onto the contact plane; Coulomb's limit on the spring alone, mu |F_n|, no damping while sliding;",
           "rolling_model_cdt: the torque along the whole relative rotation, its normal part removed; lever arms r - delta/2).",
+          "These rows use `dem.rolling = \"cdt_liggghts\"`, CDT taken explicitly as LIGGGHTS takes it. cloglb's default `cdt`",
+          "bounds the torque by what stops the relative rotation within a step, so that a contact at rest does not chatter;",
+          f"with it the largest position difference in scene A is {dx_bounded.max() / radius:.1e} of a radius: the bound acts where",
+          "the relative rotation of a contact stops or reverses within a step, where the explicit form overshoots.",
           "", "![trajectories](trajectories.png)", ""]
 worst = dx.max() / radius
 if args.check is not None:
