@@ -23,7 +23,7 @@
 //      carries no hydrostatic pressure);
 //   3. n_sub DEM steps of dt_f / n_sub with F_c and T_c held, contact, DLVO and lubrication
 //      evaluated in every sub-step, and the drag of the velocity's departure from the one the
-//      fluid step saw (coupling/substep_drag.hpp) integrated implicitly.
+//      fluid step saw (coupling/substep_drag.hpp) integrated exactly.
 // The DEM works in SI, the fluid in lattice units; `origin` is the SI position of the lattice's
 // lower corner.
 #include <Eigen/Core>

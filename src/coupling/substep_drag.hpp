@@ -14,7 +14,7 @@
 // rms) instead of coming to rest (docs/coupling-notes.md).
 //
 // Within the sub-steps the particle therefore also feels the drag of the motion the grid has not
-// seen, -c (v - v_n) and -c_r (omega - omega_n), integrated implicitly by the DEM. The
+// seen, -c (v - v_n) and -c_r (omega - omega_n), integrated exactly by the DEM. The
 // coefficients are the dissipative parts of the oscillatory Stokes drag and torque at the
 // fastest motion a fluid step of dt resolves, its Nyquist frequency pi/dt, with the Stokes layer
 // delta = sqrt(2 nu dt / pi):

@@ -76,7 +76,7 @@ class DemSystem {
   // Inertia that moves with particle i beyond its own (the resolved coupling's fluid shell): the
   // integrator accelerates m + added_mass under every force, the contact laws keep the particle's
   // own mass. Held until changed; particles never given one carry none.
-  // A linear drag -c (v - v_ref), -c_r (omega - omega_ref) on particle i, integrated implicitly
+  // A linear drag -c (v - v_ref), -c_r (omega - omega_ref) on particle i, integrated exactly
   // in every kick (a coupling sets it for the part of the motion its fluid step cannot see).
   void set_relative_drag(std::size_t i, double c, double c_r, const Eigen::Vector3d& v_ref,
                          const Eigen::Vector3d& w_ref);
