@@ -73,6 +73,14 @@ void print_report(std::ostream& os, const io::Case& c, const sim::Setup& s,
                                        "% of the Stokes drag at the deposit speed"
                                  : std::string(", from dem.dlvo.range")));
     }
+    if (s.lubrication.enabled)
+      row("lubrication", "below " + num(s.lubrication.cutoff * 1e9) + " nm, least gap " +
+                             num(s.lubrication.min_gap * 1e9) + " nm (" +
+                             (c.coupling->roughness_over_radius >= 0
+                                  ? std::string("coupling.roughness")
+                                  : c.particles->dlvo ? std::string("the DLVO contact gap")
+                                                      : std::string("roughness 1e-3 radius")) +
+                             ")");
     if (d.cells_per_diameter > 0) {
       row("resolution", num(d.cells_per_diameter) + " cells per particle diameter");
       if (d.stokes_settling > 0)

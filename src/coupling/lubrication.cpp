@@ -16,22 +16,32 @@ LubricationParams lubrication_params(bool enabled, double dynamic_viscosity, dou
   return lub;
 }
 
+double lubrication_floor(double a, bool dlvo, double dlvo_cutoff_gap) {
+  return dlvo ? dlvo_cutoff_gap : kRoughnessOverRadius * a;
+}
+
 dem::Resistance lubrication_resistance(double h, double a1, double a2, const LubricationParams& p) {
   dem::Resistance r;
   if (!p.enabled || h >= p.cutoff) return r;
   const double hc = p.cutoff, hh = std::max(h, p.min_gap);
-  double R2, An, At;
-  if (a2 <= 0) {  // plane wall
-    R2 = a1 * a1, An = a1 / 5.0, At = 8.0 * a1 / 15.0;
-  } else {
-    const double s = a1 + a2, s3 = s * s * s, R = a1 * a2 / s;
-    R2 = R * R;
-    An = a1 * a2 * (a1 * a1 + 7.0 * a1 * a2 + a2 * a2) / (5.0 * s3);
-    At = 4.0 * a1 * a2 * (2.0 * a1 * a1 + a1 * a2 + 2.0 * a2 * a2) / (15.0 * s3);
+  const double L = std::log(hc / hh), pm = M_PI * p.viscosity;
+  if (a2 <= 0) {  // plane wall: the limit a2 -> infinity, the wall at rest
+    r.normal = 6.0 * pm * (a1 * a1 * (1.0 / hh - 1.0 / hc) + a1 / 5.0 * L);
+    r.tangential = 6.0 * pm * 8.0 / 15.0 * a1 * L;
+    r.coupling_1 = 0.8 * pm * a1 * a1 * L;
+    r.rotation_11 = 3.2 * pm * a1 * a1 * a1 * L;
+    return r;
   }
-  const double log_term = std::log(hc / hh), k = 6.0 * M_PI * p.viscosity;
-  r.normal = k * (R2 * (1.0 / hh - 1.0 / hc) + An * log_term);
-  r.tangential = k * At * log_term;
+  const double s = a1 + a2, s2 = s * s, s3 = s2 * s, R = a1 * a2 / s;
+  r.normal = 6.0 * pm *
+             (R * R * (1.0 / hh - 1.0 / hc) +
+              a1 * a2 * (a1 * a1 + 7.0 * a1 * a2 + a2 * a2) / (5.0 * s3) * L);
+  r.tangential = 6.0 * pm * 4.0 * a1 * a2 * (2.0 * a1 * a1 + a1 * a2 + 2.0 * a2 * a2) / (15.0 * s3) * L;
+  r.coupling_1 = 0.8 * pm * a1 * a1 * a2 * (4.0 * a1 + a2) / s2 * L;
+  r.coupling_2 = 0.8 * pm * a2 * a2 * a1 * (4.0 * a2 + a1) / s2 * L;
+  r.rotation_11 = 3.2 * pm * a1 * a1 * a1 * a2 / s * L;
+  r.rotation_12 = 0.8 * pm * a1 * a1 * a2 * a2 / s * L;
+  r.rotation_22 = 3.2 * pm * a2 * a2 * a2 * a1 / s * L;
   return r;
 }
 

@@ -4,15 +4,25 @@
 // cutoff h_c the asymptotic lubrication forces supply what the grid misses, as the difference
 // between the law at the gap h and at h_c. Coefficients for unequal spheres a1, a2 from Jeffrey &
 // Onishi (1984, J. Fluid Mech. 139:261) and Jeffrey (1982), in forms symmetric in a1 and a2; a
-// wall is the limit a2 -> infinity (Brenner 1961; Goldman, Cox & Brenner 1967):
-//   normal:     F = -6 pi mu [ R*^2 (1/h - 1/h_c) + A_n ln(h_c/h) ] v_n,   R* = a1 a2/(a1 + a2)
-//               A_n = a1 a2 (a1^2 + 7 a1 a2 + a2^2) / (5 (a1 + a2)^3)     (wall: a1/5)
-//   tangential: F = -6 pi mu A_t ln(h_c/h) v_t,
-//               A_t = 4 a1 a2 (2 a1^2 + a1 a2 + 2 a2^2) / (15 (a1 + a2)^3)  (wall: 8 a1/15)
-// The gap is floored at a minimum (surface roughness), so contact does not make it singular; the
-// DEM integrates the resistance implicitly (kernels/resistance_solve.hpp), so it needs no cap.
-// The rotational (torque) lubrication terms are not included. The DEM applies the correction as
-// a pair resistance (dem/pair_resistance.hpp).
+// wall is the limit a2 -> infinity (Brenner 1961; Goldman, Cox & Brenner 1967). With
+// L = ln(h_c/h), R* = a1 a2/(a1 + a2), s = a1 + a2 and the signs of dem/pair_resistance.hpp:
+//   normal:      R_n = 6 pi mu [ R*^2 (1/h - 1/h_c) + A_n L ],
+//                A_n = a1 a2 (a1^2 + 7 a1 a2 + a2^2) / (5 s^3)           (wall: a1/5)
+//   tangential:  R_t = 6 pi mu A_t L,
+//                A_t = 4 a1 a2 (2 a1^2 + a1 a2 + 2 a2^2) / (15 s^3)       (wall: 8 a1/15)
+//   translation-rotation (Y^B_11, and Y^B_12 from the pair's rigid rotation being force-free):
+//                B_1 = (4/5) pi mu a1^2 a2 (4 a1 + a2) / s^2 L            (wall: (4/5) pi mu a1^2 L)
+//   rotation (Y^C_11, Y^C_12):
+//                C_11 = (16/5) pi mu a1^3 a2 / s L                        (wall: (16/5) pi mu a1^3 L)
+//                C_12 = (4/5) pi mu a1^2 a2^2 / s L
+// and B_2, C_22 with a1 and a2 exchanged. At a wall these are the logarithmic terms of Goldman,
+// Cox & Brenner's f_t^t = 8/15, f_t^r = 2/15 (force), g_t^t = 1/10, g_t^r = 2/5 (torque). Each mode
+// is corrected by its own law's difference between h and h_c, so no mode gets the full law on top
+// of the resolved part. Every coefficient is a positive multiple of L, and the matrix they form is
+// positive semi-definite (zero only for the pair's rigid rotation): the correction only
+// dissipates. The gap is floored at a minimum (surface roughness), so contact does not make it
+// singular; the DEM integrates the resistance implicitly (kernels/resistance_solve.hpp), so it
+// needs no cap. The DEM applies the correction as a pair resistance (dem/pair_resistance.hpp).
 #include <Eigen/Core>
 
 #include "dem/pair_resistance.hpp"
@@ -24,8 +34,17 @@ namespace cloglb::coupling {
 // per diameter (tests/coupling/test_lubrication_approach.cpp: values from 0.448 to 0.47 keep
 // 2a..0.01a within 10% of Brenner); the two-sphere approach is the independent check.
 constexpr double kLubricationCutoffCells = 0.46;
-// The roughness floor of the gap as a fraction of the particle radius.
+// The roughness floor of the gap as a fraction of the particle radius, for particles without
+// surface forces (the wet collisions of millimetre spheres, whose measured rebound it matches).
 constexpr double kRoughnessOverRadius = 1e-3;
+
+// The least gap of the lubrication law (m) for particles of radius a (m). With DLVO on, the gap
+// the surface-force model calls contact, its cutoff gap D_int (0.4 nm in the study, Table 1,
+// after Elimelech et al.): below it the model holds the force constant, the surfaces touch at
+// molecular separation and the film is no longer a continuum; above it, at the barrier (about 1
+// nm) and the secondary minimum (3.5 nm), the film drains by the full law, which is where a
+// colloid's fate is decided. Without surface forces the roughness floor.
+double lubrication_floor(double a, bool dlvo, double dlvo_cutoff_gap);
 
 struct LubricationParams {
   bool enabled = false;
@@ -40,7 +59,7 @@ LubricationParams lubrication_params(bool enabled, double dynamic_viscosity, dou
                                      double radius, double cutoff_cells = kLubricationCutoffCells,
                                      double roughness_over_radius = kRoughnessOverRadius);
 
-// Resistance coefficients at gap h (m) of the correction, F = -c_n v_n n - c_t v_t (kg/s).
+// Resistance coefficients at gap h (m) of the correction (dem/pair_resistance.hpp's form).
 // a2 <= 0 means a plane wall. Zero for h >= h_c.
 dem::Resistance lubrication_resistance(double h, double a1, double a2, const LubricationParams& p);
 

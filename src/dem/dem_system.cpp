@@ -174,8 +174,7 @@ void DemSystem::find_resistance_links() {
   link_first_.clear();
   link_second_.clear();
   link_normal_.clear();
-  link_cn_.clear();
-  link_ct_.clear();
+  link_coefficient_.clear();
   linked_.clear();
   const auto& p = particles_;
   local_of_.assign(p.size(), -1);
@@ -192,8 +191,9 @@ void DemSystem::find_resistance_links() {
     link_first_.push_back(local(a));
     link_second_.push_back(b >= 0 ? local(b) : -1);
     link_normal_.insert(link_normal_.end(), n.data(), n.data() + 3);
-    link_cn_.push_back(r.normal);
-    link_ct_.push_back(r.tangential);
+    link_coefficient_.insert(link_coefficient_.end(),
+                             {r.normal, r.tangential, r.coupling_1, r.coupling_2, r.rotation_11,
+                              r.rotation_12, r.rotation_22});
   };
   if (neighbours_)
     for (const auto& [i, j] : neighbours_->pairs()) {
@@ -221,6 +221,11 @@ void DemSystem::find_resistance_links() {
 Vec3 DemSystem::resistance_force(std::size_t i) const {
   if (resistance_force_[0].size() <= i) return Vec3::Zero();
   return {resistance_force_[0][i], resistance_force_[1][i], resistance_force_[2][i]};
+}
+
+Vec3 DemSystem::resistance_torque(std::size_t i) const {
+  if (resistance_force_[3].size() <= i) return Vec3::Zero();
+  return {resistance_force_[3][i], resistance_force_[4][i], resistance_force_[5][i]};
 }
 
 // A solid further than range + skin from a particle's surface now cannot come within the range
@@ -288,9 +293,11 @@ static double drag_inertia(double m, double hc) {
 
 // v += F/m dt/2 and omega += T/I dt/2: the two half steps of velocity Verlet, with a relative drag
 // integrated exactly (drag_inertia).
-// The bodies the pair resistance links get their velocities from the implicit solve instead:
-//   (M' + h R) v = (M' - h c) v_old + h F + h c v_ref,  M' = drag_inertia(M, h c),
-// and their resistance force is -(R v) = (M' v - (M' - h c) v_old - h c v_ref)/h - F.
+// The bodies the pair resistance links get their velocities and angular velocities from the
+// implicit solve instead, for u = (v, omega):
+//   (M' + h R) u = (M' - h c) u_old + h F + h c u_ref,  M' = drag_inertia(M, h c),
+// M, F and c the mass, force and drag for v, the moment, torque and rotational drag for omega; the
+// resistance's force and torque are -(R u) = (M' u - (M' - h c) u_old - h c u_ref)/h - F.
 void DemSystem::half_kick() {
   auto& p = particles_;
   const double h = 0.5 * config_.dt;
@@ -311,22 +318,32 @@ void DemSystem::half_kick() {
   }
   const bool dragged = !drag_c_.empty();
   auto inertial_mass = [&](int i) { return added ? p.mass[i] + added_mass_[i] : p.mass[i]; };
+  auto inertial_moment = [&](int i) {
+    return added ? p.inertia[i] + added_moment_[i] : p.inertia[i];
+  };
   if (K > 0) {
-    solve_mass_.resize(K);
-    solve_b_.resize(3 * K);
+    solve_mass_.resize(2 * K);  // mass, then moment, of each linked body
+    solve_b_.resize(6 * K);
     for (std::size_t k = 0; k < K; ++k) {
       const int i = linked_[k];
-      const double hc = dragged ? h * drag_c_[i] : 0.0;
-      solve_mass_[k] = hc > 0 ? drag_inertia(inertial_mass(i), hc) : inertial_mass(i);
-      for (int d = 0; d < 3; ++d)
-        solve_b_[3 * k + d] = hc > 0 ? (solve_mass_[k] - hc) * p.velocity[d][i] +
-                                           h * p.force[d][i] + hc * drag_v_[d][i]
-                                     : solve_mass_[k] * p.velocity[d][i] + h * p.force[d][i];
+      const double hc = dragged ? h * drag_c_[i] : 0.0, hcr = dragged ? h * drag_cr_[i] : 0.0;
+      const double M = hc > 0 ? drag_inertia(inertial_mass(i), hc) : inertial_mass(i);
+      const double I = hcr > 0 ? drag_inertia(inertial_moment(i), hcr) : inertial_moment(i);
+      solve_mass_[k] = M;
+      solve_mass_[K + k] = I;
+      for (int d = 0; d < 3; ++d) {
+        solve_b_[6 * k + d] = hc > 0 ? (M - hc) * p.velocity[d][i] + h * p.force[d][i] +
+                                           hc * drag_v_[d][i]
+                                     : M * p.velocity[d][i] + h * p.force[d][i];
+        solve_b_[6 * k + 3 + d] = hcr > 0 ? (I - hcr) * p.omega[d][i] + h * p.torque[d][i] +
+                                                hcr * drag_w_[d][i]
+                                          : I * p.omega[d][i] + h * p.torque[d][i];
+      }
     }
   }
 #pragma omp parallel for schedule(static) if (n > 4096)
   for (int i = 0; i < n; ++i) {
-    const double M = inertial_mass(i), I = added ? p.inertia[i] + added_moment_[i] : p.inertia[i];
+    const double M = inertial_mass(i), I = inertial_moment(i);
     if (!dragged) {
       const double im = 1.0 / M, iI = 1.0 / I;
       for (int d = 0; d < 3; ++d) {
@@ -344,15 +361,18 @@ void DemSystem::half_kick() {
   }
   last_solve_iterations_ = 0;
   if (K == 0) return;
-  solve_v_.resize(3 * K);
+  solve_v_.resize(6 * K);
   for (std::size_t k = 0; k < K; ++k)  // the explicit kick as the first guess
-    for (int d = 0; d < 3; ++d) solve_v_[3 * k + d] = p.velocity[d][linked_[k]];
+    for (int d = 0; d < 3; ++d) {
+      solve_v_[6 * k + d] = p.velocity[d][linked_[k]];
+      solve_v_[6 * k + 3 + d] = p.omega[d][linked_[k]];
+    }
   solve_work_.resize(kernels::resistance_workspace(int(K)));
   const kernels::ResistanceSystem s{.bodies = int(K), .mass = solve_mass_.data(),
+                                    .moment = solve_mass_.data() + K,
                                     .links = link_first_.size(), .first = link_first_.data(),
                                     .second = link_second_.data(), .normal = link_normal_.data(),
-                                    .c_normal = link_cn_.data(), .c_tangent = link_ct_.data(),
-                                    .h = h};
+                                    .coefficient = link_coefficient_.data(), .h = h};
   const kernels::SolveResult r = kernels::solve_resistance(
       s, solve_b_.data(), solve_v_.data(), solve_work_.data(), kResistanceTolerance,
       100 + 10 * int(K));
@@ -365,9 +385,11 @@ void DemSystem::half_kick() {
   for (std::size_t k = 0; k < K; ++k) {
     const int i = linked_[k];
     for (int d = 0; d < 3; ++d) {
-      const double v = solve_v_[3 * k + d];
+      const double v = solve_v_[6 * k + d], w = solve_v_[6 * k + 3 + d];
       p.velocity[d][i] = v;
-      resistance_force_[d][i] = (solve_mass_[k] * v - solve_b_[3 * k + d]) / h;
+      p.omega[d][i] = w;
+      resistance_force_[d][i] = (solve_mass_[k] * v - solve_b_[6 * k + d]) / h;
+      resistance_force_[3 + d][i] = (solve_mass_[K + k] * w - solve_b_[6 * k + 3 + d]) / h;
     }
   }
 }

@@ -102,6 +102,8 @@ class DemSystem {
   // Force of the pair resistance on particle i in the last half kick, -(R v)_i at the velocities it
   // gave; zero without one. Not part of particles().force (the other forces).
   Eigen::Vector3d resistance_force(std::size_t i) const;
+  // Its torque likewise.
+  Eigen::Vector3d resistance_torque(std::size_t i) const;
   // Conjugate-gradient iterations of the last implicit solve (0: none was needed).
   int last_solve_iterations() const { return last_solve_iterations_; }
 
@@ -146,9 +148,9 @@ class DemSystem {
   std::array<std::vector<double>, 3> drag_v_, drag_w_;
   // the resistance links: local body indices, normals (3 per link), coefficients
   std::vector<int> link_first_, link_second_, linked_, local_of_;
-  std::vector<double> link_normal_, link_cn_, link_ct_;
+  std::vector<double> link_normal_, link_coefficient_;  // kernels::kLinkCoefficients per link
   std::vector<double> solve_mass_, solve_b_, solve_v_, solve_work_;
-  std::array<std::vector<double>, 3> resistance_force_;
+  std::array<std::vector<double>, 6> resistance_force_;  // force, then torque
   bool links_current_ = false;
   int last_solve_iterations_ = 0;
   std::int64_t steps_ = 0;

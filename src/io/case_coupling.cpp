@@ -37,8 +37,8 @@ CouplingSpec read_coupling(CaseReader& r) {
   s.lubrication = r.boolean("coupling.lubrication", true);
   s.lubrication_cutoff_cells =
       r.number("coupling.lubrication_cutoff", {0, 3, true, false}, s.lubrication_cutoff_cells);
-  s.roughness_over_radius =
-      r.number("coupling.roughness", {0, 0.1, true, false}, s.roughness_over_radius);
+  if (r.has("coupling.roughness"))
+    s.roughness_over_radius = r.number("coupling.roughness", {0, 0.1, true, false});
   return s;
 }
 

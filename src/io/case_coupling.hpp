@@ -24,7 +24,8 @@ struct CouplingSpec {
   double retraction_cells = -1;  // negative: calibrated for the resolution
   bool lubrication = true;
   double lubrication_cutoff_cells = coupling::kLubricationCutoffCells;  // h_c in cells
-  double roughness_over_radius = coupling::kRoughnessOverRadius;  // least lubrication gap / radius
+  // least lubrication gap over the radius; absent (< 0): coupling::lubrication_floor decides
+  double roughness_over_radius = -1;
 };
 
 CouplingSpec read_coupling(CaseReader& r);

@@ -6,9 +6,12 @@
 // minimum at every update, logs one glide after one radius of travel, and no transition to the
 // primary minimum. Reference for the speed: a free sphere almost touching a wall in shear
 // translates at U / (gamma a) = 0.7431 / (0.6376 - 0.200 ln(h/a)) (Goldman, Cox & Brenner 1967, the
-// near-contact asymptote), 0.38 at the secondary minimum's h/a = 1.4e-3; within 30% (measured:
-// 0.32, -16%, with the lubrication correction's roughness floor at 1e-3 a and the DLVO well holding
-// it).
+// near-contact asymptote), 0.381 at the secondary minimum's h/a = 1.4e-3; within 5%. The
+// lubrication correction's rotational terms carry the sphere's rotation into its translation
+// (without them: -5.5% in this box). The box is periodic across 8 x 6 diameters with the
+// lid at 3 diameters; measured ratios to the reference in other boxes (cells x, y, z): 32 16 24:
+// 0.888, 48 32 24: 0.981, 64 48 24 (this one): 0.995, 96 64 24: 1.005, 128 96 24: 1.007,
+// 96 64 40: 0.975 - a few percent of box effect either way, inside the tolerance.
 #include <gtest/gtest.h>
 
 #include "support/dem_scenes.hpp"
@@ -21,7 +24,7 @@ namespace {
 TEST(GlideInShear, SecondaryMinimumParticleGlidesAlongTheFloor) {
   const double dx = 0.625e-6, nu = 1e-6, rho = 1000, r = 2.5e-6, T = 298.15;
   const Units units = Units::from_tau(dx, nu, 1.0, rho);
-  const int nx = 32, ny = 16, nz = 24;
+  const int nx = 64, ny = 48, nz = 24;
   const double H = nz * dx, lid = 0.1;  // m/s
   lbm::FluidConfig cfg;
   cfg.cells = {nx, ny, nz};
@@ -56,7 +59,8 @@ TEST(GlideInShear, SecondaryMinimumParticleGlidesAlongTheFloor) {
   int held = 0, updates = 0;
   double travelled = 0;
   const double x_start = p.x(0).x();
-  for (int step = 1; step <= 12000; ++step) {
+  const int steps = 6600;  // one radius of travel and a little more
+  for (int step = 1; step <= steps; ++step) {
     coupled.step();
     if (step % 10 == 0) {
       monitor.update(step * units.dt(), p);
@@ -71,11 +75,13 @@ TEST(GlideInShear, SecondaryMinimumParticleGlidesAlongTheFloor) {
   std::printf(
       "travelled %.3g m (%.2f radii) in %.3g s, speed %.3g m/s = %.2f of the fluid at the "
       "centre; held in the secondary minimum at %d of %d updates\n",
-      travelled, travelled / r, 12000 * units.dt(), speed, speed / fluid_at_centre, held, updates);
+      travelled, travelled / r, steps * units.dt(), speed, speed / fluid_at_centre, held, updates);
   EXPECT_EQ(held, updates);
   EXPECT_EQ(monitor.counts()[int(analysis::EventType::glide)], 1);
   EXPECT_EQ(monitor.counts()[int(analysis::EventType::wall_primary)], 0);
-  EXPECT_NEAR(speed / (gamma * r) / gcb, 1.0, 0.3);
+  std::printf("U / (gamma a) = %.4f, Goldman, Cox & Brenner %.4f: ratio %.4f\n",
+              speed / (gamma * r), gcb, speed / (gamma * r) / gcb);
+  EXPECT_NEAR(speed / (gamma * r) / gcb, 1.0, 0.05);
 }
 
 }  // namespace

@@ -5,6 +5,11 @@
 //   (a1 + a2)^2 denominator that docs/formulas.md warns of);
 // - log coefficients of Jeffrey & Onishi (1984): 9/40 a (normal) and 1/6 a (tangential) for equal
 //   spheres, 1/5 a and 8/15 a at a wall;
+// - the rotational terms: at a wall Goldman, Cox & Brenner's (1967) logarithmic coefficients 2/15
+//   (force from rotation, 6 pi mu a^2), 1/10 (torque from translation, 8 pi mu a^2), 2/5 (torque
+//   from rotation, 8 pi mu a^3); for a pair the rigid rotation of the pair is free of force and
+//   torque (the Y^B_12 and Y^C_12 terms follow from it) and every other motion dissipates, at
+//   a2/a1 from 0.1 to 10;
 // - the correction vanishes at the cutoff, is symmetric in the two radii and floors the gap; in a
 //   DEM pair it is equal and opposite;
 // - integrated implicitly, no cap: a sphere pushed onto a wall by a constant force approaches at
@@ -12,6 +17,7 @@
 //   explicit step would need a cap there and would move at F dt / m instead).
 #include <gtest/gtest.h>
 
+#include <Eigen/Eigenvalues>
 #include <cmath>
 
 #include "coupling/lubrication.hpp"
@@ -64,6 +70,45 @@ TEST(Lubrication, LogCoefficientsOfJeffreyAndOnishi) {
   EXPECT_NEAR(big.tangential / wall.tangential, 1.0, 1e-5);
 }
 
+TEST(Lubrication, RotationalTermsOfGoldmanCoxBrennerAtAWall) {
+  const double hc = 1e-7, h = 1e-9, L = std::log(hc / h);
+  const auto w = coupling::lubrication_resistance(h, a, 0, params(hc));
+  EXPECT_NEAR(w.coupling_1 / (6 * M_PI * mu * a * a * L), 2.0 / 15.0, 1e-12);
+  EXPECT_NEAR(w.coupling_1 / (8 * M_PI * mu * a * a * L), 1.0 / 10.0, 1e-12);
+  EXPECT_NEAR(w.rotation_11 / (8 * M_PI * mu * a * a * a * L), 2.0 / 5.0, 1e-12);
+  const auto big = coupling::lubrication_resistance(h, a, 1e6 * a, params(hc));
+  EXPECT_NEAR(big.coupling_1 / w.coupling_1, 1.0, 1e-5);
+  EXPECT_NEAR(big.rotation_11 / w.rotation_11, 1.0, 1e-5);
+}
+
+// The tangential dissipation of a pair in one direction e (f = n x e): with d_e the relative
+// velocity and w1, w2 the angular velocities about f it is the quadratic form of
+// [[R_t, B_1, B_2], [B_1, C_11, C_12], [B_2, C_12, C_22]] (signs of dem/pair_resistance.hpp), in
+// velocity units d_e, a1 w1, a2 w2 for the eigenvalues.
+TEST(Lubrication, PairRotationIsFreeAndEveryOtherMotionDissipates) {
+  const auto p = params(1e-7);
+  for (double ratio : {0.1, 0.5, 1.0, 2.0, 10.0}) {
+    const double a2 = ratio * a, s = a + a2;
+    const auto r = coupling::lubrication_resistance(1e-9, a, a2, p);
+    const Eigen::Matrix3d Q{{r.tangential, r.coupling_1, r.coupling_2},
+                            {r.coupling_1, r.rotation_11, r.rotation_12},
+                            {r.coupling_2, r.rotation_12, r.rotation_22}};
+    // rigid rotation at rate W about f: d_e = -s W, w1 = w2 = W
+    const Eigen::Vector3d rigid(-s, 1, 1);
+    const Eigen::Vector3d scale(r.tangential * s, r.rotation_11, r.rotation_22);
+    EXPECT_NEAR((Q * rigid).cwiseQuotient(scale).norm(), 0.0, 1e-12) << "a2/a1 = " << ratio;
+    // in velocities: d_e, a1 w1, a2 w2
+    const Eigen::Matrix3d D = Eigen::Vector3d(1, 1 / a, 1 / a2).asDiagonal();
+    const auto eig = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(D * Q * D).eigenvalues();
+    EXPECT_GT(eig[1], 1e-4 * eig[2]) << "a2/a1 = " << ratio;  // the other two modes dissipate
+    // exchanging the spheres exchanges the roles
+    const auto x = coupling::lubrication_resistance(1e-9, a2, a, p);
+    EXPECT_NEAR(x.coupling_1 / r.coupling_2, 1.0, 1e-14);
+    EXPECT_NEAR(x.rotation_22 / r.rotation_11, 1.0, 1e-14);
+    EXPECT_NEAR(x.rotation_12 / r.rotation_12, 1.0, 1e-14);
+  }
+}
+
 TEST(Lubrication, SymmetricZeroAtCutoffAndFloored) {
   const double hc = 5e-7;
   const auto p = params(hc, 1e-9);
@@ -102,7 +147,23 @@ TEST(Lubrication, DemPairForceIsTheLawAndEqualAndOpposite) {
   // to the solve's precision: its residual (1e-12 of m v) over the half step
   const double precision = 1e-9 * p.mass[0] * p.v(0).norm() / (0.5 * c.dt);
   EXPECT_NEAR(F0.z(), -r.normal * v12.z(), precision);
-  EXPECT_NEAR(F0.x(), -r.tangential * v12.x(), precision);
+  const Eigen::Vector3d n(0, 0, 1);
+  const Eigen::Vector3d F_law =
+      -r.tangential * Eigen::Vector3d(v12.x(), v12.y(), 0) +
+      n.cross(r.coupling_1 * p.w(0) + r.coupling_2 * p.w(1));
+  EXPECT_NEAR(F0.x(), F_law.x(), precision);
+  // the torques: the translation-rotation terms of the law (the spheres do not spin yet: the
+  // implicit kick's own rotation is the small rest, to the solve's precision)
+  const double t_precision = precision * a2;
+  const Eigen::Vector3d T0 = s.resistance_torque(0), T1 = s.resistance_torque(1);
+  auto t = [&](const Eigen::Vector3d& w) { return Eigen::Vector3d(w.x(), w.y(), 0); };
+  const Eigen::Vector3d T0_law =
+      -r.coupling_1 * n.cross(v12) - r.rotation_11 * t(p.w(0)) - r.rotation_12 * t(p.w(1));
+  const Eigen::Vector3d T1_law =
+      -r.coupling_2 * n.cross(v12) - r.rotation_12 * t(p.w(0)) - r.rotation_22 * t(p.w(1));
+  EXPECT_NEAR((T0 - T0_law).norm(), 0.0, t_precision);
+  EXPECT_NEAR((T1 - T1_law).norm(), 0.0, t_precision);
+  EXPECT_GT(T0.norm(), 1e3 * t_precision);  // a torque there is
   EXPECT_GT(s.last_solve_iterations(), 0);
 }
 
