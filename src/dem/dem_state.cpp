@@ -1,7 +1,7 @@
 // Checkpoint state of the DEM (dem_system.hpp: save_state / restore_state): the particles, the
 // neighbour list as it stands (its pairs decide how the pair forces are split over the threads,
 // so a restart with a rebuilt list would sum them in another order), the contact histories and
-// the external loads.
+// the external and applied loads.
 #include <algorithm>
 #include <stdexcept>
 
@@ -64,8 +64,10 @@ void DemSystem::save_state(StateMap& s) const {
   s.integer["dem/counters"] = {p.next_id(), steps_, forces_current_ ? 1 : 0};
   put3(s, "dem/external_force", external_force_);
   put3(s, "dem/external_torque", external_torque_);
+  put3(s, "dem/applied_force", applied_force_);
   s.integer["dem/external_sizes"] = {std::int64_t(external_force_[0].size()),
-                                     std::int64_t(external_torque_[0].size())};
+                                     std::int64_t(external_torque_[0].size()),
+                                     std::int64_t(applied_force_[0].size())};
   // neighbour list
   auto& nl = s.integer["dem/neighbours"];
   nl.clear();
@@ -114,8 +116,12 @@ void DemSystem::restore_state(const StateMap& s) {
   steps_ = c.at(1);
   forces_current_ = c.at(2) != 0;
   const auto& sizes = s.get_integer("dem/external_sizes");
+  if (sizes.size() != 3)
+    throw std::runtime_error(
+        "checkpoint state 'dem/external_sizes' has a wrong size (written by an older version?)");
   get3(s, "dem/external_force", external_force_, std::size_t(sizes.at(0)));
   get3(s, "dem/external_torque", external_torque_, std::size_t(sizes.at(1)));
+  get3(s, "dem/applied_force", applied_force_, std::size_t(sizes.at(2)));
   const auto& nl = s.get_integer("dem/neighbours");
   neighbours_.reset();
   if (!nl.empty()) {

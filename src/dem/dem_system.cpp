@@ -99,6 +99,7 @@ void DemSystem::compute_forces() {
   for (int d = 0; d < 3; ++d) {  // particles added since the loads were set carry none
     if (!external_force_[d].empty()) external_force_[d].resize(p.size(), 0.0);
     if (!external_torque_[d].empty()) external_torque_[d].resize(p.size(), 0.0);
+    if (!applied_force_[d].empty()) applied_force_[d].resize(p.size(), 0.0);
   }
   if (!neighbours_ && n > 0) {
     const double r_min = *std::min_element(p.radius.begin(), p.radius.end());
@@ -138,6 +139,7 @@ void DemSystem::compute_forces() {
         double f = p.mass[i] * (config_.gravity[d] - config_.viscous_damping * p.velocity[d][i]),
                tq = 0;
         if (!external_force_[d].empty()) f += external_force_[d][i];
+        if (!applied_force_[d].empty()) f += applied_force_[d][i];
         if (!external_torque_[d].empty()) tq += external_torque_[d][i];
         for (int s = 0; s < threads; ++s) {
           f += thread_forces_[(std::size_t(s) * 6 + d) * n + i];
@@ -176,6 +178,8 @@ void DemSystem::find_resistance_links() {
   link_normal_.clear();
   link_coefficient_.clear();
   linked_.clear();
+  component_body_start_.clear();
+  component_link_start_.clear();
   const auto& p = particles_;
   local_of_.assign(p.size(), -1);
   if (!resistance_active_ || p.size() == 0) return;
@@ -216,6 +220,74 @@ void DemSystem::find_resistance_links() {
         if (r.normal > 0 || r.tangential > 0) link(int(i), -1, -sp.normal, r);
       }
   }
+  group_resistance_components();
+}
+
+// The system is block-diagonal over the connected components of the link graph: each is solved
+// on its own, with dot products over its own bodies, so a body's velocity depends only on the
+// bodies it is linked to (not on how many other clusters the system holds, nor on their order),
+// and each cluster converges in its own few iterations. The bodies are reordered by component
+// (components in the order of their first body, bodies and links in their order within it) and
+// the links' ends made relative to their component's first body.
+void DemSystem::group_resistance_components() {
+  const std::size_t K = linked_.size(), L = link_first_.size();
+  std::vector<int> root(K);
+  for (std::size_t k = 0; k < K; ++k) root[k] = int(k);
+  auto find = [&](int k) {  // with path halving
+    while (root[std::size_t(k)] != k) {
+      root[std::size_t(k)] = root[std::size_t(root[std::size_t(k)])];
+      k = root[std::size_t(k)];
+    }
+    return k;
+  };
+  for (std::size_t l = 0; l < L; ++l)
+    if (link_second_[l] >= 0) {
+      const int a = find(link_first_[l]), b = find(link_second_[l]);
+      if (a != b) root[std::size_t(std::max(a, b))] = std::min(a, b);  // the root: the first body
+    }
+  // components numbered by their first body; bodies and links counted into them
+  std::vector<int> component(K, -1), of_root(K, -1);
+  int C = 0;
+  for (std::size_t k = 0; k < K; ++k) {
+    const int r = find(int(k));
+    if (of_root[std::size_t(r)] < 0) of_root[std::size_t(r)] = C++;
+    component[k] = of_root[std::size_t(r)];
+  }
+  component_body_start_.assign(std::size_t(C) + 1, 0);
+  component_link_start_.assign(std::size_t(C) + 1, 0);
+  for (std::size_t k = 0; k < K; ++k) ++component_body_start_[std::size_t(component[k]) + 1];
+  for (std::size_t l = 0; l < L; ++l)
+    ++component_link_start_[std::size_t(component[std::size_t(link_first_[l])]) + 1];
+  for (int c = 0; c < C; ++c) {
+    component_body_start_[std::size_t(c) + 1] += component_body_start_[std::size_t(c)];
+    component_link_start_[std::size_t(c) + 1] += component_link_start_[std::size_t(c)];
+  }
+  std::vector<int> new_local(K), fill(component_body_start_.begin(), component_body_start_.end() - 1);
+  std::vector<int> linked(K);
+  for (std::size_t k = 0; k < K; ++k) {
+    new_local[k] = fill[std::size_t(component[k])]++;
+    linked[std::size_t(new_local[k])] = linked_[k];
+  }
+  linked_ = std::move(linked);
+  for (std::size_t k = 0; k < K; ++k) local_of_[std::size_t(linked_[k])] = int(k);
+  std::vector<int> first(L), second(L);
+  std::vector<double> normal(3 * L), coefficient(kernels::kLinkCoefficients * L);
+  std::vector<int> link_fill(component_link_start_.begin(), component_link_start_.end() - 1);
+  for (std::size_t l = 0; l < L; ++l) {
+    const int c = component[std::size_t(link_first_[l])];
+    const std::size_t m = std::size_t(link_fill[std::size_t(c)]++);
+    const int start = component_body_start_[std::size_t(c)];
+    first[m] = new_local[std::size_t(link_first_[l])] - start;
+    second[m] = link_second_[l] >= 0 ? new_local[std::size_t(link_second_[l])] - start : -1;
+    for (int d = 0; d < 3; ++d) normal[3 * m + d] = link_normal_[3 * l + d];
+    for (int q = 0; q < kernels::kLinkCoefficients; ++q)
+      coefficient[kernels::kLinkCoefficients * m + q] =
+          link_coefficient_[kernels::kLinkCoefficients * l + q];
+  }
+  link_first_ = std::move(first);
+  link_second_ = std::move(second);
+  link_normal_ = std::move(normal);
+  link_coefficient_ = std::move(coefficient);
 }
 
 Vec3 DemSystem::resistance_force(std::size_t i) const {
@@ -367,21 +439,30 @@ void DemSystem::half_kick() {
       solve_v_[6 * k + d] = p.velocity[d][linked_[k]];
       solve_v_[6 * k + 3 + d] = p.omega[d][linked_[k]];
     }
-  solve_work_.resize(kernels::resistance_workspace(int(K)));
-  const kernels::ResistanceSystem s{.bodies = int(K), .mass = solve_mass_.data(),
-                                    .moment = solve_mass_.data() + K,
-                                    .links = link_first_.size(), .first = link_first_.data(),
-                                    .second = link_second_.data(), .normal = link_normal_.data(),
-                                    .coefficient = link_coefficient_.data(), .h = h};
-  const kernels::SolveResult r = kernels::solve_resistance(
-      s, solve_b_.data(), solve_v_.data(), solve_work_.data(), kResistanceTolerance,
-      100 + 10 * int(K));
-  last_solve_iterations_ = r.iterations;
-  if (!r.converged)
-    throw InstabilityError("the implicit pair-resistance solve did not converge in " +
-                           std::to_string(r.iterations) + " iterations (relative residual " +
-                           std::to_string(r.residual) + ") for " + std::to_string(K) +
-                           " linked particles at step " + std::to_string(steps_));
+  int largest = 0;
+  for (std::size_t c = 0; c + 1 < component_body_start_.size(); ++c)
+    largest = std::max(largest, component_body_start_[c + 1] - component_body_start_[c]);
+  solve_work_.resize(kernels::resistance_workspace(largest));
+  for (std::size_t c = 0; c + 1 < component_body_start_.size(); ++c) {
+    const int b0 = component_body_start_[c], bodies = component_body_start_[c + 1] - b0;
+    const int l0 = component_link_start_[c];
+    const std::size_t links = std::size_t(component_link_start_[c + 1] - l0);
+    const kernels::ResistanceSystem s{
+        .bodies = bodies, .mass = solve_mass_.data() + b0, .moment = solve_mass_.data() + K + b0,
+        .links = links, .first = link_first_.data() + l0, .second = link_second_.data() + l0,
+        .normal = link_normal_.data() + 3 * l0,
+        .coefficient = link_coefficient_.data() + kernels::kLinkCoefficients * l0, .h = h};
+    const kernels::SolveResult r =
+        kernels::solve_resistance(s, solve_b_.data() + 6 * b0, solve_v_.data() + 6 * b0,
+                                  solve_work_.data(), kResistanceTolerance, 100 + 10 * bodies);
+    last_solve_iterations_ = std::max(last_solve_iterations_, r.iterations);
+    if (!r.converged)
+      throw InstabilityError("the implicit pair-resistance solve did not converge in " +
+                             std::to_string(r.iterations) + " iterations (relative residual " +
+                             std::to_string(r.residual) + ") for a cluster of " +
+                             std::to_string(bodies) + " linked particles at step " +
+                             std::to_string(steps_));
+  }
   for (std::size_t k = 0; k < K; ++k) {
     const int i = linked_[k];
     for (int d = 0; d < 3; ++d) {
@@ -401,6 +482,14 @@ void DemSystem::set_external_force(std::size_t i, const Vec3& f) {
     external_force_[d].resize(particles_.size(), 0.0);
     if (forces_current_) particles_.force[d][i] += f[d] - external_force_[d][i];
     external_force_[d][i] = f[d];
+  }
+}
+
+void DemSystem::set_applied_force(std::size_t i, const Vec3& f) {
+  for (int d = 0; d < 3; ++d) {
+    applied_force_[d].resize(particles_.size(), 0.0);
+    if (forces_current_) particles_.force[d][i] += f[d] - applied_force_[d][i];
+    applied_force_[d][i] = f[d];
   }
 }
 
@@ -460,6 +549,7 @@ std::vector<int> DemSystem::remove_particles(const std::vector<char>& flags) {
   for (int d = 0; d < 3; ++d) {
     compact(external_force_[d]);
     compact(external_torque_[d]);
+    compact(applied_force_[d]);
   }
   compact(added_mass_);
   compact(added_moment_);
@@ -530,7 +620,7 @@ double DemSystem::held_bytes() const {
   for (int d = 0; d < 3; ++d)
     b += bytes_held(p.position[d]) + bytes_held(p.velocity[d]) + bytes_held(p.omega[d]) +
          bytes_held(p.force[d]) + bytes_held(p.torque[d]) + bytes_held(external_force_[d]) +
-         bytes_held(external_torque_[d]);
+         bytes_held(external_torque_[d]) + bytes_held(applied_force_[d]);
   for (const auto& q : p.orientation) b += bytes_held(q);
   b += bytes_held(p.radius) + bytes_held(p.mass) + bytes_held(p.inertia) + bytes_held(p.id) +
        bytes_held(p.type);

@@ -73,6 +73,9 @@ class DemSystem {
   // A force held on particle i at every step until changed (hydrodynamics, loads in tests).
   void set_external_force(std::size_t i, const Eigen::Vector3d& f);
   void set_external_torque(std::size_t i, const Eigen::Vector3d& t);
+  // A load of the scene on particle i (a driven probe, optical tweezers), held until changed;
+  // added to the external load, which the couplings own and set anew every step.
+  void set_applied_force(std::size_t i, const Eigen::Vector3d& f);
   // Inertia that moves with particle i beyond its own (the resolved coupling's fluid shell): the
   // integrator accelerates m + added_mass under every force, the contact laws keep the particle's
   // own mass. Held until changed; particles never given one carry none.
@@ -104,7 +107,8 @@ class DemSystem {
   Eigen::Vector3d resistance_force(std::size_t i) const;
   // Its torque likewise.
   Eigen::Vector3d resistance_torque(std::size_t i) const;
-  // Conjugate-gradient iterations of the last implicit solve (0: none was needed).
+  // Conjugate-gradient iterations of the last implicit solve, the most any linked cluster took
+  // (0: none was needed).
   int last_solve_iterations() const { return last_solve_iterations_; }
 
   double kinetic_energy() const;  // translational + rotational
@@ -124,6 +128,8 @@ class DemSystem {
   // The bodies the pair resistance links at the current positions (pairs and walls within its
   // range), in pair order, then particle and solid order.
   void find_resistance_links();
+  // Groups the linked bodies and the links by connected component (solved one by one).
+  void group_resistance_components();
   // After a neighbour-list rebuild, moves each pair's history to the pair's new slot.
   void carry_histories(const std::vector<std::pair<int, int>>& old_pairs);
 
@@ -142,6 +148,7 @@ class DemSystem {
   std::vector<double> thread_forces_;  // per-thread force/torque buffers, [thread][6][N]
   std::array<std::vector<double>, 3> external_force_;   // empty until set_external_force
   std::array<std::vector<double>, 3> external_torque_;  // empty until set_external_torque
+  std::array<std::vector<double>, 3> applied_force_;    // empty until set_applied_force
   std::vector<double> added_mass_, added_moment_;        // empty until set_added_inertia
   // empty until set_relative_drag: c, c_r, v_ref (3), w_ref (3) per particle
   std::vector<double> drag_c_, drag_cr_;
@@ -149,6 +156,9 @@ class DemSystem {
   // the resistance links: local body indices, normals (3 per link), coefficients
   std::vector<int> link_first_, link_second_, linked_, local_of_;
   std::vector<double> link_normal_, link_coefficient_;  // kernels::kLinkCoefficients per link
+  // bodies [start[c], start[c + 1]) and links likewise of each connected component; a link's
+  // ends count from its component's first body
+  std::vector<int> component_body_start_, component_link_start_;
   std::vector<double> solve_mass_, solve_b_, solve_v_, solve_work_;
   std::array<std::vector<double>, 6> resistance_force_;  // force, then torque
   bool links_current_ = false;

@@ -29,3 +29,6 @@ cloglb_test(test_pressed_pair validation test_pressed_pair.cpp)
 cloglb_test(test_step_force validation test_step_force.cpp)
 target_compile_definitions(test_step_force PRIVATE
   CLOGLB_REFERENCE_DIR="${PROJECT_SOURCE_DIR}/validation/reference")
+cloglb_test(test_driven_approach validation test_driven_approach.cpp)
+target_compile_definitions(test_driven_approach PRIVATE
+  CLOGLB_REFERENCE_DIR="${PROJECT_SOURCE_DIR}/validation/reference")

@@ -1,0 +1,184 @@
+#!/usr/bin/python3
+"""Quasi-static references for the driven approach tests (tests/coupling/test_driven_approach.cpp),
+computed from the published formulas alone, independently of the solver:
+
+1. driven_approach_quasistatic.csv - a sphere pushed by a constant force F at vanishing Stokes and
+   Reynolds numbers moves at v = F / (6 pi mu a lambda(h)), so the time from gap h1 to h2 is
+   t = (6 pi mu a^2 / F) * integral of lambda over h/a. Tabulated: that integral per interval.
+   - sphere-wall: Brenner's (1961) exact series for the approach to a plane, in the test's box of
+     height H = 6 a between two walls by the superposition of both walls' series,
+     lambda = lambda_B(h) + lambda_B(H - 2a - h) - 1 (the box correction; the sideways periodic
+     images are screened by the walls and left out);
+   - sphere onto a fixed equal sphere: Jeffrey & Onishi's X11A = (X11A - X12A + X11A + X12A) / 2,
+     the mean of Brenner's (1961) two-sphere approach and Stimson & Jeffery's (1926) two spheres
+     moving together along their line of centres (exact series, both in bispherical
+     coordinates); checked here against Jeffrey & Onishi's near-contact form
+     1/(4 xi) + (9/40) ln(1/xi) + 0.9954 and Stimson & Jeffery's 0.645 at contact.
+2. dlvo_crossing.csv - the same push with DLVO on (the study's Table 1: A = 1.4e-20 J, 0.1 M,
+   zeta -37 mV particle, -23 mV wall and other particle, 298.15 K, eps_r 78.5, Hamaker eqs 7-8 and
+   the linear-superposition double layer eq 9 with the force held constant below D_int = 0.4 nm):
+   the secondary minimum and the barrier, the largest repulsion between them, the push (2.5 times
+   it) and the time from the secondary minimum to the barrier,
+   t = integral over h from barrier to minimum of c(h) / (F - F_DLVO(h)),
+   c(h) = 6 pi mu a lambda(max(h, floor)), the floor being the solver's least lubrication gap
+   (the DLVO contact gap, 0.4 nm).
+
+Run: /usr/bin/python3 validation/approach/reference.py   (writes into validation/reference/)
+"""
+import csv
+import os
+
+import mpmath as mp
+
+mp.mp.dps = 30
+HERE = os.path.dirname(os.path.abspath(__file__))
+OUT = os.path.join(HERE, "..", "reference")
+
+BOX_HEIGHT_OVER_A = 6  # the sphere-wall box of the tests
+INTERVALS = [0.5, 0.2, 0.1, 0.05, 0.02, 0.01, 0.005, 0.0028, 0.0014]  # gap / a
+
+
+def series(alpha, term):
+    s = mp.mpf(0)
+    for n in range(1, 100000):
+        k = 2 * n + 1
+        t = mp.mpf(n * (n + 1)) / ((2 * n - 1) * (2 * n + 3)) * term(n, k, alpha)
+        s += t
+        if n > 5 and abs(t) < mp.mpf("1e-22") * abs(s):
+            break
+    return mp.mpf(4) / 3 * mp.sinh(alpha) * s
+
+
+def brenner_wall(delta):
+    """Sphere approaching a plane wall, gap delta a."""
+    al = mp.acosh(1 + delta)
+    half = mp.mpf(1) / 2
+    return series(al, lambda n, k, a: (2 * mp.sinh(k * a) + k * mp.sinh(2 * a)) /
+                  (4 * mp.sinh((n + half) * a) ** 2 - (k * mp.sinh(a)) ** 2) - 1)
+
+
+def brenner_pair(gap):
+    """Two equal spheres approaching each other, gap (full) gap a: X11A - X12A."""
+    al = mp.acosh(1 + gap / 2)
+    half = mp.mpf(1) / 2
+    return series(al, lambda n, k, a: (4 * mp.cosh((n + half) * a) ** 2 + (k * mp.sinh(a)) ** 2) /
+                  (2 * mp.sinh(k * a) - k * mp.sinh(2 * a)) - 1)
+
+
+def stimson_jeffery(gap):
+    """Two equal spheres moving together along their line of centres: X11A + X12A."""
+    al = mp.acosh(1 + gap / 2)
+    half = mp.mpf(1) / 2
+    return series(al, lambda n, k, a: 1 - (4 * mp.sinh((n + half) * a) ** 2 - (k * mp.sinh(a)) ** 2) /
+                  (2 * mp.sinh(k * a) + k * mp.sinh(2 * a)))
+
+
+def x11a(gap):
+    return (brenner_pair(gap) + stimson_jeffery(gap)) / 2
+
+
+def wall_in_box(delta):
+    return brenner_wall(delta) + brenner_wall(BOX_HEIGHT_OVER_A - 2 - delta) - 1
+
+
+def integral(f, lo, hi):
+    # the integrands grow like 1/delta: integrate in ln(delta)
+    return mp.quad(lambda s: f(mp.e ** s) * mp.e ** s, [mp.log(lo), mp.log(hi)])
+
+
+# --- DLVO (independent of src/dem/dlvo.cpp) ---
+E_CHARGE, K_B, EPS0, N_A = 1.602176634e-19, 1.380649e-23, 8.8541878128e-12, 6.02214076e23
+HAMAKER, IONIC, T, EPS_R = 1.4e-20, 100.0, 298.15, 78.5
+ZETA_P, ZETA_W, D_INT = -37e-3, -23e-3, 0.4e-9
+MU, RADIUS, PUSH_FACTOR, FLOOR = 1e-3, 2.5e-6, 2.5, 0.4e-9
+KAPPA = mp.sqrt(2 * N_A * E_CHARGE ** 2 * IONIC / (EPS0 * EPS_R * K_B * T))
+
+
+def z_constant(psi1, psi2):
+    th = K_B * T / E_CHARGE
+    return 64 * mp.pi * EPS0 * EPS_R * th ** 2 * mp.tanh(psi1 / (4 * th)) * mp.tanh(psi2 / (4 * th))
+
+
+def energy(D, wall):
+    a = mp.mpf(RADIUS)
+    if wall:
+        vdw = -HAMAKER / 6 * (a / D + a / (D + 2 * a) + mp.log(D / (D + 2 * a)))
+        return vdw + a * z_constant(ZETA_P, ZETA_W) * mp.exp(-KAPPA * D)
+    d = D + 2 * a
+    vdw = -HAMAKER / 6 * (2 * a * a / (d * d - 4 * a * a) + 2 * a * a / (d * d) +
+                          mp.log((d * d - 4 * a * a) / (d * d)))
+    return vdw + a / 2 * z_constant(ZETA_P, ZETA_P) * mp.exp(-KAPPA * D)
+
+
+def force(D, wall):
+    """Repulsive > 0, held constant below D_int."""
+    return -mp.diff(lambda x: energy(x, wall), max(D, mp.mpf(D_INT)))
+
+
+def wells(wall):
+    grid = [mp.mpf(10) ** (-9.6 + 0.01 * k) for k in range(200)]  # 0.25 nm .. 25 nm
+    E = [energy(D, wall) for D in grid]
+    ib = max(range(len(grid)), key=lambda k: E[k])
+    isec = min(range(ib, len(grid)), key=lambda k: E[k])
+    def root(f, k):  # bracketed by the grid's neighbours of the extremum
+        return mp.findroot(f, (grid[k - 1], grid[k + 1]), solver="anderson")
+
+    return root(lambda x: force(x, wall), ib), root(lambda x: force(x, wall), isec)
+
+
+def crossing(wall):
+    barrier, secondary = wells(wall)
+    grid = [barrier + (secondary - barrier) * k / 400 for k in range(401)]
+    k_max = max(range(len(grid)), key=lambda k: force(grid[k], wall))
+    f_max = mp.findroot(lambda x: mp.diff(lambda y: force(y, wall), x),
+                        (grid[k_max - 1], grid[k_max + 1]), solver="anderson")
+    max_rep = force(f_max, wall)
+    push = PUSH_FACTOR * max_rep
+
+    def c(h):
+        g = max(h, mp.mpf(FLOOR)) / RADIUS
+        lam = wall_in_box(g) if wall else x11a(g)
+        return 6 * mp.pi * MU * RADIUS * lam
+
+    t = mp.quad(lambda h: c(h) / (push - force(h, wall)), [barrier, f_max, secondary])
+    return barrier, secondary, max_rep, push, t
+
+
+def main():
+    assert abs(stimson_jeffery(mp.mpf("1e-6")) - 0.645) < 1e-3
+    xi = mp.mpf("1e-3")
+    asym = 1 / (4 * xi) + mp.mpf(9) / 40 * mp.log(1 / xi) + mp.mpf("0.9954")
+    assert abs(x11a(xi) / asym - 1) < 1e-4, (x11a(xi), asym)
+    rows = []
+    for geometry, lam in (("wall", wall_in_box), ("sphere", x11a)):
+        for hi, lo in zip(INTERVALS, INTERVALS[1:]):
+            rows.append([geometry, hi, lo, mp.nstr(integral(lam, lo, hi), 12),
+                         mp.nstr(lam(mp.mpf(lo)), 12)])
+    with open(os.path.join(OUT, "driven_approach_quasistatic.csv"), "w", newline="") as f:
+        f.write("# Quasi-static time per interval of a sphere pushed by a constant force F, in units "
+                "of 6 pi mu a^2 / F:\n# the integral of lambda(h/a) d(h/a) from gap_to to gap_from;"
+                " lambda_to = lambda at gap_to.\n# wall: Brenner (1961), box of height 6a by "
+                "superposing both walls; sphere: Jeffrey & Onishi X11A from Brenner (1961) and "
+                "Stimson & Jeffery (1926).\n# Written by validation/approach/reference.py.\n")
+        w = csv.writer(f)
+        w.writerow(["geometry", "gap_from_over_a", "gap_to_over_a", "time_integral", "lambda_to"])
+        w.writerows(rows)
+    with open(os.path.join(OUT, "dlvo_crossing.csv"), "w", newline="") as f:
+        f.write("# Time from the DLVO secondary minimum to the barrier under a constant push of "
+                f"{PUSH_FACTOR} times the largest repulsion between them, a = {RADIUS} m, mu = {MU} "
+                "Pa s, Table 1 at 0.1 M,\n# least lubrication gap 0.4 nm, force constant below "
+                "0.4 nm. Written by validation/approach/reference.py.\n")
+        w = csv.writer(f)
+        w.writerow(["geometry", "barrier_gap_m", "secondary_gap_m", "max_repulsion_N", "push_N",
+                    "crossing_time_s"])
+        for geometry in ("wall", "sphere"):
+            b, s, m, p, t = crossing(geometry == "wall")
+            w.writerow([geometry] + [mp.nstr(x, 10) for x in (b, s, m, p, t)])
+            print(geometry, "barrier", mp.nstr(b, 4), "secondary", mp.nstr(s, 4), "max repulsion",
+                  mp.nstr(m, 4), "push", mp.nstr(p, 4), "time", mp.nstr(t, 6))
+    for r in rows:
+        print(*r)
+
+
+if __name__ == "__main__":
+    main()
