@@ -4,6 +4,7 @@ add_library(cloglb_dem_laws STATIC box.cpp dlvo.cpp contact_models.cpp)
 target_include_directories(cloglb_dem_laws PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(cloglb_dem_laws PUBLIC cloglb_core Eigen3::Eigen PRIVATE cloglb_warnings)
 
-add_library(cloglb_dem STATIC particles.cpp neighbours.cpp dem_system.cpp dem_state.cpp inserter.cpp)
+add_library(cloglb_dem STATIC particles.cpp neighbours.cpp dem_system.cpp dem_resistance.cpp dem_state.cpp
+            inserter.cpp)
 target_include_directories(cloglb_dem PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(cloglb_dem PUBLIC cloglb_dem_kernels cloglb_dem_laws cloglb_geometry cloglb_core OpenMP::OpenMP_CXX PRIVATE cloglb_warnings)

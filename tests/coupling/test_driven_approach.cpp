@@ -14,8 +14,8 @@
 // corrected; measured: the first interval moves by 2.5% between cubes of 8, 10 and 12 a). The
 // held sphere is 1e6 times heavier: it moves less than 1e-4 of the gap over the run.
 // Tolerance 10% per interval, asserted at 12 cells per diameter in ctest and at 16 by
-// validation/approach/run.py (the DISABLED_ cases, too slow for ctest), reported at 8, the
-// lubrication cutoff's calibration resolution. At tau = 1, the tau at which the marker retraction
+// validation/approach/run.py, reported at 8 (the lubrication cutoff's calibration resolution) by
+// the same script: the DISABLED_ cases, kept out of ctest's time budget. At tau = 1, the tau at which the marker retraction
 // and the cutoff were calibrated: at the fouling demo's tau = 2 the resolved part falls 15-25%
 // short at gaps of one to two cells (the 3 multi-direct-forcing iterations leave a slip there that
 // grows with tau; 10 iterations remove it, and then the calibrated cutoff double-counts), so the
@@ -204,12 +204,14 @@ void dlvo_crossing(const Scene& sc) {
   ADD_FAILURE() << "no reference row";
 }
 
-TEST(DrivenApproach, OntoAWallAt8CellsPerDiameterReported) { approach({8, true, false, 1}, false); }
+TEST(DrivenApproach, DISABLED_OntoAWallAt8CellsPerDiameterReported) {
+  approach({8, true, false, 1}, false);
+}
 TEST(DrivenApproach, OntoAWallAt12CellsPerDiameter) { approach({12, true, false, 1}, true); }
 TEST(DrivenApproach, DISABLED_OntoAWallAt16CellsPerDiameter) {
   approach({16, true, false, 1}, true);
 }
-TEST(DrivenApproach, OntoAHeldSphereAt8CellsPerDiameterReported) {
+TEST(DrivenApproach, DISABLED_OntoAHeldSphereAt8CellsPerDiameterReported) {
   approach({8, false, false, 1}, false);
 }
 // Fails in its first interval (0.5 a -> 0.2 a: -11.8%; -14.3% and -12.8% in cubes of 10 a and
