@@ -6,8 +6,8 @@ DLVO crossing from the secondary minimum to the barrier. Runs the cases of
 tests/coupling/test_driven_approach.cpp, the slow ones (DISABLED_ in ctest) included, and writes
 report.md with approach.png beside this script.
 
-Run (release build; about 40 minutes on 2 cores):
-  /usr/bin/python3 validation/approach/run.py [--bin build/release/tests/coupling]
+Run (release build; about 40 minutes on 2 cores for all cases, the 16 cells/D ones most of it):
+  /usr/bin/python3 validation/approach/run.py [--bin build/release/tests/coupling] [--filter F]
 """
 import argparse
 import datetime
@@ -32,9 +32,11 @@ DLVO = re.compile(r"^(sphere-wall|sphere-sphere), (\d+) cells/D, DLVO: .*\(([\d.
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--bin", default=os.path.join(ROOT, "build", "release", "tests", "coupling"))
+    ap.add_argument("--filter", default="DrivenApproach.*",
+                    help="gtest filter of the cases to run (default: all; the report names it)")
     args = ap.parse_args()
     exe = os.path.join(args.bin, "test_driven_approach")
-    cmd = [exe, "--gtest_also_run_disabled_tests", "--gtest_filter=DrivenApproach.*"]
+    cmd = [exe, "--gtest_also_run_disabled_tests", f"--gtest_filter={args.filter}"]
     started = datetime.datetime.now(datetime.timezone.utc)
     out = subprocess.run(cmd, capture_output=True, text=True)
     log = out.stdout + out.stderr
