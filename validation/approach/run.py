@@ -34,14 +34,25 @@ def main():
     ap.add_argument("--bin", default=os.path.join(ROOT, "build", "release", "tests", "coupling"))
     ap.add_argument("--filter", default="DrivenApproach.*",
                     help="gtest filter of the cases to run (default: all; the report names it)")
+    ap.add_argument("--from-log", action="store_true",
+                    help="write the report from the run.log of the last run (same filter) without "
+                         "running again")
     args = ap.parse_args()
     exe = os.path.join(args.bin, "test_driven_approach")
     cmd = [exe, "--gtest_also_run_disabled_tests", f"--gtest_filter={args.filter}"]
     started = datetime.datetime.now(datetime.timezone.utc)
-    out = subprocess.run(cmd, capture_output=True, text=True)
-    log = out.stdout + out.stderr
-    with open(os.path.join(HERE, "run.log"), "w") as f:
-        f.write(log)
+    log_path = os.path.join(HERE, "run.log")
+    if args.from_log:
+        with open(log_path) as f:
+            log = f.read()
+        started = datetime.datetime.fromtimestamp(os.path.getmtime(log_path),
+                                                  datetime.timezone.utc)
+    else:
+        out = subprocess.run(cmd, capture_output=True, text=True)
+        log = out.stdout + out.stderr
+        with open(log_path, "w") as f:
+            f.write(log)
+        started = datetime.datetime.now(datetime.timezone.utc)  # the run's end
     cases, dlvo, current = [], [], None
     for line in log.splitlines():
         m = HEADER.match(line)
@@ -82,7 +93,7 @@ def main():
     fig.savefig(os.path.join(HERE, "approach.png"), dpi=110)
 
     lines = ["# Driven approach onto a wall and onto a held sphere, and the DLVO crossing", ""]
-    lines += [f"Written by `validation/approach/run.py` on {started:%Y-%m-%d %H:%M} UTC, "
+    lines += [f"Written by `validation/approach/run.py` (run ended {started:%Y-%m-%d %H:%M} UTC), "
               f"{platform.node()} ({platform.processor() or platform.machine()}, "
               f"{os.cpu_count()} cores); command `{' '.join(os.path.relpath(x, ROOT) if x.startswith(ROOT) else x for x in cmd)}`"
               f" (log: run.log). References: `validation/reference/driven_approach_quasistatic.csv` "
@@ -94,6 +105,10 @@ def main():
               "the lubrication cutoff (static sphere-wall approach at 8 cells/D, tau = 1) were "
               "calibrated elsewhere; none of these runs calibrates anything. 8 cells/D is the "
               "cutoff's calibration resolution and is reported, 12 and 16 validate.", ""]
+    ran = sorted({(c["geometry"], c["cells"], c["tau"]) for c in cases})
+    lines += ["Cases in this report: " + "; ".join(f"{g} {n} cells/D tau {t:g}" for g, n, t in ran) +
+              (". Not run here (filter): the 16 cells/D cases." if not any(n == 16 for _, n, _ in ran)
+               else "."), ""]
     lines += ["![error per interval](approach.png)", ""]
     for c in cases:
         lines += [f"## {c['geometry']}, {c['cells']} cells per diameter, tau = {c['tau']:g}", "",
