@@ -29,13 +29,11 @@
 
 #include <cmath>
 #include <cstdio>
-#include <fstream>
-#include <map>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include "support/dem_scenes.hpp"
+#include "support/reference_table.hpp"
 #include "coupling/resolved_coupling.hpp"
 
 namespace cloglb {
@@ -43,27 +41,6 @@ namespace {
 
 constexpr double kRadius = 2.5e-6, kNu = 1e-6, kRho = 1000;
 constexpr double kMaxDemStep = 30e-9;  // the fouling cases' dem.dt
-
-std::vector<std::vector<std::string>> read_csv(const std::string& name) {
-  std::ifstream in(std::string(CLOGLB_REFERENCE_DIR) + "/" + name);
-  EXPECT_TRUE(in.good()) << name;
-  std::vector<std::vector<std::string>> rows;
-  std::string line;
-  bool header = true;
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#') continue;
-    if (header) {
-      header = false;
-      continue;
-    }
-    std::vector<std::string> cells;
-    std::stringstream ss(line);
-    std::string cell;
-    while (std::getline(ss, cell, ',')) cells.push_back(cell);
-    rows.push_back(cells);
-  }
-  return rows;
-}
 
 // A sphere (particle 0) pushed by F along -z onto the floor or onto a held sphere (particle 1).
 struct Scene {
@@ -100,10 +77,9 @@ Run drive(const Scene& sc, double force, double start_gap, const std::vector<dou
   }
   lbm::Fluid fluid(cfg);
   fluid.initialize([](int, int, int, double&, double*) {});
-  dem::DemConfig dc = sc.dlvo ? testing::study_dlvo_config(units.dt() / substeps) : dem::DemConfig{};
-  dc.dt = units.dt() / substeps;
-  dc.particle.young = dc.wall.young = 3.6e6;  // PDMS and polystyrene as in Table 1 (no contact)
-  dc.particle.poisson = dc.wall.poisson = 0.45;
+  // Table 1's PDMS and polystyrene (no contact here), with or without its DLVO
+  dem::DemConfig dc = testing::study_dlvo_config(units.dt() / substeps);
+  dc.dlvo = sc.dlvo;
   const double floor = coupling::lubrication_floor(a, true, 0.4e-9);
   dc.resistance = coupling::pair_resistance(coupling::lubrication_params(
       true, kRho * kNu, dx, a, coupling::kLubricationCutoffCells, floor / a));
@@ -149,7 +125,7 @@ Run drive(const Scene& sc, double force, double start_gap, const std::vector<dou
 }
 
 void approach(const Scene& sc, bool assert_within_tolerance) {
-  const auto rows = read_csv("driven_approach_quasistatic.csv");
+  const auto rows = testing::reference_rows("driven_approach_quasistatic.csv");
   std::vector<double> targets;
   std::vector<double> reference, lambda_end;
   for (const auto& r : rows) {
@@ -185,7 +161,7 @@ void approach(const Scene& sc, bool assert_within_tolerance) {
 }
 
 void dlvo_crossing(const Scene& sc) {
-  const auto rows = read_csv("dlvo_crossing.csv");
+  const auto rows = testing::reference_rows("dlvo_crossing.csv");
   for (const auto& r : rows) {
     if (r[0] != (sc.wall ? "wall" : "sphere")) continue;
     const double barrier = std::stod(r[1]), secondary = std::stod(r[2]), push = std::stod(r[4]);

@@ -16,11 +16,10 @@
 
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <map>
-#include <sstream>
 #include <string>
 
+#include "support/reference_table.hpp"
 #include "coupling/resolved_coupling.hpp"
 
 namespace cloglb {
@@ -29,17 +28,9 @@ namespace {
 // v / (F / 6 pi mu R) at t nu / R^2 for gamma = 1.05, linearly interpolated.
 double reference(double t) {
   static std::map<double, double> table = [] {
-    std::map<double, double> m;
-    std::ifstream in(std::string(CLOGLB_REFERENCE_DIR) + "/unsteady_stokes_step_force.csv");
-    std::string line;
-    while (std::getline(in, line)) {
-      if (line.empty() || line[0] == '#' || line[0] == 'g') continue;
-      std::istringstream s(line);
-      double g, tt, v;
-      char c;
-      s >> g >> c >> tt >> c >> v;
-      if (std::abs(g - 1.05) < 1e-9) m[tt] = v;
-    }
+    std::map<double, double> m;  // columns gamma, t, v
+    for (const auto& r : testing::reference_rows("unsteady_stokes_step_force.csv"))
+      if (std::abs(std::stod(r.at(0)) - 1.05) < 1e-9) m[std::stod(r.at(1))] = std::stod(r.at(2));
     return m;
   }();
   EXPECT_FALSE(table.empty()) << "reference table missing";
