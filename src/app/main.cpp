@@ -97,6 +97,7 @@ int run_command(const CaseArgs& a) {
   for (std::size_t i = 0; i < last.size(); ++i)
     std::printf("%-24s %.6g %s\n", d.columns[i].c_str(), last[i], d.units[i].c_str());
   std::printf("%s", r.fouling_summary.c_str());
+  std::fprintf(stderr, "%s", r.coupling_summary.c_str());
   return 0;
 }
 

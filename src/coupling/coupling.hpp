@@ -21,6 +21,8 @@ class Coupling {
   virtual void save_state(StateMap& s) const = 0;
   virtual void restore_state(const StateMap& s) = 0;
   virtual std::int64_t steps_done() const = 0;
+  // What a run's end reports about the coupling's own numerics (empty: nothing).
+  virtual std::string summary() const { return {}; }
 };
 
 // The DEM sub-steps of one fluid step: `substeps` steps of the DEM's dt, which the case's Setup

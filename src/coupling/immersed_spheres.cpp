@@ -3,6 +3,12 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <iterator>
+#include <stdexcept>
+#include <string>
+
+#include "coupling/calibrated_retraction_table.hpp"
+#include "kernels/marker_forcing.hpp"
 
 namespace cloglb::coupling {
 
@@ -27,8 +33,9 @@ MemoryUse ImmersedSpheres::memory_use(double radius, const IbmParams& params) {
   const SphereMarkers shape = sphere_markers(radius, retraction);
   const double markers = double(shape.offsets.size());
   const int stencil = kernels::stencil_size(params.kernel);
-  // positions, velocities, forces, volume, stencil count, cells and weights, offset
-  const double per_marker = 9 * sizeof(double) + sizeof(double) + sizeof(int) +
+  // positions, velocities, forces, the solve's targets, residuals and directions, volume,
+  // stencil count, cells and weights, offset
+  const double per_marker = 18 * sizeof(double) + sizeof(double) + sizeof(int) +
                             stencil * (sizeof(std::int64_t) + sizeof(double)) +
                             sizeof(Eigen::Vector3d);
   // the cells of the shell the kernel reaches, with their index, density and momentum
@@ -36,8 +43,8 @@ MemoryUse ImmersedSpheres::memory_use(double radius, const IbmParams& params) {
   const double support =
       4.0 / 3.0 * M_PI * (std::pow(r + w, 3) - std::pow(std::max(r - w, 0.0), 3));
   const double per_support = sizeof(std::int64_t) + 4 * sizeof(double);
-  const double per_sphere =
-      sizeof(ImmersedSphere) + sizeof(SphereMarkers) + 2 * sizeof(Vec3) + sizeof(std::size_t);
+  const double per_sphere = sizeof(ImmersedSphere) + sizeof(SphereMarkers) + 2 * sizeof(Vec3) +
+                            sizeof(std::size_t) + sizeof(double);
   m.per_particle = markers * per_marker + support * per_support + per_sphere;
   m.detail = "scratch " + std::to_string(int(m.per_cell)) + " B per cell; " +
              std::to_string(int(markers)) + " markers x " + std::to_string(int(per_marker)) +
@@ -51,21 +58,24 @@ double ImmersedSpheres::held_bytes() const {
              bytes_held(volume_) + bytes_held(force_) + bytes_held(torque_) +
              bytes_held(stencil_count_) + bytes_held(stencil_cells_) +
              bytes_held(stencil_weights_) + bytes_held(support_) + bytes_held(in_support_) +
-             bytes_held(rho_) + bytes_held(scratch_);
+             bytes_held(rho_) + bytes_held(scratch_) + bytes_held(sphere_sum_);
   for (const auto& s : shapes_) b += bytes_held(s.offsets);
-  for (int d = 0; d < 3; ++d) b += bytes_held(pos_[d]) + bytes_held(u_[d]) + bytes_held(dF_[d]);
+  for (int d = 0; d < 3; ++d)
+    b += bytes_held(pos_[d]) + bytes_held(u_[d]) + bytes_held(dF_[d]) + bytes_held(target_[d]) +
+         bytes_held(residual_[d]) + bytes_held(direction_[d]);
   for (const auto& j : j_) b += bytes_held(j);
   return b;
 }
 
 double calibrated_retraction(double D) {
-  // (1/D^2, retraction) from the calibration, coarsest first
-  static const double table[4][2] = {
-      {1.0 / 36, 0.536}, {1.0 / 64, 0.479}, {1.0 / 144, 0.435}, {1.0 / 256, 0.405}};
+  // linear in 1/D^2 between the calibrated resolutions (coarsest first), extrapolated beyond
+  const auto& table = kCalibratedRetraction;
+  const int n = int(std::size(table));
+  auto at = [&](int k) { return 1.0 / (table[k][0] * table[k][0]); };
   const double x = 1.0 / (D * D);
   int k = 0;  // segment [k, k + 1]
-  while (k < 2 && x < table[k + 1][0]) ++k;
-  const double t = (x - table[k][0]) / (table[k + 1][0] - table[k][0]);
+  while (k < n - 2 && x < at(k + 1)) ++k;
+  const double t = (x - at(k)) / (at(k + 1) - at(k));
   return table[k][1] + t * (table[k + 1][1] - table[k][1]);
 }
 
@@ -76,26 +86,48 @@ int ImmersedSpheres::add(const ImmersedSphere& s) {
   shapes_.push_back(sphere_markers(s.radius, retraction));
   force_.emplace_back(Vec3::Zero());
   torque_.emplace_back(Vec3::Zero());
-  first_marker_.clear();
   stale_ = true;
   return int(spheres_.size()) - 1;
 }
 
 void ImmersedSpheres::remove(const std::vector<int>& map) {
+  // the kept spheres move down in order, and their markers' forces with them
+  const bool placed = first_marker_.size() == spheres_.size() + 1;
+  std::vector<std::size_t> first(1, 0);
   std::size_t n = 0;
   for (std::size_t i = 0; i < map.size(); ++i)
     if (map[i] >= 0) {
-      spheres_[map[i]] = spheres_[i];
-      shapes_[map[i]] = std::move(shapes_[i]);
-      force_[map[i]] = force_[i];
-      torque_[map[i]] = torque_[i];
+      if (placed) {
+        const std::size_t count = first_marker_[i + 1] - first_marker_[i];
+        for (std::size_t m = 0; m < count; ++m) {
+          for (int d = 0; d < 3; ++d) dF_[d][first.back() + m] = dF_[d][first_marker_[i] + m];
+          volume_[first.back() + m] = volume_[first_marker_[i] + m];
+        }
+        first.push_back(first.back() + count);
+      }
+      if (map[i] != int(i)) {  // a vector moved onto itself would be emptied
+        spheres_[map[i]] = spheres_[i];
+        shapes_[map[i]] = std::move(shapes_[i]);
+        force_[map[i]] = force_[i];
+        torque_[map[i]] = torque_[i];
+      }
       ++n;
     }
   spheres_.resize(n);
   shapes_.resize(n);
   force_.resize(n);
   torque_.resize(n);
-  first_marker_.clear();
+  if (placed) {
+    first_marker_ = first;
+    const std::size_t total = first_marker_.back();
+    for (int d = 0; d < 3; ++d)
+      for (auto* a : {&pos_[d], &u_[d], &dF_[d], &target_[d], &residual_[d], &direction_[d]})
+        a->resize(total);
+    volume_.resize(total);
+  } else {
+    first_marker_.clear();
+    for (auto& f : dF_) f.clear();
+  }
   stale_ = true;
 }
 
@@ -110,16 +142,17 @@ void ImmersedSpheres::set_motion(int i, const Vec3& centre, const Vec3& velocity
 
 // Marker positions of all spheres, one SoA array (interpolation and spreading run over all).
 void ImmersedSpheres::place_markers() {
+  if (first_marker_.empty()) first_marker_.assign(1, 0);
   if (first_marker_.size() != spheres_.size() + 1) {
-    first_marker_.assign(1, 0);
-    for (const auto& m : shapes_) first_marker_.push_back(first_marker_.back() + m.offsets.size());
+    // spheres were added at the end: their markers follow, without force yet; the others keep
+    // theirs, the starting guess of the forcing solve
+    for (std::size_t s = first_marker_.size() - 1; s < spheres_.size(); ++s)
+      first_marker_.push_back(first_marker_.back() + shapes_[s].offsets.size());
     const std::size_t total = first_marker_.back();
-    for (int d = 0; d < 3; ++d) {
-      pos_[d].assign(total, 0.0);
-      u_[d].assign(total, 0.0);
-      dF_[d].assign(total, 0.0);
-    }
-    volume_.assign(total, 0.0);
+    for (int d = 0; d < 3; ++d)
+      for (auto* a : {&pos_[d], &u_[d], &dF_[d], &target_[d], &residual_[d], &direction_[d]})
+        a->resize(total, 0.0);
+    volume_.resize(total, 0.0);
     for (std::size_t s = 0; s < spheres_.size(); ++s)
       std::fill(volume_.begin() + first_marker_[s], volume_.begin() + first_marker_[s + 1],
                 shapes_[s].volume);
@@ -128,6 +161,23 @@ void ImmersedSpheres::place_markers() {
     for (std::size_t m = first_marker_[s]; m < first_marker_[s + 1]; ++m)
       for (int d = 0; d < 3; ++d)
         pos_[d][m] = spheres_[s].centre[d] + shapes_[s].offsets[m - first_marker_[s]][d];
+}
+
+std::vector<double> ImmersedSpheres::marker_forces() const {
+  std::vector<double> out;
+  out.reserve(3 * dF_[0].size());
+  for (std::size_t m = 0; m < dF_[0].size(); ++m)
+    for (int d = 0; d < 3; ++d) out.push_back(dF_[d][m]);
+  return out;
+}
+
+void ImmersedSpheres::set_marker_forces(const std::vector<double>& f) {
+  place_markers();
+  if (f.size() != 3 * dF_[0].size())
+    throw std::runtime_error("immersed boundary: " + std::to_string(f.size() / 3) +
+                             " marker forces for " + std::to_string(dF_[0].size()) + " markers");
+  for (std::size_t m = 0; m < dF_[0].size(); ++m)
+    for (int d = 0; d < 3; ++d) dF_[d][m] = f[3 * m + d];
 }
 
 kernels::MarkerGrid ImmersedSpheres::marker_grid() const {
@@ -191,8 +241,74 @@ void ImmersedSpheres::forcing() {
     torque_[s].setZero();
   }
   const std::int64_t m = std::int64_t(volume_.size());
+  const std::int64_t ns = std::int64_t(spheres_.size());
+  if (params_.iterations > 0) {
+    sweep_forcing(st, j, F);
+  } else {
+    // the rigid-body velocity at each marker
+#pragma omp parallel for schedule(static) if (m > 4096)
+    for (std::int64_t s = 0; s < ns; ++s) {
+      const auto& sp = spheres_[s];
+      for (std::size_t i = first_marker_[s]; i < first_marker_[s + 1]; ++i) {
+        const Vec3 t = sp.velocity + sp.omega.cross(shapes_[s].offsets[i - first_marker_[s]]);
+        for (int d = 0; d < 3; ++d) target_[d][i] = t[d];
+      }
+    }
+    kernels::MarkerForcingProblem p;
+    p.stencils = st;
+    p.ncell = g.ncell;
+    p.markers = m;
+    p.volume = volume_.data();
+    for (int d = 0; d < 3; ++d) {
+      p.target[d] = target_[d].data();
+      p.j[d] = j[d];
+    }
+    p.spheres = ns;
+    p.first = first_marker_.data();
+    p.support_cells = std::int64_t(support_.size());
+    p.support = support_.data();
+    p.rho = rho_.data();
+    p.body_force = body.data();
+    sphere_sum_.resize(std::size_t(ns));
+    kernels::MarkerForcingWork w;
+    for (int d = 0; d < 3; ++d) {
+      w.force[d] = dF_[d].data();
+      w.residual[d] = residual_[d].data();
+      w.direction[d] = direction_[d].data();
+      w.image[d] = u_[d].data();
+    }
+    w.cell_force = F;
+    w.cell_scratch = scratch_.data();
+    w.sphere_sum = sphere_sum_.data();
+    last_solve_ = kernels::solve_marker_forcing(p, w, params_.slip_tolerance, params_.max_iterations);
+    ++statistics_.solves;
+    statistics_.iterations += last_solve_.iterations;
+    statistics_.unconverged += !last_solve_.converged;
+    statistics_.most_iterations = std::max(statistics_.most_iterations, last_solve_.iterations);
+  }
+  // F_p = -sum_m f_m V_m, about the centre for the torque
+#pragma omp parallel for schedule(static) if (m > 4096)
+  for (std::int64_t s = 0; s < ns; ++s)
+    for (std::size_t i = first_marker_[s]; i < first_marker_[s + 1]; ++i) {
+      const Vec3& r = shapes_[s].offsets[i - first_marker_[s]];
+      const Vec3 f(dF_[0][i], dF_[1][i], dF_[2][i]);
+      force_[s] -= f * volume_[i];
+      torque_[s] -= r.cross(f) * volume_[i];
+    }
+}
+
+// Multi-direct forcing with a fixed number of sweeps, the force of the sweeps summed per marker.
+void ImmersedSpheres::sweep_forcing(const kernels::Stencils& st, double* const j[3], double* F) {
+  const auto& g = fluid_.grid();
+  const auto& body = fluid_.config().body_force;
+  const std::int64_t n = std::int64_t(support_.size());
+  const std::int64_t m = std::int64_t(volume_.size());
   double* up[3] = {u_[0].data(), u_[1].data(), u_[2].data()};
-  const double* fp[3] = {dF_[0].data(), dF_[1].data(), dF_[2].data()};
+  for (int d = 0; d < 3; ++d) {
+    std::fill(dF_[d].begin(), dF_[d].end(), 0.0);
+    residual_[d].assign(std::size_t(m), 0.0);
+  }
+  const double* fp[3] = {residual_[0].data(), residual_[1].data(), residual_[2].data()};
   for (int it = 0; it < params_.iterations; ++it) {
     // the velocity the collision would see with the force so far: u = (j + (F_body + F)/2) / rho
 #pragma omp parallel for schedule(static) if (n > 4096)
@@ -202,19 +318,17 @@ void ImmersedSpheres::forcing() {
         scratch_[d * g.ncell + x] = (j[d][k] + 0.5 * (body[d] + F[d * g.ncell + x])) / rho_[k];
     }
     kernels::interpolate(st, g.ncell, scratch_.data(), m, up);
-    // each sphere owns its markers and its force: spheres run in parallel
     const std::int64_t ns = std::int64_t(spheres_.size());
 #pragma omp parallel for schedule(static) if (m > 4096)
     for (std::int64_t s = 0; s < ns; ++s) {
       const auto& sp = spheres_[s];
       for (std::size_t i = first_marker_[s]; i < first_marker_[s + 1]; ++i) {
-        const Vec3& r = shapes_[s].offsets[i - first_marker_[s]];
-        const Vec3 target = sp.velocity + sp.omega.cross(r);
+        const Vec3 target = sp.velocity + sp.omega.cross(shapes_[s].offsets[i - first_marker_[s]]);
         // u = u* + F / (2 rho): the correction that makes the marker velocity the target (rho ~ 1)
-        Vec3 f;
-        for (int d = 0; d < 3; ++d) f[d] = dF_[d][i] = 2.0 * (target[d] - u_[d][i]);
-        force_[s] -= f * volume_[i];
-        torque_[s] -= r.cross(f) * volume_[i];
+        for (int d = 0; d < 3; ++d) {
+          residual_[d][i] = 2.0 * (target[d] - u_[d][i]);
+          dF_[d][i] += residual_[d][i];
+        }
       }
     }
     kernels::spread(st, g.ncell, fp, volume_.data(), m, F);

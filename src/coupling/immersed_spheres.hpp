@@ -1,7 +1,8 @@
 #pragma once
-// Immersed-boundary coupling of spheres to the lattice fluid: multi-direct forcing (Luo et al.
-// 2007; Breugem 2012, J. Comput. Phys. 231:4469) with the Guo-forcing relation u = u* + F/(2 rho),
-// so the velocity the collision sees at the markers is driven to the rigid-body velocity. The
+// Immersed-boundary coupling of spheres to the lattice fluid: direct forcing (Uhlmann 2005;
+// Breugem 2012, J. Comput. Phys. 231:4469) with the Guo-forcing relation u = u* + F/(2 rho), the
+// marker forces solved so that the velocity the collision sees at the markers is the rigid-body
+// velocity (to a slip tolerance; kernels/marker_forcing.hpp). The
 // streamed moments are gathered at the kernel-support cells before the fused sweep (Fluid::step's
 // hook), so the forcing acts in the same step and is not lagged. The spheres' motion is set from
 // outside (prescribed, or by the DEM in ResolvedCoupling). Lattice units throughout.
@@ -12,28 +13,33 @@
 #include "coupling/lubrication.hpp"
 #include "coupling/markers.hpp"
 #include "kernels/ibm.hpp"
+#include "kernels/marker_forcing.hpp"
 #include "lbm/fluid.hpp"
 
 namespace cloglb::coupling {
 
 // Marker retraction (cells) that gives a sphere of this many cells per diameter its nominal
-// hydrodynamic radius with Roma's kernel and 3 forcing iterations. The retraction sets the
+// hydrodynamic radius with Roma's kernel and the forcing solved. The retraction sets the
 // hydrodynamic radius (Breugem 2012 proposes 0.3 for his scheme); a fixed one leaves the coarse
-// spheres too large (validation/ibm_drag: +4..14% drag at 8 cells per diameter with 0.4). It was
-// calibrated on the drag of simple cubic arrays at c = 0.064 and 0.216 (mean error zero against
-// Zick & Homsy) at 6, 8, 12 and 16 cells per diameter: 0.536, 0.479, 0.435, 0.405, and is
-// interpolated linearly in 1/D^2 between them (extrapolated beyond). Other fractions, the
-// rotating sphere, the lubrication approach and the settling sphere are the independent checks.
+// spheres too large. validation/ibm_drag/calibrate_retraction recomputes the table
+// (calibrated_retraction_table.hpp) from the drag of simple cubic arrays at c = 0.064 and 0.216
+// against Zick & Homsy, averaged over sub-cell positions, at 6, 8, 12 and 16 cells per diameter;
+// between them it is interpolated linearly in 1/D^2 (extrapolated beyond). Other fractions, the
+// rotating sphere, the lubricated approaches and the settling sphere are the independent checks.
 double calibrated_retraction(double diameter_cells);
 
 inline constexpr Named<kernels::DeltaKernel> kDeltaKernelNames[] = {
     {kernels::DeltaKernel::roma3, "roma3"}, {kernels::DeltaKernel::peskin4, "peskin4"}};
 
-// Defaults: Roma's 3-point kernel, 3 forcing iterations, the calibrated retraction.
-// Peskin's 4-point kernel would need its own calibration (about 0.55 at 16 cells per diameter).
+// Defaults: Roma's 3-point kernel, the forcing solved to a slip tolerance (kernels/marker_forcing.hpp),
+// the calibrated retraction. A fixed number of multi-direct sweeps leaves a slip that grows with
+// tau (so the calibration would hold at one tau only); it stays for comparisons. Peskin's 4-point
+// kernel would need its own calibration.
 struct IbmParams {
   kernels::DeltaKernel kernel = kernels::DeltaKernel::roma3;
-  int iterations = 3;        // multi-direct forcing sweeps over the markers
+  int iterations = 0;  // > 0: that many multi-direct sweeps; 0: solved to the slip tolerance
+  double slip_tolerance = 1e-3;  // rms marker slip left, over the one without forcing
+  int max_iterations = 200;      // of the conjugate-gradient forcing solve
   double retraction = -1.0;  // cells inside the surface; negative: calibrated_retraction(D)
 };
 
@@ -80,6 +86,17 @@ class ImmersedSpheres {
   // the fluid inside a moving sphere is added by the particle update, not here).
   Eigen::Vector3d force(int i) const { return force_[i]; }
   Eigen::Vector3d torque(int i) const { return torque_[i]; }
+  // The marker force densities of the last step (x, y, z per marker, spheres in order): the next
+  // step's starting guess, which a checkpoint holds so that a restart repeats the run bit for bit.
+  std::vector<double> marker_forces() const;
+  void set_marker_forces(const std::vector<double>& f);
+  // The last step's forcing solve (zero iterations with fixed sweeps), and all of them so far.
+  const kernels::MarkerForcingResult& last_solve() const { return last_solve_; }
+  struct ForcingStatistics {
+    std::int64_t solves = 0, iterations = 0, unconverged = 0;
+    int most_iterations = 0;
+  };
+  const ForcingStatistics& forcing_statistics() const { return statistics_; }
 
  private:
   void collect_support_cells();  // the stencils at the current positions and their union
@@ -89,6 +106,7 @@ class ImmersedSpheres {
             stencil_weights_.data()};
   }
   void place_markers();
+  void sweep_forcing(const kernels::Stencils& st, double* const j[3], double* F);
 
   lbm::Fluid& fluid_;
   IbmParams params_;
@@ -96,6 +114,10 @@ class ImmersedSpheres {
   std::vector<SphereMarkers> shapes_;      // marker offsets per sphere
   std::vector<std::size_t> first_marker_;  // sphere s owns markers [first_[s], first_[s+1])
   std::array<std::vector<double>, 3> pos_, u_, dF_;  // all markers, SoA
+  std::array<std::vector<double>, 3> target_, residual_, direction_;  // the forcing solve's
+  std::vector<double> sphere_sum_;
+  kernels::MarkerForcingResult last_solve_;
+  ForcingStatistics statistics_;
   std::vector<double> volume_;
   std::vector<Eigen::Vector3d> force_, torque_;
   std::vector<int> stencil_count_;  // kernel stencils of all markers, rebuilt when they move

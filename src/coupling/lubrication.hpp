@@ -25,15 +25,16 @@
 // needs no cap. The DEM applies the correction as a pair resistance (dem/pair_resistance.hpp).
 #include <Eigen/Core>
 
+#include "coupling/calibrated_lubrication_cutoff.hpp"
 #include "dem/pair_resistance.hpp"
 
 namespace cloglb::coupling {
 
-// The cutoff h_c in cells, with Roma's kernel and the calibrated retraction (below about one cell
-// the resolved gap flow stops growing as 1/h). Calibrated on the sphere-wall approach at 8 cells
-// per diameter (tests/coupling/test_lubrication_approach.cpp: values from 0.448 to 0.47 keep
-// 2a..0.01a within 10% of Brenner); the two-sphere approach is the independent check.
-constexpr double kLubricationCutoffCells = 0.46;
+// The cutoff h_c in cells (kLubricationCutoffCells), with Roma's kernel, the forcing solved and
+// the calibrated retraction: below about one cell the resolved gap flow stops growing as 1/h.
+// validation/lubrication/calibrate_cutoff recomputes it from the sphere-wall approach at 8 cells
+// per diameter; the two-sphere approaches and the driven approaches at 12 and 16 cells per
+// diameter are the independent checks.
 // The roughness floor of the gap as a fraction of the particle radius, for particles without
 // surface forces (the wet collisions of millimetre spheres, whose measured rebound it matches).
 constexpr double kRoughnessOverRadius = 1e-3;

@@ -72,6 +72,7 @@ void ResolvedCoupling::save_state(StateMap& s) const {
   for (const auto& b : before_) volume.push_back(b.volume);
   s.integer["coupling/has_before"].assign(has_before_.begin(), has_before_.end());
   s.integer["coupling/steps"] = {steps_};
+  s.real["coupling/marker_forces"] = ibm_.marker_forces();
 }
 
 void ResolvedCoupling::restore_state(const StateMap& s) {
@@ -95,6 +96,20 @@ void ResolvedCoupling::restore_state(const StateMap& s) {
     before_[i].volume = volume[i];
   }
   steps_ = s.scalar("coupling/steps");
+  // the forcing solve's starting guess (a checkpoint without it starts that solve from zero)
+  if (s.real.count("coupling/marker_forces")) ibm_.set_marker_forces(s.real.at("coupling/marker_forces"));
+}
+
+std::string ResolvedCoupling::summary() const {
+  const auto& s = ibm_.forcing_statistics();
+  if (s.solves == 0) return {};
+  char line[256];
+  std::snprintf(line, sizeof line,
+                "immersed-boundary forcing: %.2f iterations per step on average, at most %d, "
+                "slip tolerance %.2g; %lld of %lld steps not converged\n",
+                double(s.iterations) / double(s.solves), s.most_iterations,
+                ibm_.params().slip_tolerance, (long long)s.unconverged, (long long)s.solves);
+  return line;
 }
 
 double ResolvedCoupling::control_radius(std::size_t i) const { return ibm_.forcing_radius(int(i)); }

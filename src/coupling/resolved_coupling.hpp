@@ -57,6 +57,8 @@ class ResolvedCoupling : public Coupling {
   // the DEM's particles, which the DEM restores).
   void save_state(StateMap& s) const override;
   void restore_state(const StateMap& s) override;
+  // The forcing solve's iterations (mean, most) and the steps it did not converge in.
+  std::string summary() const override;
   std::int64_t steps_done() const override { return steps_; }
 
   // SI force and torque of the outer fluid on particle i and its shell in the last step (F_c,

@@ -12,7 +12,8 @@ CouplingSpec read_coupling(CaseReader& r) {
   if (!s.resolved) {
     s.drag = r.choice("coupling.drag", coupling::kDragLawNames, {coupling::DragLaw::koch_hill});
     s.smoothing_cells = r.number("coupling.smoothing", {1, 2, false, false}, 1.0);
-    for (const char* key : {"kernel", "forcing_iterations", "retraction", "lubrication",
+    for (const char* key : {"kernel", "forcing_iterations", "forcing_tolerance", "retraction",
+                            "lubrication",
                             "lubrication_cutoff", "roughness"})
       if (r.has(std::string("coupling.") + key))
         r.fail(std::string("coupling.") + key, "a key of the resolved method",
@@ -23,11 +24,18 @@ CouplingSpec read_coupling(CaseReader& r) {
   for (const char* key : {"drag", "smoothing"})
     if (r.has(std::string("coupling.") + key))
       r.fail(std::string("coupling.") + key, "a key of the unresolved method",
-             "for method = \"resolved\": kernel, forcing_iterations, retraction, lubrication, "
+             "for method = \"resolved\": kernel, forcing_iterations, forcing_tolerance, "
+             "retraction, lubrication, "
              "lubrication_cutoff, roughness");
   s.kernel =
       r.choice("coupling.kernel", coupling::kDeltaKernelNames, {kernels::DeltaKernel::roma3});
-  s.forcing_iterations = int(r.integer("coupling.forcing_iterations", 1, 10, 3));
+  // 0: the forcing solved to the slip tolerance; n > 0: n fixed multi-direct sweeps
+  s.forcing_iterations = int(r.integer("coupling.forcing_iterations", 0, 10, 0));
+  s.forcing_tolerance =
+      r.number("coupling.forcing_tolerance", {1e-8, 0.5, false, false}, s.forcing_tolerance);
+  if (s.forcing_iterations > 0 && r.has("coupling.forcing_tolerance"))
+    r.fail("coupling.forcing_tolerance", "a tolerance for fixed forcing sweeps",
+           "forcing_iterations = 0 (the forcing solved to forcing_tolerance) or no tolerance");
   // absent: calibrated for the resolution (coupling::calibrated_retraction)
   if (r.has("coupling.retraction"))
     s.retraction_cells = r.number("coupling.retraction", {0, 2, false, true});

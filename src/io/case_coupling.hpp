@@ -20,7 +20,8 @@ struct CouplingSpec {
   coupling::DragLaw drag = coupling::DragLaw::koch_hill;
   double smoothing_cells = 1.0;  // unresolved: smoothing kernel width (1-2 cells)
   kernels::DeltaKernel kernel = kernels::DeltaKernel::roma3;
-  int forcing_iterations = 3;
+  int forcing_iterations = 0;  // 0: solved to forcing_tolerance; n > 0: n multi-direct sweeps
+  double forcing_tolerance = coupling::IbmParams{}.slip_tolerance;
   double retraction_cells = -1;  // negative: calibrated for the resolution
   bool lubrication = true;
   double lubrication_cutoff_cells = coupling::kLubricationCutoffCells;  // h_c in cells

@@ -15,6 +15,14 @@ namespace {
 
 constexpr double kLadder[] = {4, 6, 8, 12, 16};
 
+// The forcing's cost in multi-direct sweeps (an interpolation and a spreading each): the fixed
+// count, or for the solved forcing its set-up (two interpolations and a spreading: 1.5) plus the
+// 4.7 iterations per step the fouling demo averages at 6 cells per diameter (its first 2 ms;
+// `cloglb run` prints the mean at the end).
+double forcing_sweeps(const io::CouplingSpec& cs) {
+  return cs.forcing_iterations > 0 ? double(cs.forcing_iterations) : 1.5 + 4.7;
+}
+
 }  // namespace
 
 std::vector<RungCost> ladder_costs(const io::Case& c, const Setup& s) {
@@ -24,7 +32,7 @@ std::vector<RungCost> ladder_costs(const io::Case& c, const Setup& s) {
   const double dx0 = c.domain.dx, dt0 = s.units.dt(), D = 2 * c.particles->radius;
   const double D0 = D / dx0;
   // a rung at another resolution keeps tau and the physical domain
-  auto at = [&](double cpd, bool resolved, int iterations) {
+  auto at = [&](double cpd, bool resolved, double sweeps) {
     RungCost k;
     const double dx = D / cpd, scale = dx0 / dx;
     k.cells_per_diameter = cpd;
@@ -40,7 +48,7 @@ std::vector<RungCost> ladder_costs(const io::Case& c, const Setup& s) {
           cs.retraction_cells >= 0 ? cs.retraction_cells : coupling::calibrated_retraction(cpd);
       k.markers = double(coupling::sphere_markers(radius, retraction).offsets.size());
       k.particle_core_s_per_ms =
-          (kPerMarkerIteration * k.markers * iterations + kPerSubstep * k.substeps) *
+          (kPerMarkerIteration * k.markers * sweeps + kPerSubstep * k.substeps) *
           k.steps_per_ms;
       for (const auto& e : kDragErrors)
         if (std::abs(e.cells_per_diameter - cpd) < 1e-6)
@@ -62,10 +70,10 @@ std::vector<RungCost> ladder_costs(const io::Case& c, const Setup& s) {
       if (l < D0 - 1e-6) coarser = l;
       if (l > D0 + 1e-6 && finer == 0) finer = l;
     }
-    if (coarser > 0) out.push_back(at(coarser, true, cs.forcing_iterations));
-    out.push_back(at(D0, true, cs.forcing_iterations));
+    if (coarser > 0) out.push_back(at(coarser, true, forcing_sweeps(cs)));
+    out.push_back(at(D0, true, forcing_sweeps(cs)));
     out.back().is_case = true;
-    if (finer > 0) out.push_back(at(finer, true, cs.forcing_iterations));
+    if (finer > 0) out.push_back(at(finer, true, forcing_sweeps(cs)));
     RungCost u = at(D0, false, 0);
     u.rung = "unresolved, this grid";
     out.push_back(u);

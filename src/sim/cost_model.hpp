@@ -2,7 +2,7 @@
 // What a coupled case costs at its rung of the fidelity ladder and at the rungs next to it
 // (`cloglb check` prints them). The model is the one fitted on the measured demo runs of
 // validation/speed_accuracy (report.md, "Cost model"): CPU seconds per fluid step on one core =
-//   a cells + N (b markers x forcing iterations + c DEM sub-steps)   (resolved)
+//   a cells + N (b markers x forcing sweeps + c DEM sub-steps)   (resolved)
 //   a cells + N (d smoothing-stencil cells + c DEM sub-steps)        (unresolved)
 // with N particles. A finer rung keeps tau (so dt scales with dx^2) and the case's DEM step.
 #include <ostream>

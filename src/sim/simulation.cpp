@@ -84,6 +84,7 @@ void Simulation::build_particles() {
     coupling::ResolvedCouplingConfig cc;
     cc.ibm.kernel = cs.kernel;
     cc.ibm.iterations = cs.forcing_iterations;
+    cc.ibm.slip_tolerance = cs.forcing_tolerance;
     cc.ibm.retraction = cs.retraction_cells;
     cc.dem_substeps = substeps;
     coupling_ = std::make_unique<coupling::ResolvedCoupling>(*fluid_, *dem_, u, cc);
@@ -303,6 +304,7 @@ RunSummary Simulation::run() {
                   ? double(fluid_->fluid_cells()) * double(s.steps) / s.wall_seconds / 1e6
                   : 0;
   if (fouling_) s.fouling_summary = fouling_->summary();
+  if (coupling_) s.coupling_summary = coupling_->summary();
   return s;
 }
 

@@ -37,6 +37,7 @@ struct RunSummary {
   double wall_seconds = 0;
   double mlups = 0;             // fluid cases
   std::string fouling_summary;  // counts of the events and deposits (coupled runs with DLVO)
+  std::string coupling_summary;  // the coupling's numerics (the forcing solve's iterations)
 };
 
 class Simulation {

@@ -154,9 +154,10 @@ void approach(const Scene& sc, bool assert_within_tolerance) {
     const double error = measured / reference[i] - 1;
     std::printf("  %.4f -> %.4f   %9.4f  %9.4f  %+6.1f%%\n", targets[i] / a, targets[i + 1] / a,
                 reference[i], measured, 100 * error);
-    if (assert_within_tolerance)
+    if (assert_within_tolerance) {
       EXPECT_NEAR(error, 0.0, 0.10) << "interval " << targets[i] / a << " -> "
                                     << targets[i + 1] / a;
+    }
   }
 }
 

@@ -9,13 +9,15 @@ namespace cloglb::validation {
 
 struct Numerics {
   lbm::Precision precision = lbm::Precision::float64;
-  int forcing_iterations = 3;
+  int forcing_iterations = 0;   // 0: the forcing solved to the slip tolerance
+  double retraction = -1;       // cells; negative: the calibrated one
   bool lubrication = true;
   double dem_dt_over_rayleigh = 0.2;
 
   coupling::IbmParams ibm() const {
     coupling::IbmParams p;
     p.iterations = forcing_iterations;
+    p.retraction = retraction;
     return p;
   }
 };

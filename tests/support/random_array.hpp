@@ -87,37 +87,15 @@ struct ArrayDrag {
   int L = 0, spheres = 0;
 };
 
-// n_side^3 spheres of D cells per diameter at solid fraction phi. reynolds = 0: Stokes flow
-// (tau = 1); otherwise the body force aims at that Re = d U_s / nu, with tau chosen so that the
-// superficial velocity stays at 0.04 (lattice) or below. min_gap: the least gap between surfaces
-// in cells; negative: one cell, half a cell at phi >= 0.35. spheres = 0 in the result: the
-// generator could not pack the fraction with that gap.
-inline ArrayDrag random_array_drag(double phi, double D, int n_side, unsigned seed,
-                                   double reynolds = 0, double min_gap = -1,
-                                   const Numerics& numerics = {}) {
-  const int n = n_side * n_side * n_side;
-  const int L = int(std::lround(std::cbrt(n * M_PI / 6.0 * D * D * D / phi)));
-  // the radius that gives exactly phi in the integer box
-  const double a = std::cbrt(3.0 * phi * double(L) * L * L / (4.0 * M_PI * n));
-  D = 2 * a;
-  std::mt19937 rng(seed);
-  // surfaces at least one cell apart (the resolved gap flow needs it); at phi >= 0.35 half a cell,
-  // or the Monte Carlo moves could not leave the lattice (excluded fraction above 0.52)
-  if (min_gap < 0) min_gap = phi >= 0.35 ? 0.5 : 1.0;
-  // one sphere per box is the simple cubic array: the gap to its images is the box's geometry
-  if (n == 1) min_gap = 0;
-  double rms_shift = 0;
-  const auto centres = random_centres(n_side, L, D, min_gap, rng, &rms_shift);
-  if (centres.empty()) return {};
+// Stokes (or finite-Re) flow through the periodic box of side L with spheres of radius a (cells)
+// at `centres`, driven by the body force G along x at viscosity nu (lattice units); steady when
+// the superficial velocity changes by less than 1e-5 per 100 steps.
+inline ArrayDrag periodic_array_drag(const std::vector<Eigen::Vector3d>& centres, int L, double a,
+                                     double nu, double G, const Numerics& numerics = {}) {
+  const int n = int(centres.size());
+  const double D = 2 * a;
   lbm::FluidConfig cfg;
   cfg.cells = {L, L, L};
-  double nu = 1.0 / 6.0, G = 1e-7;
-  if (reynolds > 0) {
-    nu = std::min(nu, 0.04 * D / reynolds);
-    const double U = reynolds * nu / D;
-    // the drag Koch-Hill predicts for that U, carried by the body force on the whole box
-    G = n * 3 * M_PI * nu * D * U * coupling::koch_hill_factor(phi, reynolds) / (double(L) * L * L);
-  }
   cfg.collision.tau = 0.5 + 3 * nu;
   cfg.body_force = {G, 0, 0};
   cfg.precision = numerics.precision;
@@ -153,7 +131,6 @@ inline ArrayDrag random_array_drag(double phi, double D, int n_side, unsigned se
   ArrayDrag r;
   r.L = L;
   r.spheres = n;
-  r.rms_shift = rms_shift;
   r.phi = n * 4.0 / 3.0 * M_PI * a * a * a / (double(L) * L * L);
   double sum = 0, sum2 = 0, total = 0;
   for (int s = 0; s < n; ++s) {
@@ -168,6 +145,53 @@ inline ArrayDrag random_array_drag(double phi, double D, int n_side, unsigned se
   r.balance = total / (G * double(L) * L * L);
   r.tau = cfg.collision.tau;
   return r;
+}
+
+// n_side^3 spheres of D cells per diameter at solid fraction phi. reynolds = 0: Stokes flow
+// (tau = 1); otherwise the body force aims at that Re = d U_s / nu, with tau chosen so that the
+// superficial velocity stays at 0.04 (lattice) or below. min_gap: the least gap between surfaces
+// in cells; negative: one cell, half a cell at phi >= 0.35. spheres = 0 in the result: the
+// generator could not pack the fraction with that gap.
+inline ArrayDrag random_array_drag(double phi, double D, int n_side, unsigned seed,
+                                   double reynolds = 0, double min_gap = -1,
+                                   const Numerics& numerics = {}) {
+  const int n = n_side * n_side * n_side;
+  const int L = int(std::lround(std::cbrt(n * M_PI / 6.0 * D * D * D / phi)));
+  // the radius that gives exactly phi in the integer box
+  const double a = std::cbrt(3.0 * phi * double(L) * L * L / (4.0 * M_PI * n));
+  D = 2 * a;
+  std::mt19937 rng(seed);
+  // surfaces at least one cell apart (the resolved gap flow needs it); at phi >= 0.35 half a cell,
+  // or the Monte Carlo moves could not leave the lattice (excluded fraction above 0.52)
+  if (min_gap < 0) min_gap = phi >= 0.35 ? 0.5 : 1.0;
+  // one sphere per box is the simple cubic array: the gap to its images is the box's geometry
+  if (n == 1) min_gap = 0;
+  double rms_shift = 0;
+  const auto centres = random_centres(n_side, L, D, min_gap, rng, &rms_shift);
+  if (centres.empty()) return {};
+  double nu = 1.0 / 6.0, G = 1e-7;
+  if (reynolds > 0) {
+    nu = std::min(nu, 0.04 * D / reynolds);
+    const double U = reynolds * nu / D;
+    // the drag Koch-Hill predicts for that U, carried by the body force on the whole box
+    G = n * 3 * M_PI * nu * D * U * coupling::koch_hill_factor(phi, reynolds) / (double(L) * L * L);
+  }
+  ArrayDrag r = periodic_array_drag(centres, L, a, nu, G, numerics);
+  r.rms_shift = rms_shift;
+  return r;
+}
+
+// The simple cubic array of solid fraction phi at D cells per diameter (one sphere per periodic
+// cube of side L = round((pi/6 phi)^(1/3) D), the radius adjusted to give phi exactly), the centre
+// at `offset` (cells) from the box's middle, at relaxation time tau in Stokes flow.
+inline ArrayDrag cubic_array_drag(double phi, double D, const Eigen::Vector3d& offset,
+                                  double tau = 1.0, const Numerics& numerics = {}) {
+  const int L = int(std::lround(std::cbrt(M_PI / 6.0 * D * D * D / phi)));
+  const double a = std::cbrt(3.0 * phi * double(L) * L * L / (4.0 * M_PI));
+  const Eigen::Vector3d centre = Eigen::Vector3d::Constant(0.5 * L) + offset;
+  // the body force scaled with nu keeps the velocity (and Re) of tau = 1
+  const double nu = (tau - 0.5) / 3.0;
+  return periodic_array_drag({centre}, L, a, nu, 1e-7 * nu * 6.0, numerics);
 }
 
 }  // namespace cloglb::validation

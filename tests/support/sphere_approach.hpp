@@ -55,16 +55,18 @@ struct Approach {
 };
 
 // Steady force on sphere 0 at each gap (descending, warm-started), normalised by 6 pi mu a v.
+// The approach speed is the same in lattice units at every tau (Re scales with 1/nu).
 // The box is 12 a wide and 20 a (wall) or 24 a (two spheres) high, periodic sideways.
 inline std::vector<Approach> approach(bool wall, const std::vector<double>& gaps, double a,
-                                      double cutoff_cells, const Numerics& numerics = {}) {
+                                      double cutoff_cells, const Numerics& numerics = {},
+                                      double tau = kApproachTau) {
   lbm::FluidConfig cfg;
   const int L = int(std::lround(12 * a)), H = int(std::lround((wall ? 20 : 24) * a));
   cfg.cells = {L, L, H};
-  cfg.collision.tau = kApproachTau;
+  cfg.collision.tau = tau;
   cfg.precision = numerics.precision;
   if (wall) cfg.faces[4] = cfg.faces[5] = lbm::FaceKind::wall;
-  const double nu = (kApproachTau - 0.5) / 3.0;
+  const double nu = (tau - 0.5) / 3.0;
   lbm::Fluid fluid(cfg);
   fluid.initialize([](int, int, int, double&, double*) {});
   coupling::ImmersedSpheres ibm(fluid, numerics.ibm());

@@ -70,6 +70,31 @@ def check_numbers(sets):
                 stencil=int(stencil.group(1)) if stencil else 0)
 
 
+# The retraction the runs before the solved forcing used (3 multi-direct sweeps): their marker
+# counts, which the fit of their timings needs, follow from it.
+LEGACY_RETRACTION = [(6, 0.536), (8, 0.479), (12, 0.435), (16, 0.405)]
+
+
+def legacy_sets(d):
+    """Settings that reproduce the markers of a run made before the solved forcing (no
+    forcing_sweeps recorded): 3 sweeps, unless the rung set them, and the old retraction."""
+    if "forcing_sweeps" in d:
+        return []
+    dx = float(re.search(r'domain.dx="([0-9.e+-]+) um"',
+                         " ".join(s for s in d["sets"] if s.startswith("domain.dx"))).group(1))
+    cpd = 5.0 / dx
+    x = [1 / D ** 2 for D, _ in LEGACY_RETRACTION]
+    y = [r for _, r in LEGACY_RETRACTION]
+    k = 0
+    while k < 2 and 1 / cpd ** 2 < x[k + 1]:
+        k += 1
+    r = y[k] + (1 / cpd ** 2 - x[k]) / (x[k + 1] - x[k]) * (y[k + 1] - y[k])
+    sets = ["coupling.retraction=%.6f" % r]
+    if not any(s.startswith("coupling.forcing_iterations") for s in d["sets"]):
+        sets.append("coupling.forcing_iterations=3")
+    return sets
+
+
 def fit_cost(results):
     """Least squares of the per-step CPU time over the measured demo runs."""
     rows, rhs, names = [], [], []
@@ -81,8 +106,8 @@ def fit_cost(results):
             d = results.get(name, {}).get(key)
             if not d or "unstable" in d or "single" in name or name == "unresolved":
                 continue
-            n = check_numbers(d["sets"])
-            mdf = 2 if "mdf2" in name else 3
+            n = check_numbers(d["sets"] + legacy_sets(d))
+            mdf = d.get("forcing_sweeps") or (2 if "mdf2" in name else 3)
             N = d["mean_particles"]
             rows.append([n["cells"], N * n["markers"] * mdf, N * n["substeps"]])
             rhs.append(d["cpu_s"] / d["steps"])

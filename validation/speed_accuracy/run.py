@@ -199,6 +199,16 @@ def demo_sets(name, o):
 DEMO_SHORT = {"r12": "0.3 ms", "r16": "0.1 ms"}
 
 
+def forcing_sweeps(out, o):
+    """The forcing's cost in multi-direct sweeps (one interpolation and one spreading each): the
+    fixed count, or for the solved forcing its set-up (two interpolations and a spreading) plus
+    the mean iterations the run reports."""
+    if o.get("mdf"):
+        return o["mdf"]
+    m = re.search(r"immersed-boundary forcing: ([0-9.]+) iterations per step", out)
+    return 1.5 + float(m.group(1)) if m else None
+
+
 def demo_short(results):
     env = dict(os.environ, OMP_NUM_THREADS="1")
     for name, end in DEMO_SHORT.items():
@@ -219,7 +229,8 @@ def demo_short(results):
         particles = [float(r["particles"]) for r in rows]
         entry["demo_short"] = dict(cpu_s=cpu, rss_MB=rss, wall_s=wall, steps=int(rows[-1]["step"]),
                                    simulated_s=float(rows[-1]["time_s"]),
-                                   mean_particles=sum(particles) / len(particles), sets=sets)
+                                   mean_particles=sum(particles) / len(particles), sets=sets,
+                                   forcing_sweeps=forcing_sweeps(out, o))
         save(results)
 
 
@@ -266,7 +277,7 @@ def demo(results):
             wall_primary=int(last["events_wall_primary"]),
             inserted=int(last["particles_inserted"]),
             core_s_per_ms_per_particle=cpu / (float(last["time_s"]) * 1e3) / mean_particles,
-            check=check, sets=sets)
+            check=check, sets=sets, forcing_sweeps=forcing_sweeps(out, o))
         save(results)
 
 

@@ -1,0 +1,120 @@
+#include "kernels/marker_forcing.hpp"
+
+#include <cmath>
+
+namespace cloglb::kernels {
+
+namespace {
+
+// sum_m V_m a_m . b_m, per sphere in marker order, then over spheres in order
+double volume_dot(const MarkerForcingProblem& p, double* sphere_sum, double* const a[3],
+                  double* const b[3]) {
+#pragma omp parallel for schedule(static) if (p.markers > 4096)
+  for (std::int64_t s = 0; s < p.spheres; ++s) {
+    double sum = 0;
+    for (std::size_t m = p.first[s]; m < p.first[s + 1]; ++m)
+      sum += p.volume[m] * (a[0][m] * b[0][m] + a[1][m] * b[1][m] + a[2][m] * b[2][m]);
+    sphere_sum[s] = sum;
+  }
+  double total = 0;
+  for (std::int64_t s = 0; s < p.spheres; ++s) total += sphere_sum[s];
+  return total;
+}
+
+}  // namespace
+
+MarkerForcingResult solve_marker_forcing(const MarkerForcingProblem& p, const MarkerForcingWork& w,
+                                         double tolerance, int max_iterations) {
+  const std::int64_t N = p.support_cells, M = p.markers, nc = p.ncell;
+  double* const* f = w.force;
+  double* const* r = w.residual;
+  double* const* dir = w.direction;
+  double* const* img = w.image;
+  double* F = w.cell_force;
+  double* G = w.cell_scratch;
+  // the velocity the collision would see without immersed-boundary force
+#pragma omp parallel for schedule(static) if (N > 4096)
+  for (std::int64_t k = 0; k < N; ++k) {
+    const std::int64_t x = p.support[k];
+    for (int d = 0; d < 3; ++d) {
+      F[d * nc + x] = 0.0;
+      G[d * nc + x] = (p.j[d][k] + 0.5 * p.body_force[d]) / p.rho[k];
+    }
+  }
+  interpolate(p.stencils, nc, G, M, img);
+  double volume_sum = 0;
+  for (std::int64_t m = 0; m < M; ++m) volume_sum += p.volume[m];
+  // the slip without forcing, the scale of the stopping test
+#pragma omp parallel for schedule(static) if (M > 4096)
+  for (std::int64_t m = 0; m < M; ++m)
+    for (int d = 0; d < 3; ++d)
+      // a marker without any fluid cell in its stencil cannot be forced: no equation
+      r[d][m] = p.stencils.count[m] > 0 ? p.target[d][m] - img[d][m] : 0.0;
+  const double rr0 = volume_dot(p, w.sphere_sum, r, r);
+  // the starting guess: its force at the cells and the slip left with it
+  spread(p.stencils, nc, f, p.volume, M, F);
+#pragma omp parallel for schedule(static) if (N > 4096)
+  for (std::int64_t k = 0; k < N; ++k)
+    for (int d = 0; d < 3; ++d) {
+      const std::int64_t x = d * nc + p.support[k];
+      G[x] = F[x] / (2.0 * p.rho[k]);
+    }
+  interpolate(p.stencils, nc, G, M, img);
+#pragma omp parallel for schedule(static) if (M > 4096)
+  for (std::int64_t m = 0; m < M; ++m)
+    for (int d = 0; d < 3; ++d) {
+      if (p.stencils.count[m] > 0) r[d][m] -= img[d][m];
+      dir[d][m] = r[d][m];
+    }
+  MarkerForcingResult out;
+  if (M == 0 || volume_sum <= 0) {
+    out.converged = true;
+    return out;
+  }
+  double rr = volume_dot(p, w.sphere_sum, r, r);
+  out.unforced_slip = std::sqrt(rr0 / volume_sum);
+  out.initial_slip = std::sqrt(rr / volume_sum);
+  const double floor = 1e-15 * 1e-15 * volume_sum;
+  while (true) {
+    if (rr <= tolerance * tolerance * rr0 || rr <= floor) {
+      out.converged = true;
+      break;
+    }
+    if (out.iterations >= max_iterations) break;
+    // A dir: spread, divide by 2 rho, interpolate
+#pragma omp parallel for schedule(static) if (N > 4096)
+    for (std::int64_t k = 0; k < N; ++k)
+      for (int d = 0; d < 3; ++d) G[d * nc + p.support[k]] = 0.0;
+    spread(p.stencils, nc, dir, p.volume, M, G);
+#pragma omp parallel for schedule(static) if (N > 4096)
+    for (std::int64_t k = 0; k < N; ++k)
+      for (int d = 0; d < 3; ++d) G[d * nc + p.support[k]] /= 2.0 * p.rho[k];
+    interpolate(p.stencils, nc, G, M, img);
+    const double curvature = volume_dot(p, w.sphere_sum, dir, img);
+    if (!(curvature > 0)) break;  // A is singular along dir: nothing left that forcing can reach
+    const double alpha = rr / curvature;
+#pragma omp parallel for schedule(static) if (N > 4096)
+    for (std::int64_t k = 0; k < N; ++k)
+      for (int d = 0; d < 3; ++d) {
+        const std::int64_t x = d * nc + p.support[k];
+        F[x] += alpha * 2.0 * p.rho[k] * G[x];
+      }
+#pragma omp parallel for schedule(static) if (M > 4096)
+    for (std::int64_t m = 0; m < M; ++m)
+      for (int d = 0; d < 3; ++d) {
+        f[d][m] += alpha * dir[d][m];
+        r[d][m] -= alpha * img[d][m];
+      }
+    const double rr_next = volume_dot(p, w.sphere_sum, r, r);
+    const double beta = rr_next / rr;
+    rr = rr_next;
+#pragma omp parallel for schedule(static) if (M > 4096)
+    for (std::int64_t m = 0; m < M; ++m)
+      for (int d = 0; d < 3; ++d) dir[d][m] = r[d][m] + beta * dir[d][m];
+    ++out.iterations;
+  }
+  out.slip = std::sqrt(rr / volume_sum);
+  return out;
+}
+
+}  // namespace cloglb::kernels

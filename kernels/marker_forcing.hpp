@@ -1,0 +1,62 @@
+#pragma once
+// The immersed-boundary forcing solved to a slip tolerance. With Guo's forcing the velocity the
+// collision sees at a cell is u = (j + (F_body + F) / 2) / rho, and F at the cells is the marker
+// forces spread, F(x) = sum_n w_n(x) f_n V_n. The marker velocities are therefore linear in the
+// marker forces f,
+//   u_m(f) = u*_m + (A f)_m,   (A f)_m = sum_x w_m(x) / (2 rho(x)) sum_n w_n(x) V_n f_n,
+// and no slip at the markers is the linear system A f = t - u* (t the rigid-body velocities of the
+// markers). A is self-adjoint and positive in the inner product <a, b> = sum_m V_m a_m . b_m, so
+// conjugate gradients in that inner product converge; each iteration costs one spreading and one
+// interpolation, like one sweep of multi-direct forcing (Luo et al. 2007; Breugem 2012), which is
+// Richardson's iteration on the same system with gain 2 and leaves a slip that grows with the
+// momentum diffused into the sphere per step (so with tau) when it stops after a fixed count.
+// The three components share A and are solved together. Dot products are summed per sphere in
+// marker order, then over spheres in order, so the result does not depend on the thread count.
+// No allocation: the caller passes every array.
+#include <cstdint>
+
+#include "kernels/ibm.hpp"
+
+namespace cloglb::kernels {
+
+struct MarkerForcingProblem {
+  Stencils stencils;                   // of the markers at their current positions
+  std::int64_t ncell = 0;              // padded cells (component stride of the cell fields)
+  std::int64_t markers = 0;            // M
+  const double* volume = nullptr;      // [M] marker volumes
+  const double* target[3] = {};        // [3][M] rigid-body velocity at each marker
+  std::int64_t spheres = 0;            // S
+  const std::size_t* first = nullptr;  // [S + 1] sphere s owns markers [first[s], first[s+1])
+  std::int64_t support_cells = 0;      // N
+  const std::int64_t* support = nullptr;  // [N] padded cells any stencil touches, sorted
+  const double* rho = nullptr;            // [N] streamed density at the support cells
+  const double* j[3] = {};                // [3][N] streamed momentum at the support cells
+  const double* body_force = nullptr;     // [3] uniform body force density
+};
+
+struct MarkerForcingWork {
+  double* force[3];      // [3][M] in: the starting guess; out: marker force densities f
+  double* residual[3];   // [3][M]
+  double* direction[3];  // [3][M]
+  double* image[3];      // [3][M] A applied to the direction
+  double* cell_force;    // [3][ncell] out: F at the support cells (other cells untouched)
+  double* cell_scratch;  // [3][ncell] scratch at the support cells
+  double* sphere_sum;    // [S] per-sphere partial sums
+};
+
+struct MarkerForcingResult {
+  int iterations = 0;
+  double unforced_slip = 0;  // sqrt(<r, r> / sum V) at f = 0: the volume-weighted rms slip
+  double initial_slip = 0;   // the same with the starting guess
+  double slip = 0;           // and at the end
+  bool converged = false;
+};
+
+// Solves A f = t - u* from the guess in w.force (the previous step's forces: the flow changes
+// little in a step, so few iterations remain) until the rms slip falls to tolerance times the
+// slip without forcing (or below 1e-15, round-off for lattice velocities), at most
+// max_iterations times. Sets the cell force at the support cells to the spread f.
+MarkerForcingResult solve_marker_forcing(const MarkerForcingProblem& p, const MarkerForcingWork& w,
+                                         double tolerance, int max_iterations);
+
+}  // namespace cloglb::kernels

@@ -1,0 +1,149 @@
+// Calibrates the marker retraction of the immersed boundary (Roma's kernel, the forcing solved to
+// its slip tolerance) per resolution: the retraction at which the drag of simple cubic arrays at
+// c = 0.064 and 0.216, averaged over sub-cell positions of the sphere, has zero mean error against
+// Zick & Homsy (1982, Table 2). Writes the table the code uses and a Markdown report:
+//   build/release/validation/ibm_drag/calibrate_retraction
+//     src/coupling/calibrated_retraction_table.hpp > validation/ibm_drag/calibration.md
+// The other fractions of that table (validation/ibm_drag/drag_study), the rotating and settling
+// spheres and the lubricated approaches are the checks this calibration does not see.
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "support/random_array.hpp"
+
+using namespace cloglb;
+
+namespace {
+
+struct Fraction {
+  double c, K;  // Zick & Homsy
+};
+const Fraction kCalibration[] = {{0.064, 2.810}, {0.216, 7.442}};
+
+// Sub-cell offsets of the sphere centre (cells): the first points of the Halton sequence in bases
+// 2, 3, 5, so the positions cover the cell evenly without a random seed.
+std::vector<Eigen::Vector3d> offsets(int count) {
+  auto halton = [](int i, int base) {
+    double f = 1, r = 0;
+    for (; i > 0; i /= base) {
+      f /= base;
+      r += f * (i % base);
+    }
+    return r;
+  };
+  std::vector<Eigen::Vector3d> out;
+  for (int i = 1; i <= count; ++i)
+    out.emplace_back(halton(i, 2) - 0.5, halton(i, 3) - 0.5, halton(i, 5) - 0.5);
+  return out;
+}
+
+struct Evaluation {
+  double retraction = 0, mean_error = 0;
+  double error_mean[2] = {}, error_spread[2] = {};  // per fraction: over the positions
+};
+
+Evaluation evaluate(double D, double retraction, const std::vector<Eigen::Vector3d>& positions,
+                    double tau) {
+  validation::Numerics n;
+  n.retraction = retraction;
+  Evaluation e;
+  e.retraction = retraction;
+  for (int f = 0; f < 2; ++f) {
+    double sum = 0, sum2 = 0;
+    for (const auto& x : positions) {
+      const double err =
+          validation::cubic_array_drag(kCalibration[f].c, D, x, tau, n).F_mean / kCalibration[f].K -
+          1;
+      sum += err;
+      sum2 += err * err;
+    }
+    const double k = double(positions.size());
+    e.error_mean[f] = sum / k;
+    e.error_spread[f] = std::sqrt(std::max(0.0, sum2 / k - e.error_mean[f] * e.error_mean[f]));
+  }
+  e.mean_error = 0.5 * (e.error_mean[0] + e.error_mean[1]);
+  return e;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc != 2) {
+    std::fprintf(stderr, "usage: %s TABLE_HEADER > REPORT.md\n", argv[0]);
+    return 2;
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  const double resolutions[] = {6, 8, 12, 16};
+  const int kPositions = 5;
+  const auto positions = offsets(kPositions);
+  std::printf("# Calibration of the marker retraction\n\n");
+  std::printf(
+      "Command: `build/release/validation/ibm_drag/calibrate_retraction "
+      "src/coupling/calibrated_retraction_table.hpp > validation/ibm_drag/calibration.md` "
+      "(release build, 2 threads, this project's 2-core machine).\n\n");
+  std::printf(
+      "Roma's 3-point kernel, the forcing solved to its default slip tolerance, Stokes flow (TRT, "
+      "tau = 1) through simple cubic arrays at c = 0.064 and 0.216 (Zick & Homsy 1982, K = 2.810 "
+      "and 7.442). The sphere sits at %d sub-cell offsets from the box's middle (Halton points in "
+      "bases 2, 3, 5); the retraction is the root of the mean error over both fractions and all "
+      "offsets, found by the secant method. Calibrated by: these two fractions. Validated by "
+      "(independent of it): the other fractions in `drag_study` (report.md), the rotating and "
+      "settling spheres, the lubricated approaches (validation/approach).\n\n",
+      kPositions);
+  std::printf(
+      "| cells/D | retraction (cells) | mean error | c = 0.064: mean, spread over positions | c = "
+      "0.216: mean, spread | evaluations |\n|---|---|---|---|---|---|\n");
+  std::vector<double> table;
+  for (double D : resolutions) {
+    // the error falls nearly linearly with the retraction: secant from two guesses
+    Evaluation a = evaluate(D, 0.5, positions, 1.0), b = evaluate(D, 0.8, positions, 1.0);
+    int evaluations = 2;
+    while (std::abs(b.mean_error) > 2e-4 && evaluations < 6) {
+      const double r = b.retraction - b.mean_error * (b.retraction - a.retraction) /
+                                          (b.mean_error - a.mean_error);
+      a = b;
+      b = evaluate(D, r, positions, 1.0);
+      ++evaluations;
+    }
+    table.push_back(b.retraction);
+    std::printf("| %.0f | %.4f | %+.2f%% | %+.2f%%, %.2f%% | %+.2f%%, %.2f%% | %d |\n", D,
+                b.retraction, 100 * b.mean_error, 100 * b.error_mean[0], 100 * b.error_spread[0],
+                100 * b.error_mean[1], 100 * b.error_spread[1], evaluations);
+    std::fflush(stdout);
+  }
+  // the same drag at other relaxation times with the calibrated retraction (8 cells/D)
+  std::printf(
+      "\nThe calibration at other relaxation times (8 cells/D, retraction %.4f, the same offsets): "
+      "the forcing is solved, so the slip it leaves does not grow with tau.\n\n",
+      table[1]);
+  std::printf("| tau | c = 0.064 error | c = 0.216 error |\n|---|---|---|\n");
+  for (double tau : {0.8, 1.0, 2.0}) {
+    const Evaluation e = evaluate(8, table[1], positions, tau);
+    std::printf("| %.1f | %+.2f%% (spread %.2f%%) | %+.2f%% (spread %.2f%%) |\n", tau,
+                100 * e.error_mean[0], 100 * e.error_spread[0], 100 * e.error_mean[1],
+                100 * e.error_spread[1]);
+    std::fflush(stdout);
+  }
+  FILE* out = std::fopen(argv[1], "w");
+  if (!out) {
+    std::fprintf(stderr, "cannot write %s\n", argv[1]);
+    return 1;
+  }
+  std::fprintf(out,
+               "#pragma once\n// Written by validation/ibm_drag/calibrate_retraction (its report: "
+               "validation/ibm_drag/calibration.md);\n// do not edit. Marker retraction (cells) "
+               "against cells per diameter, Roma's kernel, forcing solved.\n"
+               "namespace cloglb::coupling {\ninline constexpr double kCalibratedRetraction[][2] "
+               "= {\n");
+  for (std::size_t k = 0; k < table.size(); ++k)
+    std::fprintf(out, "    {%.0f, %.4f},\n", resolutions[k], table[k]);
+  std::fprintf(out, "};\n}  // namespace cloglb::coupling\n");
+  std::fclose(out);
+  std::printf("\nTotal wall time %.0f s.\n",
+              std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  return 0;
+}

@@ -1,0 +1,3 @@
+# Study program (not a test): built with the project, run by hand, results committed beside it.
+add_executable(calibrate_cutoff calibrate_cutoff.cpp)
+target_link_libraries(calibrate_cutoff PRIVATE cloglb_coupling cloglb_warnings cloglb_test_support)
