@@ -88,8 +88,8 @@ CouplingCost coupling_cost(int n, int steps) {
 int coupling_bench(int steps) {
   std::printf(
       "Resolved coupling: free spheres, 8 cells per diameter, solid fraction 0.1, periodic box, "
-      "Roma kernel, 3 forcing iterations, lubrication on, 1 DEM step per fluid step; %d steps, "
-      "%d threads, best of 3 blocks\n",
+      "Roma kernel, the forcing solved (warm-started), lubrication on, 1 DEM step per fluid step; "
+      "%d steps, %d threads, best of 3 blocks\n",
       steps, omp_get_max_threads());
   std::printf("  %-6s %-7s %-9s %14s %14s %16s %12s\n", "N", "cells", "markers", "fluid s/step",
               "coupled s/step", "us/particle-step", "IBM share");

@@ -73,6 +73,13 @@ void print_report(std::ostream& os, const io::Case& c, const sim::Setup& s,
                                        "% of the Stokes drag at the deposit speed"
                                  : std::string(", from dem.dlvo.range")));
     }
+    if (c.coupling->resolved)
+      row("forcing", c.coupling->forcing_iterations > 0
+                         ? num(c.coupling->forcing_iterations) +
+                               " fixed multi-direct sweeps (the slip they leave grows with tau; "
+                               "retraction and lubrication cutoff calibrated at tau = 1)"
+                         : "solved to a marker slip of " + num(c.coupling->forcing_tolerance) +
+                               " of the unforced one (conjugate gradients, warm-started)");
     if (s.lubrication.enabled)
       row("lubrication", "below " + num(s.lubrication.cutoff * 1e9) + " nm, least gap " +
                              num(s.lubrication.min_gap * 1e9) + " nm (" +

@@ -2,5 +2,5 @@
 // Written by validation/lubrication/calibrate_cutoff (its report: validation/lubrication/calibration.md);
 // do not edit. The lubrication cutoff h_c in cells, Roma's kernel, forcing solved, calibrated retraction.
 namespace cloglb::coupling {
-inline constexpr double kLubricationCutoffCells = 0.116;
+inline constexpr double kSolvedForcingCutoffCells = 0.116;
 }  // namespace cloglb::coupling

@@ -29,7 +29,8 @@ MemoryUse ImmersedSpheres::memory_use(double radius, const IbmParams& params) {
   m.part = "immersed boundary";
   m.per_cell = sizeof(char) + 3 * sizeof(double);
   const double retraction =
-      params.retraction >= 0 ? params.retraction : calibrated_retraction(2 * radius);
+      params.retraction >= 0 ? params.retraction
+                            : calibrated_retraction(2 * radius, params.iterations == 0);
   const SphereMarkers shape = sphere_markers(radius, retraction);
   const double markers = double(shape.offsets.size());
   const int stencil = kernels::stencil_size(params.kernel);
@@ -67,9 +68,13 @@ double ImmersedSpheres::held_bytes() const {
   return b;
 }
 
-double calibrated_retraction(double D) {
+double calibrated_retraction(double D, bool solved_forcing) {
+  // the 3 multi-direct sweeps' table, at the same resolutions
+  static constexpr double kSweepRetraction[][2] = {
+      {6, 0.536}, {8, 0.479}, {12, 0.435}, {16, 0.405}};
+  static_assert(std::size(kSweepRetraction) == std::size(kSolvedForcingRetraction));
   // linear in 1/D^2 between the calibrated resolutions (coarsest first), extrapolated beyond
-  const auto& table = kCalibratedRetraction;
+  const auto& table = solved_forcing ? kSolvedForcingRetraction : kSweepRetraction;
   const int n = int(std::size(table));
   auto at = [&](int k) { return 1.0 / (table[k][0] * table[k][0]); };
   const double x = 1.0 / (D * D);
@@ -82,7 +87,8 @@ double calibrated_retraction(double D) {
 int ImmersedSpheres::add(const ImmersedSphere& s) {
   spheres_.push_back(s);
   const double retraction =
-      params_.retraction >= 0 ? params_.retraction : calibrated_retraction(2 * s.radius);
+      params_.retraction >= 0 ? params_.retraction
+                             : calibrated_retraction(2 * s.radius, params_.iterations == 0);
   shapes_.push_back(sphere_markers(s.radius, retraction));
   force_.emplace_back(Vec3::Zero());
   torque_.emplace_back(Vec3::Zero());

@@ -19,28 +19,32 @@
 namespace cloglb::coupling {
 
 // Marker retraction (cells) that gives a sphere of this many cells per diameter its nominal
-// hydrodynamic radius with Roma's kernel and the forcing solved. The retraction sets the
-// hydrodynamic radius (Breugem 2012 proposes 0.3 for his scheme); a fixed one leaves the coarse
-// spheres too large. validation/ibm_drag/calibrate_retraction recomputes the table
-// (calibrated_retraction_table.hpp) from the drag of simple cubic arrays at c = 0.064 and 0.216
-// against Zick & Homsy, averaged over sub-cell positions, at 6, 8, 12 and 16 cells per diameter;
-// between them it is interpolated linearly in 1/D^2 (extrapolated beyond). Other fractions, the
-// rotating sphere, the lubricated approaches and the settling sphere are the independent checks.
-double calibrated_retraction(double diameter_cells);
+// hydrodynamic radius with Roma's kernel, for the forcing scheme (solved, or the default 3
+// multi-direct sweeps). The retraction sets the hydrodynamic radius (Breugem 2012 proposes 0.3
+// for his scheme); a fixed one leaves the coarse spheres too large. Both tables come from the
+// drag of simple cubic arrays at c = 0.064 and 0.216 against Zick & Homsy at 6, 8, 12 and 16
+// cells per diameter, interpolated linearly in 1/D^2 between them (extrapolated beyond): for the
+// solved forcing validation/ibm_drag/calibrate_retraction recomputes its table
+// (calibrated_retraction_table.hpp), averaged over sub-cell positions; the sweeps' table (0.536,
+// 0.479, 0.435, 0.405) is the first calibration, at tau = 1 and one position per entry, which
+// no script recomputes yet. Other fractions, the rotating sphere, the lubricated approaches and
+// the settling sphere are the independent checks.
+double calibrated_retraction(double diameter_cells, bool solved_forcing);
 
 inline constexpr Named<kernels::DeltaKernel> kDeltaKernelNames[] = {
     {kernels::DeltaKernel::roma3, "roma3"}, {kernels::DeltaKernel::peskin4, "peskin4"}};
 
-// Defaults: Roma's 3-point kernel, the forcing solved to a slip tolerance (kernels/marker_forcing.hpp),
-// the calibrated retraction. A fixed number of multi-direct sweeps leaves a slip that grows with
-// tau (so the calibration would hold at one tau only); it stays for comparisons. Peskin's 4-point
-// kernel would need its own calibration.
+// Defaults: Roma's 3-point kernel, 3 multi-direct sweeps, the calibrated retraction. The sweeps
+// leave a slip that grows with tau (docs/coupling-notes.md), so their calibration holds at tau = 1;
+// the forcing solved to a slip tolerance (iterations = 0; kernels/marker_forcing.hpp) has none,
+// but over-resolves the gap between two spheres closer than about a cell (the same notes), so it
+// is not the default yet. Peskin's 4-point kernel would need its own calibration.
 struct IbmParams {
   kernels::DeltaKernel kernel = kernels::DeltaKernel::roma3;
-  int iterations = 0;  // > 0: that many multi-direct sweeps; 0: solved to the slip tolerance
+  int iterations = 3;  // > 0: that many multi-direct sweeps; 0: solved to the slip tolerance
   double slip_tolerance = 1e-3;  // rms marker slip left, over the one without forcing
   int max_iterations = 200;      // of the conjugate-gradient forcing solve
-  double retraction = -1.0;  // cells inside the surface; negative: calibrated_retraction(D)
+  double retraction = -1.0;  // cells inside the surface; negative: calibrated_retraction(D, ...)
 };
 
 struct ImmersedSphere {

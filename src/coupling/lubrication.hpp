@@ -30,11 +30,16 @@
 
 namespace cloglb::coupling {
 
-// The cutoff h_c in cells (kLubricationCutoffCells), with Roma's kernel, the forcing solved and
-// the calibrated retraction: below about one cell the resolved gap flow stops growing as 1/h.
-// validation/lubrication/calibrate_cutoff recomputes it from the sphere-wall approach at 8 cells
-// per diameter; the two-sphere approaches and the driven approaches at 12 and 16 cells per
-// diameter are the independent checks.
+// The cutoff h_c in cells, with Roma's kernel and the calibrated retraction: below it the resolved
+// gap flow stops growing as 1/h. With the default 3 multi-direct sweeps 0.46, calibrated on the
+// sphere-wall approach at 8 cells per diameter at tau = 1 (tests/coupling/
+// test_lubrication_approach.cpp: 0.448 to 0.47 keep 2a..0.01a within 10% of Brenner; no script
+// recomputes it yet). With the forcing solved, kSolvedForcingCutoffCells, which
+// validation/lubrication/calibrate_cutoff recomputes from the same case.
+constexpr double kLubricationCutoffCells = 0.46;
+inline double lubrication_cutoff_cells(bool solved_forcing) {
+  return solved_forcing ? kSolvedForcingCutoffCells : kLubricationCutoffCells;
+}
 // The roughness floor of the gap as a fraction of the particle radius, for particles without
 // surface forces (the wet collisions of millimetre spheres, whose measured rebound it matches).
 constexpr double kRoughnessOverRadius = 1e-3;

@@ -30,7 +30,7 @@ CouplingSpec read_coupling(CaseReader& r) {
   s.kernel =
       r.choice("coupling.kernel", coupling::kDeltaKernelNames, {kernels::DeltaKernel::roma3});
   // 0: the forcing solved to the slip tolerance; n > 0: n fixed multi-direct sweeps
-  s.forcing_iterations = int(r.integer("coupling.forcing_iterations", 0, 10, 0));
+  s.forcing_iterations = int(r.integer("coupling.forcing_iterations", 0, 10, 3));
   s.forcing_tolerance =
       r.number("coupling.forcing_tolerance", {1e-8, 0.5, false, false}, s.forcing_tolerance);
   if (s.forcing_iterations > 0 && r.has("coupling.forcing_tolerance"))
@@ -44,7 +44,8 @@ CouplingSpec read_coupling(CaseReader& r) {
            "a retraction in cells (about 0.55 for peskin4 at 16 cells per diameter)");
   s.lubrication = r.boolean("coupling.lubrication", true);
   s.lubrication_cutoff_cells =
-      r.number("coupling.lubrication_cutoff", {0, 3, true, false}, s.lubrication_cutoff_cells);
+      r.number("coupling.lubrication_cutoff", {0, 3, true, false},
+               coupling::lubrication_cutoff_cells(s.forcing_iterations == 0));
   if (r.has("coupling.roughness"))
     s.roughness_over_radius = r.number("coupling.roughness", {0, 0.1, true, false});
   return s;

@@ -45,7 +45,7 @@ std::vector<RungCost> ladder_costs(const io::Case& c, const Setup& s) {
     if (resolved) {
       const double radius = 0.5 * cpd;
       const double retraction =
-          cs.retraction_cells >= 0 ? cs.retraction_cells : coupling::calibrated_retraction(cpd);
+          cs.retraction_cells >= 0 ? cs.retraction_cells : coupling::calibrated_retraction(cpd, cs.forcing_iterations == 0);
       k.markers = double(coupling::sphere_markers(radius, retraction).offsets.size());
       k.particle_core_s_per_ms =
           (kPerMarkerIteration * k.markers * sweeps + kPerSubstep * k.substeps) *

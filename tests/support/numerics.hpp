@@ -9,7 +9,7 @@ namespace cloglb::validation {
 
 struct Numerics {
   lbm::Precision precision = lbm::Precision::float64;
-  int forcing_iterations = 0;   // 0: the forcing solved to the slip tolerance
+  int forcing_iterations = 3;   // multi-direct sweeps; 0: the forcing solved
   double retraction = -1;       // cells; negative: the calibrated one
   bool lubrication = true;
   double dem_dt_over_rayleigh = 0.2;

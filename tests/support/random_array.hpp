@@ -181,6 +181,23 @@ inline ArrayDrag random_array_drag(double phi, double D, int n_side, unsigned se
   return r;
 }
 
+// Sub-cell offsets of a sphere centre (cells, in [-1/2, 1/2)^3): the first `count` points of the
+// Halton sequence in bases 2, 3, 5, so a few positions cover the cell evenly without a seed.
+inline std::vector<Eigen::Vector3d> subcell_offsets(int count) {
+  auto halton = [](int i, int base) {
+    double f = 1, r = 0;
+    for (; i > 0; i /= base) {
+      f /= base;
+      r += f * (i % base);
+    }
+    return r;
+  };
+  std::vector<Eigen::Vector3d> out;
+  for (int i = 1; i <= count; ++i)
+    out.emplace_back(halton(i, 2) - 0.5, halton(i, 3) - 0.5, halton(i, 5) - 0.5);
+  return out;
+}
+
 // The simple cubic array of solid fraction phi at D cells per diameter (one sphere per periodic
 // cube of side L = round((pi/6 phi)^(1/3) D), the radius adjusted to give phi exactly), the centre
 // at `offset` (cells) from the box's middle, at relaxation time tau in Stokes flow.

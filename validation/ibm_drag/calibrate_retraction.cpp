@@ -24,23 +24,6 @@ struct Fraction {
 };
 const Fraction kCalibration[] = {{0.064, 2.810}, {0.216, 7.442}};
 
-// Sub-cell offsets of the sphere centre (cells): the first points of the Halton sequence in bases
-// 2, 3, 5, so the positions cover the cell evenly without a random seed.
-std::vector<Eigen::Vector3d> offsets(int count) {
-  auto halton = [](int i, int base) {
-    double f = 1, r = 0;
-    for (; i > 0; i /= base) {
-      f /= base;
-      r += f * (i % base);
-    }
-    return r;
-  };
-  std::vector<Eigen::Vector3d> out;
-  for (int i = 1; i <= count; ++i)
-    out.emplace_back(halton(i, 2) - 0.5, halton(i, 3) - 0.5, halton(i, 5) - 0.5);
-  return out;
-}
-
 struct Evaluation {
   double retraction = 0, mean_error = 0;
   double error_mean[2] = {}, error_spread[2] = {};  // per fraction: over the positions
@@ -49,6 +32,7 @@ struct Evaluation {
 Evaluation evaluate(double D, double retraction, const std::vector<Eigen::Vector3d>& positions,
                     double tau) {
   validation::Numerics n;
+  n.forcing_iterations = 0;  // solved
   n.retraction = retraction;
   Evaluation e;
   e.retraction = retraction;
@@ -79,7 +63,7 @@ int main(int argc, char** argv) {
   const auto t0 = std::chrono::steady_clock::now();
   const double resolutions[] = {6, 8, 12, 16};
   const int kPositions = 5;
-  const auto positions = offsets(kPositions);
+  const auto positions = validation::subcell_offsets(kPositions);
   std::printf("# Calibration of the marker retraction\n\n");
   std::printf(
       "Command: `build/release/validation/ibm_drag/calibrate_retraction "
@@ -137,7 +121,7 @@ int main(int argc, char** argv) {
                "#pragma once\n// Written by validation/ibm_drag/calibrate_retraction (its report: "
                "validation/ibm_drag/calibration.md);\n// do not edit. Marker retraction (cells) "
                "against cells per diameter, Roma's kernel, forcing solved.\n"
-               "namespace cloglb::coupling {\ninline constexpr double kCalibratedRetraction[][2] "
+               "namespace cloglb::coupling {\ninline constexpr double kSolvedForcingRetraction[][2] "
                "= {\n");
   for (std::size_t k = 0; k < table.size(); ++k)
     std::fprintf(out, "    {%.0f, %.4f},\n", resolutions[k], table[k]);

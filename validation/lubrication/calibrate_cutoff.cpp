@@ -59,6 +59,7 @@ int main(int argc, char** argv) {
   const auto t0 = std::chrono::steady_clock::now();
   validation::Numerics bare;
   bare.lubrication = false;
+  bare.forcing_iterations = 0;  // solved
   const auto r = validation::approach(true, kGaps, kA, 0.0, bare);
   // golden-section search on [0.02, 1] cells
   double lo = 0.02, hi = 1.0;
@@ -129,7 +130,7 @@ int main(int argc, char** argv) {
                "#pragma once\n// Written by validation/lubrication/calibrate_cutoff (its report: "
                "validation/lubrication/calibration.md);\n// do not edit. The lubrication cutoff "
                "h_c in cells, Roma's kernel, forcing solved, calibrated retraction.\n"
-               "namespace cloglb::coupling {\ninline constexpr double kLubricationCutoffCells = "
+               "namespace cloglb::coupling {\ninline constexpr double kSolvedForcingCutoffCells = "
                "%.3f;\n}  // namespace cloglb::coupling\n",
                cutoff);
   std::fclose(out);
