@@ -12,6 +12,10 @@ cloglb_test(test_lubrication_approach validation test_lubrication_approach.cpp)
 target_compile_definitions(test_lubrication_approach PRIVATE
   CLOGLB_REFERENCE_DIR="${PROJECT_SOURCE_DIR}/validation/reference")
 target_link_libraries(test_lubrication_approach PRIVATE cloglb_test_support)
+cloglb_test(test_brenner_series unit test_brenner_series.cpp)
+target_compile_definitions(test_brenner_series PRIVATE
+  CLOGLB_REFERENCE_DIR="${PROJECT_SOURCE_DIR}/validation/reference")
+target_link_libraries(test_brenner_series PRIVATE cloglb_test_support)
 cloglb_test(test_coupling_invariance validation test_coupling_invariance.cpp)
 cloglb_test(test_ten_cate validation test_ten_cate.cpp)
 target_link_libraries(test_ten_cate PRIVATE cloglb_test_support)
