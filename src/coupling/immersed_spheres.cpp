@@ -310,10 +310,8 @@ void ImmersedSpheres::sweep_forcing(const kernels::Stencils& st, double* const j
   const std::int64_t n = std::int64_t(support_.size());
   const std::int64_t m = std::int64_t(volume_.size());
   double* up[3] = {u_[0].data(), u_[1].data(), u_[2].data()};
-  for (int d = 0; d < 3; ++d) {
-    std::fill(dF_[d].begin(), dF_[d].end(), 0.0);
-    residual_[d].assign(std::size_t(m), 0.0);
-  }
+  // residual_ (sized with the markers) holds each sweep's increment, written whole before use
+  for (int d = 0; d < 3; ++d) std::fill(dF_[d].begin(), dF_[d].end(), 0.0);
   const double* fp[3] = {residual_[0].data(), residual_[1].data(), residual_[2].data()};
   for (int it = 0; it < params_.iterations; ++it) {
     // the velocity the collision would see with the force so far: u = (j + (F_body + F)/2) / rho
