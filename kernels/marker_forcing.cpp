@@ -63,7 +63,7 @@ MarkerForcingResult solve_marker_forcing(const MarkerForcingProblem& p, const Ma
 #pragma omp parallel for schedule(static) if (M > 4096)
   for (std::int64_t m = 0; m < M; ++m)
     for (int d = 0; d < 3; ++d) {
-      if (p.stencils.count[m] > 0) r[d][m] -= img[d][m];
+      if (p.stencils.count[m] > 0) r[d][m] -= img[d][m] + p.compliance * f[d][m];
       dir[d][m] = r[d][m];
     }
   MarkerForcingResult out;
@@ -90,6 +90,10 @@ MarkerForcingResult solve_marker_forcing(const MarkerForcingProblem& p, const Ma
     for (std::int64_t k = 0; k < N; ++k)
       for (int d = 0; d < 3; ++d) G[d * nc + p.support[k]] /= 2.0 * p.rho[k];
     interpolate(p.stencils, nc, G, M, img);
+    if (p.compliance != 0)
+#pragma omp parallel for schedule(static) if (M > 4096)
+      for (std::int64_t m = 0; m < M; ++m)
+        for (int d = 0; d < 3; ++d) img[d][m] += p.compliance * dir[d][m];
     const double curvature = volume_dot(p, w.sphere_sum, dir, img);
     if (!(curvature > 0)) break;  // A is singular along dir: nothing left that forcing can reach
     const double alpha = rr / curvature;

@@ -10,6 +10,11 @@
 // interpolation, like one sweep of multi-direct forcing (Luo et al. 2007; Breugem 2012), which is
 // Richardson's iteration on the same system with gain 2 and leaves a slip that grows with the
 // momentum diffused into the sphere per step (so with tau) when it stops after a fixed count.
+// A compliance c turns no slip into Navier slip, u_m = t_m - c f_m: the implicit form of feedback
+// forcing (Goldstein, Handler & Sirovich 1993). A + c is better conditioned than A: force patterns
+// equal and opposite on facing markers closer than the kernel's width hardly change the spread
+// field (A is nearly singular along them), and without c the exact solution loads them with large
+// forces that depend on how the gap falls on the grid.
 // The three components share A and are solved together. Dot products are summed per sphere in
 // marker order, then over spheres in order, so the result does not depend on the thread count.
 // No allocation: the caller passes every array.
@@ -32,6 +37,7 @@ struct MarkerForcingProblem {
   const double* rho = nullptr;            // [N] streamed density at the support cells
   const double* j[3] = {};                // [3][N] streamed momentum at the support cells
   const double* body_force = nullptr;     // [3] uniform body force density
+  double compliance = 0;                  // c >= 0: the system is (A + c) f = t - u*
 };
 
 struct MarkerForcingWork {

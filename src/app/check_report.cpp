@@ -79,7 +79,9 @@ void print_report(std::ostream& os, const io::Case& c, const sim::Setup& s,
                                " fixed multi-direct sweeps (the slip they leave grows with tau; "
                                "retraction and lubrication cutoff calibrated at tau = 1)"
                          : "solved to a marker slip of " + num(c.coupling->forcing_tolerance) +
-                               " of the unforced one (conjugate gradients, warm-started)");
+                               " of the unforced one, Navier slip length " +
+                               num(coupling::kMarkerSlipLengthCells) +
+                               " cells (conjugate gradients, warm-started)");
     if (s.lubrication.enabled)
       row("lubrication", "below " + num(s.lubrication.cutoff * 1e9) + " nm, least gap " +
                              num(s.lubrication.min_gap * 1e9) + " nm (" +

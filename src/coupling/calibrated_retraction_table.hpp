@@ -3,9 +3,9 @@
 // do not edit. Marker retraction (cells) against cells per diameter, Roma's kernel, forcing solved.
 namespace cloglb::coupling {
 inline constexpr double kSolvedForcingRetraction[][2] = {
-    {6, 0.5930},
-    {8, 0.5189},
-    {12, 0.4654},
-    {16, 0.4391},
+    {6, 0.4673},
+    {8, 0.4361},
+    {12, 0.3976},
+    {16, 0.3747},
 };
 }  // namespace cloglb::coupling

@@ -275,6 +275,9 @@ void ImmersedSpheres::forcing() {
     p.support = support_.data();
     p.rho = rho_.data();
     p.body_force = body.data();
+    // slip velocity = (b / mu) x the stress a marker carries, f V / dA; V / dA = 1 + 1/(12 R^2)
+    // cells for the one-cell shell (markers.cpp), taken as 1 (rho = 1 in lattice units)
+    p.compliance = params_.slip_length / ((fluid_.config().collision.tau - 0.5) / 3.0);
     sphere_sum_.resize(std::size_t(ns));
     kernels::MarkerForcingWork w;
     for (int d = 0; d < 3; ++d) {

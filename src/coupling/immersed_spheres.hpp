@@ -34,17 +34,30 @@ double calibrated_retraction(double diameter_cells, bool solved_forcing);
 inline constexpr Named<kernels::DeltaKernel> kDeltaKernelNames[] = {
     {kernels::DeltaKernel::roma3, "roma3"}, {kernels::DeltaKernel::peskin4, "peskin4"}};
 
+// The Navier slip length (cells) the solved forcing allows at its markers (kernels/marker_forcing.hpp:
+// the compliance c = b / (rho nu), so the steady state does not depend on tau). Without it the
+// exact no-slip solution over-resolves a gap between two spheres narrower than about a cell, by
+// an amount that depends on where the gap falls on the grid, and matches Brenner at a wall by
+// accident of the same ill-conditioning (validation/lubrication/slip_length.md). 0.02 cells is the
+// smallest slip of that scan whose resolved resistance stays below the law at every gap (so the
+// lubrication correction only adds) and depends on the alignment by less than 2% of the law. The
+// far-field effect, a hydrodynamic radius shorter by about 4 b, is in the retraction's calibration.
+inline constexpr double kMarkerSlipLengthCells = 0.02;
+
 // Defaults: Roma's 3-point kernel, 3 multi-direct sweeps, the calibrated retraction. The sweeps
-// leave a slip that grows with tau (docs/coupling-notes.md), so their calibration holds at tau = 1;
-// the forcing solved to a slip tolerance (iterations = 0; kernels/marker_forcing.hpp) has none,
-// but over-resolves the gap between two spheres closer than about a cell (the same notes), so it
-// is not the default yet. Peskin's 4-point kernel would need its own calibration.
+// leave a slip that grows with tau (docs/coupling-notes.md), so their calibration holds at tau = 1.
+// The forcing solved to a slip tolerance with the markers' slip length (iterations = 0;
+// kernels/marker_forcing.hpp) does not depend on tau and resolves the gaps between two spheres
+// as well as the gap to a wall, but leaves the driven approach 12% short at gaps of 0.3 to 1.2
+// cells and the densest cubic array at 16 cells per diameter 3.5% low (the same notes), so it is
+// not the default yet. Peskin's 4-point kernel would need its own calibration.
 struct IbmParams {
   kernels::DeltaKernel kernel = kernels::DeltaKernel::roma3;
   int iterations = 3;  // > 0: that many multi-direct sweeps; 0: solved to the slip tolerance
   double slip_tolerance = 1e-3;  // rms marker slip left, over the one without forcing
   int max_iterations = 200;      // of the conjugate-gradient forcing solve
   double retraction = -1.0;  // cells inside the surface; negative: calibrated_retraction(D, ...)
+  double slip_length = kMarkerSlipLengthCells;  // of the solved forcing, cells
 };
 
 struct ImmersedSphere {

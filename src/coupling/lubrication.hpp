@@ -35,7 +35,8 @@ namespace cloglb::coupling {
 // sphere-wall approach at 8 cells per diameter at tau = 1 (tests/coupling/
 // test_lubrication_approach.cpp: 0.448 to 0.47 keep 2a..0.01a within 10% of Brenner; no script
 // recomputes it yet). With the forcing solved, kSolvedForcingCutoffCells, which
-// validation/lubrication/calibrate_cutoff recomputes from the same case.
+// validation/lubrication/calibrate_cutoff recomputes from the same case (with the forcing's slip
+// length, the two-sphere and unequal-sphere approaches are its independent checks).
 constexpr double kLubricationCutoffCells = 0.46;
 inline double lubrication_cutoff_cells(bool solved_forcing) {
   return solved_forcing ? kSolvedForcingCutoffCells : kLubricationCutoffCells;

@@ -30,7 +30,7 @@ CouplingSpec read_coupling(CaseReader& r) {
   s.kernel =
       r.choice("coupling.kernel", coupling::kDeltaKernelNames, {kernels::DeltaKernel::roma3});
   // 0: the forcing solved to the slip tolerance; n > 0: n fixed multi-direct sweeps
-  s.forcing_iterations = int(r.integer("coupling.forcing_iterations", 0, 10, 3));
+  s.forcing_iterations = int(r.integer("coupling.forcing_iterations", 0, 10, s.forcing_iterations));
   s.forcing_tolerance =
       r.number("coupling.forcing_tolerance", {1e-8, 0.5, false, false}, s.forcing_tolerance);
   if (s.forcing_iterations > 0 && r.has("coupling.forcing_tolerance"))

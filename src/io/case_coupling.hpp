@@ -20,11 +20,11 @@ struct CouplingSpec {
   coupling::DragLaw drag = coupling::DragLaw::koch_hill;
   double smoothing_cells = 1.0;  // unresolved: smoothing kernel width (1-2 cells)
   kernels::DeltaKernel kernel = kernels::DeltaKernel::roma3;
-  int forcing_iterations = 3;  // n > 0: n multi-direct sweeps; 0: solved to forcing_tolerance
+  int forcing_iterations = coupling::IbmParams{}.iterations;  // 0: solved to forcing_tolerance; n > 0: n sweeps
   double forcing_tolerance = coupling::IbmParams{}.slip_tolerance;
   double retraction_cells = -1;  // negative: calibrated for the resolution
   bool lubrication = true;
-  double lubrication_cutoff_cells = coupling::kLubricationCutoffCells;  // h_c in cells (read_coupling
+  double lubrication_cutoff_cells = coupling::kSolvedForcingCutoffCells;  // h_c in cells (read_coupling
                                                                       // sets it per scheme)
   // least lubrication gap over the radius; absent (< 0): coupling::lubrication_floor decides
   double roughness_over_radius = -1;

@@ -30,10 +30,10 @@ using validation::brenner;
 using validation::steady_normal_force;
 constexpr double kA = 4.0, kTau = validation::kApproachTau, kSpeed = validation::kApproachSpeed;
 
-void check(bool wall) {
+void check(bool wall, const validation::Numerics& numerics = {}) {
   const std::vector<double> gaps = {4, 2, 1, 0.5, 0.25, 0.1, 0.05, 0.02, 0.01};
-  const double cutoff = coupling::kLubricationCutoffCells;
-  const auto r = validation::approach(wall, gaps, kA, cutoff);
+  const double cutoff = coupling::lubrication_cutoff_cells(numerics.forcing_iterations == 0);
+  const auto r = validation::approach(wall, gaps, kA, cutoff, numerics);
   const double box = r[0].lambda_ibm - r[0].reference;  // box correction at h = 4a
   std::printf("%s, box correction %.4f (from h = 4a)\n", wall ? "sphere-wall" : "sphere-sphere",
               box);
@@ -52,6 +52,19 @@ void check(bool wall) {
 
 TEST(LubricationApproach, SphereWallWithinTenPercentOfBrenner) { check(true); }
 TEST(LubricationApproach, TwoEqualSpheresWithinTenPercentOfBrenner) { check(false); }
+
+// The same with the forcing solved (its own retraction, slip length and cutoff, calibrated on the
+// sphere-wall case by validation/lubrication/calibrate_cutoff): the two spheres are its
+// independent check. Kept out of ctest's time budget (about 4 minutes for both).
+validation::Numerics solved_forcing() {
+  validation::Numerics n;
+  n.forcing_iterations = 0;
+  return n;
+}
+TEST(LubricationApproach, DISABLED_SolvedForcingSphereWall) { check(true, solved_forcing()); }
+TEST(LubricationApproach, DISABLED_SolvedForcingTwoEqualSpheres) {
+  check(false, solved_forcing());
+}
 
 // Two unequal spheres (a2 = 2 a1, a1 = 4 cells), sphere 1 driven at v towards the resting sphere
 // 2: the increase of the force from h_ref = a1/4 (one cell, resolved) to h, against the increase

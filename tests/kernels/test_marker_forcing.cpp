@@ -3,7 +3,9 @@
 // interpolated to every marker is the marker's target (no slip; tolerance 1e-9 of the unforced
 // slip at a solve tolerance of 1e-12). Also: the cell force is the spread marker force (1e-12), the
 // result does not depend on the starting guess (1e-8), and it is bitwise the same on 1 and 2
-// threads (the dot products are summed in a fixed order).
+// threads (the dot products are summed in a fixed order). With a compliance c the marker velocity is
+// the target less c f (Navier slip; 1e-9 of the unforced slip), and the solve needs fewer
+// iterations than without.
 #include <gtest/gtest.h>
 #include <omp.h>
 
@@ -29,6 +31,7 @@ struct Scene {
   std::vector<std::int64_t> cells, support;
   std::vector<double> weights, rho, j[3];
   double body[3] = {1e-6, -2e-6, 0.5e-6};
+  double compliance = 0;
   Stencils stencils;
 
   Scene(int n_, int spheres, int markers_per_sphere, unsigned seed)
@@ -86,6 +89,7 @@ struct Scene {
     p.support = support.data();
     p.rho = rho.data();
     p.body_force = body;
+    p.compliance = compliance;
     return p;
   }
 };
@@ -116,13 +120,9 @@ Solution solve(const Scene& s, double tolerance, const std::vector<double>* gues
   return out;
 }
 
-TEST(MarkerForcing, SolvedForcesLeaveNoSlipAtTheMarkers) {
-  const Scene s(16, 3, 60, 7);  // three shells in a 16^3 box: their stencils overlap
-  const Solution sol = solve(s, 1e-12);
-  ASSERT_TRUE(sol.result.converged);
-  EXPECT_GT(sol.result.unforced_slip, 0.0);
-  EXPECT_LT(sol.result.iterations, 3 * s.markers());
-  // the velocity the collision sees with this force, interpolated to the markers
+// The velocity the collision sees with the solved force, interpolated to the markers, less the
+// target plus the Navier slip c f: zero when the solve is exact.
+double worst_slip_error(const Scene& s, const Solution& sol) {
   std::vector<double> u(3 * s.ncell, 0.0);
   for (std::size_t k = 0; k < s.support.size(); ++k)
     for (int d = 0; d < 3; ++d) {
@@ -135,8 +135,18 @@ TEST(MarkerForcing, SolvedForcesLeaveNoSlipAtTheMarkers) {
   interpolate(s.stencils, s.ncell, u.data(), s.markers(), up);
   double worst = 0;
   for (std::int64_t m = 0; m < s.markers(); ++m)
-    for (int d = 0; d < 3; ++d) worst = std::max(worst, std::abs(um[d][m] - s.target[d][m]));
-  EXPECT_LT(worst, 1e-9 * 0.01);
+    for (int d = 0; d < 3; ++d)
+      worst = std::max(worst, std::abs(um[d][m] - s.target[d][m] + s.compliance * sol.f[d][m]));
+  return worst;
+}
+
+TEST(MarkerForcing, SolvedForcesLeaveNoSlipAtTheMarkers) {
+  const Scene s(16, 3, 60, 7);  // three shells in a 16^3 box: their stencils overlap
+  const Solution sol = solve(s, 1e-12);
+  ASSERT_TRUE(sol.result.converged);
+  EXPECT_GT(sol.result.unforced_slip, 0.0);
+  EXPECT_LT(sol.result.iterations, 3 * s.markers());
+  EXPECT_LT(worst_slip_error(s, sol), 1e-9 * 0.01);
   // the cell force is the spread marker force
   std::vector<double> spread_force(3 * s.ncell, 0.0);
   const double* fp[3] = {sol.f[0].data(), sol.f[1].data(), sol.f[2].data()};
@@ -144,6 +154,16 @@ TEST(MarkerForcing, SolvedForcesLeaveNoSlipAtTheMarkers) {
   for (std::int64_t c : s.support)
     for (int d = 0; d < 3; ++d)
       EXPECT_NEAR(sol.cell_force[d * s.ncell + c], spread_force[d * s.ncell + c], 1e-12);
+}
+
+TEST(MarkerForcing, ComplianceGivesNavierSlipAndBetterConditioning) {
+  Scene s(16, 3, 60, 7);
+  const Solution stiff = solve(s, 1e-10);
+  s.compliance = 0.12;  // the default slip length of 0.02 cells at tau = 1
+  const Solution slipping = solve(s, 1e-10);
+  ASSERT_TRUE(stiff.result.converged && slipping.result.converged);
+  EXPECT_LT(worst_slip_error(s, slipping), 1e-9 * 0.01);
+  EXPECT_LT(slipping.result.iterations, stiff.result.iterations);
 }
 
 TEST(MarkerForcing, ResultDoesNotDependOnTheStartingGuess) {

@@ -9,8 +9,9 @@ namespace cloglb::validation {
 
 struct Numerics {
   lbm::Precision precision = lbm::Precision::float64;
-  int forcing_iterations = 3;   // multi-direct sweeps; 0: the forcing solved
+  int forcing_iterations = coupling::IbmParams{}.iterations;  // 0: the forcing solved; n: sweeps
   double retraction = -1;       // cells; negative: the calibrated one
+  double slip_length = coupling::kMarkerSlipLengthCells;  // of the solved forcing, cells
   bool lubrication = true;
   double dem_dt_over_rayleigh = 0.2;
 
@@ -18,6 +19,7 @@ struct Numerics {
     coupling::IbmParams p;
     p.iterations = forcing_iterations;
     p.retraction = retraction;
+    p.slip_length = slip_length;
     return p;
   }
 };

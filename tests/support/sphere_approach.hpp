@@ -56,10 +56,12 @@ struct Approach {
 
 // Steady force on sphere 0 at each gap (descending, warm-started), normalised by 6 pi mu a v.
 // The approach speed is the same in lattice units at every tau (Re scales with 1/nu).
-// The box is 12 a wide and 20 a (wall) or 24 a (two spheres) high, periodic sideways.
+// The box is 12 a wide and 20 a (wall) or 24 a (two spheres) high, periodic sideways. The two
+// spheres' symmetry plane lies on a cell face, or `pair_shift` cells above it (0.5: on a row of
+// cell centres).
 inline std::vector<Approach> approach(bool wall, const std::vector<double>& gaps, double a,
                                       double cutoff_cells, const Numerics& numerics = {},
-                                      double tau = kApproachTau) {
+                                      double tau = kApproachTau, double pair_shift = 0.0) {
   lbm::FluidConfig cfg;
   const int L = int(std::lround(12 * a)), H = int(std::lround((wall ? 20 : 24) * a));
   cfg.cells = {L, L, H};
@@ -73,7 +75,7 @@ inline std::vector<Approach> approach(bool wall, const std::vector<double>& gaps
   const Eigen::Vector3d v(0, 0, -kApproachSpeed);
   auto centre = [&](double h, int which) {
     if (wall) return Eigen::Vector3d(0.5 * L, 0.5 * L, a + h * a);
-    const double z = 0.5 * H + (which == 0 ? 1 : -1) * (a + 0.5 * h * a);
+    const double z = 0.5 * H + pair_shift + (which == 0 ? 1 : -1) * (a + 0.5 * h * a);
     return Eigen::Vector3d(0.5 * L, 0.5 * L, z);
   };
   ibm.add({centre(gaps[0], 0), a, v});

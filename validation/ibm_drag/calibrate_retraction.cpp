@@ -1,5 +1,5 @@
 // Calibrates the marker retraction of the immersed boundary (Roma's kernel, the forcing solved to
-// its slip tolerance) per resolution: the retraction at which the drag of simple cubic arrays at
+// its slip tolerance, with the markers' slip length) per resolution: the retraction at which the drag of simple cubic arrays at
 // c = 0.064 and 0.216, averaged over sub-cell positions of the sphere, has zero mean error against
 // Zick & Homsy (1982, Table 2). Writes the table the code uses and a Markdown report:
 //   build/release/validation/ibm_drag/calibrate_retraction
@@ -70,14 +70,15 @@ int main(int argc, char** argv) {
       "src/coupling/calibrated_retraction_table.hpp > validation/ibm_drag/calibration.md` "
       "(release build, 2 threads, this project's 2-core machine).\n\n");
   std::printf(
-      "Roma's 3-point kernel, the forcing solved to its default slip tolerance, Stokes flow (TRT, "
+      "Roma's 3-point kernel, the forcing solved to its default slip tolerance with the markers' "
+      "slip length of %.3f cells, Stokes flow (TRT, "
       "tau = 1) through simple cubic arrays at c = 0.064 and 0.216 (Zick & Homsy 1982, K = 2.810 "
       "and 7.442). The sphere sits at %d sub-cell offsets from the box's middle (Halton points in "
       "bases 2, 3, 5); the retraction is the root of the mean error over both fractions and all "
       "offsets, found by the secant method. Calibrated by: these two fractions. Validated by "
       "(independent of it): the other fractions in `drag_study` (report.md), the rotating and "
       "settling spheres, the lubricated approaches (validation/approach).\n\n",
-      kPositions);
+      coupling::kMarkerSlipLengthCells, kPositions);
   std::printf(
       "| cells/D | retraction (cells) | mean error | c = 0.064: mean, spread over positions | c = "
       "0.216: mean, spread | evaluations |\n|---|---|---|---|---|---|\n");

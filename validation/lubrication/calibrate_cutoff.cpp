@@ -2,13 +2,13 @@
 // growing as 1/h and the correction (coupling/lubrication.hpp) adds the law's difference between
 // h and h_c. Calibrated on the sphere-wall approach at 8 cells per diameter with the immersed
 // boundary alone: the cutoff minimises the squared relative error against Brenner (1961) at
-// h/a = 0.1, 0.05, 0.02, 0.01 of
+// h/a = 0.25, 0.1, 0.05, 0.02, 0.01 of
 //   lambda(h) = lambda_B(h_ref) + [lambda_IBM(h) - lambda_IBM(h_ref)] + dlambda_lub(h; h_c),
-// h_ref = a/4 (one cell, above any cutoff considered): the box's drag cancels in the difference,
+// h_ref = a/2 (two cells, above any cutoff considered): the box's drag cancels in the difference,
 // so no offset is fitted. Writes the constant the code uses and a Markdown report:
 //   build/release/validation/lubrication/calibrate_cutoff
 //     src/coupling/calibrated_lubrication_cutoff.hpp > validation/lubrication/calibration.md
-// Independent of it: the two-sphere and unequal-sphere approaches (tests/coupling/
+// Independent of it: the two-sphere approach (tests/coupling/
 // test_lubrication_approach.cpp) and the driven approaches at 12 and 16 cells per diameter
 // (validation/approach).
 #include <chrono>
@@ -23,7 +23,7 @@ using namespace cloglb;
 namespace {
 
 constexpr double kA = 4.0;  // 8 cells per diameter
-const std::vector<double> kGaps = {0.25, 0.1, 0.05, 0.02, 0.01};  // h/a; the first is h_ref
+const std::vector<double> kGaps = {0.5, 0.25, 0.1, 0.05, 0.02, 0.01};  // h/a; the first is h_ref
 
 // lambda_lub(h) - lambda_lub's contribution at the cutoff, normalised like lambda
 double correction(double h_over_a, double cutoff_cells, double tau) {
@@ -61,8 +61,8 @@ int main(int argc, char** argv) {
   bare.lubrication = false;
   bare.forcing_iterations = 0;  // solved
   const auto r = validation::approach(true, kGaps, kA, 0.0, bare);
-  // golden-section search on [0.02, 1] cells
-  double lo = 0.02, hi = 1.0;
+  // golden-section search on [0.02, 2] cells (h_ref = 2 cells)
+  double lo = 0.02, hi = 2.0;
   const double g = 0.5 * (std::sqrt(5.0) - 1);
   while (hi - lo > 1e-4) {
     const double x1 = hi - g * (hi - lo), x2 = lo + g * (hi - lo);
@@ -74,7 +74,7 @@ int main(int argc, char** argv) {
   const double cutoff = std::round(0.5 * (lo + hi) * 1000) / 1000;
   // the window of cutoffs that keeps every calibration gap within 10%
   double window[2] = {1e9, -1e9};
-  for (double c = 0.02; c <= 1.0; c += 0.001) {
+  for (double c = 0.02; c <= 2.0; c += 0.001) {
     bool ok = true;
     for (double e : errors(r, c, validation::kApproachTau)) ok = ok && std::abs(e) <= 0.10;
     if (ok) window[0] = std::min(window[0], c), window[1] = std::max(window[1], c);
@@ -87,14 +87,15 @@ int main(int argc, char** argv) {
   std::printf(
       "A sphere of 8 cells per diameter held at each gap from a plane wall with the approach "
       "velocity on its surface (steady Stokes flow, Re = 0.02, TRT tau = %.1f, Roma's kernel, the "
-      "forcing solved, the calibrated retraction; box 48 x 48 x 80 cells, periodic sideways), the "
+      "forcing solved with the markers' slip length of %.3f cells, the calibrated retraction; box 48 x 48 x 80 cells, periodic sideways), the "
       "immersed boundary alone; against Brenner (1961). The correction's cutoff minimises the "
-      "squared relative error at h/a = 0.1 ... 0.01 of lambda_B(h_ref) + [lambda_IBM(h) - "
-      "lambda_IBM(h_ref)] + dlambda_lub(h; h_c), h_ref = a/4: the box's drag cancels in the "
+      "squared relative error at h/a = 0.25 ... 0.01 of lambda_B(h_ref) + [lambda_IBM(h) - "
+      "lambda_IBM(h_ref)] + dlambda_lub(h; h_c), h_ref = a/2 (two cells): the box's drag cancels in the "
       "difference (no fitted offset). Calibrated by: this case. Validated by (independent of it): "
-      "the two equal and the unequal spheres (`ctest -R LubricationApproach`) and the driven "
+      "the two equal spheres (`build/release/tests/coupling/test_lubrication_approach "
+      "--gtest_also_run_disabled_tests --gtest_filter='*SolvedForcing*'`) and the driven "
       "approaches at 12 and 16 cells per diameter (validation/approach).\n\n",
-      validation::kApproachTau);
+      validation::kApproachTau, coupling::kMarkerSlipLengthCells);
   if (window[0] <= window[1])
     std::printf("**h_c = %.3f cells**; every calibration gap stays within 10%% for h_c in [%.3f, "
                 "%.3f].\n\n",
@@ -113,7 +114,7 @@ int main(int argc, char** argv) {
   }
   std::printf("\nThe same case at other relaxation times with h_c = %.3f (not recalibrated):\n\n",
               cutoff);
-  std::printf("| tau | h/a = 0.1 | 0.05 | 0.02 | 0.01 |\n|---|---|---|---|---|\n");
+  std::printf("| tau | h/a = 0.25 | 0.1 | 0.05 | 0.02 | 0.01 |\n|---|---|---|---|---|---|\n");
   for (double tau : {0.8, 2.0}) {
     const auto rt = validation::approach(true, kGaps, kA, 0.0, bare, tau);
     std::printf("| %.1f |", tau);
@@ -129,7 +130,7 @@ int main(int argc, char** argv) {
   std::fprintf(out,
                "#pragma once\n// Written by validation/lubrication/calibrate_cutoff (its report: "
                "validation/lubrication/calibration.md);\n// do not edit. The lubrication cutoff "
-               "h_c in cells, Roma's kernel, forcing solved, calibrated retraction.\n"
+               "h_c in cells, Roma's kernel, forcing solved with the markers' slip\n// length, calibrated retraction.\n"
                "namespace cloglb::coupling {\ninline constexpr double kSolvedForcingCutoffCells = "
                "%.3f;\n}  // namespace cloglb::coupling\n",
                cutoff);
