@@ -1,0 +1,84 @@
+// The box of tests/coupling/test_driven_approach.cpp's sphere-wall case (8a x 8a periodic sideways,
+// lattice walls at z = 0 and z = 6a) against the box correction its reference uses
+// (validation/approach/reference.py: Brenner's series for each wall, superposed). A sphere held at
+// gaps 0.5 a and 0.2 a from the lower wall with the approach velocity on its surface (steady
+// Stokes flow, the immersed boundary alone, no lubrication correction: above the cutoff), at 8, 12
+// and 16 cells per diameter, and in boxes twice as wide or twice as high. A box effect that is
+// the same at every resolution is the geometry's, not the discretisation's. Writes a Markdown
+// report:
+//   build/release/validation/approach/box_effect > validation/approach/box_effect.md
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+#include "support/sphere_approach.hpp"
+
+using namespace cloglb;
+
+namespace {
+
+// lambda = F / (6 pi mu a v) of a sphere held at gap h (units of a) above the lower wall of a box
+// `width` a wide and `height` a high, the forcing solved or swept
+double held_sphere(int cells_per_diameter, double width, double height, double h, bool solved) {
+  const double a = 0.5 * cells_per_diameter, tau = validation::kApproachTau, nu = (tau - 0.5) / 3;
+  lbm::FluidConfig cfg;
+  const int nx = int(std::lround(width * a)), nz = int(std::lround(height * a));
+  cfg.cells = {nx, nx, nz};
+  cfg.collision.tau = tau;
+  cfg.faces[4] = cfg.faces[5] = lbm::FaceKind::wall;
+  lbm::Fluid fluid(cfg);
+  fluid.initialize([](int, int, int, double&, double*) {});
+  coupling::IbmParams p;
+  if (solved) p.iterations = 0;
+  coupling::ImmersedSpheres ibm(fluid, p);
+  const double v = validation::kApproachSpeed;
+  // off the grid's symmetry, as the driven test places it
+  ibm.add({{0.5 * nx + 0.3, 0.5 * nx + 0.2, a + h * a}, a, {0, 0, -v}});
+  return validation::steady_normal_force(ibm) / (6 * M_PI * nu * a * v);
+}
+
+double superposed(double h, double height) {
+  return validation::brenner(h, true) + validation::brenner(height - 2 - h, true) - 1;
+}
+
+}  // namespace
+
+int main() {
+  const auto t0 = std::chrono::steady_clock::now();
+  std::printf("# The driven approach's box against its box correction\n\n");
+  std::printf(
+      "Command: `build/release/validation/approach/box_effect > validation/approach/box_effect.md` "
+      "(release build, 2 threads, this project's 2-core machine).\n\n");
+  std::printf(
+      "A sphere held at gap h above the lower wall, the approach velocity on its surface, steady "
+      "Stokes flow (TRT tau = %.1f, Re = 0.02 at 8 cells per diameter), the immersed boundary "
+      "alone (above the lubrication cutoff at these gaps). lambda = F / (6 pi mu a v). "
+      "*Superposed*: Brenner (1961) for each wall, lambda_B(h) + lambda_B(H - 2 - h) - 1, the box "
+      "correction of validation/approach/reference.py; *one wall*: lambda_B(h).\n\n",
+      validation::kApproachTau);
+  struct Box {
+    double width, height;
+  };
+  const Box boxes[] = {{8, 6}, {16, 6}, {8, 12}, {16, 12}};
+  for (bool solved : {false, true}) {
+    std::printf("## Forcing: %s\n\n", solved ? "solved (with its slip length)" : "3 sweeps (the default)");
+    std::printf("| box (a) | cells/D | h/a | lambda | superposed | ratio | one wall | ratio |\n");
+    std::printf("|---|---|---|---|---|---|---|---|\n");
+    for (const Box& b : boxes)
+      for (int n : {8, 12, 16}) {
+        if (n > 8 && !(b.width == 8 && b.height == 6)) continue;  // resolution at the test's box
+        for (double h : {0.5, 0.2}) {
+          const double lam = held_sphere(n, b.width, b.height, h, solved);
+          const double sup = superposed(h, b.height), one = validation::brenner(h, true);
+          std::printf("| %.0f x %.0f x %.0f | %d | %.1f | %.4f | %.4f | %.3f | %.4f | %.3f |\n",
+                      b.width, b.width, b.height, n, h, lam, sup, lam / sup, one, lam / one);
+          std::fflush(stdout);
+        }
+      }
+    std::printf("\n");
+  }
+  std::printf("Total wall time %.0f s.\n",
+              std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  return 0;
+}
