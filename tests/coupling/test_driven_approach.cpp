@@ -8,11 +8,14 @@
 // (validation/reference/driven_approach_quasistatic.csv, written by
 // validation/approach/reference.py from the published series): Brenner (1961) at the wall, in the
 // test's box of height 6a corrected by superposing both walls' series (the box correction; the
-// sideways periodic images, 8a apart, are screened by the walls); Jeffrey & Onishi's X11A (from
-// Brenner 1961 and Stimson & Jeffery 1926) for the held sphere, in a periodic cube of 8 a (its
-// images' strain moves the relative speed by about 3 lambda (a/L)^3, 1.5% at 0.5 a, not
-// corrected; measured: the first interval moves by 2.5% between cubes of 8, 10 and 12 a). The
-// held sphere is 1e6 times heavier: it moves less than 1e-4 of the gap over the run.
+// sideways periodic images, 8a apart, are screened by the walls; validation/approach/
+// box_effect.md shows the superposition over-counts the far wall by about 7% at 0.5 a). The held
+// sphere is 1e6 times heavier and held by its inertia alone, in a periodic cube of 8 a: nothing
+// holds the fluid, so in the periodic steady state the two hydrodynamic forces cancel and,
+// relative to the fluid, the spheres approach each other symmetrically at half the pushed one's
+// speed: lambda = (X11A - X12A) / 2, Brenner's (1961) two-sphere series halved (reference.py
+// derives it; the images of the remaining force dipole act at O((a/L)^3)). It moves less than
+// 1e-4 of the gap over the run.
 // Tolerance 10% per interval, asserted at 12 cells per diameter in ctest and at 16 by
 // validation/approach/run.py, reported at 8 (the lubrication cutoff's calibration resolution) by
 // the same script: the DISABLED_ cases, kept out of ctest's time budget. At tau = 1, the tau at which the marker retraction
@@ -48,6 +51,7 @@ struct Scene {
   bool wall;
   bool dlvo;
   double tau;
+  bool solved_forcing = false;  // the forcing solved with its slip length, else the default
   double dx() const { return 2 * kRadius / cells_per_diameter; }
 };
 
@@ -82,7 +86,7 @@ Run drive(const Scene& sc, double force, double start_gap, const std::vector<dou
   dc.dlvo = sc.dlvo;
   const double floor = coupling::lubrication_floor(a, true, 0.4e-9);
   dc.resistance = coupling::pair_resistance(coupling::lubrication_params(
-      true, kRho * kNu, dx, a, coupling::kLubricationCutoffCells, floor / a));
+      true, kRho * kNu, dx, a, coupling::lubrication_cutoff_cells(sc.solved_forcing), floor / a));
   dc.box.hi = {lx, lx, lz};
   dc.box.periodic = {true, true, !sc.wall};
   dem::DemSystem dem(dc, sc.wall ? &walls : nullptr);
@@ -97,6 +101,7 @@ Run drive(const Scene& sc, double force, double start_gap, const std::vector<dou
   dem.set_applied_force(0, {0, 0, -force});
   coupling::ResolvedCouplingConfig cc;
   cc.dem_substeps = substeps;
+  if (sc.solved_forcing) cc.ibm.iterations = 0;
   coupling::ResolvedCoupling coupled(fluid, dem, units, cc);
   const auto& p = dem.particles();
   auto gap = [&] {
@@ -144,9 +149,10 @@ void approach(const Scene& sc, bool assert_within_tolerance) {
   const double stokes = run.mass_star / 1.5 * v_stokes / (6 * M_PI * mu * a * a);
   const double c_end = 6 * M_PI * mu * a * lambda_end.back();
   std::printf(
-      "%s, %d cells/D, tau %.2g: Re = %.3g, St = %.3g, DEM dt %.3g ns, c dt / m* = %.3g at the end gap "
+      "%s, %d cells/D, tau %.2g%s: Re = %.3g, St = %.3g, DEM dt %.3g ns, c dt / m* = %.3g at the end gap "
       "(m* = 1.5 m)\n  interval (h/a)      reference   resolved   error\n",
       sc.wall ? "sphere-wall" : "sphere onto a held sphere", sc.cells_per_diameter, sc.tau,
+      sc.solved_forcing ? ", solved forcing" : "",
       F / (6 * M_PI * kRho * kNu * kNu), stokes, run.dem_dt * 1e9,
       c_end * run.dem_dt / run.mass_star);
   for (std::size_t i = 0; i + 1 < targets.size(); ++i) {
@@ -191,9 +197,7 @@ TEST(DrivenApproach, DISABLED_OntoAWallAt16CellsPerDiameter) {
 TEST(DrivenApproach, DISABLED_OntoAHeldSphereAt8CellsPerDiameterReported) {
   approach({8, false, false, 1}, false);
 }
-// Fails in its first interval (0.5 a -> 0.2 a: -11.8%; -14.3% and -12.8% in cubes of 10 a and
-// 12 a), where only the resolved part acts: run by validation/approach/run.py until the forcing
-// is converged and the calibrations redone.
+// Run by validation/approach/run.py (its time does not fit ctest's budget).
 TEST(DrivenApproach, DISABLED_OntoAHeldSphereAt12CellsPerDiameter) {
   approach({12, false, false, 1}, true);
 }
@@ -208,6 +212,20 @@ TEST(DrivenApproach, DISABLED_OntoAWallAt12CellsPerDiameterTau2) {
 }
 TEST(DrivenApproach, DISABLED_OntoAHeldSphereAt12CellsPerDiameterTau2) {
   approach({12, false, false, 2}, true);
+}
+// The forcing solved with its slip length (its own retraction and cutoff), at the fouling cases'
+// tau = 2: its steady state does not depend on tau (validation/approach/run.py).
+TEST(DrivenApproach, DISABLED_SolvedForcingOntoAWallAt12CellsPerDiameterTau2) {
+  approach({12, true, false, 2, true}, true);
+}
+TEST(DrivenApproach, DISABLED_SolvedForcingOntoAHeldSphereAt12CellsPerDiameterTau2) {
+  approach({12, false, false, 2, true}, true);
+}
+TEST(DrivenApproach, DISABLED_SolvedForcingOntoAWallAt16CellsPerDiameterTau2) {
+  approach({16, true, false, 2, true}, true);
+}
+TEST(DrivenApproach, DISABLED_SolvedForcingOntoAHeldSphereAt16CellsPerDiameterTau2) {
+  approach({16, false, false, 2, true}, true);
 }
 TEST(DrivenApproach, DlvoCrossingOntoAWall) {
   for (int n : {8, 12, 16}) dlvo_crossing({n, true, true, 2});

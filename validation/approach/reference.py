@@ -9,10 +9,17 @@ computed from the published formulas alone, independently of the solver:
      height H = 6 a between two walls by the superposition of both walls' series,
      lambda = lambda_B(h) + lambda_B(H - 2a - h) - 1 (the box correction; the sideways periodic
      images are screened by the walls and left out);
-   - sphere onto a fixed equal sphere: Jeffrey & Onishi's X11A = (X11A - X12A + X11A + X12A) / 2,
-     the mean of Brenner's (1961) two-sphere approach and Stimson & Jeffery's (1926) two spheres
-     moving together along their line of centres (exact series, both in bispherical
-     coordinates); checked here against Jeffrey & Onishi's near-contact form
+   - sphere onto an equal sphere held by its inertia (10^6 times heavier) in the test's periodic
+     cube: no external force holds the fluid, so in the periodic steady state (reached within a
+     few percent of the run) the two spheres' hydrodynamic forces cancel, F2 = -F. With the
+     resistances R11 = R22 and R12 = R21 of the pair in a uniform stream U, F1 + F2 = 0 gives
+     U = v1 / 2: relative to the fluid the spheres approach each other symmetrically at +-v1/2,
+     and F = 6 pi mu a (X11A - X12A) v1 / 2. So lambda = (X11A - X12A) / 2, Brenner's (1961)
+     two-sphere series halved; the images of the remaining force dipole act at O((a/L)^3). (Held
+     by an external force in an unbounded fluid it would be X11A; near contact the two agree, at
+     0.5 a X11A is 1.24 times larger.) X11A = the mean of Brenner's two-sphere approach and
+     Stimson & Jeffery's (1926) two spheres moving together (exact series in bispherical
+     coordinates), checked here against Jeffrey & Onishi's near-contact form
      1/(4 xi) + (9/40) ln(1/xi) + 0.9954 and Stimson & Jeffery's 0.645 at contact.
 2. dlvo_crossing.csv - the same push with DLVO on (the study's Table 1: A = 1.4e-20 J, 0.1 M,
    zeta -37 mV particle, -23 mV wall and other particle, 298.15 K, eps_r 78.5, Hamaker eqs 7-8 and
@@ -77,6 +84,11 @@ def x11a(gap):
     return (brenner_pair(gap) + stimson_jeffery(gap)) / 2
 
 
+def held_in_periodic_box(gap):
+    """The pushed sphere onto the inertia-held one in a periodic box: (X11A - X12A) / 2."""
+    return brenner_pair(gap) / 2
+
+
 def wall_in_box(delta):
     return brenner_wall(delta) + brenner_wall(BOX_HEIGHT_OVER_A - 2 - delta) - 1
 
@@ -137,7 +149,7 @@ def crossing(wall):
 
     def c(h):
         g = max(h, mp.mpf(FLOOR)) / RADIUS
-        lam = wall_in_box(g) if wall else x11a(g)
+        lam = wall_in_box(g) if wall else held_in_periodic_box(g)
         return 6 * mp.pi * MU * RADIUS * lam
 
     t = mp.quad(lambda h: c(h) / (push - force(h, wall)), [barrier, f_max, secondary])
@@ -150,7 +162,7 @@ def main():
     asym = 1 / (4 * xi) + mp.mpf(9) / 40 * mp.log(1 / xi) + mp.mpf("0.9954")
     assert abs(x11a(xi) / asym - 1) < 1e-4, (x11a(xi), asym)
     rows = []
-    for geometry, lam in (("wall", wall_in_box), ("sphere", x11a)):
+    for geometry, lam in (("wall", wall_in_box), ("sphere", held_in_periodic_box)):
         for hi, lo in zip(INTERVALS, INTERVALS[1:]):
             rows.append([geometry, hi, lo, mp.nstr(integral(lam, lo, hi), 12),
                          mp.nstr(lam(mp.mpf(lo)), 12)])
@@ -158,8 +170,8 @@ def main():
         f.write("# Quasi-static time per interval of a sphere pushed by a constant force F, in units "
                 "of 6 pi mu a^2 / F:\n# the integral of lambda(h/a) d(h/a) from gap_to to gap_from;"
                 " lambda_to = lambda at gap_to.\n# wall: Brenner (1961), box of height 6a by "
-                "superposing both walls; sphere: Jeffrey & Onishi X11A from Brenner (1961) and "
-                "Stimson & Jeffery (1926).\n# Written by validation/approach/reference.py.\n")
+                "superposing both walls; sphere onto the inertia-held sphere in a periodic box: "
+                "(X11A - X12A) / 2, Brenner's (1961) two-sphere series halved.\n# Written by validation/approach/reference.py.\n")
         w = csv.writer(f)
         w.writerow(["geometry", "gap_from_over_a", "gap_to_over_a", "time_integral", "lambda_to"])
         w.writerows(rows)

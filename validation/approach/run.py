@@ -1,8 +1,9 @@
 #!/usr/bin/python3
 """Driven approach study: a neutrally buoyant colloid pushed onto a wall and onto a held sphere in
-the resolved coupling, at 8, 12 and 16 cells per diameter (tau = 1, the calibration's) and at 12
-with the fouling demo's tau = 2, against the quasi-static references of reference.py; and the
-DLVO crossing from the secondary minimum to the barrier. Runs the cases of
+the resolved coupling, at 8, 12 and 16 cells per diameter with the default 3 sweeps (tau = 1, their
+calibration's; at 12 also the fouling demo's tau = 2) and with the solved forcing at tau = 2,
+against the quasi-static references of reference.py; and the DLVO crossing from the secondary
+minimum to the barrier. Runs the cases of
 tests/coupling/test_driven_approach.cpp, the slow ones (DISABLED_ in ctest) included, and writes
 report.md with approach.png beside this script.
 
@@ -20,7 +21,8 @@ import sys
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.abspath(os.path.join(HERE, "..", ".."))
 
-HEADER = re.compile(r"^(sphere-wall|sphere onto a held sphere), (\d+) cells/D, tau ([\d.]+): "
+HEADER = re.compile(r"^(sphere-wall|sphere onto a held sphere), (\d+) cells/D, tau ([\d.]+)"
+                    r"(, solved forcing)?: "
                     r"Re = ([\d.e+-]+), St = ([\d.e+-]+), DEM dt ([\d.e+-]+) ns, "
                     r"c dt / m\* = ([\d.e+-]+)")
 ROW = re.compile(r"^\s+([\d.]+) -> ([\d.]+)\s+([\d.]+)\s+([\d.]+)\s+([+-][\d.]+)%")
@@ -58,8 +60,8 @@ def main():
         m = HEADER.match(line)
         if m:
             current = {"geometry": m.group(1), "cells": int(m.group(2)), "tau": float(m.group(3)),
-                       "Re": m.group(4), "St": m.group(5), "dt": m.group(6), "cdt": m.group(7),
-                       "rows": []}
+                       "forcing": "solved" if m.group(4) else "3 sweeps", "Re": m.group(5),
+                       "St": m.group(6), "dt": m.group(7), "cdt": m.group(8), "rows": []}
             cases.append(current)
             continue
         m = ROW.match(line)
@@ -82,7 +84,7 @@ def main():
                 continue
             mid = [(r[0] * r[1]) ** 0.5 for r in c["rows"]]
             ax.semilogx(mid, [r[4] for r in c["rows"]], "o-",
-                        label=f"{c['cells']} cells/D, tau {c['tau']:g}")
+                        label=f"{c['cells']} cells/D, tau {c['tau']:g}, {c['forcing']}")
         ax.axhspan(-10, 10, color="0.9")
         ax.axhline(0, color="k", lw=0.5)
         ax.set_xlabel("interval (geometric mean of h/a)")
@@ -102,16 +104,20 @@ def main():
               f"the study's DLVO formulas; the scenes and their box corrections are described in "
               f"`tests/coupling/test_driven_approach.cpp`.", ""]
     lines += ["Calibration and validation: the marker retraction (Zick & Homsy arrays, tau = 1) and "
-              "the lubrication cutoff (static sphere-wall approach at 8 cells/D, tau = 1) were "
-              "calibrated elsewhere; none of these runs calibrates anything. 8 cells/D is the "
+              "the lubrication cutoff (static sphere-wall approach at 8 cells/D, tau = 1), for each "
+              "forcing scheme, were calibrated elsewhere (validation/ibm_drag/calibration.md and "
+              "validation/lubrication/calibration.md for the solved forcing); none of these runs "
+              "calibrates anything. 8 cells/D is the "
               "cutoff's calibration resolution and is reported, 12 and 16 validate.", ""]
-    ran = sorted({(c["geometry"], c["cells"], c["tau"]) for c in cases})
-    lines += ["Cases in this report: " + "; ".join(f"{g} {n} cells/D tau {t:g}" for g, n, t in ran) +
-              (". Not run here (filter): the 16 cells/D cases." if not any(n == 16 for _, n, _ in ran)
-               else "."), ""]
+    ran = sorted({(c["geometry"], c["cells"], c["tau"], c["forcing"]) for c in cases})
+    lines += ["Cases in this report: " + "; ".join(f"{g} {n} cells/D tau {t:g} ({f})"
+                                                   for g, n, t, f in ran) +
+              (". Not run here (filter): the 16 cells/D cases."
+               if not any(r[1] == 16 for r in ran) else "."), ""]
     lines += ["![error per interval](approach.png)", ""]
     for c in cases:
-        lines += [f"## {c['geometry']}, {c['cells']} cells per diameter, tau = {c['tau']:g}", "",
+        lines += [f"## {c['geometry']}, {c['cells']} cells per diameter, tau = {c['tau']:g}, "
+                  f"forcing {c['forcing']}", "",
                   f"Re = {c['Re']}, St = {c['St']}, DEM step {c['dt']} ns, c dt / m* at the end "
                   f"gap = {c['cdt']} (m* = 1.5 m).", "",
                   "| interval h/a | quasi-static | resolved | error |", "|---|---|---|---|"]
