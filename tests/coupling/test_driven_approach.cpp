@@ -14,8 +14,9 @@
 // holds the fluid, so in the periodic steady state the two hydrodynamic forces cancel and,
 // relative to the fluid, the spheres approach each other symmetrically at half the pushed one's
 // speed: lambda = (X11A - X12A) / 2, Brenner's (1961) two-sphere series halved (reference.py
-// derives it; the images of the remaining force dipole act at O((a/L)^3)). It moves less than
-// 1e-4 of the gap over the run.
+// derives it). The images of the remaining force dipole are not corrected: held statically in
+// this cube the pushed sphere resists about 10% more than that at 0.5 a at any resolution
+// (validation/approach/box_effect.md). It moves less than 1e-4 of the gap over the run.
 // Tolerance 10% per interval, asserted at 12 cells per diameter in ctest and at 16 by
 // validation/approach/run.py, reported at 8 (the lubrication cutoff's calibration resolution) by
 // the same script: the DISABLED_ cases, kept out of ctest's time budget. At tau = 1, the tau at which the marker retraction

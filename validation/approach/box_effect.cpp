@@ -4,12 +4,14 @@
 // gaps 0.5 a and 0.2 a from the lower wall with the approach velocity on its surface (steady
 // Stokes flow, the immersed boundary alone, no lubrication correction: above the cutoff), at 8, 12
 // and 16 cells per diameter, and in boxes twice as wide or twice as high. A box effect that is
-// the same at every resolution is the geometry's, not the discretisation's. Writes a Markdown
-// report:
+// the same at every resolution is the geometry's, not the discretisation's. And the held-sphere
+// case's periodic cube of 8 a: a sphere moved at v towards one held at rest, against
+// reference.py's (X11A - X12A) / 2 for a pair whose forces cancel. Writes a Markdown report:
 //   build/release/validation/approach/box_effect > validation/approach/box_effect.md
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <utility>
 #include <vector>
 
 #include "support/sphere_approach.hpp"
@@ -36,6 +38,27 @@ double held_sphere(int cells_per_diameter, double width, double height, double h
   // off the grid's symmetry, as the driven test places it
   ibm.add({{0.5 * nx + 0.3, 0.5 * nx + 0.2, a + h * a}, a, {0, 0, -v}});
   return validation::steady_normal_force(ibm) / (6 * M_PI * nu * a * v);
+}
+
+// the pushed sphere of a pair in a periodic cube of `width` a, the other held at rest: lambda and
+// the held sphere's force over the pushed one's
+std::pair<double, double> held_pair(int cells_per_diameter, double width, double h, bool solved) {
+  const double a = 0.5 * cells_per_diameter, tau = validation::kApproachTau, nu = (tau - 0.5) / 3;
+  lbm::FluidConfig cfg;
+  const int n = int(std::lround(width * a));
+  cfg.cells = {n, n, n};
+  cfg.collision.tau = tau;
+  lbm::Fluid fluid(cfg);
+  fluid.initialize([](int, int, int, double&, double*) {});
+  coupling::IbmParams p;
+  if (solved) p.iterations = 0;
+  coupling::ImmersedSpheres ibm(fluid, p);
+  const double v = validation::kApproachSpeed, x = 0.5 * n + 0.3, y = 0.5 * n + 0.2;
+  const double z2 = 0.5 * n - a;
+  ibm.add({{x, y, z2 + (2 + h) * a}, a, {0, 0, -v}});
+  ibm.add({{x, y, z2}, a});
+  const double F = validation::steady_normal_force(ibm);
+  return {F / (6 * M_PI * nu * a * v), ibm.force(1).z() / F};
 }
 
 double superposed(double h, double height) {
@@ -78,7 +101,25 @@ int main() {
       }
     std::printf("\n");
   }
-  std::printf("Total wall time %.0f s.\n",
+  std::printf(
+      "## The held sphere's periodic cube\n\nA sphere moved at v towards an equal one held at "
+      "rest, both held at the gap, in a periodic cube of 8 a (the driven test's), immersed "
+      "boundary alone. *Pair reference*: (X11A - X12A) / 2 = Brenner's (1961) two-sphere series "
+      "halved, the pushed sphere's lambda when the two forces cancel (validation/approach/"
+      "reference.py); *held force*: the held sphere's force over the pushed one's (-1 when they "
+      "cancel).\n\n");
+  std::printf("| forcing | cells/D | h/a | lambda | held force | pair reference | ratio |\n");
+  std::printf("|---|---|---|---|---|---|---|\n");
+  for (bool solved : {false, true})
+    for (int n : {8, 12})
+      for (double h : {0.5, 0.2}) {
+        const auto [lam, held] = held_pair(n, 8, h, solved);
+        const double ref = 0.5 * validation::brenner(0.5 * h, false);
+        std::printf("| %s | %d | %.1f | %.4f | %.3f | %.4f | %.3f |\n", solved ? "solved" : "3 sweeps",
+                    n, h, lam, held, ref, lam / ref);
+        std::fflush(stdout);
+      }
+  std::printf("\nTotal wall time %.0f s.\n",
               std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   return 0;
 }

@@ -15,7 +15,8 @@ computed from the published formulas alone, independently of the solver:
      resistances R11 = R22 and R12 = R21 of the pair in a uniform stream U, F1 + F2 = 0 gives
      U = v1 / 2: relative to the fluid the spheres approach each other symmetrically at +-v1/2,
      and F = 6 pi mu a (X11A - X12A) v1 / 2. So lambda = (X11A - X12A) / 2, Brenner's (1961)
-     two-sphere series halved; the images of the remaining force dipole act at O((a/L)^3). (Held
+     two-sphere series halved. Not corrected: the periodic images of the remaining force dipole,
+     about +10% at 0.5 a in the 8a cube (validation/approach/box_effect.md). (Held
      by an external force in an unbounded fluid it would be X11A; near contact the two agree, at
      0.5 a X11A is 1.24 times larger.) X11A = the mean of Brenner's two-sphere approach and
      Stimson & Jeffery's (1926) two spheres moving together (exact series in bispherical
