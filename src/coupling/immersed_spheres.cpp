@@ -16,6 +16,11 @@ using Vec3 = Eigen::Vector3d;
 
 ImmersedSpheres::ImmersedSpheres(lbm::Fluid& fluid, const IbmParams& params)
     : fluid_(fluid), params_(params) {
+  // a negative compliance would make the forcing system indefinite
+  if (!(params.slip_length >= 0))
+    throw std::invalid_argument("immersed boundary: slip length " +
+                                std::to_string(params.slip_length) +
+                                " cells; valid: 0 (no slip) or more");
   // the per-cell scratch arrays now rather than at the first step, so that the memory a run
   // reports at its start is what it holds
   const std::int64_t n = fluid.grid().ncell;
