@@ -12,6 +12,17 @@
 #include "sim/memory_report.hpp"
 
 namespace cloglb::app {
+namespace {
+
+// one mode's lubrication switch in words, in nm
+std::string mode_switch(const coupling::ModeSwitch& m) {
+  if (m.departure > 0)
+    return "smooth (the law less the law at h + h_c (1 - h/h_d)^2, h_c = " + num(m.cutoff * 1e9) +
+           " nm, h_d = " + num(m.departure * 1e9) + " nm)";
+  return "sharp at " + num(m.cutoff * 1e9) + " nm";
+}
+
+}  // namespace
 
 void print_report(std::ostream& os, const io::Case& c, const sim::Setup& s,
                   const sim::Findings& findings) {
@@ -83,11 +94,9 @@ void print_report(std::ostream& os, const io::Case& c, const sim::Setup& s,
                                num(coupling::kMarkerSlipLengthCells) +
                                " cells (conjugate gradients, warm-started)");
     if (s.lubrication.enabled)
-      row("lubrication", "below " + num(s.lubrication.range() * 1e9) + " nm" +
-                             (s.lubrication.departure > 0
-                                  ? " (smooth switch: the law less the law at h + h_c (1 - h/h_d)^2, "
-                                    "h_c = " + num(s.lubrication.cutoff * 1e9) + " nm)"
-                                  : std::string(" (sharp switch)")) +
+      row("lubrication", "below " + num(s.lubrication.range() * 1e9) + " nm; normal " +
+                             mode_switch(s.lubrication.normal) + ", tangential " +
+                             mode_switch(s.lubrication.tangential) +
                              ", least gap " +
                              num(s.lubrication.min_gap * 1e9) + " nm (" +
                              (c.coupling->roughness_over_radius >= 0

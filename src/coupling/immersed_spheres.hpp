@@ -47,16 +47,15 @@ inline constexpr Named<kernels::DeltaKernel> kDeltaKernelNames[] = {
 // far-field effect, a hydrodynamic radius shorter by a few b, is in the retraction's calibration.
 inline constexpr double kMarkerSlipLengthCells = 0.035;
 
-// Defaults: Roma's 3-point kernel, 3 multi-direct sweeps, the calibrated retraction. The sweeps
-// leave a slip that grows with tau (docs/coupling-notes.md), so their calibration holds at tau = 1.
-// The forcing solved to a slip tolerance with the markers' slip length (iterations = 0;
-// kernels/marker_forcing.hpp) does not depend on tau and, with its smooth lubrication switch,
-// passes the driven approaches at the fouling cases' tau = 2, but its switch was calibrated on the
-// normal mode only and the glide along a wall comes out 6% fast (the same notes), so it is not the
-// default yet. Peskin's 4-point kernel would need its own calibration.
+// Defaults: Roma's 3-point kernel, the forcing solved to a slip tolerance with the markers' slip
+// length (kernels/marker_forcing.hpp), the calibrated retraction. The solved forcing does not
+// depend on tau; with its lubrication switches (coupling/lubrication.hpp) it passes the driven
+// approaches at the fouling cases' tau = 2. Fixed multi-direct sweeps (iterations > 0, the former
+// default) leave a slip that grows with tau (docs/coupling-notes.md): their retraction and sharp
+// lubrication cutoff hold at tau = 1. Peskin's 4-point kernel would need its own calibration.
 struct IbmParams {
   kernels::DeltaKernel kernel = kernels::DeltaKernel::roma3;
-  int iterations = 3;  // > 0: that many multi-direct sweeps; 0: solved to the slip tolerance
+  int iterations = 0;  // 0: solved to the slip tolerance; > 0: that many multi-direct sweeps
   double slip_tolerance = 1e-3;  // rms marker slip left, over the one without forcing
   int max_iterations = 200;      // of the conjugate-gradient forcing solve
   double retraction = -1.0;  // cells inside the surface; negative: calibrated_retraction(D, ...)

@@ -31,6 +31,7 @@
 #include <Eigen/Core>
 
 #include "coupling/calibrated_lubrication_cutoff.hpp"
+#include "coupling/calibrated_tangential_switch.hpp"
 #include "dem/pair_resistance.hpp"
 
 namespace cloglb::coupling {
@@ -55,28 +56,45 @@ constexpr double kRoughnessOverRadius = 1e-3;
 // colloid's fate is decided. Without surface forces the roughness floor.
 double lubrication_floor(double a, bool dlvo, double dlvo_cutoff_gap);
 
-// Where the correction switches on, in cells: h_c, and h_d for the smooth switch (0: sharp).
-// Default: the switch of the default forcing (3 sweeps, coupling/immersed_spheres.hpp).
+// Where the correction switches on, in cells, for the normal mode and for the tangential modes
+// (tangential translation, translation-rotation coupling and rotation share one switch, so the
+// correction stays a non-negative multiple of one positive semi-definite matrix): h_c, and h_d
+// for the smooth switch (0: sharp). Default: the switch of the default forcing (solved,
+// coupling/immersed_spheres.hpp; tests/sim/test_switches.cpp keeps the two together).
 struct LubricationSwitch {
-  double cutoff_cells = kLubricationCutoffCells;
-  double departure_cells = 0;
+  double cutoff_cells = kSolvedForcingCutoffCells;
+  double departure_cells = kSolvedForcingDepartureCells;
+  double tangential_cutoff_cells = kSolvedForcingTangentialCutoffCells;
+  double tangential_departure_cells = kSolvedForcingTangentialDepartureCells;
 };
 
-// The calibrated switch of each forcing scheme: sharp at kLubricationCutoffCells with the sweeps;
-// smooth with the solved forcing, whose slip makes the resolved film depart from the law
-// gradually below about 1.5 cells (validation/lubrication/calibration.md).
+// The calibrated switch of each forcing scheme: sharp at kLubricationCutoffCells for every mode
+// with the sweeps; with the solved forcing, whose slip makes the resolved film depart from the law
+// gradually below about 1.5 cells, smooth for the normal mode (validation/lubrication/
+// calibration.md) and its own for the tangential modes (validation/lubrication/tangential.md).
 inline LubricationSwitch lubrication_switch(bool solved_forcing) {
-  if (solved_forcing) return {kSolvedForcingCutoffCells, kSolvedForcingDepartureCells};
-  return {kLubricationCutoffCells, 0.0};
+  if (solved_forcing)
+    return {kSolvedForcingCutoffCells, kSolvedForcingDepartureCells,
+            kSolvedForcingTangentialCutoffCells, kSolvedForcingTangentialDepartureCells};
+  return {kLubricationCutoffCells, 0.0, kLubricationCutoffCells, 0.0};
 }
+
+// One mode's switch (m): the reference gap g(h) whose law the correction subtracts.
+struct ModeSwitch {
+  double cutoff = 0;     // h_c: g = h_c at contact
+  double departure = 0;  // h_d of the smooth switch; 0: sharp, no correction above h_c
+  double range() const { return departure > 0 ? departure : cutoff; }
+  // g(h); h itself where there is no correction
+  double reference_gap(double h) const;
+};
 
 struct LubricationParams {
   bool enabled = false;
   double viscosity = 1e-3;  // dynamic viscosity mu (Pa s)
-  double cutoff = 0;        // h_c (m): the law's difference from g = h_c at contact
-  double departure = 0;     // h_d (m) of the smooth switch; 0: sharp, no correction above h_c
+  ModeSwitch normal, tangential;
   double min_gap = 0;       // h is floored here (m)
-  double range() const { return departure > 0 ? departure : cutoff; }
+  double range() const { return normal.range() > tangential.range() ? normal.range()
+                                                                    : tangential.range(); }
 };
 
 // The one constructor of a resolved run's parameters: the switch in cells of dx (m), the floor a
@@ -85,9 +103,6 @@ struct LubricationParams {
 LubricationParams lubrication_params(bool enabled, double dynamic_viscosity, double dx,
                                      double radius, LubricationSwitch at = {},
                                      double roughness_over_radius = kRoughnessOverRadius);
-
-// The gap g(h) (m) whose law the correction subtracts; h itself where there is no correction.
-double lubrication_reference_gap(double h, const LubricationParams& p);
 
 // Resistance coefficients at gap h (m) of the correction (dem/pair_resistance.hpp's form).
 // a2 <= 0 means a plane wall. Zero for h >= p.range().

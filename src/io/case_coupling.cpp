@@ -13,8 +13,9 @@ CouplingSpec read_coupling(CaseReader& r) {
     s.drag = r.choice("coupling.drag", coupling::kDragLawNames, {coupling::DragLaw::koch_hill});
     s.smoothing_cells = r.number("coupling.smoothing", {1, 2, false, false}, 1.0);
     for (const char* key : {"kernel", "forcing_iterations", "forcing_tolerance", "retraction",
-                            "lubrication",
-                            "lubrication_cutoff", "roughness"})
+                            "lubrication", "lubrication_cutoff", "lubrication_departure",
+                            "lubrication_tangential_cutoff", "lubrication_tangential_departure",
+                            "roughness"})
       if (r.has(std::string("coupling.") + key))
         r.fail(std::string("coupling.") + key, "a key of the resolved method",
                "for method = \"unresolved\": drag and smoothing");
@@ -26,7 +27,8 @@ CouplingSpec read_coupling(CaseReader& r) {
       r.fail(std::string("coupling.") + key, "a key of the unresolved method",
              "for method = \"resolved\": kernel, forcing_iterations, forcing_tolerance, "
              "retraction, lubrication, "
-             "lubrication_cutoff, roughness");
+             "lubrication_cutoff, lubrication_departure, lubrication_tangential_cutoff, "
+             "lubrication_tangential_departure, roughness");
   s.kernel =
       r.choice("coupling.kernel", coupling::kDeltaKernelNames, {kernels::DeltaKernel::roma3});
   // 0: the forcing solved to the slip tolerance; n > 0: n fixed multi-direct sweeps
@@ -44,19 +46,21 @@ CouplingSpec read_coupling(CaseReader& r) {
            "a retraction in cells (about 0.55 for peskin4 at 16 cells per diameter)");
   s.lubrication = r.boolean("coupling.lubrication", true);
   s.lubrication_switch = coupling::lubrication_switch(s.forcing_iterations == 0);
-  s.lubrication_switch.cutoff_cells = r.number("coupling.lubrication_cutoff", {0, 3, true, false},
-                                               s.lubrication_switch.cutoff_cells);
-  s.lubrication_switch.departure_cells =
-      r.number("coupling.lubrication_departure", {0, 6, false, false},
-               s.lubrication_switch.departure_cells);
-  const auto& sw = s.lubrication_switch;
-  if (sw.departure_cells > 0 && sw.departure_cells < 2 * sw.cutoff_cells)
-    r.fail(r.has("coupling.lubrication_departure") ? "coupling.lubrication_departure"
-                                                   : "coupling.lubrication_cutoff",
-           "a smooth switch whose departure gap is below twice its cutoff (the reference gap would "
-           "shrink as the gap grows)",
-           "lubrication_departure >= 2 x lubrication_cutoff, or lubrication_departure = 0 (the "
-           "sharp switch)");
+  // each mode's switch: its cutoff and departure keys, refused where g would shrink with h
+  auto mode = [&r](const std::string& prefix, double& cutoff, double& departure) {
+    cutoff = r.number("coupling." + prefix + "cutoff", {0, 3, true, false}, cutoff);
+    departure = r.number("coupling." + prefix + "departure", {0, 6, false, false}, departure);
+    if (departure > 0 && departure < 2 * cutoff)
+      r.fail(r.has("coupling." + prefix + "departure") ? "coupling." + prefix + "departure"
+                                                       : "coupling." + prefix + "cutoff",
+             "a smooth switch whose departure gap is below twice its cutoff (the reference gap "
+             "would shrink as the gap grows)",
+             prefix + "departure >= 2 x " + prefix + "cutoff, or " + prefix +
+                 "departure = 0 (the sharp switch)");
+  };
+  auto& sw = s.lubrication_switch;
+  mode("lubrication_", sw.cutoff_cells, sw.departure_cells);
+  mode("lubrication_tangential_", sw.tangential_cutoff_cells, sw.tangential_departure_cells);
   if (r.has("coupling.roughness"))
     s.roughness_over_radius = r.number("coupling.roughness", {0, 0.1, true, false});
   return s;

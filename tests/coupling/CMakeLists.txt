@@ -28,6 +28,8 @@ target_link_libraries(test_sphere_drag PRIVATE cloglb_test_support)
 cloglb_test(test_particle_removal unit test_particle_removal.cpp)
 cloglb_test(test_glide_in_shear validation test_glide_in_shear.cpp)
 target_link_libraries(test_glide_in_shear PRIVATE cloglb_analysis)
+target_compile_definitions(test_glide_in_shear PRIVATE
+  CLOGLB_REFERENCE_DIR="${PROJECT_SOURCE_DIR}/validation/reference")
 cloglb_test(test_adhered_particle validation test_adhered_particle.cpp)
 cloglb_test(test_pressed_pair validation test_pressed_pair.cpp)
 cloglb_test(test_step_force validation test_step_force.cpp)

@@ -1,38 +1,57 @@
 // The gliding scene of the fouling monitor's tests with the fluid instead of a load: a resolved 5
 // um polystyrene particle (8 cells per diameter) held in the secondary DLVO minimum of the PDMS
 // floor (Table 1: 0.1 M, zeta -37 / -23 mV, A = 1.4e-20 J, lubrication on) in a simple shear flow
-// (the lid moves at 10 cm/s over 15 um, shear rate 6,667 1/s). The fluid's drag carries it along
-// the floor without pulling it out of the well: the FoulingMonitor sees it held in the secondary
-// minimum at every update, logs one glide after one radius of travel, and no transition to the
-// primary minimum. Reference for the speed: a free sphere almost touching a wall in shear
-// translates at U / (gamma a) = 0.7431 / (0.6376 - 0.200 ln(h/a)) (Goldman, Cox & Brenner 1967, the
-// near-contact asymptote), 0.381 at the secondary minimum's h/a = 1.4e-3; within 5%. The
-// lubrication correction's rotational terms carry the sphere's rotation into its translation
-// (without them: -5.5% in this box). The box is periodic across 8 x 6 diameters with the
-// lid at 3 diameters; measured ratios to the reference in other boxes (cells x, y, z): 32 16 24:
-// 0.888, 48 32 24: 0.981, 64 48 24 (this one): 0.995, 96 64 24: 1.005, 128 96 24: 1.007,
-// 96 64 40: 0.975 - a few percent of box effect either way, inside the tolerance.
+// (shear rate 6,667 1/s). The fluid's drag carries it along the floor without pulling it out of
+// the well: the FoulingMonitor sees it held in the secondary minimum at every update, logs one
+// glide after one radius of travel, and no transition to the primary minimum.
+// Reference for the speed, within 5%: the free sphere's force and torque balance at the secondary
+// minimum's h/a = 1.406e-3 with the exact resistances of a sphere translating and rotating near a
+// wall (O'Neill 1964; Dean & O'Neill 1963) and the shear's force and torque on a sphere at the
+// wall (O'Neill 1968): U / (gamma a) = 0.4127 (validation/lubrication/tangential_reference.py,
+// which reads the table validation/reference/sphere_wall_tangential.csv it writes). Goldman, Cox &
+// Brenner's limiting form 0.7431 / (0.6376 - 0.200 ln(h/a)) shares its leading term in
+// 1/ln(a/h) but not the next: it is 8% lower here and 3.5% lower even at h/a = 1e-8, so it is not
+// the reference at a finite gap. The lubrication correction's tangential terms (their switch
+// calibrated on held spheres translating and rotating, validation/lubrication/tangential.md)
+// supply the gap's resistance; its rotational terms carry the sphere's rotation into its
+// translation. The box is periodic across 12 x 8 diameters with the lid 5 diameters above the
+// floor; a lid at 3 diameters raises the shear's force on a held sphere by 4.5% (1.4% at 5).
 #include <gtest/gtest.h>
 
 #include "support/dem_scenes.hpp"
 #include "analysis/fouling_monitor.hpp"
 #include "coupling/resolved_coupling.hpp"
+#include "support/reference_table.hpp"
 
 namespace cloglb {
 namespace {
 
+// U / (gamma a) of a free sphere gliding in shear at gap h/a near contact: the force and torque
+// balance -f_tt U + f_rr a Omega + (1 + h/a) a gamma F_S = 0, f_rr U - g_rr a Omega + 2/3 a gamma
+// T_S = 0 with the exact resistances at h/a (the reference table's row) and O'Neill's (1968)
+// shear force and torque at contact, F_S = 1.7005, T_S = 0.9440.
+double free_sphere_in_shear(double h_over_a) {
+  for (const auto& row : testing::reference_rows("sphere_wall_tangential.csv")) {
+    if (std::abs(std::stod(row[0]) / h_over_a - 1) > 1e-3) continue;
+    const double f_tt = std::stod(row[1]), f_rr = std::stod(row[3]), g_rr = std::stod(row[4]);
+    const double F_S = 1.7005, T_S = 0.9440;
+    return ((1 + h_over_a) * F_S + 2.0 / 3.0 * f_rr * T_S / g_rr) / (f_tt - f_rr * f_rr / g_rr);
+  }
+  ADD_FAILURE() << "no row at h/a = " << h_over_a << " in sphere_wall_tangential.csv";
+  return 0;
+}
+
 TEST(GlideInShear, SecondaryMinimumParticleGlidesAlongTheFloor) {
   const double dx = 0.625e-6, nu = 1e-6, rho = 1000, r = 2.5e-6, T = 298.15;
   const Units units = Units::from_tau(dx, nu, 1.0, rho);
-  const int nx = 64, ny = 48, nz = 24;
-  const double H = nz * dx, lid = 0.1;  // m/s
+  const int nx = 96, ny = 64, nz = 40;
+  const double H = nz * dx, gamma = 0.1 / 15e-6, lid = gamma * H;  // shear rate 1/s, lid m/s
   lbm::FluidConfig cfg;
   cfg.cells = {nx, ny, nz};
   cfg.collision.tau = 1.0;
   cfg.faces[4] = cfg.faces[5] = lbm::FaceKind::wall;
   cfg.wall_velocity[5] = {units.velocity_to_lattice(lid), 0, 0};
   lbm::Fluid fluid(cfg);
-  const double gamma = lid / H;
   fluid.initialize([&](int, int, int k, double&, double u[3]) {
     u[0] = units.velocity_to_lattice(gamma * (k + 0.5) * dx);
   });
@@ -71,7 +90,7 @@ TEST(GlideInShear, SecondaryMinimumParticleGlidesAlongTheFloor) {
     if (travelled < 0) travelled += nx * dx;  // periodic in x
   }
   const double speed = p.v(0).x(), fluid_at_centre = gamma * z0;
-  const double gcb = 0.7431 / (0.6376 - 0.200 * std::log(3.515e-9 / r));
+  const double reference = free_sphere_in_shear(3.515e-9 / r);
   std::printf(
       "travelled %.3g m (%.2f radii) in %.3g s, speed %.3g m/s = %.2f of the fluid at the "
       "centre; held in the secondary minimum at %d of %d updates\n",
@@ -79,9 +98,9 @@ TEST(GlideInShear, SecondaryMinimumParticleGlidesAlongTheFloor) {
   EXPECT_EQ(held, updates);
   EXPECT_EQ(monitor.counts()[int(analysis::EventType::glide)], 1);
   EXPECT_EQ(monitor.counts()[int(analysis::EventType::wall_primary)], 0);
-  std::printf("U / (gamma a) = %.4f, Goldman, Cox & Brenner %.4f: ratio %.4f\n",
-              speed / (gamma * r), gcb, speed / (gamma * r) / gcb);
-  EXPECT_NEAR(speed / (gamma * r) / gcb, 1.0, 0.05);
+  std::printf("U / (gamma a) = %.4f, the resistances' balance %.4f: ratio %.4f\n",
+              speed / (gamma * r), reference, speed / (gamma * r) / reference);
+  EXPECT_NEAR(speed / (gamma * r) / reference, 1.0, 0.05);
 }
 
 }  // namespace

@@ -35,7 +35,7 @@ coupling::LubricationParams params(double cutoff, double min_gap = 0) {
   coupling::LubricationParams p;
   p.enabled = true;
   p.viscosity = mu;
-  p.cutoff = cutoff;
+  p.normal.cutoff = p.tangential.cutoff = cutoff;
   p.min_gap = min_gap;
   return p;
 }
@@ -142,15 +142,16 @@ TEST(Lubrication, SymmetricZeroAtCutoffAndFloored) {
 TEST(Lubrication, SmoothSwitchIsContinuousMonotoneAndSharpAtContact) {
   const double hc = 2e-7, hd = 6e-7;
   auto smooth = params(hc, 1e-9);
-  smooth.departure = hd;
-  EXPECT_DOUBLE_EQ(coupling::lubrication_reference_gap(0.0, smooth), hc);
-  EXPECT_DOUBLE_EQ(coupling::lubrication_reference_gap(hd, smooth), hd);
+  smooth.normal.departure = smooth.tangential.departure = hd;
+  const coupling::ModeSwitch& sw = smooth.normal;
+  EXPECT_DOUBLE_EQ(sw.reference_gap(0.0), hc);
+  EXPECT_DOUBLE_EQ(sw.reference_gap(hd), hd);
   const double e = 1e-6 * hd;
-  const double below = coupling::lubrication_reference_gap(hd - e, smooth);
+  const double below = sw.reference_gap(hd - e);
   EXPECT_NEAR((hd - below) / e, 1.0, 1e-6);  // slope 1 on both sides
   double previous = 0;
   for (double h = 0; h < 1.2 * hd; h += 0.01 * hd) {
-    const double g = coupling::lubrication_reference_gap(h, smooth);
+    const double g = sw.reference_gap(h);
     EXPECT_GE(g, h);
     EXPECT_GT(g, previous);
     previous = g;
@@ -164,6 +165,33 @@ TEST(Lubrication, SmoothSwitchIsContinuousMonotoneAndSharpAtContact) {
   EXPECT_NEAR(coupling::lubrication_resistance(1e-9, a, 0.0, smooth).normal /
                   coupling::lubrication_resistance(1e-9, a, 0.0, sharp).normal,
               1.0, 0.02);
+}
+
+// The normal mode and the tangential modes switch on at their own gaps: between the two ranges
+// only the wider mode is corrected, and the range is the wider one.
+TEST(Lubrication, NormalAndTangentialModesSwitchOnAtTheirOwnGaps) {
+  auto p = params(2e-7, 1e-9);
+  p.tangential.cutoff = 5e-7;
+  EXPECT_EQ(p.range(), 5e-7);
+  const auto between = coupling::lubrication_resistance(3e-7, a, 0.0, p);
+  EXPECT_EQ(between.normal, 0.0);
+  EXPECT_GT(between.tangential, 0.0);
+  EXPECT_GT(between.rotation_11, 0.0);
+  // below both: each mode is its own law's difference, the tangential one at its own cutoff
+  const auto both = coupling::lubrication_resistance(1e-8, a, 0.0, p);
+  EXPECT_NEAR(both.tangential / (6 * M_PI * mu * 8.0 / 15.0 * a * std::log(5e-7 / 1e-8)), 1.0,
+              1e-12);
+  EXPECT_NEAR(both.normal, coupling::lubrication_resistance(1e-8, a, 0.0, params(2e-7, 1e-9)).normal,
+              1e-12 * both.normal);
+  coupling::LubricationSwitch at;
+  at.tangential_cutoff_cells = 0.4;
+  at.tangential_departure_cells = 0.6;
+  try {
+    coupling::lubrication_params(true, mu, 1e-6, 2.5e-6, at);
+    FAIL() << "accepted a tangential h_d < 2 h_c";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("tangential"), std::string::npos) << e.what();
+  }
 }
 
 TEST(Lubrication, SmoothSwitchBelowTwiceTheCutoffIsRefused) {

@@ -12,7 +12,8 @@
 // correction; without it the force saturates below about one cell (printed, and asserted to be
 // under-resolved by more than a factor of 3 at 0.01a). The lubrication switch of each forcing
 // (coupling/lubrication.hpp) was calibrated on the sphere-wall case, so that case checks
-// consistency; the two spheres are the independent check.
+// consistency; the two spheres are the independent check. The default forcing is solved (its own
+// retraction, slip length and smooth switch, by validation/lubrication/calibrate_cutoff).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -53,18 +54,15 @@ void check(bool wall, const validation::Numerics& numerics = {}) {
 TEST(LubricationApproach, SphereWallWithinTenPercentOfBrenner) { check(true); }
 TEST(LubricationApproach, TwoEqualSpheresWithinTenPercentOfBrenner) { check(false); }
 
-// The same with the forcing solved (its own retraction, slip length and smooth switch,
-// calibrated on the sphere-wall case by validation/lubrication/calibrate_cutoff): the two spheres
-// are its independent check. Kept out of ctest's time budget (about 4 minutes for both).
-validation::Numerics solved_forcing() {
+// The same with 3 fixed multi-direct sweeps (the former default: sharp switch at 0.46 cells,
+// calibrated on the sphere-wall case at tau = 1). Kept out of ctest's time budget.
+validation::Numerics sweeps() {
   validation::Numerics n;
-  n.forcing_iterations = 0;
+  n.forcing_iterations = 3;
   return n;
 }
-TEST(LubricationApproach, DISABLED_SolvedForcingSphereWall) { check(true, solved_forcing()); }
-TEST(LubricationApproach, DISABLED_SolvedForcingTwoEqualSpheres) {
-  check(false, solved_forcing());
-}
+TEST(LubricationApproach, DISABLED_SweepsSphereWall) { check(true, sweeps()); }
+TEST(LubricationApproach, DISABLED_SweepsTwoEqualSpheres) { check(false, sweeps()); }
 
 // Two unequal spheres (a2 = 2 a1, a1 = 4 cells), sphere 1 driven at v towards the resting sphere
 // 2: the increase of the force from h_ref = a1/4 (one cell, resolved) to h, against the increase

@@ -6,6 +6,7 @@
 
 #include <filesystem>
 
+#include "coupling/immersed_spheres.hpp"
 #include "coupling/unresolved_coupling.hpp"
 #include "core/error.hpp"
 #include "io/case.hpp"
@@ -99,16 +100,38 @@ TEST(Switches, EachDataFileIsASwitch) {
   }
 }
 
-// The lubrication switch follows the forcing scheme (sharp with the default sweeps, the calibrated
-// smooth switch with the solved forcing); a departure gap below twice the cutoff is refused, naming the key.
+// The lubrication switch follows the forcing scheme (the calibrated smooth switches, one per mode,
+// with the default solved forcing; sharp with fixed sweeps), and the default switch is the default
+// forcing's; a departure gap below twice the cutoff is refused, naming the key.
 TEST(Switches, LubricationSwitchFollowsTheForcingAndRefusesAShrinkingGap) {
-  const io::Case sweeps = io::load_case(kDemo, {});  // the default forcing: 3 sweeps
+  const io::Case sweeps = io::load_case(kDemo, {"coupling.forcing_iterations=3"});
   EXPECT_EQ(sweeps.coupling->lubrication_switch.departure_cells, 0.0);
   EXPECT_EQ(sweeps.coupling->lubrication_switch.cutoff_cells, coupling::kLubricationCutoffCells);
-  const io::Case solved = io::load_case(kDemo, {"coupling.forcing_iterations=0"});
+  const io::Case solved = io::load_case(kDemo, {});  // the default forcing: solved
+  EXPECT_EQ(solved.coupling->forcing_iterations, 0);
+  const coupling::LubricationSwitch by_default;
+  const auto of_default = coupling::lubrication_switch(coupling::IbmParams{}.iterations == 0);
+  EXPECT_EQ(by_default.cutoff_cells, of_default.cutoff_cells);
+  EXPECT_EQ(by_default.departure_cells, of_default.departure_cells);
+  EXPECT_EQ(by_default.tangential_cutoff_cells, of_default.tangential_cutoff_cells);
+  EXPECT_EQ(by_default.tangential_departure_cells, of_default.tangential_departure_cells);
   EXPECT_EQ(solved.coupling->lubrication_switch.cutoff_cells, coupling::kSolvedForcingCutoffCells);
   EXPECT_EQ(solved.coupling->lubrication_switch.departure_cells,
             coupling::kSolvedForcingDepartureCells);
+  EXPECT_EQ(sweeps.coupling->lubrication_switch.tangential_cutoff_cells,
+            coupling::kLubricationCutoffCells);
+  EXPECT_EQ(solved.coupling->lubrication_switch.tangential_cutoff_cells,
+            coupling::kSolvedForcingTangentialCutoffCells);
+  EXPECT_EQ(solved.coupling->lubrication_switch.tangential_departure_cells,
+            coupling::kSolvedForcingTangentialDepartureCells);
+  try {
+    io::load_case(kDemo, {"coupling.lubrication_tangential_cutoff=0.5",
+                          "coupling.lubrication_tangential_departure=0.8"});
+    FAIL() << "accepted a tangential departure gap below twice the cutoff";
+  } catch (const CaseError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("coupling.lubrication_tangential_departure"), std::string::npos) << what;
+  }
   try {
     io::load_case(kDemo, {"coupling.lubrication_cutoff=0.5", "coupling.lubrication_departure=0.8"});
     FAIL() << "accepted a departure gap below twice the cutoff";
