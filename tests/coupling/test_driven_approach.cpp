@@ -21,7 +21,7 @@
 // Tolerance 10% per interval, asserted at 12 cells per diameter in ctest (the solved forcing at
 // the fouling cases' tau = 2) and at 16 by validation/approach/run.py, reported at 8 (the
 // lubrication switch's calibration resolution) by the same script: the DISABLED_ cases, kept out
-// of ctest's time budget, the default 3 sweeps at tau = 1 and 2 among them.
+// of ctest's time budget, 3 sweeps (the former default) at tau = 1 and 2 among them.
 //
 // With DLVO on (Table 1 at 0.1 M), at tau = 2 and 8, 12, 16 cells per diameter: started at rest in
 // the secondary minimum and pushed with 2.5 times the largest repulsion between it and the

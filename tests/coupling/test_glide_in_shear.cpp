@@ -14,8 +14,9 @@
 // the reference at a finite gap. The lubrication correction's tangential terms (their switch
 // calibrated on held spheres translating and rotating, validation/lubrication/tangential.md)
 // supply the gap's resistance; its rotational terms carry the sphere's rotation into its
-// translation. The box is periodic across 12 x 8 diameters with the lid 5 diameters above the
-// floor; a lid at 3 diameters raises the shear's force on a held sphere by 4.5% (1.4% at 5).
+// translation. The box is periodic across 8 x 6 diameters with the lid 5 diameters above the
+// floor; with the lid at 3 diameters the shear's force on a sphere held at this gap was 4.5%
+// above O'Neill's, at 5 diameters within 0.1% (its torque 3% and 6% below O'Neill's).
 #include <gtest/gtest.h>
 
 #include "support/dem_scenes.hpp"
@@ -44,7 +45,7 @@ double free_sphere_in_shear(double h_over_a) {
 TEST(GlideInShear, SecondaryMinimumParticleGlidesAlongTheFloor) {
   const double dx = 0.625e-6, nu = 1e-6, rho = 1000, r = 2.5e-6, T = 298.15;
   const Units units = Units::from_tau(dx, nu, 1.0, rho);
-  const int nx = 96, ny = 64, nz = 40;
+  const int nx = 64, ny = 48, nz = 40;
   const double H = nz * dx, gamma = 0.1 / 15e-6, lid = gamma * H;  // shear rate 1/s, lid m/s
   lbm::FluidConfig cfg;
   cfg.cells = {nx, ny, nz};

@@ -101,7 +101,7 @@ int main() {
   };
   const Box boxes[] = {{8, 6}, {16, 6}, {8, 12}, {16, 12}};
   for (bool solved : {false, true}) {
-    std::printf("## Forcing: %s\n\n", solved ? "solved (with its slip length)" : "3 sweeps (the default)");
+    std::printf("## Forcing: %s\n\n", solved ? "solved, with its slip length (the default)" : "3 sweeps");
     std::printf("| box (a) | cells/D | h/a | lambda | two walls | ratio | superposed | ratio | one wall | ratio |\n");
     std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
     for (const Box& b : boxes)

@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Driven approach study: a neutrally buoyant colloid pushed onto a wall and onto a held sphere in
 the resolved coupling, at 8, 12 and 16 cells per diameter with the solved forcing at the fouling
-cases' tau = 2 and with the default 3 sweeps at tau = 1 (their calibration's; at 12 also tau = 2),
+cases' tau = 2 (the default) and with 3 sweeps at tau = 1 (their calibration's; at 12 also tau = 2),
 against the quasi-static references of reference.py; and the DLVO crossing from the secondary
 minimum to the barrier. Runs the cases of
 tests/coupling/test_driven_approach.cpp, the slow ones (DISABLED_ in ctest) included, and writes

@@ -132,10 +132,10 @@ def _mesh(h, height, a, disk_radius, n_sphere, n_wall, n_top):
     return els
 
 
-def resistance(h, height=None, a=1.0, disk_radius=30.0, n_sphere=120, n_wall=120, n_top=60):
-    """lambda of a sphere of radius a at gap h above the wall z = 0 moving along the normal, with
-    a second wall at z = height (None: one wall). Lengths in any unit, the same for all."""
-    els = _mesh(h, height, a, disk_radius, n_sphere, n_wall, n_top)
+def system(els):
+    """The collocation matrix of the single layer over the elements (velocity (axial, radial) at
+    each element's midpoint per unit density (axial, radial) on each element, mu = 1) and the
+    quadrature nodes (z, s, weights) of every element, for the force sums."""
     n = len(els)
     mid = np.array([(e.t0 + e.t1) / 2 for e in els])
     cz, cs = np.empty(n), np.empty(n)
@@ -164,12 +164,25 @@ def resistance(h, height=None, a=1.0, disk_radius=30.0, n_sphere=120, n_wall=120
             for (r, c), k in zip(((0, 0), (0, 1), (1, 0), (1, 1)), _ring_kernel(cz[i], cs[i], z, s)):
                 M[2 * i + r, 2 * j + c] = (k * w).sum()
     M /= 8 * np.pi   # mu = 1
+    return M, (cz, cs), (qz, qs, qw)
+
+
+def axial_force(q, nodes, elements):
+    """The axial force of the density q on the elements listed (mu = 1)."""
+    qz, qs, qw = nodes
+    return 2 * np.pi * sum(q[2 * j] * (qw[j] * qs[j]).sum() for j in elements)
+
+
+def resistance(h, height=None, a=1.0, disk_radius=30.0, n_sphere=120, n_wall=120, n_top=60):
+    """lambda of a sphere of radius a at gap h above the wall z = 0 moving along the normal, with
+    a second wall at z = height (None: one wall). Lengths in any unit, the same for all."""
+    els = _mesh(h, height, a, disk_radius, n_sphere, n_wall, n_top)
+    M, _, nodes = system(els)
     on_sphere = np.array([e.on_sphere for e in els])
-    rhs = np.zeros(2 * n)
+    rhs = np.zeros(2 * len(els))
     rhs[0::2][on_sphere] = 1.0   # U = 1 along the axis on the sphere, rest on the walls
     q = np.linalg.solve(M, rhs)
-    force = 2 * np.pi * sum(q[2 * j] * (qw[j] * qs[j]).sum() for j in range(n) if on_sphere[j])
-    return force / (6 * np.pi * a)
+    return axial_force(q, nodes, np.nonzero(on_sphere)[0]) / (6 * np.pi * a)
 
 
 def excess_of_second_wall(h, height, a=1.0, **mesh):

@@ -32,6 +32,8 @@ root = os.path.abspath(os.path.join(here, "..", ".."))
 parser = argparse.ArgumentParser()
 parser.add_argument("--end-time", default="", help="override run.end_time, e.g. \"6 ms\"")
 parser.add_argument("--reuse", action="store_true")
+parser.add_argument("--before", default="",
+                    help="a git revision: its report.md's table beside this run's (what changed)")
 args = parser.parse_args()
 
 devices = ["straight", "connected", "staggered"]
@@ -129,16 +131,34 @@ with open(os.path.join(here, "report.md"), "w") as rep:
     rep.write("# Fouling in the three pillar devices\n\n")
     rep.write("Command: `/usr/bin/python3 validation/fouling/run.py"
               + (f" --end-time \"{args.end_time}\"" if args.end_time else "")
-              + (" --reuse" if args.reuse else "") + f"` (release build, 2 OpenMP threads), "
+              + (" --reuse" if args.reuse else "")
+              + (f" --before {args.before}" if args.before else "") + f"` (release build, 2 OpenMP threads), "
               f"{datetime.date.today()}, {platform.node()} (this project's 2-core machine)")
     if wall:
         rep.write("; wall time " + ", ".join(f"{k} {v / 60:.1f} min" for k, v in wall.items()))
     rep.write(".\n\nCases: `cases/{straight,connected,staggered}-demo.toml` (3 channels x 2 rows of "
               "10 um pillars, 10 um pores, 20 um depth, 6 cells per particle diameter, tau = 2, "
-              "Table 1 materials and DLVO, 4.5 mm/s, feed 40% by volume, 5 ms).\n\n")
+              "the default forcing (solved), Table 1 materials and DLVO, 4.5 mm/s, feed 40% by "
+              "volume, 5 ms).\n\n")
     rep.write("| | " + " | ".join(devices) + " |\n|---|" + "---|" * len(devices) + "\n")
     for label, fn in rows:
         rep.write(f"| {label} | " + " | ".join(fn(series[k]) for k in devices) + " |\n")
+    if args.before:
+        # the same table as the revision's report wrote it, row by row beside this run's
+        old = subprocess.run(["git", "show", f"{args.before}:validation/fouling/report.md"],
+                             cwd=root, check=True, capture_output=True, text=True).stdout
+        before = {}
+        for line in old.splitlines():
+            cells = [c.strip() for c in line.strip().strip("|").split("|")]
+            if len(cells) == len(devices) + 1:
+                before[cells[0]] = cells[1:]
+        rep.write(f"\nBefore -> now: the table of this script's report at revision `{args.before}` "
+                  "(`git show " + args.before + ":validation/fouling/report.md`) beside this run's.\n\n")
+        rep.write("| | " + " | ".join(devices) + " |\n|---|" + "---|" * len(devices) + "\n")
+        for label, fn in rows:
+            if label in before:
+                rep.write(f"| {label} | " + " | ".join(
+                    f"{b} -> {fn(series[k])}" for b, k in zip(before[label], devices)) + " |\n")
     rep.write("\n![deposits](deposits.png)\n\n![pressure drop](pressure.png)\n\n"
               "![gap fluxes](fluxes.png)\n")
     reading = os.path.join(here, "reading.md")

@@ -64,11 +64,17 @@ with open(os.path.join(here, "report.md"), "w") as rep:
               f"threads), on {datetime.date.today().isoformat()}, {platform.node()} (this "
               f"project's 2-core machine); wall time {wall:.0f} s; test exit code "
               f"{run.returncode} (0 = every assertion held).\n\n")
+    # the switch the code uses, from the header its calibration writes
+    header = open(os.path.join(root, "src", "coupling", "calibrated_lubrication_cutoff.hpp")).read()
+    switch = dict(re.findall(r"kSolvedForcing(Cutoff|Departure)Cells = ([0-9.]+);", header))
     rep.write("Spheres of 8 cells per diameter held at each gap with the approach velocity on "
               "their surface (Stokes flow is quasi-steady; Re = 0.02), TRT tau = 1, Roma kernel, "
+              "the default forcing (solved, with the markers' tangential slip length), its "
               "calibrated retraction; periodic 48 x 48 box, walls (or the partner) along z. The "
               "box and the far boundaries add a nearly constant drag, measured at h = 4a and "
-              "subtracted (the box correction below). The lubrication cutoff h_c = 0.46 cells was "
+              "subtracted (the box correction below). The normal mode's lubrication switch (smooth, "
+              f"h_c = {switch['Cutoff']} and h_d = {switch['Departure']} cells, "
+              "`validation/lubrication/calibration.md`) was "
               "calibrated on the sphere-wall case; the two-sphere cases are independent checks. "
               "Target: within 10% from 2a down to 0.01a with the correction.\n\n")
     for name in ("sphere-wall", "sphere-sphere"):

@@ -95,6 +95,46 @@ def legacy_sets(d):
     return sets
 
 
+def before_and_now(results, outdir):
+    """The demo rungs against the same rungs run with 3 fixed forcing sweeps as the default
+    (results_sweeps.json, the results before the solved forcing became the default)."""
+    path = os.path.join(outdir, "results_sweeps.json")
+    if not os.path.exists(path):
+        return []
+    import json
+    before = json.load(open(path))
+    md = ["\n## Against the former default forcing (3 sweeps)\n",
+          "The same demo rungs when the default forcing was 3 fixed multi-direct sweeps with the "
+          "sharp lubrication switch (`results_sweeps.json`, from the same script) and now, with "
+          "the forcing solved and its switches per mode: deposits, collision-assisted "
+          "transitions, sphere-wall primary transitions, pressure drop (mean of the last ms), "
+          "cost. Rungs whose settings did not change (the unresolved one, 2 sweeps) are not "
+          "repeated.\n",
+          "| rung | deposits | collision-assisted | wall primary | pressure drop (Pa) | cost "
+          "(core-s per ms per particle) | forcing iterations per step |",
+          "|---|---|---|---|---|---|---|"]
+    for name in ORDER:
+        b = before.get(name, {}).get("demo")
+        d = results.get(name, {}).get("demo")
+        if not b or not d or name in ("unresolved", "r6_mdf2"):
+            continue
+        if "unstable" in b or "unstable" in d:
+            md.append("| %s | %s | | | | | |" % (
+                results[name].get("label", name),
+                "unstable before" if "unstable" in b else "unstable now"))
+            continue
+        md.append("| %s | %d -> %d | %d -> %d | %d -> %d | %.0f -> %.0f (%+.0f%%) | %.3g -> %.3g "
+                  "(x%.2f) | 3 -> %s |" % (
+                      results[name].get("label", name), b["deposits"], d["deposits"],
+                      b["collision_assisted"], d["collision_assisted"], b["wall_primary"],
+                      d["wall_primary"], b["pressure_drop_Pa"], d["pressure_drop_Pa"],
+                      100 * (d["pressure_drop_Pa"] / b["pressure_drop_Pa"] - 1),
+                      b["core_s_per_ms_per_particle"], d["core_s_per_ms_per_particle"],
+                      d["core_s_per_ms_per_particle"] / b["core_s_per_ms_per_particle"],
+                      "%.1f" % (d["forcing_sweeps"] - 1.5) if d.get("forcing_sweeps") else "?"))
+    return md
+
+
 def fit_cost(results):
     """Least squares of the per-step CPU time over the measured demo runs."""
     rows, rhs, names = [], [], []
@@ -226,7 +266,8 @@ def write(results, outdir):
 resolved by the immersed boundary at 4, 6, 8, 12, 16 cells per diameter; and, at the base rung
 of 6 cells per diameter (the demo's), one change at a time: no lubrication correction, the DEM
 step at 5% and 30% of the Rayleigh time (10% is the base), single-precision storage of the
-populations, 2 multi-direct-forcing iterations (3 is the base).
+populations, 2 fixed multi-direct-forcing sweeps (the base: the forcing solved, the default; the
+runs record its mean iterations per step).
 
 References (validation/speed_accuracy/rungs.cpp): **array** - simple cubic arrays at c = 0.125
 and 0.343 against Zick & Homsy (1982, Table 2; `validation/reference/`); **settle** - the peak
@@ -277,6 +318,8 @@ windows enter (below); their reference errors are measured.
             label, pct(arr[0]), pct(arr[1]), pct(err.get("settle")), pct(err.get("approach")),
             "%s / %s" % (pct(col[0]), pct(col[1])) if col else "-",
             ("%.3g" % cost + (" *est.*" if est else "")) if cost else "-", mem, dep, dp))
+
+    md.extend(before_and_now(results, outdir))
 
     # cost model
     md.append("\n## Cost model (what `cloglb check` prints)\n")

@@ -4,8 +4,8 @@ for its error against the references and for its cost.
 
 Rungs: unresolved (Koch-Hill); resolved at 4, 6, 8, 12, 16 cells per diameter; and, at the base
 rung (6 cells per diameter: the demo's), without lubrication, with the DEM step at 5% and 30% of
-the Rayleigh time (10% is the base), single-precision storage, 2 forcing iterations (3 is the
-base). References (validation/speed_accuracy/rungs.cpp): simple cubic sphere arrays (Zick & Homsy
+the Rayleigh time (10% is the base), single-precision storage, 2 fixed multi-direct forcing
+sweeps (the base: the forcing solved, the default). References (validation/speed_accuracy/rungs.cpp): simple cubic sphere arrays (Zick & Homsy
 1982), the settling sphere (ten Cate et al. 2002, E2), the sphere-wall approach (Brenner 1961), a
 head-on Hertz impact (the DEM step's own error). The fouling demo (cases/connected-demo.toml,
 5 ms) runs on one thread at every rung it can reach here and gives the cost (core-seconds per
@@ -40,7 +40,9 @@ rungs_bin = os.path.join(bin_dir, "rungs") if bin_dir else os.path.join(
     root, "build", "release", "validation", "speed_accuracy", "rungs")
 cloglb = os.path.join(bin_dir, "cloglb") if bin_dir else os.path.join(root, "build", "release",
                                                                       "cloglb")
-results_path = os.path.join(here, "results.json")
+# CLOGLB_STUDY_RESULTS: another results file (two parts run side by side on two cores, merged
+# after)
+results_path = os.environ.get("CLOGLB_STUDY_RESULTS", os.path.join(here, "results.json"))
 RAYLEIGH_DEMO = 2.346e-7  # s, Table 1 sphere of 5 um (cloglb check prints it)
 BASE_CPD = 6
 
@@ -57,10 +59,10 @@ RUNGS = [
     ("r6_dt5", "6 cells/D, DEM step 5% of Rayleigh", dict(cpd=6, dt=0.05)),
     ("r6_dt30", "6 cells/D, DEM step 30% of Rayleigh", dict(cpd=6, dt=0.30)),
     ("r6_single", "6 cells/D, single precision", dict(cpd=6, precision="single")),
-    ("r6_mdf2", "6 cells/D, 2 forcing iterations", dict(cpd=6, mdf=2)),
+    ("r6_mdf2", "6 cells/D, 2 forcing sweeps", dict(cpd=6, mdf=2)),
 ]
 DEFAULTS = dict(coupling="resolved", cpd=BASE_CPD, lubrication=True, dt=0.10,
-                precision="double", mdf=3)
+                precision="double", mdf=0)  # mdf 0: the forcing solved (the default)
 # the reference problems each rung is measured on (all of them on every resolved rung; the
 # approach at 16 cells per diameter is the longest, about 15 min on one core)
 APPROACH_MAX_CPD = 16
@@ -139,7 +141,7 @@ def rung_args(o):
     args = []
     if o["precision"] == "single":
         args.append("--single")
-    if o["mdf"] != 3:
+    if o["mdf"] != 0:
         args += ["--mdf", str(o["mdf"])]
     if not o["lubrication"]:
         args.append("--no-lubrication")
@@ -185,7 +187,7 @@ def demo_sets(name, o):
         sets.append("domain.dx=\"%.16g um\"" % (5.0 / o["cpd"]))
         if o["precision"] == "single":
             sets.append("lbm.precision=\"single\"")
-        if o["mdf"] != 3:
+        if o["mdf"] != 0:
             sets.append("coupling.forcing_iterations=%d" % o["mdf"])
         if not o["lubrication"]:
             sets.append("coupling.lubrication=false")
