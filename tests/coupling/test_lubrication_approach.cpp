@@ -11,9 +11,10 @@
 // subtracted (box correction, printed). The target is 10% from 2a down to 0.01a with the
 // correction; without it the force saturates below about one cell (printed, and asserted to be
 // under-resolved by more than a factor of 3 at 0.01a). The lubrication switch of each forcing
-// (coupling/lubrication.hpp) was calibrated on the sphere-wall case, so that case checks
-// consistency; the two spheres are the independent check. The default forcing is solved (its own
-// retraction, slip length and smooth switch, by validation/lubrication/calibrate_cutoff).
+// (coupling/lubrication.hpp) was calibrated on the sphere-wall case (the default forcing, solved:
+// validation/lubrication/calibrate_cutoff), so that case only checks consistency and stays out of
+// ctest (DISABLED_; validation/lubrication/run.py runs it); the two spheres are the independent
+// check.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -51,7 +52,7 @@ void check(bool wall, const validation::Numerics& numerics = {}) {
   EXPECT_LT((r.back().lambda_ibm - box) / r.back().reference, 1.0 / 3.0);
 }
 
-TEST(LubricationApproach, SphereWallWithinTenPercentOfBrenner) { check(true); }
+TEST(LubricationApproach, DISABLED_SphereWallWithinTenPercentOfBrenner) { check(true); }
 TEST(LubricationApproach, TwoEqualSpheresWithinTenPercentOfBrenner) { check(false); }
 
 // The same with 3 fixed multi-direct sweeps (the former default: sharp switch at 0.46 cells,

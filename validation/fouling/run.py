@@ -49,6 +49,10 @@ for kind in devices:
         with open(os.path.join(here, f"{kind}.log"), "w") as log:
             subprocess.run(cmd, check=True, stdout=log, stderr=subprocess.STDOUT)
         wall[kind] = time.time() - start
+        with open(os.path.join(out, "wall_s.txt"), "w") as f:
+            f.write(f"{wall[kind]:.1f}\n")
+    elif os.path.exists(os.path.join(out, "wall_s.txt")):  # the run's own wall time
+        wall[kind] = float(open(os.path.join(out, "wall_s.txt")).read())
     subprocess.run(["pvpython", "--force-offscreen-rendering", os.path.join(here, "extract.py"),
                     out], check=True, capture_output=True)
 
@@ -127,6 +131,73 @@ rows = [("simulated time (ms)", lambda s: f"{1e3 * s['time_s'][-1]:.2f}"),
 for name in ("wall_primary", "collision_assisted", "edge_adsorption", "glide", "glide_deposit",
              "reentrainment", "reattachment"):
     rows.append((f"events: {name}", lambda s, n=name: f"{s['events_' + n][-1]:.0f}"))
+
+
+def reading_numbers(series, devices, before):
+    """The numbers reading.md quotes, from the runs (so a rerun rewrites them); `before`: the
+    table of --before's report (label -> its cells), or empty."""
+    last = {k: {n: series[k][n][-1] for n in series[k]} for k in devices}
+
+    def span(values):
+        lo, hi = min(values), max(values)
+        return f"{lo:.0f}" if lo == hi else f"{lo:.0f}-{hi:.0f}"
+
+    parts, shares = [], []
+    for k in devices:
+        ca, alone = last[k]["events_collision_assisted"], last[k]["events_wall_primary"]
+        parts.append(f"{ca:.0f} of {ca + alone:.0f} ({k})")
+        if ca + alone > 0:
+            shares.append(100 * ca / (ca + alone))
+    collision = ", ".join(parts[:-1]) + " and " + parts[-1]
+    share = f" ({span(shares)}%)" if shares else ""
+    against = ""
+    if before:
+        def was(label, k):
+            return int(before[label][devices.index(k)])
+        tr = [(was("events: wall_primary", k) + was("events: collision_assisted", k),
+               last[k]["events_wall_primary"] + last[k]["events_collision_assisted"])
+              for k in devices]
+        gl = [(was("events: glide", k), last[k]["events_glide"]) for k in devices]
+        against = (
+            "- **Against the report at the revision given to --before** (the table above): "
+            "secondary-to-primary transitions on walls "
+            + ", ".join(f"{b} -> {n:.0f}" for b, n in tr)
+            + ", glides " + ", ".join(f"{b} -> {n:.0f}" for b, n in gl)
+            + f" ({', '.join(devices)}).\n")
+    first = {k: series[k]["pressure_drop_window_Pa"][min(
+        len(series[k]["time_s"]) - 1,
+        next(i for i, t in enumerate(series[k]["time_s"]) if t >= 1e-3))] for k in devices}
+    factors = [last[k]["pressure_drop_window_Pa"] / first[k] for k in devices]
+    inner = sum(last[k]["deposits_inner"] + last[k]["deposits_downstream"] for k in devices)
+    glide_deposits = sum(last[k]["events_glide_deposit"] for k in devices)
+    clogged = sum(last[k]["clogged_gaps"] for k in devices)
+    reentrained = sum(last[k]["events_reentrainment"] for k in devices)
+    lo_f, hi_f = min(factors), max(factors)
+    return dict(
+        collision_assisted=collision, collision_share=share, against_before=against,
+        edge=span([last[k]["events_edge_adsorption"] for k in devices]),
+        glide=span([last[k]["events_glide"] for k in devices]),
+        glide_deposit=("No glide ended in a deposit downstream of the pillars yet: 5 ms is "
+                       "shorter than the time a gliding particle needs to pass a row."
+                       if glide_deposits == 0 else
+                       f"{glide_deposits:.0f} glides ended in a deposit downstream."),
+        deposits=", ".join(f"{last[k]['deposits_upstream'] + last[k]['deposits_inner'] + last[k]['deposits_downstream']:.0f} {k}"
+                           for k in devices),
+        inner="" if inner == 0 else f" ({inner:.0f} inside or downstream of the rows)",
+        clusters=span([last[k]["clusters_of_two_or_more"] for k in devices]),
+        pressure_factor=f"{lo_f:.1f}" if abs(hi_f - lo_f) < 0.05 else f"{lo_f:.1f}-{hi_f:.1f}",
+        pressure=", ".join(f"{first[k]:.0f} -> {last[k]['pressure_drop_window_Pa']:.0f} Pa {k}"
+                           for k in devices),
+        clogged=("No gap is clogged (flux below 10% of its row's mean) in any device."
+                 if clogged == 0 else f"{clogged:.0f} gaps are clogged (flux below 10% of "
+                 "their row's mean)."),
+        reentrainment=("Once a particle that left the walls has to move a radius away before it "
+                       "counts (otherwise the classification flickers at the edge of the DLVO "
+                       "range), no re-entrainment happened within 5 ms in any device."
+                       if reentrained == 0 else
+                       f"{reentrained:.0f} re-entrainments happened within 5 ms."))
+
+
 with open(os.path.join(here, "report.md"), "w") as rep:
     rep.write("# Fouling in the three pillar devices\n\n")
     rep.write("Command: `/usr/bin/python3 validation/fouling/run.py"
@@ -158,10 +229,11 @@ with open(os.path.join(here, "report.md"), "w") as rep:
         for label, fn in rows:
             if label in before:
                 rep.write(f"| {label} | " + " | ".join(
-                    f"{b} -> {fn(series[k])}" for b, k in zip(before[label], devices)) + " |\n")
+                    f"{fn(series[k])} (was {b})" for b, k in zip(before[label], devices)) + " |\n")
     rep.write("\n![deposits](deposits.png)\n\n![pressure drop](pressure.png)\n\n"
               "![gap fluxes](fluxes.png)\n")
     reading = os.path.join(here, "reading.md")
     if os.path.exists(reading):
-        rep.write("\n" + open(reading).read())
+        rep.write("\n" + open(reading).read().format(
+            **reading_numbers(series, devices, before if args.before else {})))
 print(open(os.path.join(here, "report.md")).read())

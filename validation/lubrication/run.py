@@ -24,7 +24,9 @@ here = os.path.dirname(os.path.abspath(__file__))
 root = os.path.abspath(os.path.join(here, "..", ".."))
 binary = os.path.join(root, "build", "release", "tests", "coupling", "test_lubrication_approach")
 start = time.time()
-run = subprocess.run([binary], capture_output=True, text=True)
+# the sphere-wall case (the switch's calibration case, out of ctest) included, the sweeps left out
+run = subprocess.run([binary, "--gtest_also_run_disabled_tests", "--gtest_filter=-*Sweeps*"],
+                     capture_output=True, text=True)
 wall = time.time() - start
 text = run.stdout
 

@@ -40,9 +40,7 @@ rungs_bin = os.path.join(bin_dir, "rungs") if bin_dir else os.path.join(
     root, "build", "release", "validation", "speed_accuracy", "rungs")
 cloglb = os.path.join(bin_dir, "cloglb") if bin_dir else os.path.join(root, "build", "release",
                                                                       "cloglb")
-# CLOGLB_STUDY_RESULTS: another results file (two parts run side by side on two cores, merged
-# after)
-results_path = os.environ.get("CLOGLB_STUDY_RESULTS", os.path.join(here, "results.json"))
+results_path = os.path.join(here, "results.json")
 RAYLEIGH_DEMO = 2.346e-7  # s, Table 1 sphere of 5 um (cloglb check prints it)
 BASE_CPD = 6
 
@@ -211,9 +209,11 @@ def forcing_sweeps(out, o):
     return 1.5 + float(m.group(1)) if m else None
 
 
-def demo_short(results):
+def demo_short(results, only=None):
     env = dict(os.environ, OMP_NUM_THREADS="1")
     for name, end in DEMO_SHORT.items():
+        if only is not None and name not in only:
+            continue
         entry = results.setdefault(name, {})
         if "demo_short" in entry:
             continue
@@ -236,9 +236,11 @@ def demo_short(results):
         save(results)
 
 
-def demo(results):
+def demo(results, only=None):
     env = dict(os.environ, OMP_NUM_THREADS="1")
     for name in DEMO_RUNGS:
+        if only is not None and name not in only:
+            continue
         entry = results.setdefault(name, {})
         if "demo" in entry:
             continue
@@ -286,15 +288,28 @@ def demo(results):
 if __name__ == "__main__":
     ap = argparse.ArgumentParser()
     ap.add_argument("--only", choices=["refs", "demo", "report"])
+    ap.add_argument("--rungs", help="comma-separated demo rungs to run (default: all)")
+    ap.add_argument("--results", help="the results file (default: results.json beside this "
+                    "script); parts run side by side on the cores each take their own")
+    ap.add_argument("--merge", nargs="*", default=[],
+                    help="results files whose entries are merged into the results first")
     a = ap.parse_args()
+    if a.results:
+        results_path = os.path.abspath(a.results)
     results = load()
+    for other in a.merge:
+        with open(other) as f:
+            for name, entry in json.load(f).items():
+                if isinstance(entry, dict):
+                    results.setdefault(name, {}).update(entry)
+    only = set(a.rungs.split(",")) if a.rungs else None
     results["_machine"] = "%s, %s, %d cores" % (platform.node(), platform.processor() or
                                                 platform.machine(), os.cpu_count())
     if a.only in (None, "refs"):
         refs(results)
     if a.only in (None, "demo"):
-        demo(results)
-        demo_short(results)
+        demo(results, only)
+        demo_short(results, only)
     save(results)
     if a.only in (None, "report"):
         import report
