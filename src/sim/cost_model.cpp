@@ -17,10 +17,10 @@ constexpr double kLadder[] = {4, 6, 8, 12, 16};
 
 // The forcing's cost in multi-direct sweeps (an interpolation and a spreading each): the fixed
 // count, or for the solved forcing its set-up (two interpolations and a spreading: 1.5) plus the
-// 4.7 iterations per step the fouling demo averages at 6 cells per diameter (its first 2 ms;
-// `cloglb run` prints the mean at the end).
+// iterations per step the fouling demo averages at 6 cells per diameter (measured by
+// validation/speed_accuracy; `cloglb run` prints the mean at the end).
 double forcing_sweeps(const io::CouplingSpec& cs) {
-  return cs.forcing_iterations > 0 ? double(cs.forcing_iterations) : 1.5 + 4.7;
+  return cs.forcing_iterations > 0 ? double(cs.forcing_iterations) : 1.5 + kSolvedForcingIterations;
 }
 
 }  // namespace

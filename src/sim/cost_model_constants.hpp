@@ -9,6 +9,10 @@ namespace cloglb::sim {
 constexpr double kPerCell = 5.445e-08, kPerMarkerIteration = 5.176e-07,
                  kPerSubstep = 1.830e-07, kPerStencilCell = 5.874e-08;
 
+// The solved forcing's mean conjugate-gradient iterations per fluid step on the base rung's
+// demo (6 cells per diameter, 5 ms); its set-up costs another 1.5 sweeps.
+constexpr double kSolvedForcingIterations = 4.70;
+
 // The resolved drag's error on simple cubic arrays against Zick & Homsy (1982) at c = 0.125
 // and 0.343, measured by the same study (rungs.cpp array), by cells per diameter.
 struct DragError {

@@ -15,9 +15,9 @@
 // holds the fluid, so in the periodic steady state the two hydrodynamic forces cancel and,
 // relative to the fluid, the spheres approach each other symmetrically at half the pushed one's
 // speed: lambda = (X11A - X12A) / 2, Brenner's (1961) two-sphere series halved (reference.py
-// derives it). The images of the remaining force dipole are not corrected: held statically in
-// this cube the pushed sphere resists about 10% more than that at 0.5 a at any resolution
-// (validation/approach/box_effect.md). It moves less than 1e-4 of the gap over the run.
+// derives it), with the periodic images of the pair's force dipole to the first reflection
+// (validation/approach/pair_in_a_periodic_box.py: +7.3% at 0.5 a, +3.8% at 0.2 a, +0.3% at
+// 0.01 a in this cube). The held sphere moves less than 1e-4 of the gap over the run.
 // Tolerance 10% per interval, asserted at 12 cells per diameter in ctest (the solved forcing at
 // the fouling cases' tau = 2) and at 16 by validation/approach/run.py, reported at 8 (the
 // lubrication switch's calibration resolution) by the same script: the DISABLED_ cases, kept out

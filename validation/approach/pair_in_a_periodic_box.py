@@ -5,31 +5,29 @@ creeping flow, independent of the solver.
 The driven approach onto a held sphere (tests/coupling/test_driven_approach.cpp, a periodic
 cube of 8 a) and the two-sphere static approach (tests/coupling/test_lubrication_approach.cpp,
 a periodic box of 12 x 12 x 24 a) put a pair with equal and opposite forces F, -F into a periodic
-box. The pair's images are force dipoles; at the pair they make a flow whose difference between
-the two centres pushes the spheres apart. To the first reflection:
-  1. the difference of the images' velocities at the two centres per unit force, dm (in units of
-     1 / (6 pi mu a)), from the periodic Stokeslet of Hasimoto (1959) summed by Ewald's splitting
-     (the k = 0 mode excluded: a force-free box), the images as point forces at the centres (the
-     induced stresslets of the spheres are (5/6)(a/d)^3 of the pair's dipole F d, about 5% of it
-     at d = 2.5 a);
-  2. the close pair's response to that flow: across the pair the images' flow is a straining
-     flow E along the line of centres (its uniform part vanishes at the midpoint by symmetry), and
-     a free pair in it separates at (1 - A(h)) E d (Batchelor & Green 1972); 1 - A from the
-     boundary integrals of validation/approach/two_walls.py: the force F_E on each sphere of the
-     pair held in the flow, against the resistance B(h) of the pair's approach, 1 - A =
-     2 F_E / (6 pi mu a B E d);
-  3. the pushed sphere's lambda in the box: 1 / lambda_box = 1 / lambda + (1 - A) dm, lambda =
-     B / 2 = (X11A - X12A) / 2 (the pair's symmetric approach, Brenner's two-sphere series
-     halved).
+box. The pair's images are force dipoles; at the pair they make a straining flow that pushes the
+spheres apart. To the first reflection:
+  1. dm: the difference of the images' velocities at the two centres along the line, per unit
+     force, times 6 pi mu a, from the periodic Stokeslet of Hasimoto (1959) summed by Ewald's
+     splitting (the k = 0 mode excluded: a force-free box), each image pair as two point forces at
+     the centres;
+  2. D: the pair's actual force dipole (the deviatoric first moment of its tractions, by the
+     boundary integrals of validation/approach/two_walls.py) over the point forces' F d: near
+     contact the force passes through the gap and the pair's far field fades, D ~ h;
+  3. 1 - A: the close pair's response to the images' strain E across it, a free pair separating
+     at (1 - A) E d (Batchelor & Green 1972), from the force on the pair held in the flow against
+     its approach resistance B. By reciprocity D = 1 - A (the table shows it to four digits);
+  4. the pushed sphere's lambda = F / (6 pi mu a v), v the relative speed, in the box:
+     1 / lambda_box = 1 / lambda + 2 (1 - A) D dm, lambda = B / 2 = (X11A - X12A) / 2 (the pair's
+     symmetric approach, Brenner's two-sphere series halved).
 Checks (main): the periodic sum's self term against Hasimoto's -2.8373 a / L, independent of the
-splitting width; B against Brenner's two-sphere series; A against its far field (Batchelor &
-Green: A = 5/r^3 - 8/r^5 + 25/r^6 - ...).
-
-Status: not yet used as a reference. In the driven test's cube the resolved pair (IBM alone,
-validation/approach/box_effect.md) resists 9-10% more than the unbounded pair at 0.5 a at 8 and 12
-cells per diameter, where this estimate gives +5.5% (+8.8% without the pair's response factor
-1 - A); in the two-sphere static test's 12 x 12 x 24 a box the resolved excess at 4 a is 7.6%
-against 3.6% here. The difference is not explained yet.
+splitting width; B against Brenner's two-sphere series; 1 - A against its far field (Batchelor &
+Green: A = 5/r^3 - 8/r^5 + 25/r^6 - ...). Against the resolved pair (IBM alone, 8 cells per
+diameter): in the 12 x 12 x 24 a box at 4 a the resolved excess is 7.6% (the two-sphere test's box
+correction), here 7.3%; in the 8 a cube at 0.5 a the resolved pair resists 9-10% more than the
+unbounded one at 8 and 12 cells per diameter (validation/approach/box_effect.md), here 7.4%, with
+the resolved pair's own error at 0.5 a about +1% (the two-sphere test with this correction). Used
+by validation/approach/reference.py for the held-sphere test's reference.
 
 Run: /usr/bin/python3 validation/approach/pair_in_a_periodic_box.py
 """
@@ -127,27 +125,37 @@ def _pair_mesh(h, a, n):
 
 
 def pair(h, a=1.0, n=120):
-    """(B, 1 - A) at gap h: B = F / (6 pi mu a U) of each sphere approaching the other at U, and
-    the free pair's separation speed in the straining flow u = E (-s/2, z) over E d."""
+    """(B, 1 - A, dipole) at gap h: B = F / (6 pi mu a U) of each sphere approaching the other at
+    U; the free pair's separation speed in the straining flow u = E (-s/2, z) over E d; and the
+    approaching pair's force dipole (its deviatoric part, D_zz - D_ss of the first moment of the
+    tractions about the midpoint) over the point forces' F d: the images see the pair through it."""
     els = _pair_mesh(h, a, n)
     M, (cz, cs), nodes = bim.system(els)
     upper = np.array([e.on_sphere for e in els])
     rhs = np.zeros(2 * len(els))
     rhs[0::2] = np.where(upper, -1.0, 1.0)  # approaching: the upper sphere moves down
-    B = bim.axial_force(np.linalg.solve(M, rhs), nodes, np.nonzero(upper)[0]) / (6 * np.pi * a)
+    q = np.linalg.solve(M, rhs)
+    F = bim.axial_force(q, nodes, np.nonzero(upper)[0])
+    B = F / (6 * np.pi * a)
+    qz, qs, qw = nodes
+    d_zz = 2 * np.pi * sum(q[2 * j] * (qw[j] * qs[j] * qz[j]).sum() for j in range(len(els)))
+    d_ss = np.pi * sum(q[2 * j + 1] * (qw[j] * qs[j] ** 2).sum() for j in range(len(els)))
+    dipole = (d_zz - d_ss) / (F * (2 * a + h))
     rhs = np.zeros(2 * len(els))
     rhs[0::2] = -cz          # held in the flow: the disturbance cancels it on both surfaces
     rhs[1::2] = 0.5 * cs
     F_E = bim.axial_force(np.linalg.solve(M, rhs), nodes, np.nonzero(upper)[0])
-    return abs(B), 2 * F_E / (6 * np.pi * a * B * (2 * a + h))
+    return abs(B), 2 * F_E / (6 * np.pi * a * B * (2 * a + h)), dipole
 
 
 def lambda_in_box(h, box, a=1.0):
-    """(lambda, lambda_box, 1 - A, dm) of the pushed sphere at gap h in the periodic box."""
-    B, one_minus_A = pair(h, a)
+    """(lambda, lambda_box, 1 - A, dm, dipole) of the pushed sphere at gap h in the periodic box:
+    lambda = F / (6 pi mu a v) with v the relative speed, so the images change 1 / lambda by
+    twice the velocity difference they make at each sphere per unit force."""
+    B, one_minus_A, dipole = pair(h, a)
     lam = B / 2
     dm = image_push(h, box, a)
-    return lam, 1 / (1 / lam + one_minus_A * dm), one_minus_A, dm
+    return lam, 1 / (1 / lam + 2 * one_minus_A * dipole * dm), one_minus_A, dm, dipole
 
 
 def main():
@@ -155,17 +163,16 @@ def main():
     print("Hasimoto's self term -2.8373 a / L, here (L = 8 a):",
           ", ".join(f"{6 * np.pi * images(np.zeros(3), (8, 8, 8), sigma=s)[0, 0]:.6f}"
                     for s in (8 / 6, 8 / 4)), f"(reference {-2.8373 / 8:.6f})")
-    print("| h/a | B (here) | Brenner two spheres | 1 - A | far field 1 - A | dm, cube 8 a |"
-          " lambda_box / lambda, cube 8 a | box 12 x 12 x 24 a |")
-    print("|---|---|---|---|---|---|---|---|")
-    for h in (4.0, 1.0, 0.5, 0.2, 0.1, 0.01, 0.0014):
-        B, oma = pair(h)
+    print("| h/a | B (here) | Brenner two spheres | 1 - A | far field 1 - A | dipole / F d |"
+          " dm, cube 8 a | lambda_box / lambda, cube 8 a | box 12 x 12 x 24 a |")
+    print("|---|---|---|---|---|---|---|---|---|")
+    for h in (4.0, 2.0, 1.0, 0.5, 0.2, 0.1, 0.01, 0.0014):
         r = 2 + h
         far = 1 - (5 / r ** 3 - 8 / r ** 5 + 25 / r ** 6)
-        lam, lb, _, dm = lambda_in_box(h, (8, 8, 8))
-        _, lb2, _, _ = lambda_in_box(h, (12, 12, 24))
-        print(f"| {h} | {B:.5f} | {float(brenner_pair(h)):.5f} | {oma:.4f} | {far:.4f} | "
-              f"{dm:+.4f} | {lb / lam:.4f} | {lb2 / lam:.4f} |")
+        lam, lb, oma, dm, dip = lambda_in_box(h, (8, 8, 8))
+        _, lb2, _, _, _ = lambda_in_box(h, (12, 12, 24))
+        print(f"| {h} | {2 * lam:.5f} | {float(brenner_pair(h)):.5f} | {oma:.4f} | {far:.4f} | "
+              f"{dip:.4f} | {dm:+.4f} | {lb / lam:.4f} | {lb2 / lam:.4f} |")
 
 
 if __name__ == "__main__":

@@ -18,8 +18,14 @@ computed from the published formulas alone, independently of the solver:
      resistances R11 = R22 and R12 = R21 of the pair in a uniform stream U, F1 + F2 = 0 gives
      U = v1 / 2: relative to the fluid the spheres approach each other symmetrically at +-v1/2,
      and F = 6 pi mu a (X11A - X12A) v1 / 2. So lambda = (X11A - X12A) / 2, Brenner's (1961)
-     two-sphere series halved. Not corrected: the periodic images of the remaining force dipole,
-     about +10% at 0.5 a in the 8a cube (validation/approach/box_effect.md). (Held
+     two-sphere series halved; with the periodic images of the pair's force dipole to the first
+     reflection (validation/approach/pair_in_a_periodic_box.py: Hasimoto's periodic Stokeslet by
+     Ewald sums, the pair's dipole and its response to the images' strain, 1 - A, by boundary
+     integrals): +7.3% at 0.5 a, +3.8% at 0.2 a, +0.3% at 0.01 a in the 8 a cube. It reproduces
+     the resolved pair's box effect in the two-sphere test's 12 x 12 x 24 a box at 4 a within
+     0.3% (7.3% against 7.6%); in the cube at 0.5 a the resolved pair resists 9-10% more than
+     the unbounded one (validation/approach/box_effect.md), the 1% of its own error at that gap
+     included. (Held
      by an external force in an unbounded fluid it would be X11A; near contact the two agree, at
      0.5 a X11A is 1.24 times larger.) X11A = the mean of Brenner's two-sphere approach and
      Stimson & Jeffery's (1926) two spheres moving together (exact series in bispherical
@@ -91,9 +97,37 @@ def x11a(gap):
     return (brenner_pair(gap) + stimson_jeffery(gap)) / 2
 
 
+CUBE_OVER_A = 8  # the held-sphere test's periodic cube
+
+
+def _pair_images():
+    """The change of 1 / lambda by the pair's periodic images in the test's cube, 2 (1 - A) D dm
+    (validation/approach/pair_in_a_periodic_box.py), interpolated in ln(h) from boundary-integral
+    and Ewald solutions; below the table it falls as h^2 (1 - A and the dipole D both go as h)."""
+    from scipy.interpolate import CubicSpline
+    import pair_in_a_periodic_box as pp
+    gaps = np.geomspace(1e-3, 0.6, 13)
+    table = []
+    for g in gaps:
+        _, one_minus_A, dipole = pp.pair(g)
+        table.append(2 * one_minus_A * dipole * pp.image_push(g, (CUBE_OVER_A,) * 3))
+    spline = CubicSpline(np.log(gaps), table)
+
+    def change(delta):
+        delta = float(delta)
+        if delta < gaps[0]:
+            return table[0] * (delta / gaps[0]) ** 2
+        return float(spline(np.log(delta)))
+    return gaps, table, change
+
+
+IMAGE_GAPS, IMAGE_TABLE, pair_images = _pair_images()
+
+
 def held_in_periodic_box(gap):
-    """The pushed sphere onto the inertia-held one in a periodic box: (X11A - X12A) / 2."""
-    return brenner_pair(gap) / 2
+    """The pushed sphere onto the inertia-held one in the test's periodic cube:
+    (X11A - X12A) / 2 with the first reflection of the pair's periodic images."""
+    return 1 / (1 / (brenner_pair(gap) / 2) + pair_images(gap))
 
 
 def _second_wall_excess():
@@ -190,8 +224,10 @@ def main():
         f.write("# Quasi-static time per interval of a sphere pushed by a constant force F, in units "
                 "of 6 pi mu a^2 / F:\n# the integral of lambda(h/a) d(h/a) from gap_to to gap_from;"
                 " lambda_to = lambda at gap_to.\n# wall: Brenner (1961) plus the second wall's "
-                "excess at height 6a (boundary integrals, validation/approach/two_walls.py); sphere onto the inertia-held sphere in a periodic box: "
-                "(X11A - X12A) / 2, Brenner's (1961) two-sphere series halved.\n# Written by validation/approach/reference.py.\n")
+                "excess at height 6a (boundary integrals, validation/approach/two_walls.py); sphere onto the "
+                "inertia-held sphere in the periodic cube of 8a: (X11A - X12A) / 2, Brenner's (1961) "
+                "two-sphere series halved, with the first reflection of the pair's periodic images "
+                "(validation/approach/pair_in_a_periodic_box.py).\n# Written by validation/approach/reference.py.\n")
         w = csv.writer(f)
         w.writerow(["geometry", "gap_from_over_a", "gap_to_over_a", "time_integral", "lambda_to"])
         w.writerows(rows)

@@ -135,6 +135,81 @@ def before_and_now(results, outdir):
     return md
 
 
+def reading_numbers(results, table, fit):
+    """The numbers reading.md quotes, from the results (so a rerun rewrites them)."""
+    err = {name: e for name, _, e, _, _, _ in table}
+    demo = {name: d for name, _, _, d, _, _ in table}
+    cost = {name: c for name, _, _, _, c, _ in table}
+
+    def pct(x):
+        return "-" if x is None else "%+.1f%%" % (100 * x)
+
+    def arrays(name):
+        a = err.get(name, {}).get("array")
+        return "%s / %s" % (pct(a[0]), pct(a[1])) if a else "-"
+
+    def demo_line(name):
+        d = demo.get(name) or {}
+        if "unstable" in d:
+            return "went unstable (%s)" % d["unstable"].splitlines()[0].split(". ")[0]
+        if "deposits" not in d:
+            return "not run"
+        return "%d deposits, %.0f Pa, %.3g core-s per ms per particle" % (
+            d["deposits"], d["pressure_drop_Pa"], d["core_s_per_ms_per_particle"])
+
+    up = [max(abs(x) for x in err[n]["array"]) for n in ("r8", "r12", "r16")
+          if "array" in err.get(n, {})]
+    seeds = [demo[n] for n in ("r6", "r6_seed", "r6_seed3", "r6_seed4")
+             if demo.get(n) and "deposits" in demo[n]]
+    col = [max(abs(x) for x in err[n]["collision"]) for n in ("r6", "r6_dt5", "r6_dt30")
+           if "collision" in err.get(n, {})]
+    r6a, r6s = err.get("r6", {}), err.get("r6_single", {})
+    diffs = [abs(x - y) for k in ("array",) if k in r6a and k in r6s for x, y in zip(r6a[k], r6s[k])]
+    diffs += [abs(r6a[k] - r6s[k]) for k in ("settle", "approach") if k in r6a and k in r6s]
+    d6, ds = demo.get("r6") or {}, demo.get("r6_single") or {}
+    dm = demo.get("r6_mdf2") or {}
+    un = demo.get("unresolved") or {}
+    r8 = demo.get("r8") or {}
+    model = [p / y - 1 for _, y, p in fit["runs"]]
+    out = dict(
+        arr4=arrays("r4"), arr6=arrays("r6"),
+        arr8up="%.2f%%" % (100 * max(up)) if up else "-",
+        settle_by_rung=", ".join(pct(err.get(n, {}).get("settle")) for n in
+                                 ("r4", "r6", "r8", "r12", "r16")),
+        cost_by_rung=", ".join("%.3g" % cost[n] if cost.get(n) else "-" for n in ("r4", "r6", "r8")),
+        cost_model_12_16=", ".join("%.3g" % cost[n] if cost.get(n) else "-" for n in ("r12", "r16")),
+        approach_by_rung=", ".join(pct(err.get(n, {}).get("approach")) for n in
+                                   ("r4", "r6", "r8", "r12", "r16")),
+        nolub_approach=pct(err.get("r6_nolub", {}).get("approach")),
+        nolub_demo=demo_line("r6_nolub"),
+        collision_worst="%.2f%%" % (100 * max(col)) if col else "-",
+        dt_demo="5%%: %s; 10%% (the base): %s; 30%%: %s" % (
+            demo_line("r6_dt5"), demo_line("r6"), demo_line("r6_dt30")),
+        single_refs="%.1e" % max(diffs) if diffs else "-",
+        single_memory="%.0f -> %.0f" % (d6.get("rss_MB", 0), ds.get("rss_MB", 0)) if ds else "-",
+        single_cost=pct(ds["core_s_per_ms_per_particle"] / d6["core_s_per_ms_per_particle"] - 1)
+        if ds.get("core_s_per_ms_per_particle") and d6.get("core_s_per_ms_per_particle") else "-",
+        mdf2=("cost %s of the base rung's on the demo; arrays %s against %s, approach %s against %s"
+              % (pct(dm["core_s_per_ms_per_particle"] / d6["core_s_per_ms_per_particle"] - 1),
+                 arrays("r6_mdf2"), arrays("r6"), pct(err.get("r6_mdf2", {}).get("approach")),
+                 pct(err.get("r6", {}).get("approach"))))
+        if dm.get("core_s_per_ms_per_particle") and d6.get("core_s_per_ms_per_particle") else "-",
+        seed_deposits=", ".join("%d" % d["deposits"] for d in seeds) if seeds else "-",
+        seed_pressure="%.0f-%.0f" % (min(d["pressure_drop_Pa"] for d in seeds),
+                                     max(d["pressure_drop_Pa"] for d in seeds)) if seeds else "-",
+        r8_demo=demo_line("r8"),
+        unresolved_ratio="%.0fx" % (cost["r6"] / cost["unresolved"])
+        if cost.get("r6") and cost.get("unresolved") else "-",
+        unresolved_arrays=arrays("unresolved"),
+        unresolved_settle=pct(err.get("unresolved", {}).get("settle")),
+        unresolved_approach=pct(err.get("unresolved", {}).get("approach")),
+        unresolved_pressure="%.0f Pa against %.0f Pa at 8 cells per diameter" % (
+            un["pressure_drop_Pa"], r8["pressure_drop_Pa"])
+        if "pressure_drop_Pa" in un and "pressure_drop_Pa" in r8 else "-",
+        model_spread="%+.0f%% to %+.0f%%" % (100 * min(model), 100 * max(model)) if model else "-")
+    return out
+
+
 def fit_cost(results):
     """Least squares of the per-step CPU time over the measured demo runs."""
     rows, rhs, names = [], [], []
@@ -162,6 +237,9 @@ def fit_cost(results):
     coef = np.array([ab[0], ab[1], c])
     pred = A @ coef
     fit = dict(a=coef[0], b=coef[1], c=coef[2], runs=list(zip(names, y, pred)))
+    if solved_iterations(results) is not None:
+        fit["solved_iterations"] = solved_iterations(results)
+        fit["base_sweeps"] = 1.5 + fit["solved_iterations"]
     d = results.get("unresolved", {}).get("demo")
     if d:
         n = check_numbers(d["sets"])
@@ -173,11 +251,22 @@ def fit_cost(results):
     return fit
 
 
+def solved_iterations(results):
+    """The solved forcing's mean iterations per step on the base rung's demo (the default forcing),
+    or None when the base rung ran with fixed sweeps."""
+    d = results.get("r6", {}).get("demo", {})
+    sweeps = d.get("forcing_sweeps")
+    fixed = any(s.startswith("coupling.forcing_iterations") for s in d.get("sets", []))
+    return None if sweeps is None or fixed else sweeps - 1.5
+
+
 def estimated_demo_cost(fit, cpd):
-    """Core-seconds per simulated ms per particle at cpd cells/D, 66 particles (the r6 mean)."""
+    """Core-seconds per simulated ms per particle at cpd cells/D, 66 particles (the r6 mean), with
+    the default forcing (its sweeps from the base rung's demo)."""
     n = check_numbers(["domain.dx=\"%.16g um\"" % (5.0 / cpd), "dem.dt=\"23.46 ns\""])
     N = 66.0
-    per_step = fit["a"] * n["cells"] + N * (fit["b"] * n["markers"] * 3 + fit["c"] * n["substeps"])
+    sweeps = fit.get("base_sweeps", 3)
+    per_step = fit["a"] * n["cells"] + N * (fit["b"] * n["markers"] * sweeps + fit["c"] * n["substeps"])
     return per_step * n["steps_per_ms"] / N, n
 
 
@@ -207,6 +296,10 @@ def constants_header(fit, drags):
         "",
         "constexpr double kPerCell = %.3e, kPerMarkerIteration = %.3e," % (fit["a"], fit["b"]),
         "                 kPerSubstep = %.3e, kPerStencilCell = %.3e;" % (fit["c"], fit.get("d", 0.0)),
+        "",
+        "// The solved forcing's mean conjugate-gradient iterations per fluid step on the base rung's",
+        "// demo (6 cells per diameter, 5 ms); its set-up costs another 1.5 sweeps.",
+        "constexpr double kSolvedForcingIterations = %.2f;" % fit.get("solved_iterations", 4.7),
         "",
         "// The resolved drag's error on simple cubic arrays against Zick & Homsy (1982) at c = 0.125",
         "// and 0.343, measured by the same study (rungs.cpp array), by cells per diameter.",
@@ -258,7 +351,9 @@ def write(results, outdir):
 
     md = ["# Speed against accuracy: the fidelity ladder, measured\n"]
     md.append("Command: `/usr/bin/python3 validation/speed_accuracy/run.py` (release build; every "
-              "program on one thread; CPU time of each process from `wait4`), on %s; report "
+              "program on one thread; CPU time of each process from `wait4`; or its parts on the "
+              "two cores side by side, `--only refs --results R` and `--only demo --rungs ...`, "
+              "then `--only report --merge R`), on %s; report "
               "written %s UTC. Results: `results.json` beside this file.\n" % (
                   results.get("_machine", "?"),
                   datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d %H:%M")))
@@ -401,7 +496,7 @@ windows enter (below); their reference errors are measured.
     md.append("Hollow points: costs estimated by the model (the demo was not run at that rung).\n")
     reading = os.path.join(outdir, "reading.md")
     if os.path.exists(reading):
-        md.append(open(reading).read())
+        md.append(open(reading).read().format(**reading_numbers(results, table, fit)))
     tmp = os.path.join(outdir, "report.md.tmp")
     with open(tmp, "w") as f:
         f.write("\n".join(md) + "\n")
