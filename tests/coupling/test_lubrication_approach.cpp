@@ -7,8 +7,10 @@
 // series is the same paper's free-surface case, equal by symmetry, and it tends to 1/(2 xi) +
 // (9/40) 2 ln(1/xi) + 1.35, Jeffrey & Onishi 1984). Stokes flow is quasi-steady, so each gap is a
 // steady state of a sphere held at that position with the approach velocity imposed on its surface.
-// The periodic box and the far wall add a nearly constant drag; it is measured at h = 4a and
-// subtracted (box correction, printed). The target is 10% from 2a down to 0.01a with the
+// The sphere-wall box and its far wall add a nearly constant drag; it is measured at h = 4a and
+// subtracted (printed). The two spheres' periodic box is corrected independently of the solver:
+// the first reflection of the pair's images (validation/approach/pair_in_a_periodic_box.py, +7.3%
+// at 4a, +1.4% at 0.5a, +0.06% at 0.01a in the test's 12 x 12 x 24 a box). The target is 10% from 2a down to 0.01a with the
 // correction; without it the force saturates below about one cell (printed, and asserted to be
 // under-resolved by more than a factor of 3 at 0.01a). The lubrication switch of each forcing
 // (coupling/lubrication.hpp) was calibrated on the sphere-wall case (the default forcing, solved:
@@ -23,6 +25,7 @@
 #include <string>
 #include <vector>
 
+#include "support/reference_table.hpp"
 #include "support/sphere_approach.hpp"
 
 namespace cloglb {
@@ -32,24 +35,42 @@ using validation::brenner;
 using validation::steady_normal_force;
 constexpr double kA = 4.0, kTau = validation::kApproachTau, kSpeed = validation::kApproachSpeed;
 
+// The two spheres' reference in the test's box at gap h/a: Brenner's series with the first
+// reflection of the pair's periodic images (validation/reference/pair_in_a_periodic_box.csv).
+double pair_in_box(double h) {
+  for (const auto& row : testing::reference_rows("pair_in_a_periodic_box.csv"))
+    if (std::abs(std::stod(row[3]) / h - 1) < 1e-9) return std::stod(row[8]);
+  ADD_FAILURE() << "no row at h/a = " << h << " in pair_in_a_periodic_box.csv";
+  return 1;
+}
+
 void check(bool wall, const validation::Numerics& numerics = {}) {
   const std::vector<double> gaps = {4, 2, 1, 0.5, 0.25, 0.1, 0.05, 0.02, 0.01};
   const auto at = coupling::lubrication_switch(numerics.forcing_iterations == 0);
   const auto r = validation::approach(wall, gaps, kA, at, numerics);
-  const double box = r[0].lambda_ibm - r[0].reference;  // box correction at h = 4a
-  std::printf("%s, box correction %.4f (from h = 4a)\n", wall ? "sphere-wall" : "sphere-sphere",
-              box);
+  // the wall (the switch's calibration case): the box's drag measured at h = 4a and subtracted;
+  // the two spheres: the images' correction computed independently of the solver
+  const double offset = wall ? r[0].lambda_ibm - r[0].reference : 0.0;
+  auto reference = [&](std::size_t i) { return wall ? r[i].reference : pair_in_box(gaps[i]); };
+  if (wall)
+    std::printf("sphere-wall, reference in the box: Brenner + %.4f (the box, measured at h = 4a)\n",
+                offset);
+  else
+    std::printf("sphere-sphere, reference in the box: Brenner with the first reflection of the "
+                "periodic images (at 4a: %.4f, measured %.4f)\n",
+                pair_in_box(gaps[0]), r[0].lambda_ibm);
   std::printf("  h/a      Brenner   IBM only   error    with lubrication  error\n");
   for (std::size_t i = 1; i < r.size(); ++i) {
-    const double bare = (r[i].lambda_ibm - box) / r[i].reference - 1;
-    const double corrected = (r[i].lambda_corrected - box) / r[i].reference - 1;
-    std::printf("  %-7.3f  %8.3f  %8.3f  %+7.1f%%  %8.3f          %+7.1f%%\n", r[i].gap_over_a,
-                r[i].reference, r[i].lambda_ibm - box, 100 * bare, r[i].lambda_corrected - box,
+    const double ref = reference(i);
+    const double bare = (r[i].lambda_ibm - offset) / ref - 1;
+    const double corrected = (r[i].lambda_corrected - offset) / ref - 1;
+    std::printf("  %-7.3f  %8.3f  %8.3f  %+7.1f%%  %8.3f          %+7.1f%%\n", r[i].gap_over_a, ref,
+                r[i].lambda_ibm - offset, 100 * bare, r[i].lambda_corrected - offset,
                 100 * corrected);
     EXPECT_NEAR(corrected, 0.0, 0.10) << "h/a " << r[i].gap_over_a;
   }
   // without the correction the closest gap is badly under-resolved
-  EXPECT_LT((r.back().lambda_ibm - box) / r.back().reference, 1.0 / 3.0);
+  EXPECT_LT((r.back().lambda_ibm - offset) / reference(r.size() - 1), 1.0 / 3.0);
 }
 
 TEST(LubricationApproach, DISABLED_SphereWallWithinTenPercentOfBrenner) { check(true); }

@@ -158,8 +158,36 @@ def lambda_in_box(h, box, a=1.0):
     return lam, 1 / (1 / lam + 2 * one_minus_A * dipole * dm), one_minus_A, dm, dipole
 
 
+# the static two-sphere test's box and gaps (tests/coupling/test_lubrication_approach.cpp)
+STATIC_TEST_BOX = (12, 12, 24)
+STATIC_TEST_GAPS = (4.0, 2.0, 1.0, 0.5, 0.25, 0.1, 0.05, 0.02, 0.01)
+
+
+def write_table():
+    """validation/reference/pair_in_a_periodic_box.csv: the static two-sphere test's reference in
+    its box, B_box = 1 / (1 / B + (1 - A) D dm) (B normalised by each sphere's speed)."""
+    import csv
+    out = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "reference",
+                       "pair_in_a_periodic_box.csv")
+    with open(out, "w", newline="") as f:
+        f.write("# Two equal spheres approaching each other at +-U in a periodic box: B = F / (6 pi "
+                "mu a U), unbounded (Brenner 1961, here by boundary integrals) and in the box with\n"
+                "# the first reflection of the pair's periodic images. Written by "
+                "validation/approach/pair_in_a_periodic_box.py.\n")
+        w = csv.writer(f)
+        w.writerow(["box_x_over_a", "box_y_over_a", "box_z_over_a", "gap_over_a", "B",
+                    "one_minus_A", "dipole_over_F_d", "image_push", "B_in_box"])
+        for h in STATIC_TEST_GAPS:
+            B, oma, dip = pair(h)
+            dm = image_push(h, STATIC_TEST_BOX)
+            w.writerow(list(STATIC_TEST_BOX) + [h] + ["%.8f" % x for x in (
+                B, oma, dip, dm, 1 / (1 / B + oma * dip * dm))])
+    print("wrote", os.path.relpath(out))
+
+
 def main():
     from reference import brenner_pair
+    write_table()
     print("Hasimoto's self term -2.8373 a / L, here (L = 8 a):",
           ", ".join(f"{6 * np.pi * images(np.zeros(3), (8, 8, 8), sigma=s)[0, 0]:.6f}"
                     for s in (8 / 6, 8 / 4)), f"(reference {-2.8373 / 8:.6f})")

@@ -32,8 +32,8 @@ text = run.stdout
 
 tables = {}
 for name in ("sphere-wall", "sphere-sphere"):
-    block = text[text.index(name + ", box correction"):]
-    box = float(re.match(r"[\w-]+, box correction ([-0-9.]+)", block).group(1))
+    block = text[text.index(name + ", reference in the box"):]
+    box = block.splitlines()[0].split("reference in the box: ", 1)[1]
     rows = []
     for line in block.splitlines()[2:]:
         parts = line.split()
@@ -72,16 +72,18 @@ with open(os.path.join(here, "report.md"), "w") as rep:
     rep.write("Spheres of 8 cells per diameter held at each gap with the approach velocity on "
               "their surface (Stokes flow is quasi-steady; Re = 0.02), TRT tau = 1, Roma kernel, "
               "the default forcing (solved, with the markers' tangential slip length), its "
-              "calibrated retraction; periodic 48 x 48 box, walls (or the partner) along z. The "
-              "box and the far boundaries add a nearly constant drag, measured at h = 4a and "
-              "subtracted (the box correction below). The normal mode's lubrication switch (smooth, "
+              "calibrated retraction; periodic 48 x 48 box, walls (or the partner) along z. For "
+              "the wall the box and the far wall add a nearly constant drag, measured at h = 4a "
+              "and subtracted; for the two spheres the reference is corrected for the pair's "
+              "periodic images independently of the solver (validation/approach/"
+              "pair_in_a_periodic_box.py). The normal mode's lubrication switch (smooth, "
               f"h_c = {switch['Cutoff']} and h_d = {switch['Departure']} cells, "
               "`validation/lubrication/calibration.md`) was "
               "calibrated on the sphere-wall case; the two-sphere cases are independent checks. "
               "Target: within 10% from 2a down to 0.01a with the correction.\n\n")
     for name in ("sphere-wall", "sphere-sphere"):
         box, rows = tables[name]
-        rep.write(f"## {name} (box correction {box:.4f})\n\n| h/a | Brenner | IBM only | error | "
+        rep.write(f"## {name}\n\nReference in the box: {box}.\n\n| h/a | Brenner in the box | IBM only | error | "
                   "IBM + lubrication | error |\n|---|---|---|---|---|---|\n")
         for r in rows:
             rep.write(f"| {r[0]:g} | {r[1]:.3f} | {r[2]:.3f} | {r[3]} | {r[4]:.3f} | {r[5]} |\n")
