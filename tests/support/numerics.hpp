@@ -26,4 +26,13 @@ struct Numerics {
   }
 };
 
+// The immersed boundary alone (no lubrication correction) with the forcing solved: the scene
+// the lubrication switches are calibrated on.
+inline Numerics immersed_boundary_alone() {
+  Numerics n;
+  n.lubrication = false;
+  n.forcing_iterations = 0;
+  return n;
+}
+
 }  // namespace cloglb::validation

@@ -19,6 +19,7 @@
 #include <cstdio>
 #include <vector>
 
+#include "support/golden_section.hpp"
 #include "support/sphere_approach.hpp"
 
 using namespace cloglb;
@@ -58,15 +59,9 @@ double cost(const std::vector<validation::Approach>& r, coupling::LubricationSwi
 // golden-section search for the h_c in [lo, hi] of least cost at departure h_d
 coupling::LubricationSwitch best_cutoff(const std::vector<validation::Approach>& r, double h_d,
                                         double lo, double hi) {
-  const double g = 0.5 * (std::sqrt(5.0) - 1);
-  while (hi - lo > 1e-4) {
-    const double x1 = hi - g * (hi - lo), x2 = lo + g * (hi - lo);
-    if (cost(r, {x1, h_d}) < cost(r, {x2, h_d}))
-      hi = x2;
-    else
-      lo = x1;
-  }
-  return {std::round(0.5 * (lo + hi) * 1000) / 1000, h_d};
+  const double h_c = validation::golden_section_minimum(
+      [&](double x) { return cost(r, {x, h_d}); }, lo, hi);
+  return {std::round(h_c * 1000) / 1000, h_d};
 }
 
 double worst(const std::vector<double>& e) {
@@ -83,9 +78,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   const auto t0 = std::chrono::steady_clock::now();
-  validation::Numerics bare;
-  bare.lubrication = false;
-  bare.forcing_iterations = 0;  // solved
+  const validation::Numerics bare = validation::immersed_boundary_alone();
   const auto r = validation::approach(true, kGaps, kA, {}, bare);
   // the sharp switch on [0.02, 2] cells; the smooth one over h_d on a grid up to h_ref, h_c up to
   // h_d / 2 (g increasing)

@@ -27,6 +27,7 @@
 #include "coupling/immersed_spheres.hpp"
 #include "coupling/lubrication.hpp"
 #include "lbm/fluid.hpp"
+#include "support/golden_section.hpp"
 #include "support/numerics.hpp"
 #include "support/reference_table.hpp"
 #include "support/sphere_approach.hpp"
@@ -154,15 +155,9 @@ coupling::LubricationSwitch with_tangential(double h_c, double h_d) {
 // golden-section search for the h_c in [lo, hi] of least cost at departure h_d
 coupling::LubricationSwitch best_cutoff(const std::vector<Coefficients>& ibm, double h_d, double lo,
                                         double hi, double tau) {
-  const double g = 0.5 * (std::sqrt(5.0) - 1);
-  while (hi - lo > 1e-4) {
-    const double x1 = hi - g * (hi - lo), x2 = lo + g * (hi - lo);
-    if (cost(ibm, with_tangential(x1, h_d), tau) < cost(ibm, with_tangential(x2, h_d), tau))
-      hi = x2;
-    else
-      lo = x1;
-  }
-  return with_tangential(std::round(0.5 * (lo + hi) * 1000) / 1000, h_d);
+  const double h_c = validation::golden_section_minimum(
+      [&](double x) { return cost(ibm, with_tangential(x, h_d), tau); }, lo, hi);
+  return with_tangential(std::round(h_c * 1000) / 1000, h_d);
 }
 
 double pct(double x, double ref) { return 100 * (x / ref - 1); }
@@ -198,9 +193,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   const auto t0 = std::chrono::steady_clock::now();
-  validation::Numerics bare;
-  bare.lubrication = false;
-  bare.forcing_iterations = 0;  // solved
+  const validation::Numerics bare = validation::immersed_boundary_alone();
   const double tau = validation::kApproachTau;
   const auto ibm = measure(bare, tau);
   const auto sharp = best_cutoff(ibm, 0.0, 0.02, kRefCells, tau);
