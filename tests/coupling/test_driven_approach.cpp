@@ -50,7 +50,7 @@ struct Scene {
   bool wall;
   bool dlvo;
   double tau;
-  int forcing_iterations = coupling::IbmParams{}.iterations;  // 0: solved; n: sweeps (default 3)
+  int forcing_iterations = coupling::IbmParams{}.iterations;  // 0: solved (the default); n: sweeps
   bool solved() const { return forcing_iterations == 0; }
   double dx() const { return 2 * kRadius / cells_per_diameter; }
 };
@@ -207,28 +207,28 @@ TEST(DrivenApproach, SolvedForcingOntoAHeldSphereAt12CellsPerDiameter) {
 TEST(DrivenApproach, DISABLED_SolvedForcingOntoAHeldSphereAt16CellsPerDiameter) {
   approach({16, false, false, 2, 0}, true);
 }
-// The default 3 multi-direct sweeps, at tau = 1 (where their retraction and cutoff were
+// 3 multi-direct sweeps (the former default), at tau = 1 (where their retraction and cutoff were
 // calibrated) and at the fouling cases' tau = 2, where they fall short at gaps of one to two
 // cells (the 3 iterations leave a slip there that grows with tau; 10 iterations remove it, and
 // then the calibrated cutoff double-counts). Run by validation/approach/run.py (the wall case at
 // 12 cells per diameter, 810 s, left ctest's budget for the solved forcing's two cases).
 TEST(DrivenApproach, DISABLED_OntoAWallAt8CellsPerDiameterReported) {
-  approach({8, true, false, 1}, false);
+  approach({8, true, false, 1, 3}, false);
 }
 TEST(DrivenApproach, DISABLED_OntoAWallAt12CellsPerDiameter) {
-  approach({12, true, false, 1}, true);
+  approach({12, true, false, 1, 3}, true);
 }
 TEST(DrivenApproach, DISABLED_OntoAWallAt16CellsPerDiameter) {
-  approach({16, true, false, 1}, true);
+  approach({16, true, false, 1, 3}, true);
 }
 TEST(DrivenApproach, DISABLED_OntoAHeldSphereAt12CellsPerDiameter) {
-  approach({12, false, false, 1}, true);
+  approach({12, false, false, 1, 3}, true);
 }
 TEST(DrivenApproach, DISABLED_OntoAWallAt12CellsPerDiameterTau2) {
-  approach({12, true, false, 2}, true);
+  approach({12, true, false, 2, 3}, true);
 }
 TEST(DrivenApproach, DISABLED_OntoAHeldSphereAt12CellsPerDiameterTau2) {
-  approach({12, false, false, 2}, true);
+  approach({12, false, false, 2, 3}, true);
 }
 TEST(DrivenApproach, DlvoCrossingOntoAWall) {
   for (int n : {8, 12, 16}) dlvo_crossing({n, true, true, 2});

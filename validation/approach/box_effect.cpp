@@ -10,6 +10,8 @@
 // case's periodic cube of 8 a: a sphere moved at v towards one held at rest, against
 // reference.py's (X11A - X12A) / 2 for a pair whose forces cancel. Writes a Markdown report:
 //   build/release/validation/approach/box_effect > validation/approach/box_effect.md
+#include <omp.h>
+
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -37,7 +39,7 @@ double held_sphere(int cells_per_diameter, double width, double height, double h
   lbm::Fluid fluid(cfg);
   fluid.initialize([](int, int, int, double&, double*) {});
   coupling::IbmParams p;
-  if (solved) p.iterations = 0;
+  p.iterations = solved ? 0 : 3;
   coupling::ImmersedSpheres ibm(fluid, p);
   const double v = validation::kApproachSpeed;
   // off the grid's symmetry, as the driven test places it
@@ -56,7 +58,7 @@ std::pair<double, double> held_pair(int cells_per_diameter, double width, double
   lbm::Fluid fluid(cfg);
   fluid.initialize([](int, int, int, double&, double*) {});
   coupling::IbmParams p;
-  if (solved) p.iterations = 0;
+  p.iterations = solved ? 0 : 3;
   coupling::ImmersedSpheres ibm(fluid, p);
   const double v = validation::kApproachSpeed, x = 0.5 * n + 0.3, y = 0.5 * n + 0.2;
   const double z2 = 0.5 * n - a;
@@ -85,7 +87,8 @@ int main() {
   std::printf("# The driven approach's box against its box correction\n\n");
   std::printf(
       "Command: `build/release/validation/approach/box_effect > validation/approach/box_effect.md` "
-      "(release build, 2 threads, this project's 2-core machine).\n\n");
+      "(release build, %d OpenMP threads, this project's 2-core machine).\n\n",
+      omp_get_max_threads());
   std::printf(
       "A sphere held at gap h above the lower wall, the approach velocity on its surface, steady "
       "Stokes flow (TRT tau = %.1f, Re = 0.02 at 8 cells per diameter), the immersed boundary "

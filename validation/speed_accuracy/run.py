@@ -93,19 +93,20 @@ def load():
 
 
 def save(results):
-    # merge with what is on disk: another run.py (--only refs / demo) may have saved meanwhile
+    # merge what is on disk into the results in place (another run.py, --only refs or demo, may
+    # have saved meanwhile): entries the caller still holds must stay the ones saved
     on_disk = load()
-    for name, entry in results.items():
-        if isinstance(entry, dict) and isinstance(on_disk.get(name), dict):
-            for key, value in entry.items():
-                if key == "refs" and isinstance(on_disk[name].get("refs"), dict):
-                    on_disk[name]["refs"].update(value)
-                else:
-                    on_disk[name][key] = value
-        else:
-            on_disk[name] = entry
-    results.update(on_disk)
-    results = on_disk
+    for name, entry in on_disk.items():
+        mine = results.setdefault(name, entry)
+        if mine is entry or not isinstance(entry, dict) or not isinstance(mine, dict):
+            continue
+        for key, value in entry.items():
+            if key == "refs" and isinstance(value, dict):
+                refs = mine.setdefault("refs", {})
+                for problem, result in value.items():
+                    refs.setdefault(problem, result)
+            else:
+                mine.setdefault(key, value)
     tmp = results_path + ".tmp"
     with open(tmp, "w") as f:
         json.dump(results, f, indent=1, sort_keys=True)
