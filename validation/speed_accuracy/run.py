@@ -148,9 +148,11 @@ def rung_args(o):
     return args
 
 
-def refs(results):
+def refs(results, only=None):
     env = dict(os.environ, OMP_NUM_THREADS="1")
     for name, label, _ in RUNGS:
+        if only is not None and name not in only:
+            continue
         o = options(name)
         entry = results.setdefault(name, {})
         entry["label"] = label
@@ -289,7 +291,7 @@ def demo(results, only=None):
 if __name__ == "__main__":
     ap = argparse.ArgumentParser()
     ap.add_argument("--only", choices=["refs", "demo", "report"])
-    ap.add_argument("--rungs", help="comma-separated demo rungs to run (default: all)")
+    ap.add_argument("--rungs", help="comma-separated rungs to run (default: all)")
     ap.add_argument("--results", help="the results file (default: results.json beside this "
                     "script); parts run side by side on the cores each take their own")
     ap.add_argument("--merge", nargs="*", default=[],
@@ -307,7 +309,7 @@ if __name__ == "__main__":
     results["_machine"] = "%s, %s, %d cores" % (platform.node(), platform.processor() or
                                                 platform.machine(), os.cpu_count())
     if a.only in (None, "refs"):
-        refs(results)
+        refs(results, only)
     if a.only in (None, "demo"):
         demo(results, only)
         demo_short(results, only)
