@@ -62,8 +62,8 @@ fig.savefig(os.path.join(here, "approach.png"), dpi=120)
 with open(os.path.join(here, "report.md"), "w") as rep:
     rep.write("# Lubrication: sphere-wall and sphere-sphere approach against Brenner (1961)\n\n")
     rep.write("Command: `/usr/bin/python3 validation/lubrication/run.py` (runs "
-              "`build/release/tests/coupling/test_lubrication_approach`, release build, 2 "
-              f"threads), on {datetime.date.today().isoformat()}, {platform.node()} (this "
+              "`build/release/tests/coupling/test_lubrication_approach`, release build, "
+              f"{os.environ.get('OMP_NUM_THREADS', os.cpu_count())} OpenMP threads), on {datetime.date.today().isoformat()}, {platform.node()} (this "
               f"project's 2-core machine); wall time {wall:.0f} s; test exit code "
               f"{run.returncode} (0 = every assertion held).\n\n")
     # the switch the code uses, from the header its calibration writes
