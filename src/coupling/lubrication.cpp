@@ -11,7 +11,7 @@ LubricationParams lubrication_params(bool enabled, double dynamic_viscosity, dou
                                      double radius, LubricationSwitch at,
                                      double roughness_over_radius) {
   auto mode = [dx](const char* name, double cutoff_cells, double departure_cells) {
-    if (departure_cells > 0 && departure_cells < 2 * cutoff_cells)
+    if (!reference_gap_increases(cutoff_cells, departure_cells))
       throw std::invalid_argument(
           std::string("lubrication: the ") + name + " smooth switch's departure gap (" +
           std::to_string(departure_cells) + " cells) must be at least twice its cutoff (" +

@@ -79,6 +79,12 @@ inline LubricationSwitch lubrication_switch(bool solved_forcing) {
   return {kLubricationCutoffCells, 0.0, kLubricationCutoffCells, 0.0};
 }
 
+// Whether a mode's switch keeps g(h) increasing with h: sharp (departure 0) or h_d >= 2 h_c (any
+// unit, the same for both). The one rule the constructor below and the case reader apply.
+inline bool reference_gap_increases(double cutoff, double departure) {
+  return !(departure > 0 && departure < 2 * cutoff);
+}
+
 // One mode's switch (m): the reference gap g(h) whose law the correction subtracts.
 struct ModeSwitch {
   double cutoff = 0;     // h_c: g = h_c at contact

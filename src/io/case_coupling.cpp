@@ -50,7 +50,7 @@ CouplingSpec read_coupling(CaseReader& r) {
   auto mode = [&r](const std::string& prefix, double& cutoff, double& departure) {
     cutoff = r.number("coupling." + prefix + "cutoff", {0, 3, true, false}, cutoff);
     departure = r.number("coupling." + prefix + "departure", {0, 6, false, false}, departure);
-    if (departure > 0 && departure < 2 * cutoff)
+    if (!coupling::reference_gap_increases(cutoff, departure))
       r.fail(r.has("coupling." + prefix + "departure") ? "coupling." + prefix + "departure"
                                                        : "coupling." + prefix + "cutoff",
              "a smooth switch whose departure gap is below twice its cutoff (the reference gap "

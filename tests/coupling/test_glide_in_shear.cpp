@@ -15,8 +15,7 @@
 // calibrated on held spheres translating and rotating, validation/lubrication/tangential.md)
 // supply the gap's resistance; its rotational terms carry the sphere's rotation into its
 // translation. The box is periodic across 8 x 6 diameters with the lid 5 diameters above the
-// floor; with the lid at 3 diameters the shear's force on a sphere held at this gap was 4.5%
-// above O'Neill's, at 5 diameters within 0.1% (its torque 3% and 6% below O'Neill's).
+// floor, far enough that a lid at 3 diameters' confinement of the shear flow does not enter.
 #include <gtest/gtest.h>
 
 #include "support/dem_scenes.hpp"
