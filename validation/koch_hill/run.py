@@ -99,15 +99,14 @@ rep.write(f"Command: `{cmd}` (release build), {datetime.date.today()}, {machine.
           + (f", wall time {wall:.0f} s" if wall else "") + ". ")
 if args.csv:
     rep.write("The rows were written by `build/release/validation/koch_hill/random_arrays 3 --D 8 "
-              "--phi 0.1,0.2,0.3,0.4 --n-side 4 --gap 0.25` (phi = 0.05: two realisations of "
-              "`random_arrays 3 --D 8 --phi 0.05 --n-side 4 --gap 0.25`, stopped after the second "
-              "for time: one takes about 7 minutes), `random_arrays 2 --D 12 "
+              "--phi 0.05,0.1,0.2,0.3,0.4 --n-side 4 --gap 0.25`, `random_arrays 2 --D 12 "
               "--phi 0.2,0.3 --n-side 4 --gap 0.375` and `random_arrays 2 --D 8 --phi 0.1,0.3 "
-              "--re 1,10,20 --n-side 4 --gap 0.25`; the last table's rows by the first generator "
-              "(27 spheres, gap one cell, 300 sweeps: `lattice_memory.csv`). These rows were computed on "
-              "2026-12-13 with the forcing that was the default then (3 fixed multi-direct "
-              "sweeps with their calibrated retraction), not yet rerun with today's solved "
-              "forcing; the wall and corner tables below are.")
+              "--re 1,10,20 --n-side 4 --gap 0.25` (the commands this script runs without "
+              "--csv) with the default forcing, solved to its tolerance, on 2026-12-18 "
+              "(222 s, 74 s and 702 s on 2 threads of this machine); the lattice-memory table's rows "
+              "by the first generator (27 spheres, gap one cell, 300 sweeps: "
+              "`lattice_memory.csv`, computed on 2026-12-13 with the forcing that was the default "
+              "then, 3 fixed multi-direct sweeps with their calibrated retraction).")
 rep.write("\n\n## 1. Random arrays, Stokes flow\n\n"
           "64 fixed spheres per periodic box. Centres: hard-sphere Monte Carlo from a simple "
           "cubic lattice, the exclusion diameter grown to d + gap (gap 0.25 cells at 8 cells per "
