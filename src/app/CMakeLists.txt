@@ -1,5 +1,5 @@
 # The command line: main, the subcommands and what they print.
-add_library(cloglb_app STATIC check_report.cpp dlvo_command.cpp bench.cpp bench_coupling.cpp)
+add_library(cloglb_app STATIC check_report.cpp stop_signals.cpp dlvo_command.cpp bench.cpp bench_coupling.cpp)
 target_include_directories(cloglb_app PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(cloglb_app PUBLIC cloglb_sim PRIVATE cloglb_warnings)
 

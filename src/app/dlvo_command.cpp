@@ -11,6 +11,7 @@
 #include "io/case.hpp"
 #include "io/hdf5_output.hpp"
 #include "io/output_files.hpp"
+#include "io/output_lock.hpp"
 
 namespace cloglb::app {
 
@@ -38,6 +39,7 @@ int dlvo_command(const std::string& path, const std::vector<std::string>& sets, 
         c.file + ": no [particles] section: the DLVO profiles need particle and wall properties");
   if (out.empty()) out = c.output.directory;
   io::prepare_output_directory(out);
+  const io::OutputLock lock(out);
   const dem::DemConfig cfg = io::dem_config(*c.particles);
   const double r = c.particles->radius, kT = dem::kBoltzmann * c.particles->temperature;
 

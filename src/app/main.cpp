@@ -12,9 +12,11 @@
 #include "app/bench.hpp"
 #include "app/check_report.hpp"
 #include "app/dlvo_command.hpp"
+#include "app/stop_signals.hpp"
 #include "core/error.hpp"
 #include "io/case.hpp"
 #include "io/output_files.hpp"
+#include "io/output_lock.hpp"
 #include "sim/checks.hpp"
 #include "sim/memory_report.hpp"
 #include "sim/progress.hpp"
@@ -25,7 +27,8 @@ namespace {
 
 const char* kExitCodes =
     "exit codes: 0 ok, 1 internal error, 2 bad command line, 3 bad case file, 4 numerically "
-    "unsafe case, 5 file could not be read or written, 6 the run went unstable\n";
+    "unsafe case, 5 file could not be read or written or the output folder is in use, 6 the run "
+    "went unstable, 7 stopped by SIGINT/SIGTERM (data files and checkpoint written)\n";
 
 struct CaseArgs {
   std::string path;
@@ -55,6 +58,14 @@ int check_command(const CaseArgs& a) {
   return 0;
 }
 
+// "data in DIR (run.h5, diagnostics.csv)": what the run wrote, or that it wrote no file.
+std::string closing_files(const std::string& dir, const std::vector<std::string>& files) {
+  if (files.empty()) return "no files written (output.data_files = [], no VTK or checkpoints)";
+  std::string list;
+  for (const auto& f : files) list += (list.empty() ? "" : ", ") + f;
+  return "data in " + dir + " (" + list + ")";
+}
+
 int run_command(const CaseArgs& a) {
   io::Case c = io::load_case(a.path, a.sets);
   if (!a.out.empty()) c.output.directory = a.out;
@@ -66,38 +77,51 @@ int run_command(const CaseArgs& a) {
   if (!c.fluid_enabled && !a.restart.empty())
     throw UsageError("--restart: pure-DEM runs have no checkpoints yet");
   io::prepare_output_directory(c.output.directory);
+  const io::OutputLock lock(c.output.directory);  // held until the run ends
+  install_stop_handlers();
   std::fprintf(stderr, "running on %d thread(s), output in %s\n", omp_get_max_threads(),
                c.output.directory.c_str());
   sim::Simulation sim(c, s);
-  if (!c.fluid_enabled) {
-    const sim::RunSummary r = sim.run();
-    std::fprintf(
-        stderr,
-        "done: %lld DEM steps in %s; data in %s (run.h5, trajectories.csv, particles.pvd)\n",
-        (long long)r.steps, sim::Progress::format_duration(r.wall_seconds).c_str(),
-        c.output.directory.c_str());
-    return 0;
+  if (c.fluid_enabled) {
+    // what the parts switched on hold, the fluid counted from its arrays
+    const auto& g = sim.fluid().grid();
+    sim::print_memory(
+        std::cerr, sim::case_memory(c, sim.fluid().memory_use(), c.domain.dx, omp_get_max_threads()),
+        double(g.ncell), s.particles ? s.particles->expected_particles : 0);
   }
-  // what the parts switched on hold, the fluid counted from its arrays
-  const auto& g = sim.fluid().grid();
-  sim::print_memory(
-      std::cerr, sim::case_memory(c, sim.fluid().memory_use(), c.domain.dx, omp_get_max_threads()),
-      double(g.ncell), s.particles ? s.particles->expected_particles : 0);
   if (!a.restart.empty()) {
     sim.restore(a.restart);
     std::fprintf(stderr, "restarted from %s at step %lld\n", a.restart.c_str(),
                  (long long)sim.fluid().steps_done());
   }
-  const sim::RunSummary r = sim.run();
-  std::fprintf(stderr, "done: %lld steps in %s, %.1f MLUPS; data in %s (run.h5, diagnostics.csv)\n",
-               (long long)r.steps, sim::Progress::format_duration(r.wall_seconds).c_str(), r.mlups,
-               c.output.directory.c_str());
+  const sim::RunSummary r = sim.run(stop_signal);
+  const std::string files = closing_files(c.output.directory, r.files);
+  if (c.fluid_enabled)
+    std::fprintf(stderr, "%s: %lld steps in %s, %.1f MLUPS; %s\n",
+                 r.stop_signal ? "stopped" : "done", (long long)r.steps,
+                 sim::Progress::format_duration(r.wall_seconds).c_str(), r.mlups, files.c_str());
+  else
+    std::fprintf(stderr, "%s: %lld DEM steps in %s; %s\n", r.stop_signal ? "stopped" : "done",
+                 (long long)r.steps, sim::Progress::format_duration(r.wall_seconds).c_str(),
+                 files.c_str());
   const auto& d = sim.diagnostics();
-  const auto& last = d.rows.back();
-  for (std::size_t i = 0; i < last.size(); ++i)
-    std::printf("%-24s %.6g %s\n", d.columns[i].c_str(), last[i], d.units[i].c_str());
+  if (c.fluid_enabled && !d.rows.empty()) {
+    const auto& last = d.rows.back();
+    for (std::size_t i = 0; i < last.size(); ++i)
+      std::printf("%-24s %.6g %s\n", d.columns[i].c_str(), last[i], d.units[i].c_str());
+  }
   std::printf("%s", r.fouling_summary.c_str());
   std::fprintf(stderr, "%s", r.coupling_summary.c_str());
+  if (r.stop_signal) {
+    const bool checkpointed = sim.last_checkpoint_step() == sim.steps_done();
+    std::fprintf(stderr, "cloglb: stopped by %s at step %lld of %lld%s\n",
+                 signal_name(r.stop_signal), (long long)sim.steps_done(), (long long)s.steps,
+                 checkpointed ? ("; continue with --restart " + sim.last_checkpoint_path()).c_str()
+                 : c.fluid_enabled ? " (no checkpoint: set output.checkpoint_interval to continue "
+                                     "a stopped run)"
+                                   : " (pure-DEM runs have no checkpoints yet)");
+    return int(ExitCode::stopped);
+  }
   return 0;
 }
 

@@ -15,6 +15,7 @@ enum class ExitCode : int {
   unsafe = 4,    // the case is well-formed but numerically unsafe (tau <= 0.5, Mach > 0.3, ...)
   io = 5,        // a file could not be read or written
   unstable = 6,  // the run went unstable (NaN, runaway velocity)
+  stopped = 7,   // a signal (SIGINT, SIGTERM) stopped the run; its data and checkpoint are written
 };
 
 class Error : public std::runtime_error {

@@ -32,7 +32,10 @@ std::vector<std::pair<int, int>> NeighbourList::pairs_within(const Particles& p,
   }
   auto cell_of = [&](int i, int a) {
     const double c = std::floor((p.position[a][i] - box.lo[a]) / size[a]);
-    // particles just outside a wall stay in the edge cell
+    // particles just outside a wall stay in the edge cell; a non-finite position (a run going
+    // unstable, which the health check reports at the next output) in the first, never past
+    // the grid
+    if (!std::isfinite(c)) return std::int64_t(0);
     return std::int64_t(std::clamp(c, 0.0, double(cells[a] - 1)));
   };
   auto key = [&](const std::int64_t c[3]) { return c[0] + cells[0] * (c[1] + cells[1] * c[2]); };

@@ -244,6 +244,7 @@ Case parse_case(const std::string& text, const std::string& file_label,
       r.choice_list("output.data_files", {"hdf5", "csv"}, std::vector<std::string>{"hdf5", "csv"});
   c.output.hdf5 = std::find(data.begin(), data.end(), "hdf5") != data.end();
   c.output.csv = std::find(data.begin(), data.end(), "csv") != data.end();
+  c.output.flush_every_s = r.quantity("output.flush_every", dim::time, Range::positive(), 60.0);
   r.finish();
   return c;
 }

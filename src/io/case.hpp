@@ -86,6 +86,7 @@ struct Case {
     bool vtk_velocity = true, vtk_pressure = true, vtk_flags = true;
     double checkpoint_interval = 0;  // s between checkpoints (and one at the end); 0: none
     bool hdf5 = true, csv = true;    // data files: run.h5; diagnostics.csv and events.csv
+    double flush_every_s = 60;       // s of wall time between rewrites of the data files
   } output;
 };
 

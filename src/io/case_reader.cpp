@@ -106,21 +106,69 @@ void CaseReader::apply_overrides(const std::vector<std::string>& assignments) {
     for (auto dot = rest.find('.'); dot != std::string::npos; dot = rest.find('.')) {
       const std::string part = rest.substr(0, dot);
       rest = rest.substr(dot + 1);
+      if (part.find_first_of("[]\"'") != std::string::npos)
+        throw CaseError("--set " + a + ": '" + part +
+                        "' is not a section name; valid: section.key=value or "
+                        "section.key[i]=value (an element of an array)");
       if (!t->contains(part)) t->insert_or_assign(part, toml::table{});
       t = (*t)[part].as_table();
       if (!t) throw CaseError("--set " + a + ": '" + part + "' is not a section");
     }
-    snippet["v"].node()->visit([&](auto& n) { t->insert_or_assign(rest, n); });
+    // key[i][j]...: an element of an array the case file holds
+    const auto bracket = rest.find('[');
+    const std::string key = rest.substr(0, bracket);
+    if (key.empty() || key.find_first_of("]\"'") != std::string::npos)
+      throw CaseError("--set " + a + ": '" + rest + "' is not a key; valid: key=value or key[i]=value");
+    if (bracket == std::string::npos) {
+      snippet["v"].node()->visit([&](auto& n) { t->insert_or_assign(key, n); });
+    } else {
+      const std::string array_path = path.substr(0, path.size() - (rest.size() - bracket));
+      toml::node* node = t->get(key);
+      std::string at = array_path;
+      std::size_t pos = bracket;
+      toml::array* arr = nullptr;
+      std::size_t index = 0;
+      while (pos < rest.size()) {
+        const auto close = rest.find(']', pos);
+        const std::string digits =
+            close == std::string::npos ? "" : rest.substr(pos + 1, close - pos - 1);
+        if (digits.empty() || digits.size() > 9 ||
+            digits.find_first_not_of("0123456789") != std::string::npos)
+          throw CaseError("--set " + a + ": '" + rest.substr(pos) +
+                          "' is not an index; valid: [0], [1], ...");
+        arr = node ? node->as_array() : nullptr;
+        if (!arr)
+          throw CaseError("--set " + a + ": " + at +
+                          " is not an array in the case file; set the whole array instead (" +
+                          at + "=[...])");
+        index = std::size_t(std::stoul(digits));
+        if (index >= arr->size())
+          throw CaseError("--set " + a + ": " + at + " has " + std::to_string(arr->size()) +
+                          " elements; valid indices 0 to " +
+                          std::to_string(arr->size() ? arr->size() - 1 : 0));
+        at += "[" + digits + "]";
+        node = arr->get(index);
+        pos = close + 1;
+      }
+      snippet["v"].node()->visit([&](auto& n) { arr->replace(arr->cbegin() + long(index), n); });
+    }
     overridden_[path] = "--set " + a;
   }
 }
+
+namespace {
+// The key a path names, without array indices: particles.positions[3] -> particles.positions.
+std::string without_indices(const std::string& path) {
+  return path.substr(0, path.find('['));
+}
+}  // namespace
 
 const toml::node* CaseReader::find(const std::string& path) const {
   return root_.at_path(path).node();
 }
 
 const toml::node* CaseReader::lookup(const std::string& path) {
-  known_.insert(path);
+  known_.insert(without_indices(path));
   return find(path);
 }
 
@@ -350,8 +398,18 @@ void CaseReader::finish() const {
   std::function<void(const toml::table&, const std::string&)> walk =
       [&](const toml::table& t, const std::string& prefix) {
         for (auto&& [key, node] : t) {
-          const std::string path =
-              prefix.empty() ? std::string(key.str()) : prefix + "." + std::string(key.str());
+          const std::string name(key.str());
+          const std::string path = prefix.empty() ? name : prefix + "." + name;
+          // a quoted key such as "lbm.magic" = 5 is one key with a dot in its name, which no
+          // section holds: decided on the literal name, never matched to the path lbm.magic
+          if (name.empty() || name.find_first_of(".[]") != std::string::npos) {
+            const auto& b = node.source().begin;
+            throw CaseError(file_ + ":" + std::to_string(b.line) + ":" + std::to_string(b.column) +
+                            ": key \"" + name + "\"" +
+                            (prefix.empty() ? std::string() : " in [" + prefix + "]") +
+                            ": a quoted key with '.', '[' or ']' in its name, which no section "
+                            "holds. Valid: dotted keys unquoted (lbm.magic = 5) or [lbm] magic = 5");
+          }
           if (node.is_table() && !known_.count(path)) {
             if (!section_known(path)) {
               std::string sections;

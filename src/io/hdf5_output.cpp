@@ -3,9 +3,11 @@
 #include <hdf5.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <filesystem>
 
 #include "core/error.hpp"
+#include "io/checksum.hpp"
 
 namespace cloglb::io {
 
@@ -33,6 +35,28 @@ void check(herr_t status, const std::string& what) {
   if (status < 0) throw IoError("HDF5: " + what + " failed");
 }
 
+// HDF5 prints its error stack on stderr by default; cloglb reports failures itself, naming the
+// file and the reason, so the stack is silenced while a file is written or read.
+class QuietErrors {
+ public:
+  QuietErrors() {
+    // HDF5 1.10 keeps a file whose close failed (a full disk) half open, and its exit handler
+    // then crashes closing it: the library is told to install none (the call must precede all
+    // others; every file cloglb opens is closed by cloglb)
+    static const bool no_exit_handler = (H5dont_atexit(), true);
+    (void)no_exit_handler;
+    H5Eget_auto2(H5E_DEFAULT, &func_, &data_);
+    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  }
+  ~QuietErrors() { H5Eset_auto2(H5E_DEFAULT, func_, data_); }
+  QuietErrors(const QuietErrors&) = delete;
+  QuietErrors& operator=(const QuietErrors&) = delete;
+
+ private:
+  H5E_auto2_t func_ = nullptr;
+  void* data_ = nullptr;
+};
+
 template <class T>
 hid_t native();
 template <>
@@ -46,6 +70,10 @@ hid_t native<float>() {
 template <>
 hid_t native<std::int64_t>() {
   return H5T_NATIVE_INT64;
+}
+template <>
+hid_t native<std::uint64_t>() {
+  return H5T_NATIVE_UINT64;
 }
 template <>
 hid_t native<int>() {
@@ -67,7 +95,10 @@ std::vector<T> read_dataset(hid_t where, const std::string& name) {
   Handle set(H5Dopen2(where, name.c_str(), H5P_DEFAULT), H5Dclose, "open dataset " + name);
   Handle space(H5Dget_space(set), H5Sclose, "dataspace of " + name);
   const hssize_t n = H5Sget_simple_extent_npoints(space);
-  std::vector<T> out(std::size_t(n > 0 ? n : 0));
+  // a damaged header can claim any length: never allocate more than the file stores
+  if (n < 0 || (n > 0 && hsize_t(n) * sizeof(T) > H5Dget_storage_size(set)))
+    throw IoError("dataset " + name + " claims more elements than the file stores");
+  std::vector<T> out(static_cast<std::size_t>(n));
   if (n > 0)
     check(H5Dread(set, native<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()), "read " + name);
   return out;
@@ -94,7 +125,9 @@ template <class T>
 std::vector<T> read_attribute(hid_t where, const std::string& name) {
   Handle a(H5Aopen(where, name.c_str(), H5P_DEFAULT), H5Aclose, "open attribute " + name);
   Handle space(H5Aget_space(a), H5Sclose, "attribute space");
-  std::vector<T> out(std::size_t(H5Sget_simple_extent_npoints(space)));
+  const hssize_t n = H5Sget_simple_extent_npoints(space);
+  if (n < 0 || n > 64) throw IoError("attribute " + name + " has " + std::to_string(n) + " values");
+  std::vector<T> out(static_cast<std::size_t>(n));
   check(H5Aread(a, native<T>(), out.data()), "read attribute " + name);
   return out;
 }
@@ -102,7 +135,9 @@ std::vector<T> read_attribute(hid_t where, const std::string& name) {
 std::string read_string_attribute(hid_t where, const std::string& name) {
   Handle a(H5Aopen(where, name.c_str(), H5P_DEFAULT), H5Aclose, "open attribute " + name);
   Handle type(H5Aget_type(a), H5Tclose, "attribute type");
-  std::string s(H5Tget_size(type), '\0');
+  const std::size_t size = H5Tget_size(type);
+  if (size == 0 || size > 4096) throw IoError("attribute " + name + " has a damaged size");
+  std::string s(size, '\0');
   check(H5Aread(a, type, s.data()), "read attribute " + name);
   while (!s.empty() && s.back() == '\0') s.pop_back();
   return s;
@@ -133,7 +168,9 @@ TimeSeries read_series(hid_t file) {
   s.units.resize(info.nlinks);
   for (hsize_t i = 0; i < info.nlinks; ++i) {
     char name[256];
-    H5Lget_name_by_idx(group, ".", H5_INDEX_NAME, H5_ITER_INC, i, name, sizeof name, H5P_DEFAULT);
+    if (H5Lget_name_by_idx(group, ".", H5_INDEX_NAME, H5_ITER_INC, i, name, sizeof name,
+                           H5P_DEFAULT) < 0)
+      throw IoError("HDF5: name of diagnostics column " + std::to_string(i) + " unreadable");
     Handle set(H5Dopen2(group, name, H5P_DEFAULT), H5Dclose, std::string("open ") + name);
     const int c = read_attribute<int>(set, "column").at(0);
     s.columns.at(c) = name;
@@ -155,18 +192,68 @@ void write_attributes(hid_t file, const RunAttributes& a) {
   write_attribute(file, "dt_s", &a.dt_s, 1);
 }
 
-// Creates `path`.tmp, lets `fill` write into it, closes it, renames it onto `path`.
+// Creates a temporary, lets `fill` write into it, closes it (checking the close, where HDF5
+// flushes), renames it onto `path`. Any failure removes the temporary and names `path` with the
+// system's reason.
 template <class Fill>
 void write_file(const std::string& path, Fill&& fill) {
-  const std::string tmp = path + ".tmp";
-  {
-    Handle file(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose,
-                "create '" + tmp + "'");
-    fill(hid_t(file));
+  const QuietErrors quiet;
+  const std::string tmp = temporary_path(path);
+  // the 1.8 file format and later: every metadata block (superblock, object headers, B-trees,
+  // heaps) carries its own checksum, so a damaged header is refused by HDF5 itself
+  Handle access(H5Pcreate(H5P_FILE_ACCESS), H5Pclose, "file access list");
+  check(H5Pset_libver_bounds(access, H5F_LIBVER_V18, H5F_LIBVER_LATEST), "format bounds");
+  errno = 0;
+  const hid_t file = H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, access);
+  if (file < 0) fail_write(path, tmp, "HDF5: creating its temporary", errno);
+  try {
+    fill(file);
+  } catch (const IoError& e) {
+    const int err = errno;
+    H5Fclose(file);
+    fail_write(path, tmp, e.what(), err);
   }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) throw IoError("cannot rename '" + tmp + "' to '" + path + "': " + ec.message());
+  if (H5Fclose(file) < 0) fail_write(path, tmp, "HDF5: closing (flushing) the file", errno);
+  commit_temporary(tmp, path);
+}
+
+const char* kCheckpointFormat = "cloglb checkpoint 2";
+
+// Every stored value of a checkpoint, the metadata included, so that no flipped bit passes.
+std::uint64_t checksum_of(const CheckpointData& c) {
+  Checksum sum;
+  sum.add("case", c.attrs.case_name);
+  sum.add("dx_m", &c.attrs.dx_m, 1);
+  sum.add("dt_s", &c.attrs.dt_s, 1);
+  sum.add("step", &c.step, 1);
+  sum.add("cells", c.cells.data(), 3);
+  const std::int64_t single = c.single_precision ? 1 : 0;
+  sum.add("precision", &single, 1);
+  const std::uint64_t populations = c.populations64.size() + c.populations32.size();
+  sum.add("populations.size", &populations, 1);
+  sum.add("populations", c.populations64);
+  sum.add("populations", c.populations32);
+  const auto& d = c.diagnostics;
+  const std::uint64_t shape[2] = {d.columns.size(), d.rows.size()};
+  sum.add("diagnostics.shape", shape, 2);
+  for (std::size_t k = 0; k < d.columns.size(); ++k) {
+    const std::string key = "diagnostics." + std::to_string(k);
+    sum.add(key + ".name", d.columns[k]);
+    sum.add(key + ".units", k < d.units.size() ? d.units[k] : std::string("1"));
+    for (std::size_t r = 0; r < d.rows.size(); ++r) sum.add(key, &d.rows[r][k], 1, r);
+  }
+  auto add_state = [&](const auto& arrays, const char* kind) {
+    const std::uint64_t count = arrays.size();
+    sum.add(std::string("state.") + kind, &count, 1);
+    for (const auto& [name, v] : arrays) {
+      const std::uint64_t n = v.size();
+      sum.add("state." + name + ".size", &n, 1);
+      sum.add("state." + name, v);
+    }
+  };
+  add_state(c.state.real, "real");
+  add_state(c.state.integer, "integer");
+  return sum.value();
 }
 
 }  // namespace
@@ -187,7 +274,9 @@ void write_run_data(const std::string& path, const TimeSeries& diagnostics,
 void write_checkpoint(const std::string& path, const CheckpointData& c) {
   write_file(path, [&](hid_t f) {
     write_attributes(f, c.attrs);
-    write_attribute(f, "format", std::string("cloglb checkpoint 1"));
+    write_attribute(f, "format", std::string(kCheckpointFormat));
+    const std::uint64_t checksum = checksum_of(c);
+    write_attribute(f, "checksum", &checksum, 1);
     write_attribute(f, "step", &c.step, 1);
     write_attribute(f, "cells", c.cells.data(), 3);
     write_attribute(f, "precision", std::string(c.single_precision ? "single" : "double"));
@@ -213,19 +302,15 @@ void write_checkpoint(const std::string& path, const CheckpointData& c) {
   });
 }
 
-CheckpointData read_checkpoint(const std::string& path) {
-  if (!std::filesystem::exists(path)) throw IoError(path + ": no such checkpoint file");
-  H5E_BEGIN_TRY {
-    const hid_t probe = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
-    if (probe < 0) throw IoError(path + ": not an HDF5 file");
-    H5Fclose(probe);
-  }
-  H5E_END_TRY;
+namespace {
+
+CheckpointData read_checkpoint_data(const std::string& path) {
   Handle file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose, "open '" + path + "'");
   CheckpointData c;
-  if (H5Aexists(file, "format") <= 0 ||
-      read_string_attribute(file, "format") != "cloglb checkpoint 1")
-    throw IoError(path + ": not a cloglb checkpoint (no format attribute 'cloglb checkpoint 1')");
+  if (read_string_attribute(file, "format") != kCheckpointFormat)
+    throw IoError("its format attribute is not '" + std::string(kCheckpointFormat) +
+                  "' (a damaged file, or one from a cloglb without checkpoint checksums)");
+  const std::uint64_t stored = read_attribute<std::uint64_t>(file, "checksum").at(0);
   c.attrs.case_name = read_string_attribute(file, "case");
   c.attrs.dx_m = read_attribute<double>(file, "dx_m").at(0);
   c.attrs.dt_s = read_attribute<double>(file, "dt_s").at(0);
@@ -244,7 +329,9 @@ CheckpointData read_checkpoint(const std::string& path) {
     check(H5Gget_info(group, &info), "group info");
     for (hsize_t i = 0; i < info.nlinks; ++i) {
       char name[256];
-      H5Lget_name_by_idx(group, ".", H5_INDEX_NAME, H5_ITER_INC, i, name, sizeof name, H5P_DEFAULT);
+      if (H5Lget_name_by_idx(group, ".", H5_INDEX_NAME, H5_ITER_INC, i, name, sizeof name,
+                             H5P_DEFAULT) < 0)
+        throw IoError("HDF5: name of state " + std::to_string(i) + " unreadable");
       Handle set(H5Dopen2(group, name, H5P_DEFAULT), H5Dclose, std::string("open ") + name);
       Handle type(H5Dget_type(set), H5Tclose, std::string("type of ") + name);
       std::string key = name;
@@ -255,7 +342,29 @@ CheckpointData read_checkpoint(const std::string& path) {
         c.state.real[key] = read_dataset<double>(group, name);
     }
   }
+  if (checksum_of(c) != stored) throw IoError("the stored checksum does not match its contents");
   return c;
+}
+
+}  // namespace
+
+CheckpointData read_checkpoint(const std::string& path) {
+  if (!std::filesystem::exists(path)) throw IoError(path + ": no such checkpoint file");
+  const QuietErrors quiet;
+  const hid_t probe = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  if (probe < 0) throw IoError(path + ": not an HDF5 file (or a damaged one)");
+  const bool has_format = H5Aexists(probe, "format") > 0;
+  H5Fclose(probe);
+  if (!has_format)
+    throw IoError(path + ": not a cloglb checkpoint (no format attribute '" + kCheckpointFormat +
+                  "')");
+  try {
+    return read_checkpoint_data(path);
+  } catch (const std::exception& e) {
+    // a damaged header, an unreadable dataset, a length the file cannot hold, a wrong checksum
+    throw IoError(path + ": corrupt checkpoint (" + e.what() +
+                  "); restart from an earlier copy, or run the case from its start");
+  }
 }
 
 }  // namespace cloglb::io

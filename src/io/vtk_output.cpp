@@ -3,6 +3,7 @@
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkDoubleArray.h>
+#include <vtkErrorCode.h>
 #include <vtkFieldData.h>
 #include <vtkImageData.h>
 #include <vtkNew.h>
@@ -13,6 +14,7 @@
 #include <vtkXMLImageDataWriter.h>
 #include <vtkXMLPolyDataWriter.h>
 
+#include <cerrno>
 #include <cmath>
 #include <filesystem>
 #include <iomanip>
@@ -32,17 +34,27 @@ void add_time(vtkDataObject* data, double time_s) {
   data->GetFieldData()->AddArray(t);
 }
 
-// VTK writes to a temporary name; the rename makes the file appear complete or not at all.
+// VTK writes to a temporary name; the rename makes the file appear complete or not at all. VTK's
+// Write() can return success after a failed write (it reports a full disk on its error stream and
+// in its error code), so the error code and the file's existence are checked as well.
 template <class Writer>
 void write_then_rename(Writer* w, const std::string& path) {
-  const std::string tmp = path + ".tmp";
+  const std::string tmp = temporary_path(path);
   w->SetFileName(tmp.c_str());
   w->SetDataModeToAppended();
   w->SetCompressorTypeToZLib();
-  if (w->Write() != 1) throw IoError("VTK could not write '" + tmp + "'");
+  errno = 0;
+  const int ok = w->Write();
+  const int err = errno;
+  const unsigned long code = w->GetErrorCode();
   std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) throw IoError("cannot rename '" + tmp + "' to '" + path + "': " + ec.message());
+  if (ok != 1 || code != vtkErrorCode::NoError || !std::filesystem::exists(tmp, ec))
+    fail_write(path, tmp,
+               std::string("VTK: ") +
+                   (code != vtkErrorCode::NoError ? vtkErrorCode::GetStringFromErrorCode(code)
+                                                  : "the writer failed"),
+               err);
+  commit_temporary(tmp, path);
 }
 
 }  // namespace
@@ -178,11 +190,16 @@ void write_particles_vtp(const std::string& path, double time_s, const dem::Part
   write_then_rename(w.GetPointer(), path);
 }
 
-PvdSeries::PvdSeries(std::string directory, std::string name)
-    : directory_(std::move(directory)), name_(std::move(name)) {}
+PvdSeries::PvdSeries(std::string directory, std::string name,
+                     std::vector<std::pair<double, std::string>> earlier)
+    : directory_(std::move(directory)), name_(std::move(name)), entries_(std::move(earlier)) {}
 
 void PvdSeries::add(double time_s, const std::string& file_name) {
   entries_.emplace_back(time_s, file_name);
+  write();
+}
+
+void PvdSeries::write() const {
   const std::string path = (std::filesystem::path(directory_) / (name_ + ".pvd")).string();
   write_atomically(path, [&](std::ostream& os) {
     os << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n  <Collection>\n"

@@ -42,11 +42,14 @@ struct ParticleNotes {
 void write_particles_vtp(const std::string& path, double time_s, const dem::Particles* particles,
                          const ParticleNotes& notes = {});
 
-// A ParaView collection: each add() rewrites `<dir>/<name>.pvd` atomically.
+// A ParaView collection: each add() rewrites `<dir>/<name>.pvd` atomically. `earlier` are the
+// (time, file) entries a restarted run continues from.
 class PvdSeries {
  public:
-  PvdSeries(std::string directory, std::string name);
+  PvdSeries(std::string directory, std::string name,
+            std::vector<std::pair<double, std::string>> earlier = {});
   void add(double time_s, const std::string& file_name);
+  void write() const;
 
  private:
   std::string directory_, name_;

@@ -1,6 +1,8 @@
 #include "sim/outputs.hpp"
 
+#include <chrono>
 #include <cmath>
+#include <filesystem>
 #include <cstdio>
 #include <sstream>
 
@@ -23,11 +25,46 @@ void HealthCheck::observe(std::int64_t) {
     check_fluid();
     return;
   }
+  check_particles_alone();
+}
+
+// A pure-DEM run: every position, velocity and spin finite, and every centre inside the box on
+// its walled axes (a particle through a wall has tunnelled: the step was too long for its speed).
+void HealthCheck::check_particles_alone() const {
   const dem::DemSystem& dem = *sim_.dem();
-  if (!std::isfinite(dem.kinetic_energy()))
-    throw InstabilityError("the DEM run went unstable at step " + std::to_string(dem.steps_done()) +
-                           ": non-finite particle velocities; lower dem.dt (cloglb check shows it "
-                           "against the Rayleigh time)");
+  const auto& p = dem.particles();
+  const dem::Box& box = dem.config().box;
+  const std::string at = " at step " + std::to_string(dem.steps_done()) + " (t = " +
+                         std::to_string(sim_.time()) + " s)";
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (!p.x(i).allFinite() || !p.v(i).allFinite() || !p.w(i).allFinite())
+      throw InstabilityError("the DEM run went unstable: particle " + std::to_string(p.id[i]) +
+                             " has a non-finite position, velocity or spin" + at +
+                             "; lower dem.dt (cloglb check shows it against the Rayleigh time)");
+    for (int a = 0; a < 3; ++a)
+      if (!box.periodic[a] && (p.x(i)[a] < box.lo[a] - p.radius[i] ||
+                               p.x(i)[a] > box.hi[a] + p.radius[i])) {
+        char where[200];
+        std::snprintf(where, sizeof where,
+                      " left the box: its centre is at %.6g m along %c, the box spans [%.6g, %.6g] m",
+                      p.x(i)[a], "xyz"[a], box.lo[a], box.hi[a]);
+        throw InstabilityError("the DEM run went unstable: particle " + std::to_string(p.id[i]) +
+                               where + at +
+                               "; it passed through a wall: lower dem.dt (cloglb check judges v dt "
+                               "against the radius)");
+      }
+  }
+}
+
+// Names the last checkpoint of this run or the one it restarted from, only if it exists.
+std::string HealthCheck::last_good_checkpoint() const {
+  const std::int64_t kept = sim_.last_checkpoint_step();
+  const std::string& path = sim_.last_checkpoint_path();
+  if (kept >= 0 && std::filesystem::exists(path))
+    return " The last good checkpoint is " + path + " (step " + std::to_string(kept) + ").";
+  if (sim_.case_config().output.checkpoint_interval > 0)
+    return " No checkpoint was written before this step.";
+  return " No checkpoint was written (set output.checkpoint_interval to keep one).";
 }
 
 void HealthCheck::check_fluid() const {
@@ -37,11 +74,7 @@ void HealthCheck::check_fluid() const {
   const std::string at = "cell (" + std::to_string(h.where[0]) + ", " + std::to_string(h.where[1]) +
                          ", " + std::to_string(h.where[2]) + ") at step " +
                          std::to_string(fluid.steps_done());
-  const std::int64_t kept = sim_.last_checkpoint_step();
-  const std::string keep =
-      kept >= 0 ? " The last good checkpoint is " + sim_.output_path("checkpoint.h5") + " (step " +
-                      std::to_string(kept) + ")."
-                : " No checkpoint was written (set output.checkpoint_interval to keep one).";
+  const std::string keep = last_good_checkpoint();
   if (!h.finite)
     throw InstabilityError(
         "the run went unstable: non-finite " + h.field + " in " + at +
@@ -84,29 +117,62 @@ void HealthCheck::check_fluid() const {
                            ". Lower the velocity or dt, or refine dx." + keep);
 }
 
+WallClockInterval::WallClockInterval(double seconds) : seconds_(seconds) { reset(); }
+
+static double steady_seconds() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+bool WallClockInterval::elapsed() const {
+  return seconds_ > 0 && steady_seconds() - last_ >= seconds_;
+}
+
+void WallClockInterval::reset() { last_ = steady_seconds(); }
+
+namespace {
+std::string frame_name(const char* kind, std::int64_t step) {
+  char name[64];
+  std::snprintf(name, sizeof name, "%s_%010lld.%s", kind, (long long)step,
+                std::string(kind) == "fluid" ? "vti" : "vtp");
+  return name;
+}
+}  // namespace
+
 void VtkWriter::start(std::int64_t first) {
   if (every_ > 0 && first == 0) observe(0);  // the initial state (moments from initialize())
+}
+
+void VtkWriter::open_series() {
+  const io::Case& c = sim_.case_config();
+  const double dt = sim_.setup().units.dt();
+  // a restart into another folder continues the series with the frames that are in this one
+  auto earlier = [&](const char* kind) {
+    std::vector<std::pair<double, std::string>> entries;
+    for (const std::int64_t n : frame_steps_)
+      if (std::filesystem::exists(sim_.output_path(frame_name(kind, n))))
+        entries.emplace_back(double(n) * dt, frame_name(kind, n));
+    return entries;
+  };
+  if (sim_.has_fluid())
+    fluid_series_ = std::make_unique<io::PvdSeries>(c.output.directory, "fluid", earlier("fluid"));
+  particle_series_ =
+      std::make_unique<io::PvdSeries>(c.output.directory, "particles", earlier("particles"));
+  if (sim_.device())
+    io::write_boxes_vtp(sim_.output_path("geometry.vtp"), sim_.device()->pillars);
 }
 
 void VtkWriter::observe(std::int64_t) {
   const io::Case& c = sim_.case_config();
   const double t = sim_.time();
-  if (!particle_series_) {
-    if (sim_.has_fluid())
-      fluid_series_ = std::make_unique<io::PvdSeries>(c.output.directory, "fluid");
-    particle_series_ = std::make_unique<io::PvdSeries>(c.output.directory, "particles");
-    if (sim_.device())
-      io::write_boxes_vtp(sim_.output_path("geometry.vtp"), sim_.device()->pillars);
-  }
-  const long long n = (long long)sim_.steps_done();
-  char name[64];
+  if (!particle_series_) open_series();
+  const std::int64_t n = sim_.steps_done();
   if (fluid_series_) {
-    std::snprintf(name, sizeof name, "fluid_%010lld.vti", n);
+    const std::string name = frame_name("fluid", n);
     io::write_fluid_vti(sim_.output_path(name), sim_.fluid(), sim_.setup().units,
                         {c.output.vtk_velocity, c.output.vtk_pressure, c.output.vtk_flags}, t);
     fluid_series_->add(t, name);
   }
-  std::snprintf(name, sizeof name, "particles_%010lld.vtp", n);
+  const std::string name = frame_name("particles", n);
   io::ParticleNotes notes;
   std::vector<int> state;
   if (fouling_) {
@@ -117,6 +183,25 @@ void VtkWriter::observe(std::int64_t) {
   io::write_particles_vtp(sim_.output_path(name), t,
                           sim_.dem() ? &sim_.dem()->particles() : nullptr, notes);
   particle_series_->add(t, name);
+  frame_steps_.push_back(n);
+}
+
+void VtkWriter::save_state(StateMap& s) const { s.integer["vtk/frame_steps"] = frame_steps_; }
+
+void VtkWriter::restore_state(const StateMap& s) {
+  frame_steps_ = s.get_integer("vtk/frame_steps");
+  if (every_ > 0 && !frame_steps_.empty()) {
+    open_series();
+    if (fluid_series_) fluid_series_->write();
+    particle_series_->write();
+  }
+}
+
+void VtkWriter::add_files_written(std::vector<std::string>& files) const {
+  if (!particle_series_) return;
+  if (fluid_series_) files.push_back("fluid.pvd");
+  files.push_back("particles.pvd");
+  if (sim_.device()) files.push_back("geometry.vtp");
 }
 
 void TrajectoryRecorder::start(std::int64_t first) {
@@ -136,12 +221,18 @@ void TrajectoryRecorder::observe(std::int64_t) {
     row << '\n';
   }
   text_ += row.str();
+  if (flush_.elapsed()) write();
 }
 
-void TrajectoryRecorder::finish() {
-  if (every_ > 0 && sim_.case_config().output.csv)
-    io::write_atomically(sim_.output_path("trajectories.csv"),
-                         [&](std::ostream& os) { os << text_; });
+void TrajectoryRecorder::write() {
+  flush_.reset();
+  if (every_ <= 0 || !sim_.case_config().output.csv) return;
+  io::write_atomically(sim_.output_path("trajectories.csv"), [&](std::ostream& os) { os << text_; });
+  written_ = true;
+}
+
+void TrajectoryRecorder::add_files_written(std::vector<std::string>& files) const {
+  if (written_) files.push_back("trajectories.csv");
 }
 
 void CheckpointWriter::observe(std::int64_t) {
@@ -158,24 +249,45 @@ void CheckpointWriter::observe(std::int64_t) {
     cp.populations64 = sim_.fluid().state64();
   cp.diagnostics = sim_.diagnostics();
   sim_.save_state(cp.state);
-  io::write_checkpoint(sim_.output_path("checkpoint.h5"), cp);
-  sim_.set_last_checkpoint_step(cp.step);
+  const std::string path = sim_.output_path("checkpoint.h5");
+  io::write_checkpoint(path, cp);
+  sim_.set_last_checkpoint(cp.step, path);
+  written_ = true;
 }
 
-void DataFiles::write() const {
+void CheckpointWriter::add_files_written(std::vector<std::string>& files) const {
+  if (written_) files.push_back("checkpoint.h5");
+}
+
+void DataFiles::write() {
+  flush_.reset();
   const io::Case& c = sim_.case_config();
   const Units& u = sim_.setup().units;
   io::TimeSeries events;
   std::vector<io::NamedTable> tables;
+  std::vector<std::string> written;
   if (fouling_) {
     events = fouling_->event_table();
     tables.push_back({"events", &events, fouling_->summary()});
-    if (c.output.csv) io::write_csv(sim_.output_path("events.csv"), events);
+    if (c.output.csv) {
+      io::write_csv(sim_.output_path("events.csv"), events);
+      written.push_back("events.csv");
+    }
   }
-  if (c.output.hdf5)
+  if (c.output.hdf5) {
     io::write_run_data(sim_.output_path("run.h5"), sim_.diagnostics(), {c.name, u.dx(), u.dt()},
                        tables);
-  if (c.output.csv) io::write_csv(sim_.output_path("diagnostics.csv"), sim_.diagnostics());
+    written.push_back("run.h5");
+  }
+  if (c.output.csv) {
+    io::write_csv(sim_.output_path("diagnostics.csv"), sim_.diagnostics());
+    written.push_back("diagnostics.csv");
+  }
+  written_ = written;
+}
+
+void DataFiles::add_files_written(std::vector<std::string>& files) const {
+  files.insert(files.end(), written_.begin(), written_.end());
 }
 
 void ProgressLine::start(std::int64_t first) {

@@ -119,8 +119,24 @@ void check_particles(const io::Case& c, const Setup& s, Findings& out) {
                                num(d.hertz_time) + " s at " + num(d.impact_speed) +
                                " m/s: a collision spans fewer than 10 steps");
 
-  // the initial configuration
+  // a particle that moves a good part of its radius in one step passes through a contact or
+  // lands deep in it: the speed to expect is the fastest impact, or without a fluid (no drag) the
+  // free fall across the box
   const dem::Box box = case_box(c);
+  const double fall =
+      c.fluid_enabled ? 0.0 : std::sqrt(2 * p.gravity.norm() * (box.hi - box.lo).maxCoeff());
+  const double travel = std::max(d.impact_speed, fall) * dt;
+  if (travel > 0.1 * p.radius)
+    add(Severity::error, io::origin(c, "dem.dt") + ": a particle at " +
+                             num(std::max(d.impact_speed, fall)) + " m/s (" +
+                             (fall > d.impact_speed ? "free fall across the box"
+                                                    : "the fastest initial or flow speed") +
+                             ") moves " + num(travel) + " m per DEM step, " +
+                             num(travel / p.radius) +
+                             " of its radius; valid: at most 0.1 of it (dem.dt <= " +
+                             num(0.1 * p.radius / std::max(d.impact_speed, fall)) + " s)");
+
+  // the initial configuration
   for (std::size_t i = 0; i < p.positions.size(); ++i)
     for (int a = 0; a < 3; ++a)
       if (p.positions[i][a] < box.lo[a] || p.positions[i][a] > box.hi[a]) {

@@ -180,21 +180,26 @@ void Simulation::add_observers() {
   const std::size_t health_slot = fouling_ ? 1 : 0;
   const std::int64_t vtk_every = steps_for(o.vtk_interval);
   auto vtk = std::make_unique<VtkWriter>(*this, vtk_every, fouling_);
-  std::vector<const Observer*> guarded = {diagnostics_};
-  if (fluid_) guarded.push_back(vtk.get());
+  std::vector<const Observer*> guarded = {diagnostics_, vtk.get()};
   std::unique_ptr<CheckpointWriter> checkpoints;
   if (fluid_) {
     checkpoints = std::make_unique<CheckpointWriter>(*this, steps_for(o.checkpoint_interval));
     guarded.push_back(checkpoints.get());
+  }
+  std::unique_ptr<TrajectoryRecorder> trajectories;
+  if (!fluid_) {
+    trajectories = std::make_unique<TrajectoryRecorder>(*this, vtk_every, o.flush_every_s);
+    guarded.push_back(trajectories.get());
   }
   const Observer* checkpoint_view = checkpoints.get();
   auto health = std::make_unique<HealthCheck>(*this, guarded);
   health_ = health.get();
   observers_.insert(observers_.begin() + std::ptrdiff_t(health_slot), std::move(health));
   observers_.push_back(std::move(vtk));
-  if (!fluid_) observers_.push_back(std::make_unique<TrajectoryRecorder>(*this, vtk_every));
+  if (trajectories) observers_.push_back(std::move(trajectories));
   if (checkpoints) observers_.push_back(std::move(checkpoints));
-  observers_.push_back(std::make_unique<DataFiles>(*this, checkpoint_view, fouling_));
+  observers_.push_back(
+      std::make_unique<DataFiles>(*this, checkpoint_view, fouling_, o.flush_every_s));
   auto progress =
       fluid_ ? std::make_unique<ProgressLine>(*this, double(fluid_->fluid_cells()), "MLUPS")
              : std::make_unique<ProgressLine>(*this, double(dem_->particles().size()),
@@ -266,7 +271,7 @@ void Simulation::restore(const std::string& path) {
   } catch (const std::exception& e) {
     mismatch(e.what());
   }
-  last_checkpoint_step_ = cp.step;
+  set_last_checkpoint(cp.step, path);
 }
 
 // Mean density on a boundary face, extrapolated linearly from the two planes next to it: the face
@@ -279,25 +284,51 @@ double Simulation::face_density(int face) const {
   return r0 + 0.5 * (r0 - lbm::plane_mean_density(*fluid_, axis, second));
 }
 
-RunSummary Simulation::run() {
+namespace {
+// The same kind of error with a note added (the exit code stays the error's).
+[[noreturn]] void rethrow_with(const Error& e, const std::string& note) {
+  const std::string m = std::string(e.what()) + note;
+  if (dynamic_cast<const InstabilityError*>(&e)) throw InstabilityError(m);
+  if (dynamic_cast<const IoError*>(&e)) throw IoError(m);
+  throw Error(e.code(), m);
+}
+}  // namespace
+
+RunSummary Simulation::run(const std::function<int()>& stop_signal) {
   const std::int64_t total = setup_.steps, first = steps_done();
-  for (const auto& o : observers_) o->start(first);
   std::vector<Observer*> due;
-  for (std::int64_t n = first + 1; n <= total; ++n) {
-    const bool last = n == total;
-    due.clear();
-    bool moments = false;
-    for (const auto& o : observers_)
-      if (o->due(n, last)) {
-        due.push_back(o.get());
-        moments = moments || o->reads_moments();
+  int signal = 0;
+  try {
+    for (const auto& o : observers_) o->start(first);
+    for (std::int64_t n = first + 1; n <= total; ++n) {
+      if (stop_signal && signal == 0) signal = stop_signal();
+      const bool last = n == total || signal != 0;
+      due.clear();
+      bool moments = false;
+      for (const auto& o : observers_)
+        if (o->due(n, last)) {
+          due.push_back(o.get());
+          moments = moments || o->reads_moments();
+        }
+      step(moments);
+      for (Observer* o : due) o->observe(n);
+      if (last) break;
+    }
+  } catch (const Error& e) {
+    // keep the time series up to the last good step; a second failure is only reported
+    std::string note;
+    for (const auto& o : observers_) try {
+        o->abandon();
+      } catch (const Error& again) {
+        note = std::string(" Writing the data files failed as well: ") + again.what();
       }
-    step(moments);
-    for (Observer* o : due) o->observe(n);
+    if (note.empty()) note = " The data files hold the run up to the last good step.";
+    rethrow_with(e, note);
   }
   for (const auto& o : observers_) o->finish();
   RunSummary s;
-  s.steps = total - first;
+  s.steps = steps_done() - first;
+  s.stop_signal = signal;
   s.wall_seconds = progress_->wall_seconds();
   if (fluid_)
     s.mlups = s.wall_seconds > 0
@@ -305,6 +336,7 @@ RunSummary Simulation::run() {
                   : 0;
   if (fouling_) s.fouling_summary = fouling_->summary();
   if (coupling_) s.coupling_summary = coupling_->summary();
+  for (const auto& o : observers_) o->add_files_written(s.files);
   return s;
 }
 

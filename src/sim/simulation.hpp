@@ -5,6 +5,7 @@
 // diagnostics, VTK, data files, checkpoints, the health check, the fouling monitor, progress)
 // is an Observer registered with it, so that solvers and the loop never call a writer.
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -38,6 +39,8 @@ struct RunSummary {
   double mlups = 0;             // fluid cases
   std::string fouling_summary;  // counts of the events and deposits (coupled runs with DLVO)
   std::string coupling_summary;  // the coupling's numerics (the forcing solve's iterations)
+  int stop_signal = 0;           // the signal that stopped the run early (0: it ran to its end)
+  std::vector<std::string> files;  // the files written in the output folder
 };
 
 class Simulation {
@@ -46,8 +49,11 @@ class Simulation {
   ~Simulation();
   // Continues from a checkpoint written by a run of the same case (same grid, dx, dt, precision).
   void restore(const std::string& checkpoint_path);
-  // Runs to the end; throws InstabilityError with a diagnosis if the run blows up.
-  RunSummary run();
+  // Runs to the end, or to the step after `stop_signal` first returns a signal number: that step
+  // is then treated as the last (data files, a frame, a checkpoint when configured). Throws
+  // InstabilityError with a diagnosis if the run blows up, after writing the data files up to
+  // the last good step (likewise for a failed write).
+  RunSummary run(const std::function<int()>& stop_signal = {});
 
   const io::Case& case_config() const { return case_; }
   const Setup& setup() const { return setup_; }
@@ -73,9 +79,14 @@ class Simulation {
   std::string output_path(const std::string& name) const;
   // The state a checkpoint holds besides the populations: parts and observers.
   void save_state(StateMap& s) const;
-  // Step of the last checkpoint written or restored (-1: none), for the instability message.
+  // Step and file of the last checkpoint written or restored (-1: none), for the instability
+  // message.
   std::int64_t last_checkpoint_step() const { return last_checkpoint_step_; }
-  void set_last_checkpoint_step(std::int64_t n) { last_checkpoint_step_ = n; }
+  const std::string& last_checkpoint_path() const { return last_checkpoint_path_; }
+  void set_last_checkpoint(std::int64_t n, const std::string& path) {
+    last_checkpoint_step_ = n;
+    last_checkpoint_path_ = path;
+  }
 
  private:
   void build_fluid();
@@ -108,6 +119,7 @@ class Simulation {
   ProgressLine* progress_ = nullptr;                  // owned by observers_
   Observer* health_ = nullptr;                        // owned by observers_
   std::int64_t last_checkpoint_step_ = -1;
+  std::string last_checkpoint_path_;
 };
 
 }  // namespace cloglb::sim

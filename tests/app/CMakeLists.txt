@@ -120,3 +120,17 @@ cloglb_expect(resolved_too_coarse 4 "span 2 cells per diameter at domain.dx = 2.
 cloglb_expect(bench_lbm_larger_than_memory 2 "bench lbm --size 1024 needs about [0-9]+ GB, this machine has [0-9]+ GB; valid: --size up to" bench lbm --size 1024)
 # a smaller reference speed does not hide a faster inlet from the Mach check
 cloglb_expect(reference_velocity_below_the_inlet 4 "lattice Mach 0.5[0-9]* .*from inlet.mean_velocity.* > 0.3" check ${BAD}/mach_too_high.toml --set "fluid.reference_velocity=\"1 mm/s\"")
+# nothing lost, nothing mixed: real processes, signals and a file-size limit (output_safety.py)
+foreach(t lock_and_sigterm sigint_pure_dem disk_full corrupt_checkpoint restart_message)
+  add_test(NAME app.safety_${t}
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/output_safety.py $<TARGET_FILE:cloglb>
+                   ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR} ${t})
+  set_tests_properties(app.safety_${t} PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "all passed")
+endforeach()
+# what a run wrote, and only that, in its closing line
+cloglb_expect(closing_line_without_files 0 "done: 50 steps .*; no files written" run ${GOOD} --set "output.data_files=[]" --out ${CMAKE_CURRENT_BINARY_DIR}/out-nofiles)
+# an element of an array set from the command line is applied (here: a particle put outside)
+cloglb_expect(set_array_element 4 "particle 0 at \\(1, 1, 1\\) m is outside the domain" check ${PROJECT_SOURCE_DIR}/cases/dem-collisions.toml --set "particles.positions[0]=[1,1,1]")
+cloglb_expect(quoted_dotted_key 3 "'\"lbm' is not a section name" check ${GOOD} --set "\"lbm.magic\"=5")
+# without a fluid nothing slows a particle down: a DEM step that carries it a fifth of its radius is refused
+cloglb_expect(dem_travel_per_step 4 "moves 5e-07 m per DEM step, 0.2 of its radius; valid: at most 0.1 of it" check ${PROJECT_SOURCE_DIR}/cases/dem-collisions.toml --set "particles.velocities[0]=[\"50 m/s\",0,0]")

@@ -1,6 +1,7 @@
 set(CLOGLB_TEST_LIBS cloglb_io)
 cloglb_test(test_case unit test_case.cpp)
 cloglb_test(test_positions_file unit test_positions_file.cpp)
+cloglb_test(test_output_safety unit test_output_safety.cpp)
 
 # The written files opened by real peers: ParaView (pvpython) for VTK, h5py for HDF5.
 find_program(PVPYTHON pvpython)

@@ -91,5 +91,34 @@ TEST(Case, RejectsBothViscosities) {
             std::string::npos);
 }
 
+// A quoted key with a dot is one key of that literal name, not the path it spells: it used to
+// pass as known (its path was) and be ignored.
+TEST(Case, QuotedDottedKeysAreRefusedNotIgnored) {
+  const std::string e = error_of("\"lbm.magic\" = 5" + kCase);
+  EXPECT_NE(e.find("key \"lbm.magic\": a quoted key with '.'"), std::string::npos) << e;
+  EXPECT_EQ(e.rfind("t.toml:1:", 0), 0u) << e;
+  std::string in_section = kCase;
+  in_section.replace(in_section.find("bulk_rate = 1.0"), 15, "bulk_rate = 1.0\n\"a.b\" = 1");
+  EXPECT_NE(error_of(in_section).find("key \"a.b\" in [lbm.mrt]"), std::string::npos);
+}
+
+// --set key[i]=value replaces one element of an array the case holds (it used to be stored as a
+// key named "key[i]" and silently ignored); a bad index or a non-array is refused.
+TEST(Case, IndexedOverridesReplaceOneElement) {
+  const io::Case c = io::parse_case(kCase, "t.toml", {"domain.cells[1]=6"});
+  EXPECT_EQ(c.domain.cells[0], 8);
+  EXPECT_EQ(c.domain.cells[1], 6);
+  EXPECT_EQ(c.domain.cells[2], 2);
+  EXPECT_NE(error_of(kCase, {"domain.cells[3]=6"})
+                .find("domain.cells has 3 elements; valid indices 0 to 2"),
+            std::string::npos);
+  EXPECT_NE(error_of(kCase, {"domain.dx[0]=1"}).find("domain.dx is not an array in the case file"),
+            std::string::npos);
+  EXPECT_NE(error_of(kCase, {"domain.cells[x]=1"}).find("'[x]' is not an index"),
+            std::string::npos);
+  EXPECT_NE(error_of(kCase, {"domain.cells[1]=-6"}).find("component 1 = -6 is out of range"),
+            std::string::npos);
+}
+
 }  // namespace
 }  // namespace cloglb

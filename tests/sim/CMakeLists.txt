@@ -13,3 +13,5 @@ add_test(NAME sim.cost_constants_match_the_study
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_cost_constants.py $<TARGET_FILE:cloglb>
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(sim.cost_constants_match_the_study PROPERTIES LABELS unit)
+cloglb_test(test_run_safety unit test_run_safety.cpp)
+target_compile_definitions(test_run_safety PRIVATE CLOGLB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
