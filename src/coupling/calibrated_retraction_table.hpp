@@ -1,5 +1,5 @@
 #pragma once
-// Written by validation/ibm_drag/calibrate_retraction (its report: validation/ibm_drag/calibration.md);
+// Written by `build/release/validation/ibm_drag/calibrate_retraction src/coupling/calibrated_retraction_table.hpp > validation/ibm_drag/calibration.md`;
 // do not edit. Marker retraction (cells) against cells per diameter, Roma's kernel, forcing solved.
 namespace cloglb::coupling {
 inline constexpr double kSolvedForcingRetraction[][2] = {

@@ -18,20 +18,22 @@ std::string face_key(int f) { return name_of(lbm::kFaceNames, lbm::Face(f)); }
 
 void read_fluid(CaseReader& r, Case& c) {
   r.require_section("fluid", "density and kinematic_viscosity or dynamic_viscosity");
-  c.fluid.density = r.quantity("fluid.density", dim::density, Range::positive());
+  // gases to liquid metals; viscosities from gases to pastes (a slip of units is refused)
+  const Range density{1e-2, 2.5e4, false, false}, nu{1e-9, 1, false, false}, mu{1e-7, 1e4, false, false};
+  c.fluid.density = r.quantity("fluid.density", dim::density, density);
   const bool kin = r.has("fluid.kinematic_viscosity"), dyn = r.has("fluid.dynamic_viscosity");
   if (kin && dyn)
     r.fail("fluid.dynamic_viscosity", "both kinematic_viscosity and dynamic_viscosity are given",
            "exactly one of them");
   if (dyn) {
     c.fluid.kinematic_viscosity =
-        r.quantity("fluid.dynamic_viscosity", dim::dynamic_viscosity, Range::positive()) /
+        r.quantity("fluid.dynamic_viscosity", dim::dynamic_viscosity, mu) /
         c.fluid.density;
-    r.quantity("fluid.kinematic_viscosity", dim::kinematic_viscosity, Range::positive(), 0.0);
+    r.quantity("fluid.kinematic_viscosity", dim::kinematic_viscosity, nu, 0.0);
   } else {
-    r.quantity("fluid.dynamic_viscosity", dim::dynamic_viscosity, Range::positive(), 0.0);
+    r.quantity("fluid.dynamic_viscosity", dim::dynamic_viscosity, mu, 0.0);
     c.fluid.kinematic_viscosity =
-        r.quantity("fluid.kinematic_viscosity", dim::kinematic_viscosity, Range::positive());
+        r.quantity("fluid.kinematic_viscosity", dim::kinematic_viscosity, nu);
   }
   c.fluid.body_force_density = r.quantity3("fluid.body_force_density", dim::force_density,
                                            Range::any(), std::array<double, 3>{0, 0, 0});
@@ -57,16 +59,18 @@ int cells_of(CaseReader& r, const std::string& key, double length, double dx) {
 void read_device(CaseReader& r, Case& c) {
   geometry::DeviceParams p;
   p.kind = r.choice("device.kind", geometry::kDeviceKindNames);
-  p.pore_width = r.quantity("device.pore_width", dim::length, Range::positive(), p.pore_width);
-  p.pillar_side = r.quantity("device.pillar_side", dim::length, Range::positive(), p.pillar_side);
+  // a microfluidic device: every length below 10 cm
+  const Range device_length{0, 0.1, true, false};
+  p.pore_width = r.quantity("device.pore_width", dim::length, device_length, p.pore_width);
+  p.pillar_side = r.quantity("device.pillar_side", dim::length, device_length, p.pillar_side);
   p.channels = int(r.integer("device.channels", 1, 1000, p.channels));
   p.rows = int(r.integer("device.rows", 1, 1000, p.rows));
-  p.depth = r.quantity("device.depth", dim::length, Range::positive(), p.depth);
+  p.depth = r.quantity("device.depth", dim::length, device_length, p.depth);
   p.depth_walls = r.boolean("device.depth_walls", p.depth_walls);
   p.inlet_length =
-      r.quantity("device.inlet_length", dim::length, Range::non_negative(), p.inlet_length);
+      r.quantity("device.inlet_length", dim::length, device_length, p.inlet_length);
   p.outlet_length =
-      r.quantity("device.outlet_length", dim::length, Range::non_negative(), p.outlet_length);
+      r.quantity("device.outlet_length", dim::length, device_length, p.outlet_length);
   const double dx = c.domain.dx;
   cells_of(r, "device.pore_width", p.pore_width, dx);
   cells_of(r, "device.pillar_side", p.pillar_side, dx);
@@ -84,7 +88,7 @@ void read_device(CaseReader& r, Case& c) {
 
 void read_domain(CaseReader& r, Case& c) {
   r.require_section("domain", "dx, and cells unless a [device] sets them");
-  c.domain.dx = r.quantity("domain.dx", dim::length, Range::positive());
+  c.domain.dx = r.quantity("domain.dx", dim::length, {0, 1, true, false});
   if (r.has("device")) {
     if (r.has("domain.cells"))
       r.fail("domain.cells", "the [device] sets the grid from its dimensions",
@@ -148,7 +152,11 @@ void read_lbm(CaseReader& r, Case& c) {
   c.lbm.tau_given = tau;
   col.tau = r.number("lbm.tau", Range::any(), 0.0);
   c.lbm.dt = r.quantity("lbm.dt", dim::time, Range::positive(), 0.0);
-  col.magic = r.number("lbm.magic", Range::positive(), 3.0 / 16.0);
+  // TRT's magic number Lambda = (tau+ - 1/2)(tau- - 1/2) (Ginzburg, d'Humieres & Kuzmin 2008):
+  // the usual choices lie in 1/12..1/4; far above 1 the odd rate tends to zero and halfway
+  // bounce-back walls drift off their place by a growing multiple of Lambda, towards 0 the odd
+  // rate tends to 2, the edge of stability
+  col.magic = r.number("lbm.magic", Range{0.01, 1, false, false}, 3.0 / 16.0);
   const Range rate{0, 2, true, true};
   col.mrt.bulk = r.number("lbm.mrt.bulk_rate", rate, col.mrt.bulk);
   col.mrt.even_ghost = r.number("lbm.mrt.even_ghost_rate", rate, col.mrt.even_ghost);

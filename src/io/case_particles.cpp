@@ -13,13 +13,20 @@ namespace cloglb::io {
 
 namespace {
 
+// Physical bounds, generous, so that a slip of units or exponent is refused: Young's moduli from
+// soft gels (about 1 kPa) to diamond (1.2 TPa); Coulomb and rolling friction coefficients of real
+// pairs below 10; densities from gases to the densest metals (about 22,600 kg/m^3).
+const Range kYoung{1e2, 2e12, false, false};
+const Range kFriction{0, 10, false, false};
+const Range kDensity{1e-2, 2.5e4, false, false};
+
 dem::Material read_material(CaseReader& r, const std::string& s, const dem::Material& d) {
   dem::Material m;
-  m.young = r.quantity(s + ".young_modulus", dim::pressure, Range::positive(), d.young);
+  m.young = r.quantity(s + ".young_modulus", dim::pressure, kYoung, d.young);
   m.poisson = r.number(s + ".poisson_ratio", {-1, 0.5, true, true}, d.poisson);
   m.restitution = r.number(s + ".restitution", {0, 1, true, false}, d.restitution);
-  m.friction = r.number(s + ".friction", Range::non_negative(), d.friction);
-  m.rolling_friction = r.number(s + ".rolling_friction", Range::non_negative(), d.rolling_friction);
+  m.friction = r.number(s + ".friction", kFriction, d.friction);
+  m.rolling_friction = r.number(s + ".rolling_friction", kFriction, d.rolling_friction);
   return m;
 }
 
@@ -149,10 +156,10 @@ void read_positions_file(CaseReader& r, const std::string& file, ParticleSpec& s
 
 ParticleSpec read_particles(CaseReader& r, const std::string& case_dir) {
   ParticleSpec s;
-  s.radius = r.quantity("particles.radius", dim::length, Range::positive(), s.radius);
+  s.radius = r.quantity("particles.radius", dim::length, {0, 0.1, true, false}, s.radius);
   s.material = read_material(r, "particles", s.material);
   s.material.density =
-      r.quantity("particles.density", dim::density, Range::positive(), s.material.density);
+      r.quantity("particles.density", dim::density, kDensity, s.material.density);
   s.zeta_particle = r.quantity("particles.zeta_potential", dim::voltage, kZeta, s.zeta_particle);
   if (r.has("particles.file") && r.has("particles.positions"))
     r.fail("particles.positions", "both particles.file and particles.positions are given",
@@ -189,14 +196,17 @@ ParticleSpec read_particles(CaseReader& r, const std::string& case_dir) {
       r.quantity3("dem.gravity", dim::acceleration, Range::any(), std::array<double, 3>{0, 0, 0});
   s.gravity = {g[0], g[1], g[2]};
   s.dlvo = r.boolean("dem.dlvo.enabled", true);
-  s.hamaker = r.quantity("dem.dlvo.hamaker", dim::energy, Range::non_negative(), s.hamaker);
-  s.ionic_strength = r.quantity("dem.dlvo.ionic_strength", dim::concentration, Range::positive(),
+  // Hamaker constants of real materials in water lie within 1e-21..1e-19 J (Israelachvili)
+  s.hamaker = r.quantity("dem.dlvo.hamaker", dim::energy, {0, 1e-17, false, false}, s.hamaker);
+  s.ionic_strength = r.quantity("dem.dlvo.ionic_strength", dim::concentration, {1e-4, 1e4, false, false},
                                 s.ionic_strength);
   s.temperature =
-      r.quantity("dem.dlvo.temperature", dim::temperature, Range::positive(), s.temperature);
-  s.eps_r = r.number("dem.dlvo.relative_permittivity", Range::positive(), s.eps_r);
-  s.cutoff_gap = r.quantity("dem.dlvo.cutoff_gap", dim::length, Range::positive(), s.cutoff_gap);
-  s.dlvo_range = r.quantity("dem.dlvo.range", dim::length, Range::positive(), s.dlvo_range);
+      r.quantity("dem.dlvo.temperature", dim::temperature, {200, 500, false, false}, s.temperature);
+  s.eps_r = r.number("dem.dlvo.relative_permittivity", {1, 200, false, false}, s.eps_r);
+  s.cutoff_gap = r.quantity("dem.dlvo.cutoff_gap", dim::length, {0, 1e-7, true, false}, s.cutoff_gap);
+  // beyond ten Debye lengths of the purest water (about 1 um) DLVO is nil: a longer range only
+  // widens every neighbour search
+  s.dlvo_range = r.quantity("dem.dlvo.range", dim::length, {0, 1e-5, true, false}, s.dlvo_range);
   s.vdw = r.choice("dem.dlvo.van_der_waals", dem::kVanDerWaalsNames, {dem::VanDerWaals::hamaker});
   s.edl = r.choice("dem.dlvo.double_layer", dem::kDoubleLayerNames,
                    {dem::DoubleLayer::linear_superposition});

@@ -136,6 +136,12 @@ void check_particles(const io::Case& c, const Setup& s, Findings& out) {
                              " of its radius; valid: at most 0.1 of it (dem.dt <= " +
                              num(0.1 * p.radius / std::max(d.impact_speed, fall)) + " s)");
 
+  const double smallest_side = (box.hi - box.lo).minCoeff();
+  if (2 * p.radius >= smallest_side)
+    add(Severity::error, io::origin(c, "particles.radius") + ": particles of diameter " +
+                             num(2 * p.radius) + " m do not fit the domain, whose smallest side is " +
+                             num(smallest_side) + " m; valid: a diameter below it");
+
   // the initial configuration
   for (std::size_t i = 0; i < p.positions.size(); ++i)
     for (int a = 0; a < 3; ++a)

@@ -18,7 +18,7 @@ cloglb_expect(unknown_section 3 "unknown_section.toml:3[0-9]:1: key 'thermostat'
 cloglb_expect(misspelt_section 3 "missing section \\[run\\] \\(end_time or steps\\); found \\[runn\\]: a misspelling\\?" check ${BAD}/misspelt_section.toml)
 cloglb_expect(tau_half 4 "lbm.tau: tau = 0.5 <= 0.5 .*valid: tau > 0.5" check ${BAD}/tau_half.toml)
 cloglb_expect(tau_half_run 4 "tau = 0.5 <= 0.5" run ${BAD}/tau_half.toml --out ${CMAKE_CURRENT_BINARY_DIR}/out-bad)
-cloglb_expect(negative_viscosity 3 "negative_viscosity.toml:7:23: key 'fluid.kinematic_viscosity': value -1e-06 \\(SI\\) is out of range. Valid: > 0" check ${BAD}/negative_viscosity.toml)
+cloglb_expect(negative_viscosity 3 "negative_viscosity.toml:7:23: key 'fluid.kinematic_viscosity': value -1e-06 \\(SI\\) is out of range. Valid: \\[1e-09, 1\\]" check ${BAD}/negative_viscosity.toml)
 cloglb_expect(zero_cells 3 "key 'domain.cells': component 0 = 0 is out of range. Valid: \\[nx, ny, nz\\], integers in \\[1," check ${BAD}/zero_cells.toml)
 cloglb_expect(wrong_units 3 "key 'inlet.mean_velocity': wrong units: \"4.5 mm\" is a length \\(m\\). Valid: a velocity \\(m/s\\)" check ${BAD}/wrong_units.toml)
 cloglb_expect(unknown_unit 3 "key 'inlet.mean_velocity': unknown unit 'furlong'" check ${BAD}/unknown_unit.toml)
@@ -52,7 +52,7 @@ set_tests_properties(app.restart_continues PROPERTIES FIXTURES_REQUIRED cli_chec
 cloglb_expect(dem_runs 0 "done: 40000 DEM steps" run ${PROJECT_SOURCE_DIR}/cases/dem-collisions.toml --out ${CMAKE_CURRENT_BINARY_DIR}/out-dem)
 cloglb_expect(dem_overlap 4 "particles 0 and 1 overlap by 2e-06 m at the start" check ${BAD}/dem_overlap.toml)
 cloglb_expect(dem_inside_pillar 4 "particle 0 at \\(3e-05, 0.00021, 1e-05\\) m is inside a wall or pillar" check ${BAD}/dem_inside_pillar.toml)
-cloglb_expect(dem_negative_radius 3 "key 'particles.radius': value -2.5e-06 \\(SI\\) is out of range. Valid: > 0" check ${BAD}/dem_negative_radius.toml)
+cloglb_expect(dem_negative_radius 3 "key 'particles.radius': value -2.5e-06 \\(SI\\) is out of range. Valid: \\(0, 0.1\\]" check ${BAD}/dem_negative_radius.toml)
 cloglb_expect(dlvo_range_inside_the_wells 4 "dem.dlvo.range = 5e-09 m would switch DLVO off from 2.5e-09 m, inside its barrier and secondary minimum; valid: at least 2e-08 m" check ${BAD}/dem_dt_too_large.toml --set "dem.dlvo.range=\"5 nm\"")
 cloglb_expect(dem_dt_too_large 4 "dem.dt = 1e-07 s is 0.4262 of the Rayleigh time .*valid: at most 0.3 of it" check ${BAD}/dem_dt_too_large.toml)
 # the extremes: half the limit (0.15 of the Rayleigh time) passes, twice it (0.6) is refused
