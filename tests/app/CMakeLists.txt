@@ -121,7 +121,7 @@ cloglb_expect(bench_lbm_larger_than_memory 2 "bench lbm --size 1024 needs about 
 # a smaller reference speed does not hide a faster inlet from the Mach check
 cloglb_expect(reference_velocity_below_the_inlet 4 "lattice Mach 0.5[0-9]* .*from inlet.mean_velocity.* > 0.3" check ${BAD}/mach_too_high.toml --set "fluid.reference_velocity=\"1 mm/s\"")
 # nothing lost, nothing mixed: real processes, signals and a file-size limit (output_safety.py)
-foreach(t lock_and_sigterm sigint_pure_dem disk_full corrupt_checkpoint restart_message)
+foreach(t lock_and_sigterm sigint_pure_dem disk_full corrupt_checkpoint restart_message sigkill_keeps_flushed)
   add_test(NAME app.safety_${t}
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/output_safety.py $<TARGET_FILE:cloglb>
                    ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR} ${t})

@@ -3,7 +3,8 @@
 limit (RLIMIT_FSIZE needs no privilege, so CI can run it).
 
 usage: output_safety.py CLOGLB CASE_DIR WORK_DIR TEST
-  TEST: lock_and_sigterm | sigint_pure_dem | disk_full | corrupt_checkpoint | restart_message
+  TEST: lock_and_sigterm | sigint_pure_dem | disk_full | corrupt_checkpoint | restart_message |
+        sigkill_keeps_flushed
 Each prints what it checked and exits 1 on the first failure.
 """
 import os
@@ -153,12 +154,18 @@ def disk_full():
           "the time series so far is written")
 
 
-def corrupt_checkpoint():
-    out = folder("out-corrupt")
+def checkpoint_of_20_steps(name):
+    """Runs the small channel for 20 steps into a fresh folder; its checkpoint's path."""
+    out = folder(name)
     p = run("run", good, "--out", out, "--set", "run.steps=20",
             "--set", "output.checkpoint_interval=1")
     check(p.returncode == 0, "a run writes its checkpoint")
-    path = os.path.join(out, "checkpoint.h5")
+    return os.path.join(out, "checkpoint.h5")
+
+
+def corrupt_checkpoint():
+    path = checkpoint_of_20_steps("out-corrupt")
+    out = os.path.dirname(path)
     data = bytearray(open(path, "rb").read())
     data[len(data) // 2] ^= 0x10  # inside the populations
     damaged = os.path.join(out, "damaged.h5")
@@ -169,11 +176,7 @@ def corrupt_checkpoint():
 
 
 def restart_message():
-    out = folder("out-first")
-    p = run("run", good, "--out", out, "--set", "run.steps=20",
-            "--set", "output.checkpoint_interval=1")
-    check(p.returncode == 0, "a run writes its checkpoint")
-    checkpoint = os.path.join(out, "checkpoint.h5")
+    checkpoint = checkpoint_of_20_steps("out-first")
     other = folder("out-second")
     r = run("run", good, "--out", other, "--restart", checkpoint, "--set", "run.max_mach=0.0001")
     check(r.returncode == 6, "the continued run goes unstable")
@@ -183,7 +186,20 @@ def restart_message():
           "(there is none in its own folder)")
 
 
-{"lock_and_sigterm": lock_and_sigterm, "sigint_pure_dem": sigint_pure_dem,
+def sigkill_keeps_flushed():
+    out = folder("out-kill")
+    p = start("run", good, "--out", out, "--set", "run.steps=2000000",
+              "--set", 'output.flush_every="0.2 s"', "--set", "run.diagnostics_every=100")
+    wait_for_lock(out, p.pid)
+    time.sleep(2.0)
+    p.kill()  # no handler runs: only what was flushed survives
+    p.communicate(timeout=60)
+    d = rows(os.path.join(out, "diagnostics.csv"))
+    check(len(d) >= 3, f"a killed run keeps the {len(d)} diagnostics rows flushed before the kill")
+    check(os.path.exists(os.path.join(out, "run.h5")), "... and run.h5")
+
+
+{"sigkill_keeps_flushed": sigkill_keeps_flushed, "lock_and_sigterm": lock_and_sigterm, "sigint_pure_dem": sigint_pure_dem,
  "disk_full": disk_full, "corrupt_checkpoint": corrupt_checkpoint,
  "restart_message": restart_message}[test]()
 print("all passed")

@@ -43,8 +43,6 @@ ACCEPTED = {
     ("outlet.pressure", "1e-300"): "zero to double precision",
     ("dem.gravity", "0"): "no gravity",
     ("particles.zeta_potential", "0"): "uncharged particles: no double-layer repulsion",
-    ("particles.zeta_potential", "-1"): "-1 V is outside [-0.2, 0.2] V: refused (kept here only "
-                                        "if a case gives it in mV)",
     ("particles.zeta_potential", "1e-300"): "uncharged to double precision",
     ("walls.zeta_potential", "0"): "uncharged walls",
     ("walls.zeta_potential", "1e-300"): "uncharged to double precision",
