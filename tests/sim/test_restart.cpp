@@ -49,6 +49,14 @@ Run run_case(const std::string& file, std::vector<std::string> sets, const std::
   return result;
 }
 
+// Bitwise equality (memcmp, so that -0 and NaN patterns count); an empty array's data() may be
+// null, which memcmp must not be given.
+template <class T>
+bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
+  return a.size() == b.size() &&
+         (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0);
+}
+
 // `whole` and `half` set the run length (40 and 20 steps) in the case's own terms.
 void expect_restart_is_exact(const std::string& file, std::vector<std::string> sets,
                              const std::string& tag,
@@ -74,10 +82,8 @@ void expect_restart_is_exact(const std::string& file, std::vector<std::string> s
       << "the resumed run must start from the checkpoint's step";
   ASSERT_EQ(whole.state64.size(), resumed.state64.size());
   ASSERT_EQ(whole.state32.size(), resumed.state32.size());
-  EXPECT_EQ(0, std::memcmp(whole.state64.data(), resumed.state64.data(),
-                           whole.state64.size() * sizeof(double)));
-  EXPECT_EQ(0, std::memcmp(whole.state32.data(), resumed.state32.data(),
-                           whole.state32.size() * sizeof(float)));
+  EXPECT_TRUE(same_bits(whole.state64, resumed.state64));
+  EXPECT_TRUE(same_bits(whole.state32, resumed.state32));
   EXPECT_EQ(whole.diagnostics.rows, resumed.diagnostics.rows);
   EXPECT_FALSE(whole.state64.empty() && whole.state32.empty());
   EXPECT_EQ(whole.positions, resumed.positions);
