@@ -1,6 +1,7 @@
 #include "stream_collide.hpp"
 
 #include "d3q19.hpp"
+#include "segment_loop.hpp"
 
 namespace cloglb::kernels {
 namespace {
@@ -25,9 +26,9 @@ inline Macro macroscopic(const double* f, double Fx, double Fy, double Fz) {
   return {rho, (jx + 0.5 * Fx) * inv, (jy + 0.5 * Fy) * inv, (jz + 0.5 * Fz) * inv, Fx, Fy, Fz};
 }
 
-// TRT update of L consecutive cells starting at `first`. Every arithmetic statement is a loop over
-// the L lanes of small arrays, which compilers turn into SIMD reliably (one vector per statement);
-// the q loops are unrolled so the lattice constants become immediates.
+// TRT update of L consecutive cells starting at `first`, every statement a loop over the L lanes.
+// This is the reference the vectorised kernel (stream_collide_trt.cpp) is tested against bit for
+// bit: it fixes the order of every floating-point operation.
 template <class Real, bool kForceField, bool kMoments, int L>
 inline void trt_cells(const SweepArrays<Real>& a, TrtRates r, std::int64_t first,
                       const std::int64_t* off) {
@@ -157,26 +158,6 @@ void mrt_segment(const SweepArrays<Real>& a, const double* K, const double* P, c
   }
 }
 
-// Runs `segment_fn<ForceField, Moments>` over all segments, OpenMP-parallel; the two optional
-// inputs are resolved once per sweep so that the inner loop carries no branch for them.
-template <template <bool, bool> class Fn, class Real, class... Args>
-void for_all_segments(const SweepArrays<Real>& a, Args... args) {
-  const bool ff = a.force_density != nullptr;
-  const bool mo = a.rho_out != nullptr && a.u_out != nullptr;
-#pragma omp parallel for schedule(static) if (a.nsegments >= 16)
-  for (std::int64_t n = 0; n < a.nsegments; ++n) {
-    const Segment& s = a.segments[n];
-    if (ff && mo)
-      Fn<true, true>::run(a, args..., s);
-    else if (ff)
-      Fn<true, false>::run(a, args..., s);
-    else if (mo)
-      Fn<false, true>::run(a, args..., s);
-    else
-      Fn<false, false>::run(a, args..., s);
-  }
-}
-
 template <class Real>
 struct Trt {
   template <bool F, bool M>
@@ -201,7 +182,7 @@ struct Mrt {
 }  // namespace
 
 template <class Real>
-void stream_collide_trt(const SweepArrays<Real>& a, TrtRates rates) {
+void stream_collide_trt_reference(const SweepArrays<Real>& a, TrtRates rates) {
   for_all_segments<Trt<Real>::template Fn>(a, rates);
 }
 
@@ -210,8 +191,8 @@ void stream_collide_mrt(const SweepArrays<Real>& a, const double* relax_K, const
   for_all_segments<Mrt<Real>::template Fn>(a, relax_K, force_P);
 }
 
-template void stream_collide_trt<double>(const SweepArrays<double>&, TrtRates);
-template void stream_collide_trt<float>(const SweepArrays<float>&, TrtRates);
+template void stream_collide_trt_reference<double>(const SweepArrays<double>&, TrtRates);
+template void stream_collide_trt_reference<float>(const SweepArrays<float>&, TrtRates);
 template void stream_collide_mrt<double>(const SweepArrays<double>&, const double*, const double*);
 template void stream_collide_mrt<float>(const SweepArrays<float>&, const double*, const double*);
 

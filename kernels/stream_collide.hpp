@@ -40,9 +40,15 @@ struct TrtRates {
   double odd;
 };
 
-// TRT collision with Guo, Zheng & Shi (2002) forcing split into its even and odd parts.
+// TRT collision with Guo, Zheng & Shi (2002) forcing split into its even and odd parts, on
+// explicit 8-cell SIMD vectors (stream_collide_trt.cpp).
 template <class Real>
 void stream_collide_trt(const SweepArrays<Real>& a, TrtRates rates);
+// The same update written lane by lane for the compiler to vectorise: the reference that fixes
+// every operation's order, which the vector kernel reproduces bit for bit (and the "before" of
+// `cloglb bench lbm`).
+template <class Real>
+void stream_collide_trt_reference(const SweepArrays<Real>& a, TrtRates rates);
 
 // Multiple-relaxation-time collision (d'Humieres et al. 2002) with Guo forcing:
 //   f* = f - K (f - f_eq) + P F_guo,  K = M^-1 S M,  P = M^-1 (I - S/2) M  (both 19x19 row-major).

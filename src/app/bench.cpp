@@ -6,6 +6,8 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <new>
 #include <random>
 #include <vector>
 
@@ -22,31 +24,78 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-// Best-of-`repeats` triad bandwidth in bytes/s, counting 24 bytes per element as STREAM does.
-double triad_bandwidth(int threads, std::int64_t n, int repeats) {
-  omp_set_num_threads(threads);
-  std::vector<double> a(n, 0.0), b(n, 1.0), c(n, 2.0);
-  kernels::triad(a.data(), b.data(), c.data(), 3.0, n);  // first touch
+struct LbmResult {
+  double mlups;
+  double bytes_per_cell;  // populations read + written (the scheme's minimum traffic)
+};
+
+// A buffer of doubles aligned to 64 bytes (the non-temporal copy needs aligned stores).
+struct AlignedDoubles {
+  explicit AlignedDoubles(std::int64_t n, double value)
+      : data(static_cast<double*>(std::aligned_alloc(64, std::size_t(n) * sizeof(double)))) {
+    if (!data) throw std::bad_alloc();
+    std::fill(data, data + n, value);
+  }
+  ~AlignedDoubles() { std::free(data); }
+  AlignedDoubles(const AlignedDoubles&) = delete;
+  AlignedDoubles& operator=(const AlignedDoubles&) = delete;
+  double* data;
+};
+
+// Best-of-`repeats` seconds of fn().
+template <class Fn>
+double best_seconds(int repeats, Fn&& fn) {
   double best = 1e300;
   for (int r = 0; r < repeats; ++r) {
     const auto t = Clock::now();
-    kernels::triad(a.data(), b.data(), c.data(), 3.0, n);
+    fn();
     best = std::min(best, seconds_since(t));
   }
-  return 24.0 * double(n) / best;
+  return best;
 }
 
-struct LbmResult {
-  double mlups;
-  double bytes_per_cell;
+// The memory and arithmetic references of the roofline, for one thread count.
+struct MachineRates {
+  double triad_bytes_per_s;  // counted as STREAM does, 24 B per element
+  double copy_bytes_per_s;   // non-temporal copy, 16 B per element
+  double vector_ops_per_s;   // 8-double vector operations per second
+
+  // What the memory can move for a sweep: the triad's real traffic includes the write-allocate
+  // of its destination (32 B per element), the non-temporal copy has none; the better of the two.
+  double memory_bytes_per_s() const {
+    return std::max(triad_bytes_per_s * 32.0 / 24.0, copy_bytes_per_s);
+  }
 };
 
-LbmResult lbm_mlups(int threads, int size, int steps, bool walls, lbm::Precision precision) {
+MachineRates machine_rates(int threads, std::int64_t n, int repeats) {
+  omp_set_num_threads(threads);
+  AlignedDoubles a(n, 0.0), b(n, 1.0), c(n, 2.0);
+  kernels::triad(a.data, b.data, c.data, 3.0, n);  // first touch
+  MachineRates r;
+  r.triad_bytes_per_s =
+      24.0 * double(n) / best_seconds(repeats, [&] { kernels::triad(a.data, b.data, c.data, 3.0, n); });
+  r.copy_bytes_per_s =
+      16.0 * double(n) / best_seconds(repeats, [&] { kernels::copy_nontemporal(a.data, b.data, n); });
+  const std::int64_t rounds = 20000000;
+  double sum = 0;
+  const double t = best_seconds(3, [&] {
+#pragma omp parallel reduction(+ : sum)
+    sum += kernels::vector_arithmetic(rounds);
+  });
+  volatile double keep = sum;  // the result is used, so the arithmetic is not elided
+  (void)keep;
+  r.vector_ops_per_s = double(threads) * double(rounds) * kernels::kVectorArithmeticOpsPerRound / t;
+  return r;
+}
+
+LbmResult lbm_mlups(int threads, int size, int steps, bool walls, lbm::Precision precision,
+                    lbm::SweepKernel kernel) {
   omp_set_num_threads(threads);
   lbm::FluidConfig c;
   c.cells = {size, size, size};
   c.collision.tau = 0.8;
   c.precision = precision;
+  c.kernel = kernel;
   if (walls) {
     c.faces[2] = c.faces[3] = c.faces[4] = c.faces[5] = lbm::FaceKind::wall;
     c.body_force = {1e-6, 0, 0};
@@ -55,12 +104,9 @@ LbmResult lbm_mlups(int threads, int size, int steps, bool walls, lbm::Precision
   fluid.initialize([](int, int, int, double&, double* u) { u[0] = 0.01; });
   fluid.step();  // builds boundary lists, touches memory
   fluid.step();
-  double best = 1e300;
-  for (int r = 0; r < 5; ++r) {
-    const auto t = Clock::now();
+  const double best = best_seconds(5, [&] {
     for (int s = 0; s < steps; ++s) fluid.step();
-    best = std::min(best, seconds_since(t));
-  }
+  });
   return {double(fluid.fluid_cells()) * steps / best / 1e6, fluid.sweep_bytes_per_cell()};
 }
 
@@ -202,45 +248,81 @@ int lbm_bench(const LbmBenchOptions& o) {
   if (max_threads >= 2) thread_counts.push_back(2);
   if (max_threads > 2) thread_counts.push_back(max_threads);
 
-  const std::int64_t triad_n = std::int64_t(1) << 25;  // 3 x 256 MiB, far beyond the caches
-  std::printf("STREAM-like triad (a = b + s c, 24 bytes/element, %lld elements, best of 10)\n",
-              (long long)triad_n);
-  std::vector<double> bandwidth;
-  for (int t : thread_counts) {
-    bandwidth.push_back(triad_bandwidth(t, triad_n, 10));
-    std::printf("  threads %2d: %.1f GB/s\n", t, bandwidth.back() / 1e9);
-  }
-  // The machine is shared and noisy (+-25% from run to run): the triad runs again after the LBM
-  // sweeps and the higher bandwidth is kept, so noise cannot inflate the roofline fraction.
-  std::vector<std::vector<double>> rows;  // threads index, walls, precision, mlups, bytes
+  const std::int64_t n = std::int64_t(1) << 25;  // 3 x 256 MiB, far beyond the caches
+  auto print_rates = [&](const char* when, std::vector<MachineRates>& rates) {
+    std::printf("machine %s (arrays of %lld doubles, best of 10; vector arithmetic best of 3):\n",
+                when, (long long)n);
+    for (std::size_t k = 0; k < thread_counts.size(); ++k) {
+      const MachineRates r = machine_rates(thread_counts[k], n, 10);
+      std::printf(
+          "  threads %2d: triad %.1f GB/s as STREAM counts it (24 B/element), %.1f GB/s with "
+          "its write-allocate (32 B/element); non-temporal copy %.1f GB/s (16 B/element%s); "
+          "vector arithmetic %.3g ops/s (8 doubles each)\n",
+          thread_counts[k], r.triad_bytes_per_s / 1e9, r.triad_bytes_per_s * 32 / 24 / 1e9,
+          r.copy_bytes_per_s / 1e9,
+          kernels::copy_is_nontemporal() ? "" : ", plain stores: no non-temporal store here",
+          r.vector_ops_per_s);
+      if (rates.size() <= k)
+        rates.push_back(r);
+      else {  // the better of the two runs, so machine noise cannot inflate a fraction
+        rates[k].triad_bytes_per_s = std::max(rates[k].triad_bytes_per_s, r.triad_bytes_per_s);
+        rates[k].copy_bytes_per_s = std::max(rates[k].copy_bytes_per_s, r.copy_bytes_per_s);
+        rates[k].vector_ops_per_s = std::max(rates[k].vector_ops_per_s, r.vector_ops_per_s);
+      }
+    }
+  };
+  std::vector<MachineRates> rates;
+  print_rates("before the sweeps", rates);
+
+  struct Row {
+    std::size_t threads;  // index into thread_counts
+    bool walls;
+    lbm::Precision precision;
+    lbm::SweepKernel kernel;
+    LbmResult result;
+  };
+  const std::pair<lbm::SweepKernel, const char*> kernels_run[] = {
+      {lbm::SweepKernel::reference, "reference"},
+      {lbm::SweepKernel::vector, "vector"},
+      {lbm::SweepKernel::stream_probe, "stream-only"},
+      {lbm::SweepKernel::collide_probe, "collide-only"}};
+  std::vector<Row> rows;
   for (bool walls : {false, true})
     for (auto prec : {lbm::Precision::float64, lbm::Precision::float32})
-      for (std::size_t k = 0; k < thread_counts.size(); ++k) {
-        const LbmResult r = lbm_mlups(thread_counts[k], size, steps, walls, prec);
-        rows.push_back({double(k), double(walls), double(prec == lbm::Precision::float32), r.mlups,
-                        r.bytes_per_cell});
-      }
-  std::printf("triad again after the sweeps:\n");
-  for (std::size_t k = 0; k < thread_counts.size(); ++k) {
-    const double again = triad_bandwidth(thread_counts[k], triad_n, 10);
-    std::printf("  threads %2d: %.1f GB/s\n", thread_counts[k], again / 1e9);
-    bandwidth[k] = std::max(bandwidth[k], again);
-  }
+      for (std::size_t k = 0; k < thread_counts.size(); ++k)
+        for (const auto& [kernel, name] : kernels_run) {
+          const bool probe = kernel == lbm::SweepKernel::stream_probe ||
+                             kernel == lbm::SweepKernel::collide_probe;
+          if (probe && walls) continue;  // the probes answer one question: the periodic cube
+          rows.push_back({k, walls, prec, kernel,
+                          lbm_mlups(thread_counts[k], size, steps, walls, prec, kernel)});
+        }
+  print_rates("after the sweeps", rates);
+
   std::printf("\nD3Q19 TRT fused pull stream-collide, %d^3 cells, best of 5 x %d steps\n", size,
               steps);
-  std::printf("  %-18s %-7s %7s %8s %10s %12s %9s\n", "domain", "storage", "threads", "MLUPS",
-              "bytes/cell", "roofline", "fraction");
-  for (const auto& row : rows) {
-    const std::size_t k = std::size_t(row[0]);
-    const double roof = bandwidth[k] / row[4] / 1e6;
-    std::printf("  %-18s %-7s %7d %8.1f %10.0f %12.1f %8.0f%%\n",
-                row[1] > 0 ? "channel (4 walls)" : "periodic cube",
-                row[2] > 0 ? "single" : "double", thread_counts[k], row[3], row[4], roof,
-                100.0 * row[3] / roof);
+  std::printf("  %-18s %-7s %7s %-12s %8s %9s %9s %10s %10s\n", "domain", "storage", "threads",
+              "kernel", "MLUPS", "min B", "real B", "of min", "of real");
+  for (const Row& row : rows) {
+    const double memory = rates[row.threads].memory_bytes_per_s();
+    const double min_bytes = row.result.bytes_per_cell;
+    // the two-array pull also reads every destination line before writing it (write-allocate)
+    const double real_bytes = 1.5 * min_bytes;
+    const char* name = "";
+    for (const auto& [kernel, label] : kernels_run)
+      if (kernel == row.kernel) name = label;
+    std::printf("  %-18s %-7s %7d %-12s %8.1f %9.0f %9.0f %9.0f%% %9.0f%%\n",
+                row.walls ? "channel (4 walls)" : "periodic cube",
+                row.precision == lbm::Precision::float32 ? "single" : "double",
+                thread_counts[row.threads], name, row.result.mlups, min_bytes, real_bytes,
+                100.0 * row.result.mlups * 1e6 * min_bytes / memory,
+                100.0 * row.result.mlups * 1e6 * real_bytes / memory);
   }
   std::printf(
-      "\nbytes/cell: 19 populations read + 19 written per cell update; roofline = the higher "
-      "triad bandwidth / bytes/cell.\n");
+      "\nmin B: populations read + written per cell update (19 + 19); real B: plus the "
+      "write-allocate of the destination (the stores are ordinary); of min / of real: the "
+      "traffic at that count over the better of the triad with its write-allocate and the "
+      "non-temporal copy (the higher run of the two).\n");
   return 0;
 }
 

@@ -5,6 +5,7 @@
 
 #include "kernels/d3q19.hpp"
 #include "kernels/moments.hpp"
+#include "kernels/sweep_probes.hpp"
 
 namespace cloglb::lbm {
 
@@ -306,7 +307,20 @@ void Fluid::step_impl(std::vector<Real>* f, bool want_moments, const BeforeSweep
   if (config_.collision.model == CollisionModel::mrt)
     kernels::stream_collide_mrt(a, mrt_.K.data(), mrt_.P.data());
   else
-    kernels::stream_collide_trt(a, trt_rates(config_.collision));
+    switch (config_.kernel) {
+      case SweepKernel::vector:
+        kernels::stream_collide_trt(a, trt_rates(config_.collision));
+        break;
+      case SweepKernel::reference:
+        kernels::stream_collide_trt_reference(a, trt_rates(config_.collision));
+        break;
+      case SweepKernel::stream_probe:
+        kernels::stream_only(a);
+        break;
+      case SweepKernel::collide_probe:
+        kernels::collide_only_trt(a, trt_rates(config_.collision));
+        break;
+    }
   current_ = 1 - current_;
   ++steps_;
 }

@@ -33,6 +33,11 @@ inline constexpr Named<InletProfile> kInletProfileNames[] = {
     {InletProfile::plug, "plug"}, {InletProfile::parabolic, "parabolic"}};
 inline constexpr Named<Precision> kPrecisionNames[] = {{Precision::float64, "double"},
                                                        {Precision::float32, "single"}};
+// Which TRT sweep runs: the vector kernel, or the lane-by-lane reference it reproduces bit for
+// bit (kept to test that and to benchmark before against after). The two probes are for `cloglb
+// bench lbm` only and compute no physics: streaming alone and the collision alone
+// (kernels/sweep_probes.hpp). MRT has one kernel.
+enum class SweepKernel { vector, reference, stream_probe, collide_probe };
 enum class CellType : std::uint8_t { fluid = 0, solid = 1, inlet = 2, outlet = 3 };
 
 inline int axis_of(Face f) { return int(f) / 2; }
@@ -64,6 +69,7 @@ struct FluidConfig {
   // Tangential velocity of each wall face (lattice units; ignored for other face kinds): a moving
   // wall, e.g. the two plates of a simple shear flow.
   std::array<std::array<double, 3>, 6> wall_velocity{};
+  SweepKernel kernel = SweepKernel::vector;
 };
 
 // Checks a configuration and throws std::invalid_argument naming what is inconsistent (unpaired

@@ -1,0 +1,217 @@
+// The TRT sweep on explicit SIMD vectors of 8 cells.
+//
+// Why explicit vectors: the reference kernel (stream_collide.cpp) writes each statement as a loop
+// over 8 lanes and leaves the vectorisation to the compiler, which turns part of it into scalar
+// code and shuffles. With the GCC/Clang vector extension every statement is one vector operation,
+// and the operations and their order are exactly the reference's, so the populations are the same
+// bit for bit (tests/coupling/test_sweep_kernels.cpp). Products with a lattice constant of 0 are left
+// out: x + 0 * y is x for finite y, and the sum keeps its order, so leaving them out changes no
+// bit but saves a third of the moment arithmetic. Rows shorter than 8 cells, and the tail of
+// every row, run the same vector code on lanes gathered into a small buffer (the spare lanes
+// repeat a valid cell), which keeps the short runs between pillars vectorised.
+//
+// Software prefetch: a block reads 19 streams and writes 19 others, more than the hardware
+// prefetchers follow, so without help one core waits on memory latency at half the bandwidth
+// (`cloglb bench lbm` measures it: streaming alone, without arithmetic, ran at half the triad's
+// rate). Each block therefore requests the lines kPrefetchBytes ahead on all 38 streams, the
+// destination for writing, so the store finds its line owned.
+#include <cstring>
+
+#include "d3q19.hpp"
+#include "segment_loop.hpp"
+
+namespace cloglb::kernels {
+namespace {
+
+using namespace d3q19;
+
+constexpr int kLanes = 8;
+constexpr int kPrefetchBytes = 256;  // four 8-double blocks ahead: best of 128, 256, 512 here
+typedef double Vec __attribute__((vector_size(kLanes * sizeof(double))));
+typedef float VecF __attribute__((vector_size(kLanes * sizeof(float))));
+
+inline Vec splat(double x) { return Vec{} + x; }
+
+inline Vec load(const double* p) {
+  Vec v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+inline Vec load(const float* p) {
+  VecF v;
+  std::memcpy(&v, p, sizeof v);
+  return __builtin_convertvector(v, Vec);
+}
+inline void store(double* p, Vec v) { std::memcpy(p, &v, sizeof v); }
+inline void store(float* p, Vec v) {
+  const VecF f = __builtin_convertvector(v, VecF);
+  std::memcpy(p, &f, sizeof f);
+}
+
+// c_q . v without its zero terms, summed in the reference's order (x, then y, then z).
+inline Vec dot(int q, Vec vx, Vec vy, Vec vz) {
+  Vec s{};
+  bool any = false;
+  if (cx[q] != 0) s = cx[q] * vx, any = true;
+  if (cy[q] != 0) s = any ? s + cy[q] * vy : cy[q] * vy, any = true;
+  if (cz[q] != 0) s = any ? s + cz[q] * vz : cz[q] * vz;
+  return s;
+}
+
+// Where one vector of 8 cells reads and writes: population q of lane l is read at
+// src[q * src_stride - pull[q] + l] and written at dst[q * dst_stride + l]; the force density of
+// axis d at F[d * F_stride + l], the moments at rho[l] and u[d * u_stride + l]. A full block
+// points into the arrays (strides ncell, pull the lattice offsets), a partial block into lane
+// buffers (strides kLanes, no pull).
+template <class Real>
+struct Block {
+  const Real* src;
+  std::int64_t src_stride;
+  const std::int64_t* pull;
+  Real* dst;
+  std::int64_t dst_stride;
+  const double* F;
+  std::int64_t F_stride;
+  double* rho;
+  double* u;
+  std::int64_t u_stride;
+};
+
+template <class Real, bool kForceField, bool kMoments>
+inline void collide(const Block<Real>& b, const double body[3], double le, double lo) {
+  Vec f[Q];
+#pragma GCC unroll 19
+  for (int q = 0; q < Q; ++q) f[q] = w[q] + load(b.src + q * b.src_stride - b.pull[q]);
+  Vec Fx = splat(body[0]), Fy = splat(body[1]), Fz = splat(body[2]);
+  if constexpr (kForceField) {
+    Fx += load(b.F);
+    Fy += load(b.F + b.F_stride);
+    Fz += load(b.F + 2 * b.F_stride);
+  }
+  Vec rho = splat(0.0), ux = rho, uy = rho, uz = rho;
+#pragma GCC unroll 19
+  for (int q = 0; q < Q; ++q) {
+    rho += f[q];
+    if (cx[q] != 0) ux += cx[q] * f[q];
+    if (cy[q] != 0) uy += cy[q] * f[q];
+    if (cz[q] != 0) uz += cz[q] * f[q];
+  }
+  // u = (sum f c + F/2) / rho (Guo, Zheng & Shi 2002)
+  const Vec inv = 1.0 / rho;
+  ux = (ux + 0.5 * Fx) * inv;
+  uy = (uy + 0.5 * Fy) * inv;
+  uz = (uz + 0.5 * Fz) * inv;
+  const Vec usq = ux * ux + uy * uy + uz * uz;
+  const Vec uF = ux * Fx + uy * Fy + uz * Fz;
+  const double ge = 1.0 - 0.5 * le, go = 1.0 - 0.5 * lo;
+  {
+    const Vec feq = w[0] * rho * (1.0 - 1.5 * usq);
+    store(b.dst, f[0] - le * (f[0] - feq) - ge * w[0] * 3.0 * uF - w[0]);
+  }
+#pragma GCC unroll 9
+  for (int q = 1; q < Q; q += 2) {
+    const int p = q + 1;  // opposite(q)
+    const Vec cu = dot(q, ux, uy, uz);
+    const Vec cF = dot(q, Fx, Fy, Fz);
+    const Vec feq_even = w[q] * rho * (1.0 + 4.5 * cu * cu - 1.5 * usq);
+    const Vec feq_odd = w[q] * rho * 3.0 * cu;
+    const Vec f_even = 0.5 * (f[q] + f[p]);
+    const Vec f_odd = 0.5 * (f[q] - f[p]);
+    const Vec n_even = f_even - le * (f_even - feq_even) + ge * w[q] * (9.0 * cu * cF - 3.0 * uF);
+    const Vec n_odd = f_odd - lo * (f_odd - feq_odd) + go * w[q] * 3.0 * cF;
+    store(b.dst + q * b.dst_stride, n_even + n_odd - w[q]);
+    store(b.dst + p * b.dst_stride, n_even - n_odd - w[q]);
+  }
+  if constexpr (kMoments) {
+    store(b.rho, rho);
+    store(b.u, ux);
+    store(b.u + b.u_stride, uy);
+    store(b.u + 2 * b.u_stride, uz);
+  }
+}
+
+template <class Real, bool kForceField, bool kMoments>
+inline void full_block(const SweepArrays<Real>& a, TrtRates r, std::int64_t first,
+                       const std::int64_t* pull) {
+  const std::int64_t N = a.ncell;
+#pragma GCC unroll 19
+  for (int q = 0; q < Q; ++q) {
+    __builtin_prefetch(
+        reinterpret_cast<const char*>(a.f_src + q * N + first - pull[q]) + kPrefetchBytes, 0, 3);
+    __builtin_prefetch(reinterpret_cast<char*>(a.f_dst + q * N + first) + kPrefetchBytes, 1, 3);
+  }
+  const Block<Real> b{a.f_src + first,
+                      N,
+                      pull,
+                      a.f_dst + first,
+                      N,
+                      kForceField ? a.force_density + first : nullptr,
+                      N,
+                      kMoments ? a.rho_out + first : nullptr,
+                      kMoments ? a.u_out + first : nullptr,
+                      N};
+  collide<Real, kForceField, kMoments>(b, a.body_force, r.even, r.odd);
+}
+
+// The last `count` < 8 cells of a segment: gathered into lane buffers (the spare lanes repeat the
+// first cell, so they compute finite values that are thrown away), collided, scattered back.
+template <class Real, bool kForceField, bool kMoments>
+inline void partial_block(const SweepArrays<Real>& a, TrtRates r, std::int64_t first, int count,
+                          const std::int64_t* pull) {
+  const std::int64_t N = a.ncell;
+  Real in[Q][kLanes], out[Q][kLanes];
+  double F[3][kLanes], rho[kLanes], u[3][kLanes];
+  auto lane = [&](int l) { return first + (l < count ? l : 0); };
+  for (int q = 0; q < Q; ++q)
+    for (int l = 0; l < kLanes; ++l) in[q][l] = a.f_src[q * N + lane(l) - pull[q]];
+  if constexpr (kForceField)
+    for (int d = 0; d < 3; ++d)
+      for (int l = 0; l < kLanes; ++l) F[d][l] = a.force_density[d * N + lane(l)];
+  constexpr std::int64_t no_pull[Q] = {};
+  const Block<Real> b{&in[0][0], kLanes, no_pull, &out[0][0], kLanes, &F[0][0], kLanes,
+                      rho,       &u[0][0], kLanes};
+  collide<Real, kForceField, kMoments>(b, a.body_force, r.even, r.odd);
+  for (int q = 0; q < Q; ++q)
+    for (int l = 0; l < count; ++l) a.f_dst[q * N + first + l] = out[q][l];
+  if constexpr (kMoments)
+    for (int l = 0; l < count; ++l) {
+      a.rho_out[first + l] = rho[l];
+      for (int d = 0; d < 3; ++d) a.u_out[d * N + first + l] = u[d][l];
+    }
+}
+
+// kStream false: every cell reads its own populations (no streaming), the collision alone with
+// the same memory traffic, for the benchmark's question whether the sweep is memory- or
+// compute-bound.
+template <class Real, bool kStream>
+struct VectorTrt {
+  template <bool F, bool M>
+  struct Fn {
+    static void run(const SweepArrays<Real>& a, TrtRates r, const Segment& s) {
+      std::int64_t pull[Q];
+      for (int q = 0; q < Q; ++q) pull[q] = kStream ? offset(q, a.sx, a.sxy) : 0;
+      std::int32_t k = 0;
+      for (; k + kLanes <= s.count; k += kLanes) full_block<Real, F, M>(a, r, s.first + k, pull);
+      if (k < s.count) partial_block<Real, F, M>(a, r, s.first + k, s.count - k, pull);
+    }
+  };
+};
+
+}  // namespace
+
+template <class Real>
+void stream_collide_trt(const SweepArrays<Real>& a, TrtRates rates) {
+  for_all_segments<VectorTrt<Real, true>::template Fn>(a, rates);
+}
+
+template <class Real>
+void collide_only_trt(const SweepArrays<Real>& a, TrtRates rates) {
+  for_all_segments<VectorTrt<Real, false>::template Fn>(a, rates);
+}
+
+template void stream_collide_trt<double>(const SweepArrays<double>&, TrtRates);
+template void stream_collide_trt<float>(const SweepArrays<float>&, TrtRates);
+template void collide_only_trt<double>(const SweepArrays<double>&, TrtRates);
+template void collide_only_trt<float>(const SweepArrays<float>&, TrtRates);
+
+}  // namespace cloglb::kernels
