@@ -6,9 +6,11 @@
 // and the operations and their order are exactly the reference's, so the populations are the same
 // bit for bit (tests/coupling/test_sweep_kernels.cpp). Products with a lattice constant of 0 are left
 // out: x + 0 * y is x for finite y, and the sum keeps its order, so leaving them out changes no
-// bit but saves a third of the moment arithmetic. Rows shorter than 8 cells, and the tail of
-// every row, run the same vector code on lanes gathered into a small buffer (the spare lanes
-// repeat a valid cell), which keeps the short runs between pillars vectorised.
+// bit but saves a third of the moment arithmetic. The tail of a row of 8 cells or more is one
+// more full block ending at the row's end (overlapping the one before: the sweep only reads the
+// source array, so a cell computed twice is written twice with the same value); rows shorter than
+// 8 cells run the same vector code on lanes gathered into a small buffer (the spare lanes repeat
+// a valid cell), which keeps the short runs between pillars vectorised.
 //
 // Software prefetch: a block reads 19 streams and writes 19 others, more than the hardware
 // prefetchers follow, so without help one core waits on memory latency at half the bandwidth
@@ -153,7 +155,7 @@ inline void full_block(const SweepArrays<Real>& a, TrtRates r, std::int64_t firs
   collide<Real, kForceField, kMoments>(b, a.body_force, r.even, r.odd);
 }
 
-// The last `count` < 8 cells of a segment: gathered into lane buffers (the spare lanes repeat the
+// A segment of `count` < 8 cells: gathered into lane buffers (the spare lanes repeat the
 // first cell, so they compute finite values that are thrown away), collided, scattered back.
 template <class Real, bool kForceField, bool kMoments>
 inline void partial_block(const SweepArrays<Real>& a, TrtRates r, std::int64_t first, int count,
@@ -190,9 +192,28 @@ struct VectorTrt {
     static void run(const SweepArrays<Real>& a, TrtRates r, const Segment& s) {
       std::int64_t pull[Q];
       for (int q = 0; q < Q; ++q) pull[q] = kStream ? offset(q, a.sx, a.sxy) : 0;
+      // the first kPrefetchBytes of the next segment, which the blocks' own prefetch (always
+      // ahead within a segment) never reaches: without it every segment starts by waiting on 38
+      // cache misses, which short runs between pillars cannot hide (s is an element of
+      // a.segments)
+      if (&s + 1 < a.segments + a.nsegments) {
+        const std::int64_t next = (&s + 1)->first, N = a.ncell;
+        for (int q = 0; q < Q; ++q)
+          for (int b = 0; b < kPrefetchBytes; b += 64) {
+            __builtin_prefetch(reinterpret_cast<const char*>(a.f_src + q * N + next - pull[q]) + b,
+                               0, 3);
+            __builtin_prefetch(reinterpret_cast<char*>(a.f_dst + q * N + next) + b, 1, 3);
+          }
+      }
+      if (s.count < kLanes) {
+        partial_block<Real, F, M>(a, r, s.first, s.count, pull);
+        return;
+      }
       std::int32_t k = 0;
       for (; k + kLanes <= s.count; k += kLanes) full_block<Real, F, M>(a, r, s.first + k, pull);
-      if (k < s.count) partial_block<Real, F, M>(a, r, s.first + k, s.count - k, pull);
+      // the tail as a full block that ends at the segment's end: the cells it shares with the
+      // block before are computed again from the same source, so written with the same values
+      if (k < s.count) full_block<Real, F, M>(a, r, s.first + s.count - kLanes, pull);
     }
   };
 };

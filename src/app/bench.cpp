@@ -15,8 +15,12 @@
 #include "core/system_memory.hpp"
 #include "coupling/lubrication.hpp"
 #include "dem/dem_system.hpp"
+#include "geometry/devices.hpp"
+#include "io/case.hpp"
 #include "kernels/triad.hpp"
 #include "lbm/fluid.hpp"
+#include "sim/scene.hpp"
+#include "sim/setup.hpp"
 
 namespace cloglb::app {
 
@@ -115,6 +119,7 @@ LbmResult lbm_mlups(int threads, int size, int steps, bool walls, lbm::Precision
 struct DemRate {
   double rate;      // particle-steps per second
   double contacts;  // contacts per particle during the timed steps
+  double rebuilds;  // neighbour-list builds per 100 timed steps
 };
 
 // The optional pair terms of a DEM run (each a case switch).
@@ -161,12 +166,14 @@ DemRate dem_rate(int threads, int n, int steps, const DemTerms& terms) {
       }
   for (int k = 0; k < 400; ++k) s.step();  // 4 us: the gas is colliding
   double contacts = 0;
+  const int builds = s.neighbour_builds();
   const auto t = Clock::now();
   for (int k = 0; k < steps; ++k) {
     s.step();
     contacts += double(s.contacts());
   }
-  return {double(n) * steps / seconds_since(t), contacts / steps / n};
+  const double rate = double(n) * steps / seconds_since(t);
+  return {rate, contacts / steps / n, 100.0 * (s.neighbour_builds() - builds) / steps};
 }
 
 // `--terms LIST`: one configuration (Hertz plus the listed terms) at the largest size, one
@@ -190,15 +197,15 @@ int dem_terms_bench(const std::string& list, int n, int steps, int repeat) {
                        "'; valid: hertz, tangential, rolling, dlvo, lubrication");
     start = end + 1;
   }
-  double best = 0, contacts = 0;
+  DemRate best{0, 0, 0};
   for (int k = 0; k < repeat; ++k) {
     const DemRate r = dem_rate(1, n, steps, t);
-    if (r.rate > best) best = r.rate, contacts = r.contacts;
+    if (r.rate > best.rate) best = r;
   }
   std::printf(
       "terms %s N %d steps %d best-of %d particle-steps/s %.4e ns/particle-step %.2f "
-      "contacts/particle %.3f\n",
-      list.c_str(), n, steps, repeat, best, 1e9 / best, contacts);
+      "contacts/particle %.3f list-builds/100-steps %.1f\n",
+      list.c_str(), n, steps, repeat, best.rate, 1e9 / best.rate, best.contacts, best.rebuilds);
   return 0;
 }
 
@@ -230,6 +237,37 @@ int dem_bench(const DemBenchOptions& o) {
       "\nbench dem: pair forces, walls, integration and list rebuilds are OpenMP-parallel.\n");
   return 0;
 }
+
+// The fluid of a case file (its device's solids, its faces and collision), timed like the cube.
+struct DeviceRate {
+  double mlups;
+  std::int64_t cells, fluid_cells, segments;
+};
+
+DeviceRate device_mlups(const std::string& path, const std::vector<std::string>& sets,
+                        int threads, int steps) {
+  omp_set_num_threads(threads);
+  const io::Case c = io::load_case(path, sets);
+  if (!c.fluid_enabled) throw UsageError("bench lbm --device " + path + ": the case has no fluid");
+  const sim::Setup s = sim::make_setup(c);
+  lbm::Fluid fluid(sim::fluid_config(c, s));
+  if (c.device) sim::add_device_solids(fluid, geometry::build_device(*c.device), s.units.dx());
+  fluid.initialize([](int, int, int, double&, double*) {});
+  fluid.step();  // builds boundary lists, touches memory
+  fluid.step();
+  const double best = best_seconds(5, [&] {
+    for (int k = 0; k < steps; ++k) fluid.step();
+  });
+  return {double(fluid.fluid_cells()) * steps / best / 1e6, fluid.grid().interior_cells(),
+          fluid.fluid_cells(), std::int64_t(fluid.segment_count())};
+}
+
+// Vector operations of the TRT collision per 8 cells, counted from kernels/stream_collide_trt.cpp
+// as compiled (no contraction, products with the lattice constants 0 and 1 folded, -1 a
+// subtraction): populations from deviations 19, moments 19 + 3 x 10, velocity, u^2 and u.F 20,
+// rest population 10, constants shared by the pairs 6, the 9 opposite pairs 9 x 27 plus 12 for
+// their diagonal c.u and c.F. The division counts as one.
+constexpr int kCollisionOpsPer8Cells = 19 + 49 + 20 + 10 + 6 + 9 * 27 + 12;
 
 int lbm_bench(const LbmBenchOptions& o) {
   const int size = o.size, steps = o.steps;
@@ -297,6 +335,15 @@ int lbm_bench(const LbmBenchOptions& o) {
           rows.push_back({k, walls, prec, kernel,
                           lbm_mlups(thread_counts[k], size, steps, walls, prec, kernel)});
         }
+  struct DeviceRow {
+    std::string path;
+    std::size_t threads;
+    DeviceRate rate;
+  };
+  std::vector<DeviceRow> devices;
+  for (const std::string& path : o.device_cases)
+    for (std::size_t k = 0; k < thread_counts.size(); ++k)
+      devices.push_back({path, k, device_mlups(path, o.device_sets, thread_counts[k], steps)});
   print_rates("after the sweeps", rates);
 
   std::printf("\nD3Q19 TRT fused pull stream-collide, %d^3 cells, best of 5 x %d steps\n", size,
@@ -323,6 +370,36 @@ int lbm_bench(const LbmBenchOptions& o) {
       "write-allocate of the destination (the stores are ordinary); of min / of real: the "
       "traffic at that count over the better of the triad with its write-allocate and the "
       "non-temporal copy (the higher run of the two).\n");
+  if (!devices.empty()) {
+    std::string sets;
+    for (const auto& kv : o.device_sets) sets += " --set " + kv;
+    std::printf("\ndevice fluids (vector kernel, as the case sets precision and collision%s%s), "
+                "best of 5 x %d steps\n",
+                sets.empty() ? "" : "; with", sets.c_str(), steps);
+    std::printf("  %-32s %7s %10s %10s %9s %10s %8s %8s\n", "case", "threads", "cells",
+                "fluid", "runs", "mean run", "MLUPS", "of cube");
+    for (const DeviceRow& d : devices) {
+      double cube = 0;
+      for (const Row& row : rows)
+        if (!row.walls && row.precision == lbm::Precision::float64 &&
+            row.kernel == lbm::SweepKernel::vector && row.threads == d.threads)
+          cube = row.result.mlups;
+      std::printf("  %-32s %7d %10lld %10lld %9lld %10.1f %8.1f %7.0f%%\n", d.path.c_str(),
+                  thread_counts[d.threads], (long long)d.rate.cells, (long long)d.rate.fluid_cells,
+                  (long long)d.rate.segments, double(d.rate.fluid_cells) / double(d.rate.segments),
+                  d.rate.mlups, 100.0 * d.rate.mlups / cube);
+    }
+    std::printf("runs: the runs of fluid cells along x the sweep visits; of cube: MLUPS over the "
+                "periodic cube's (double, vector kernel, same threads).\n");
+  }
+  std::printf(
+      "arithmetic: %d vector operations per 8 cells in double (counted from the kernel); at the "
+      "measured vector rate that caps one sweep at",
+      kCollisionOpsPer8Cells);
+  for (std::size_t k = 0; k < thread_counts.size(); ++k)
+    std::printf(" %.0f MLUPS (%d thread%s)%s",
+                rates[k].vector_ops_per_s / kCollisionOpsPer8Cells * 8 / 1e6, thread_counts[k],
+                thread_counts[k] > 1 ? "s" : "", k + 1 < thread_counts.size() ? "," : ".\n");
   return 0;
 }
 

@@ -3,6 +3,7 @@
 // reference in the same run (benchmarks, never timed tests).
 #include <chrono>
 #include <string>
+#include <vector>
 
 namespace cloglb::app {
 
@@ -14,6 +15,8 @@ inline double seconds_since(std::chrono::steady_clock::time_point t) {
 struct LbmBenchOptions {
   int size = 128;  // cells per side of the periodic cube and the channel
   int steps = 10;
+  std::vector<std::string> device_cases;  // case files whose fluid (device, faces) is timed too
+  std::vector<std::string> device_sets;   // key=value overrides applied to each of them
 };
 // MLUPS of the fluid sweep against the machine's measured memory bandwidth (roofline =
 // bandwidth / bytes moved per cell update).

@@ -155,6 +155,14 @@ int cli(int argc, char** argv) {
   bench_lbm->add_option("--size", lbm_options.size, "cells per side")->check(CLI::Range(4, 1024));
   bench_lbm->add_option("--steps", lbm_options.steps, "steps per timing")
       ->check(CLI::Range(1, 1 << 20));
+  bench_lbm
+      ->add_option("--device", lbm_options.device_cases,
+                   "also time the fluid of this case (its device and faces; repeatable)")
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  bench_lbm
+      ->add_option("--device-set", lbm_options.device_sets,
+                   "override a key of every --device case: key=value (repeatable)")
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   DemBenchOptions dem_options;
   CLI::App* bench_dem = bench->add_subcommand("dem", "DEM particle-steps per second");
   bench_dem->add_option("--steps", dem_options.steps)->check(CLI::Range(1, 1 << 24));

@@ -1,6 +1,6 @@
 # The laws (contact, DLVO) and the box: what the pair kernel
 # (kernels/dem_pairs.hpp) calls; the system (particles, neighbours, walls, integrator) above them.
-add_library(cloglb_dem_laws STATIC box.cpp dlvo.cpp contact_models.cpp)
+add_library(cloglb_dem_laws STATIC dlvo.cpp contact_models.cpp)
 target_include_directories(cloglb_dem_laws PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(cloglb_dem_laws PUBLIC cloglb_core Eigen3::Eigen PRIVATE cloglb_warnings)
 

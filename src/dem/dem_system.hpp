@@ -120,6 +120,8 @@ class DemSystem {
   double elastic_energy() const;  // stored in Hertz contacts: (8/15) Y* sqrt(R*) delta^(5/2)
   double dlvo_energy() const;
   std::size_t contacts() const;
+  // Neighbour-list builds so far (0 before the first force computation).
+  int neighbour_builds() const { return neighbours_ ? neighbours_->builds() : 0; }
 
  private:
   // Adds the force of one wall on particle i.

@@ -39,11 +39,11 @@ std::vector<std::pair<int, int>> NeighbourList::pairs_within(const Particles& p,
     return std::int64_t(std::clamp(c, 0.0, double(cells[a] - 1)));
   };
   auto key = [&](const std::int64_t c[3]) { return c[0] + cells[0] * (c[1] + cells[1] * c[2]); };
-  // Linked lists of the particles in each cell, headed by a dense array over the grid while it
-  // has at most a few cells per particle (the fast path, with neighbouring cells adjacent in
-  // memory); beyond that by a hash table of the occupied cells only (spatial hashing, Teschner
-  // et al. 2003), so that memory grows with the particles, not with the box's volume. Cells that
-  // share a bucket are told apart by each particle's own key.
+  // Buckets of particles: one per cell of the grid while it has at most a few cells per particle
+  // (the fast path, with neighbouring cells adjacent in memory); beyond that a hash table of the
+  // occupied cells only (spatial hashing, Teschner et al. 2003), so that memory grows with the
+  // particles, not with the box's volume. Cells that share a bucket are told apart by each
+  // particle's own key.
   const double grid_cells = double(cells[0]) * double(cells[1]) * double(cells[2]);
   const bool hashed = grid_cells > 4.0 * n + 4096;
   std::size_t buckets = 1;
@@ -56,14 +56,24 @@ std::vector<std::pair<int, int>> NeighbourList::pairs_within(const Particles& p,
     return hashed ? std::size_t((std::uint64_t(k) * 0x9E3779B97F4A7C15ull) >> 32) & (buckets - 1)
                   : std::size_t(k);
   };
+  // The particles sorted by bucket (a counting sort, ascending index within a bucket), with
+  // their positions in that order: each neighbouring cell's candidates are one contiguous range.
   std::vector<std::int64_t> cell_key(n);
-  std::vector<int> head(buckets, -1), next(n, -1);
+  std::vector<std::int32_t> start(buckets + 1, 0), order(n);
   for (int i = 0; i < n; ++i) {
     const std::int64_t c[3] = {cell_of(i, 0), cell_of(i, 1), cell_of(i, 2)};
     cell_key[i] = key(c);
-    const std::size_t b = bucket_of(cell_key[i]);
-    next[i] = head[b];
-    head[b] = i;
+    ++start[bucket_of(cell_key[i]) + 1];
+  }
+  for (std::size_t b = 0; b < buckets; ++b) start[b + 1] += start[b];
+  {
+    std::vector<std::int32_t> fill(start.begin(), start.end() - 1);
+    for (int i = 0; i < n; ++i) order[fill[bucket_of(cell_key[i])]++] = i;
+  }
+  std::vector<double> sorted[3];
+  for (int a = 0; a < 3; ++a) {
+    sorted[a].resize(n);
+    for (int m = 0; m < n; ++m) sorted[a][m] = p.position[a][order[m]];
   }
   // each thread collects its own pairs; the merged list is sorted, so it does not depend on the
   // thread count
@@ -92,9 +102,12 @@ std::vector<std::pair<int, int>> NeighbourList::pairs_within(const Particles& p,
             }
             if (skip) continue;
             const std::int64_t k = key(c);
-            for (int j = head[bucket_of(k)]; j >= 0; j = next[j]) {
+            const std::size_t b = bucket_of(k);
+            for (std::int32_t m = start[b]; m < start[b + 1]; ++m) {
+              const int j = order[m];
               if (j <= i || (hashed && cell_key[j] != k)) continue;
-              const double dist = box.separation(xi, p.x(j)).norm();
+              const double dist =
+                  box.separation(xi, {sorted[0][m], sorted[1][m], sorted[2][m]}).norm();
               if (dist - p.radius[i] - p.radius[j] < gap_cutoff) mine.emplace_back(i, j);
             }
           }

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "geometry/voxelize.hpp"
+
 namespace cloglb::sim {
 
 geometry::Geometry case_walls(const io::Case& c) {
@@ -77,6 +79,15 @@ std::vector<Gate> find_gates(const lbm::Fluid& fluid, const geometry::Device& de
     }
   }
   return gates;
+}
+
+void add_device_solids(lbm::Fluid& fluid, const geometry::Device& device, double dx) {
+  const auto& n = fluid.grid().n;
+  const auto mask = geometry::voxelize(device.solids, n, dx);
+  for (int k = 0; k < n[2]; ++k)
+    for (int j = 0; j < n[1]; ++j)
+      for (int i = 0; i < n[0]; ++i)
+        if (mask[(std::size_t(k) * n[1] + j) * n[0] + i]) fluid.set_solid(i, j, k);
 }
 
 }  // namespace cloglb::sim

@@ -22,6 +22,8 @@ dem::Box case_box(const io::Case& c);
 
 // Lattice configuration of the fluid of a case.
 lbm::FluidConfig fluid_config(const io::Case& c, const Setup& s);
+// Marks the cells of the device's solids (voxelised at the cell centres) solid in the fluid.
+void add_device_solids(lbm::Fluid& fluid, const geometry::Device& device, double dx);
 
 // The case's particle system, placed and ready to step, with the Setup's DEM step (the sub-step
 // of a coupled run) and lubrication parameters.

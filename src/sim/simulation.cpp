@@ -6,7 +6,6 @@
 #include "core/error.hpp"
 #include "coupling/resolved_coupling.hpp"
 #include "coupling/unresolved_coupling.hpp"
-#include "geometry/voxelize.hpp"
 #include "io/hdf5_output.hpp"
 #include "lbm/diagnostics.hpp"
 #include "sim/fouling_diagnostics.hpp"
@@ -44,12 +43,7 @@ void Simulation::build_fluid() {
   fluid_ = std::make_unique<lbm::Fluid>(fluid_config(case_, setup_));
   if (case_.device) {
     device_ = geometry::build_device(*case_.device);
-    const auto mask = geometry::voxelize(device_->solids, case_.domain.cells, u.dx());
-    const auto& n = case_.domain.cells;
-    for (int k = 0; k < n[2]; ++k)
-      for (int j = 0; j < n[1]; ++j)
-        for (int i = 0; i < n[0]; ++i)
-          if (mask[(std::size_t(k) * n[1] + j) * n[0] + i]) fluid_->set_solid(i, j, k);
+    add_device_solids(*fluid_, *device_, u.dx());
     gates_ = find_gates(*fluid_, *device_, u.dx());
   }
   double u0[3];
