@@ -13,9 +13,18 @@ dem::ContactResult dem_pair_force(const DemBodies& b, const DemPairs& pairs,
   const auto [i, j] = pairs.ij[k];
   const Vec3 d = laws.box->separation(at(b.position, i), at(b.position, j));
   const double dist = d.norm();
-  const Vec3 n = d / dist;
   const double gap = dist - b.radius[i] - b.radius[j];
   dem::ContactResult r;
+  // most pairs of the list are neither touching nor within the DLVO range: they need no normal
+  const bool dlvo = laws.dlvo && gap < laws.dlvo_range;
+  if (gap >= 0 && !dlvo) {
+    if (pairs.active[k]) {
+      pairs.active[k] = 0;  // the contact ended: its history goes
+      if (pairs.springs) pairs.springs[k] = dem::ContactSprings{};
+    }
+    return r;
+  }
+  const Vec3 n = d / dist;
   if (gap < 0) {
     const double ri = b.radius[i], rj = b.radius[j], mi = b.mass[i], mj = b.mass[j];
     const double Ii = mi * ri * ri, Ij = mj * rj * rj;
@@ -30,7 +39,7 @@ dem::ContactResult dem_pair_force(const DemBodies& b, const DemPairs& pairs,
     pairs.active[k] = 0;  // the contact ended: its history goes
     if (pairs.springs) pairs.springs[k] = dem::ContactSprings{};
   }
-  if (laws.dlvo && gap < laws.dlvo_range)
+  if (dlvo)
     r.F -= dem::dlvo_sphere_sphere(gap, b.radius[i], b.radius[j], *laws.dlvo).force * n;
   return r;
 }

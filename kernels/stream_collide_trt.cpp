@@ -4,9 +4,9 @@
 // over 8 lanes and leaves the vectorisation to the compiler, which turns part of it into scalar
 // code and shuffles. With the GCC/Clang vector extension every statement is one vector operation,
 // and the operations and their order are exactly the reference's, so the populations are the same
-// bit for bit (tests/coupling/test_sweep_kernels.cpp). Products with a lattice constant of 0 are left
-// out: x + 0 * y is x for finite y, and the sum keeps its order, so leaving them out changes no
-// bit but saves a third of the moment arithmetic. The tail of a row of 8 cells or more is one
+// bit for bit (tests/coupling/test_sweep_kernels.cpp). Products with a lattice constant of 0 are
+// left out: x + 0 * y is x for finite y, and the sum keeps its order, so leaving them out changes
+// no bit but saves a third of the moment arithmetic. The tail of a row of 8 cells or more is one
 // more full block ending at the row's end (overlapping the one before: the sweep only reads the
 // source array, so a cell computed twice is written twice with the same value); rows shorter than
 // 8 cells run the same vector code on lanes gathered into a small buffer (the spare lanes repeat
@@ -170,8 +170,8 @@ inline void partial_block(const SweepArrays<Real>& a, TrtRates r, std::int64_t f
     for (int d = 0; d < 3; ++d)
       for (int l = 0; l < kLanes; ++l) F[d][l] = a.force_density[d * N + lane(l)];
   constexpr std::int64_t no_pull[Q] = {};
-  const Block<Real> b{&in[0][0], kLanes, no_pull, &out[0][0], kLanes, &F[0][0], kLanes,
-                      rho,       &u[0][0], kLanes};
+  const Block<Real> b{&in[0][0], kLanes, no_pull, &out[0][0], kLanes,
+                      &F[0][0],  kLanes, rho,     &u[0][0],   kLanes};
   collide<Real, kForceField, kMoments>(b, a.body_force, r.even, r.odd);
   for (int q = 0; q < Q; ++q)
     for (int l = 0; l < count; ++l) a.f_dst[q * N + first + l] = out[q][l];

@@ -76,10 +76,11 @@ MachineRates machine_rates(int threads, std::int64_t n, int repeats) {
   AlignedDoubles a(n, 0.0), b(n, 1.0), c(n, 2.0);
   kernels::triad(a.data, b.data, c.data, 3.0, n);  // first touch
   MachineRates r;
-  r.triad_bytes_per_s =
-      24.0 * double(n) / best_seconds(repeats, [&] { kernels::triad(a.data, b.data, c.data, 3.0, n); });
-  r.copy_bytes_per_s =
-      16.0 * double(n) / best_seconds(repeats, [&] { kernels::copy_nontemporal(a.data, b.data, n); });
+  r.triad_bytes_per_s = 24.0 * double(n) / best_seconds(repeats, [&] {
+                          kernels::triad(a.data, b.data, c.data, 3.0, n);
+                        });
+  r.copy_bytes_per_s = 16.0 * double(n) /
+                       best_seconds(repeats, [&] { kernels::copy_nontemporal(a.data, b.data, n); });
   const std::int64_t rounds = 20000000;
   double sum = 0;
   const double t = best_seconds(3, [&] {
@@ -244,8 +245,8 @@ struct DeviceRate {
   std::int64_t cells, fluid_cells, segments;
 };
 
-DeviceRate device_mlups(const std::string& path, const std::vector<std::string>& sets,
-                        int threads, int steps) {
+DeviceRate device_mlups(const std::string& path, const std::vector<std::string>& sets, int threads,
+                        int steps) {
   omp_set_num_threads(threads);
   const io::Case c = io::load_case(path, sets);
   if (!c.fluid_enabled) throw UsageError("bench lbm --device " + path + ": the case has no fluid");
@@ -329,8 +330,8 @@ int lbm_bench(const LbmBenchOptions& o) {
     for (auto prec : {lbm::Precision::float64, lbm::Precision::float32})
       for (std::size_t k = 0; k < thread_counts.size(); ++k)
         for (const auto& [kernel, name] : kernels_run) {
-          const bool probe = kernel == lbm::SweepKernel::stream_probe ||
-                             kernel == lbm::SweepKernel::collide_probe;
+          const bool probe =
+              kernel == lbm::SweepKernel::stream_probe || kernel == lbm::SweepKernel::collide_probe;
           if (probe && walls) continue;  // the probes answer one question: the periodic cube
           rows.push_back({k, walls, prec, kernel,
                           lbm_mlups(thread_counts[k], size, steps, walls, prec, kernel)});
@@ -373,11 +374,12 @@ int lbm_bench(const LbmBenchOptions& o) {
   if (!devices.empty()) {
     std::string sets;
     for (const auto& kv : o.device_sets) sets += " --set " + kv;
-    std::printf("\ndevice fluids (vector kernel, as the case sets precision and collision%s%s), "
-                "best of 5 x %d steps\n",
-                sets.empty() ? "" : "; with", sets.c_str(), steps);
-    std::printf("  %-32s %7s %10s %10s %9s %10s %8s %8s\n", "case", "threads", "cells",
-                "fluid", "runs", "mean run", "MLUPS", "of cube");
+    std::printf(
+        "\ndevice fluids (vector kernel, as the case sets precision and collision%s%s), "
+        "best of 5 x %d steps\n",
+        sets.empty() ? "" : "; with", sets.c_str(), steps);
+    std::printf("  %-32s %7s %10s %10s %9s %10s %8s %8s\n", "case", "threads", "cells", "fluid",
+                "runs", "mean run", "MLUPS", "of cube");
     for (const DeviceRow& d : devices) {
       double cube = 0;
       for (const Row& row : rows)
@@ -389,8 +391,9 @@ int lbm_bench(const LbmBenchOptions& o) {
                   (long long)d.rate.segments, double(d.rate.fluid_cells) / double(d.rate.segments),
                   d.rate.mlups, 100.0 * d.rate.mlups / cube);
     }
-    std::printf("runs: the runs of fluid cells along x the sweep visits; of cube: MLUPS over the "
-                "periodic cube's (double, vector kernel, same threads).\n");
+    std::printf(
+        "runs: the runs of fluid cells along x the sweep visits; of cube: MLUPS over the "
+        "periodic cube's (double, vector kernel, same threads).\n");
   }
   std::printf(
       "arithmetic: %d vector operations per 8 cells in double (counted from the kernel); at the "

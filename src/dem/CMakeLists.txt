@@ -8,3 +8,6 @@ add_library(cloglb_dem STATIC particles.cpp neighbours.cpp dem_system.cpp dem_re
             inserter.cpp)
 target_include_directories(cloglb_dem PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(cloglb_dem PUBLIC cloglb_dem_kernels cloglb_dem_laws cloglb_geometry cloglb_core OpenMP::OpenMP_CXX PRIVATE cloglb_warnings)
+# errno is never read: without it std::sqrt is one instruction and loops over the particle
+# columns that take roots vectorise (a correctly rounded root either way, so no result changes).
+set_source_files_properties(dem_system.cpp neighbours.cpp PROPERTIES COMPILE_OPTIONS "-fno-math-errno")

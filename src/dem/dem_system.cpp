@@ -51,10 +51,9 @@ void DemSystem::wall_force(int i, std::size_t solid, const geometry::SurfacePoin
   auto it = std::find_if(list.begin(), list.end(), [&](const auto& e) { return e.first == solid; });
   if (gap < 0) {
     if (it == list.end()) it = list.insert(list.end(), {solid, ContactHistory{}});
-    const ContactResult c =
-        contact_force({p.v(i), Vec3::Zero(), p.w(i), Vec3::Zero(), r, 0.0}, n, -gap, r,
-                      p.mass[i], &it->second.springs, 1.4 * p.mass[i] * r * r,
-                      table_.wall(p.type[i]), config_.dt);
+    const ContactResult c = contact_force(
+        {p.v(i), Vec3::Zero(), p.w(i), Vec3::Zero(), r, 0.0}, n, -gap, r, p.mass[i],
+        &it->second.springs, 1.4 * p.mass[i] * r * r, table_.wall(p.type[i]), config_.dt);
     it->second.active = true;
     F += c.F;
     T += c.Ti;
@@ -114,10 +113,13 @@ void DemSystem::compute_forces() {
       find_wall_candidates(range + neighbours_->skin());
   }
   const std::size_t npairs = neighbours_ ? neighbours_->pairs().size() : 0;
-  const kernels::DemBodies bodies{{p.position[0].data(), p.position[1].data(), p.position[2].data()},
-                                  {p.velocity[0].data(), p.velocity[1].data(), p.velocity[2].data()},
-                                  {p.omega[0].data(), p.omega[1].data(), p.omega[2].data()},
-                                  p.radius.data(), p.mass.data(), p.type.data()};
+  const kernels::DemBodies bodies{
+      {p.position[0].data(), p.position[1].data(), p.position[2].data()},
+      {p.velocity[0].data(), p.velocity[1].data(), p.velocity[2].data()},
+      {p.omega[0].data(), p.omega[1].data(), p.omega[2].data()},
+      p.radius.data(),
+      p.mass.data(),
+      p.type.data()};
   const kernels::DemPairs pairs{npairs ? neighbours_->pairs().data() : nullptr, npairs,
                                 pair_active_.data(),
                                 pair_springs_.empty() ? nullptr : pair_springs_.data()};
@@ -203,19 +205,29 @@ void DemSystem::step() {
     // across a periodic face the distances to the walls jump: the candidates are found again
     wrapped = wrapped || x != p.x(i);
     for (int d = 0; d < 3; ++d) p.position[d][i] = x[d];
-    // orientation: dq/dt = 1/2 (0, omega) q
-    const double w[3] = {p.omega[0][i], p.omega[1][i], p.omega[2][i]};
-    double q[4] = {p.orientation[0][i], p.orientation[1][i], p.orientation[2][i],
-                   p.orientation[3][i]};
-    const double dq[4] = {
-        -w[0] * q[1] - w[1] * q[2] - w[2] * q[3], w[0] * q[0] + w[1] * q[3] - w[2] * q[2],
-        -w[0] * q[3] + w[1] * q[0] + w[2] * q[1], w[0] * q[2] - w[1] * q[1] + w[2] * q[0]};
-    double norm = 0;
-    for (int k = 0; k < 4; ++k) {
-      q[k] += 0.5 * dt * dq[k];
-      norm += q[k] * q[k];
-    }
-    for (int k = 0; k < 4; ++k) p.orientation[k][i] = q[k] / std::sqrt(norm);
+  }
+  // orientation: dq/dt = 1/2 (0, omega) q. A loop of its own over the columns, which the
+  // compiler vectorises across particles; inside the position loop it packed one particle's four
+  // components into a vector and stored them with a scatter, the slowest part of the step.
+  double* const q0 = p.orientation[0].data();
+  double* const q1 = p.orientation[1].data();
+  double* const q2 = p.orientation[2].data();
+  double* const q3 = p.orientation[3].data();
+  const double* const w0 = p.omega[0].data();
+  const double* const w1 = p.omega[1].data();
+  const double* const w2 = p.omega[2].data();
+#pragma omp parallel for simd schedule(static) if (n > 4096)
+  for (int i = 0; i < n; ++i) {
+    const double a = q0[i], b = q1[i], c = q2[i], e = q3[i];
+    const double na = a + 0.5 * dt * (-w0[i] * b - w1[i] * c - w2[i] * e);
+    const double nb = b + 0.5 * dt * (w0[i] * a + w1[i] * e - w2[i] * c);
+    const double nc = c + 0.5 * dt * (-w0[i] * e + w1[i] * a + w2[i] * b);
+    const double ne = e + 0.5 * dt * (w0[i] * c - w1[i] * b + w2[i] * a);
+    const double norm = std::sqrt(((na * na + nb * nb) + nc * nc) + ne * ne);
+    q0[i] = na / norm;
+    q1[i] = nb / norm;
+    q2[i] = nc / norm;
+    q3[i] = ne / norm;
   }
   if (wrapped) wall_candidate_start_.clear();
   ++steps_;
@@ -280,31 +292,48 @@ void DemSystem::half_kick() {
       solve_mass_[k] = M;
       solve_mass_[K + k] = I;
       for (int d = 0; d < 3; ++d) {
-        solve_b_[6 * k + d] = hc > 0 ? (M - hc) * p.velocity[d][i] + h * p.force[d][i] +
-                                           hc * drag_v_[d][i]
-                                     : M * p.velocity[d][i] + h * p.force[d][i];
-        solve_b_[6 * k + 3 + d] = hcr > 0 ? (I - hcr) * p.omega[d][i] + h * p.torque[d][i] +
-                                                hcr * drag_w_[d][i]
-                                          : I * p.omega[d][i] + h * p.torque[d][i];
+        solve_b_[6 * k + d] =
+            hc > 0 ? (M - hc) * p.velocity[d][i] + h * p.force[d][i] + hc * drag_v_[d][i]
+                   : M * p.velocity[d][i] + h * p.force[d][i];
+        solve_b_[6 * k + 3 + d] =
+            hcr > 0 ? (I - hcr) * p.omega[d][i] + h * p.torque[d][i] + hcr * drag_w_[d][i]
+                    : I * p.omega[d][i] + h * p.torque[d][i];
       }
     }
   }
-#pragma omp parallel for schedule(static) if (n > 4096)
-  for (int i = 0; i < n; ++i) {
-    const double M = inertial_mass(i), I = inertial_moment(i);
-    if (!dragged) {
-      const double im = 1.0 / M, iI = 1.0 / I;
-      for (int d = 0; d < 3; ++d) {
-        p.velocity[d][i] += h * p.force[d][i] * im;
-        p.omega[d][i] += h * p.torque[d][i] * iI;
-      }
-      continue;
-    }
-    const double hc = h * drag_c_[i], hcr = h * drag_cr_[i];
-    const double Md = drag_inertia(M, hc), Id = drag_inertia(I, hcr);
+  if (!dragged && !added) {
+    // the plain kick, a loop over the columns that the compiler vectorises across particles
+    const double* const m = p.mass.data();
+    const double* const inertia = p.inertia.data();
     for (int d = 0; d < 3; ++d) {
-      p.velocity[d][i] += (h * p.force[d][i] + hc * (drag_v_[d][i] - p.velocity[d][i])) / Md;
-      p.omega[d][i] += (h * p.torque[d][i] + hcr * (drag_w_[d][i] - p.omega[d][i])) / Id;
+      double* const v = p.velocity[d].data();
+      double* const w = p.omega[d].data();
+      const double* const F = p.force[d].data();
+      const double* const T = p.torque[d].data();
+#pragma omp parallel for simd schedule(static) if (n > 4096)
+      for (int i = 0; i < n; ++i) {
+        v[i] += h * F[i] * (1.0 / m[i]);
+        w[i] += h * T[i] * (1.0 / inertia[i]);
+      }
+    }
+  } else {
+#pragma omp parallel for schedule(static) if (n > 4096)
+    for (int i = 0; i < n; ++i) {
+      const double M = inertial_mass(i), I = inertial_moment(i);
+      if (!dragged) {
+        const double im = 1.0 / M, iI = 1.0 / I;
+        for (int d = 0; d < 3; ++d) {
+          p.velocity[d][i] += h * p.force[d][i] * im;
+          p.omega[d][i] += h * p.torque[d][i] * iI;
+        }
+        continue;
+      }
+      const double hc = h * drag_c_[i], hcr = h * drag_cr_[i];
+      const double Md = drag_inertia(M, hc), Id = drag_inertia(I, hcr);
+      for (int d = 0; d < 3; ++d) {
+        p.velocity[d][i] += (h * p.force[d][i] + hc * (drag_v_[d][i] - p.velocity[d][i])) / Md;
+        p.omega[d][i] += (h * p.torque[d][i] + hcr * (drag_w_[d][i] - p.omega[d][i])) / Id;
+      }
     }
   }
   last_solve_iterations_ = 0;
@@ -313,8 +342,7 @@ void DemSystem::half_kick() {
   // what the momentum change owes to no other force is the drag's
   for (int i = 0; i < n; ++i)
     for (int d = 0; d < 3; ++d) {
-      const double other =
-          p.force[d][i] + (resistance_active_ ? resistance_force_[d][i] : 0.0);
+      const double other = p.force[d][i] + (resistance_active_ ? resistance_force_[d][i] : 0.0);
       drag_impulse_[d][i] += inertial_mass(i) * (p.velocity[d][i] - kick_start_[d][i]) - h * other;
     }
 }
@@ -338,20 +366,24 @@ void DemSystem::solve_linked(double h) {
     const int l0 = component_link_start_[c];
     const std::size_t links = std::size_t(component_link_start_[c + 1] - l0);
     const kernels::ResistanceSystem s{
-        .bodies = bodies, .mass = solve_mass_.data() + b0, .moment = solve_mass_.data() + K + b0,
-        .links = links, .first = link_first_.data() + l0, .second = link_second_.data() + l0,
+        .bodies = bodies,
+        .mass = solve_mass_.data() + b0,
+        .moment = solve_mass_.data() + K + b0,
+        .links = links,
+        .first = link_first_.data() + l0,
+        .second = link_second_.data() + l0,
         .normal = link_normal_.data() + 3 * l0,
-        .coefficient = link_coefficient_.data() + kernels::kLinkCoefficients * l0, .h = h};
+        .coefficient = link_coefficient_.data() + kernels::kLinkCoefficients * l0,
+        .h = h};
     const kernels::SolveResult r =
         kernels::solve_resistance(s, solve_b_.data() + 6 * b0, solve_v_.data() + 6 * b0,
                                   solve_work_.data(), kResistanceTolerance, 100 + 10 * bodies);
     last_solve_iterations_ = std::max(last_solve_iterations_, r.iterations);
     if (!r.converged)
-      throw InstabilityError("the implicit pair-resistance solve did not converge in " +
-                             std::to_string(r.iterations) + " iterations (relative residual " +
-                             std::to_string(r.residual) + ") for a cluster of " +
-                             std::to_string(bodies) + " linked particles at step " +
-                             std::to_string(steps_));
+      throw InstabilityError(
+          "the implicit pair-resistance solve did not converge in " + std::to_string(r.iterations) +
+          " iterations (relative residual " + std::to_string(r.residual) + ") for a cluster of " +
+          std::to_string(bodies) + " linked particles at step " + std::to_string(steps_));
   }
   for (std::size_t k = 0; k < K; ++k) {
     const int i = linked_[k];
@@ -537,7 +569,8 @@ double DemSystem::dlvo_energy() const {
   if (!config_.dlvo) return 0;
   const auto& p = particles_;
   double e = 0;
-  for (const auto& [i, j] : NeighbourList::pairs_within(p, config_.box, config_.dlvo_pp.switch_off)) {
+  for (const auto& [i, j] :
+       NeighbourList::pairs_within(p, config_.box, config_.dlvo_pp.switch_off)) {
     const double gap = config_.box.separation(p.x(i), p.x(j)).norm() - p.radius[i] - p.radius[j];
     e += dlvo_sphere_sphere(gap, p.radius[i], p.radius[j], config_.dlvo_pp).energy;
   }

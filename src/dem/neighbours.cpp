@@ -12,6 +12,11 @@ namespace {
 // a box wider than that gets cells larger than the reach, which only adds candidates.
 constexpr std::int64_t kMaxCellsPerAxis = std::int64_t(1) << 20;
 
+// The own cell and the 13 neighbours ahead of it (z, then y, then x first nonzero positive).
+constexpr int kHalfStencil[14][3] = {{0, 0, 0},   {1, 0, 0},  {-1, 1, 0}, {0, 1, 0},  {1, 1, 0},
+                                     {-1, -1, 1}, {0, -1, 1}, {1, -1, 1}, {-1, 0, 1}, {0, 0, 1},
+                                     {1, 0, 1},   {-1, 1, 1}, {0, 1, 1},  {1, 1, 1}};
+
 }  // namespace
 
 std::vector<std::pair<int, int>> NeighbourList::pairs_within(const Particles& p, const Box& box,
@@ -84,33 +89,33 @@ std::vector<std::pair<int, int>> NeighbourList::pairs_within(const Particles& p,
     for (int i = 0; i < n; ++i) {
       const std::int64_t ci[3] = {cell_of(i, 0), cell_of(i, 1), cell_of(i, 2)};
       const Eigen::Vector3d xi = p.x(i);
-      for (int dz = -1; dz <= 1; ++dz)
-        for (int dy = -1; dy <= 1; ++dy)
-          for (int dx = -1; dx <= 1; ++dx) {
-            std::int64_t c[3] = {ci[0] + dx, ci[1] + dy, ci[2] + dz};
-            const int d[3] = {dx, dy, dz};
-            bool skip = false;
-            for (int a = 0; a < 3; ++a) {
-              if (cells[a] == 1 && d[a] != 0)
-                skip = true;  // one cell spans the axis: visit it once
-              if (c[a] < 0 || c[a] >= cells[a]) {
-                if (box.periodic[a])
-                  c[a] = (c[a] + cells[a]) % cells[a];
-                else
-                  skip = true;
-              }
-            }
-            if (skip) continue;
-            const std::int64_t k = key(c);
-            const std::size_t b = bucket_of(k);
-            for (std::int32_t m = start[b]; m < start[b + 1]; ++m) {
-              const int j = order[m];
-              if (j <= i || (hashed && cell_key[j] != k)) continue;
-              const double dist =
-                  box.separation(xi, {sorted[0][m], sorted[1][m], sorted[2][m]}).norm();
-              if (dist - p.radius[i] - p.radius[j] < gap_cutoff) mine.emplace_back(i, j);
-            }
+      // Half the stencil: the particle's own cell (partners of higher index) and the 13 cells
+      // ahead of it; a pair in two different cells is found from the cell that has the other
+      // ahead, once (cells ahead by +1 and -1 differ: a periodic axis has 1 or at least 3 cells).
+      for (const auto& d : kHalfStencil) {
+        std::int64_t c[3] = {ci[0] + d[0], ci[1] + d[1], ci[2] + d[2]};
+        bool skip = false;
+        for (int a = 0; a < 3; ++a) {
+          if (cells[a] == 1 && d[a] != 0) skip = true;  // one cell spans the axis: visit it once
+          if (c[a] < 0 || c[a] >= cells[a]) {
+            if (box.periodic[a])
+              c[a] = (c[a] + cells[a]) % cells[a];
+            else
+              skip = true;
           }
+        }
+        if (skip) continue;
+        const bool own = d[0] == 0 && d[1] == 0 && d[2] == 0;
+        const std::int64_t k = key(c);
+        const std::size_t b = bucket_of(k);
+        for (std::int32_t m = start[b]; m < start[b + 1]; ++m) {
+          const int j = order[m];
+          if ((own && j <= i) || (hashed && cell_key[j] != k)) continue;
+          const double dist = box.separation(xi, {sorted[0][m], sorted[1][m], sorted[2][m]}).norm();
+          if (dist - p.radius[i] - p.radius[j] < gap_cutoff)
+            mine.emplace_back(std::min(i, j), std::max(i, j));
+        }
+      }
     }
 #pragma omp critical
     out.insert(out.end(), mine.begin(), mine.end());
