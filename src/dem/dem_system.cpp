@@ -135,22 +135,36 @@ void DemSystem::compute_forces() {
     thread_forces_.assign(std::size_t(threads) * 6 * n, 0.0);
     double* buf = thread_forces_.data() + std::size_t(t) * 6 * n;
     kernels::accumulate_dem_pair_forces(bodies, pairs, laws, n, buf);
-#pragma omp for schedule(static)
-    for (int i = 0; i < n; ++i) {
-      for (int d = 0; d < 3; ++d) {
-        double f = p.mass[i] * (config_.gravity[d] - config_.viscous_damping * p.velocity[d][i]),
-               tq = 0;
-        if (!external_force_[d].empty()) f += external_force_[d][i];
-        if (!applied_force_[d].empty()) f += applied_force_[d][i];
-        if (!external_torque_[d].empty()) tq += external_torque_[d][i];
+    // the body forces and the pair forces, summed in thread order: loops over the columns,
+    // which the compiler vectorises across particles
+    for (int d = 0; d < 3; ++d) {
+      const double g = config_.gravity[d], damping = config_.viscous_damping;
+      const double* const m = p.mass.data();
+      const double* const v = p.velocity[d].data();
+      const double* const ext = external_force_[d].empty() ? nullptr : external_force_[d].data();
+      const double* const app = applied_force_[d].empty() ? nullptr : applied_force_[d].data();
+      const double* const ext_t =
+          external_torque_[d].empty() ? nullptr : external_torque_[d].data();
+      double* const F = p.force[d].data();
+      double* const T = p.torque[d].data();
+#pragma omp for simd schedule(static)
+      for (int i = 0; i < n; ++i) {
+        double f = m[i] * (g - damping * v[i]), tq = 0;
+        if (ext) f += ext[i];
+        if (app) f += app[i];
+        if (ext_t) tq += ext_t[i];
         for (int s = 0; s < threads; ++s) {
           f += thread_forces_[(std::size_t(s) * 6 + d) * n + i];
           tq += thread_forces_[(std::size_t(s) * 6 + 3 + d) * n + i];
         }
-        p.force[d][i] = f;
-        p.torque[d][i] = tq;
+        F[i] = f;
+        T[i] = tq;
       }
-      if (walls_) {
+    }
+    // then the walls' forces on top (each loop above ends with a barrier)
+    if (walls_) {
+#pragma omp for schedule(static)
+      for (int i = 0; i < n; ++i) {
         const Vec3 x = p.x(i);
         const auto& solids = walls_->solids();
         if (!wall_history_[i].empty()) {

@@ -62,8 +62,7 @@ std::unique_ptr<lbm::Fluid> run(const Scene& s, lbm::SweepKernel kernel, int ste
       double* F = f->force_density();
       const std::int64_t N = f->grid().ncell;
       for (std::int64_t x = 0; x < N; ++x)
-        for (int d = 0; d < 3; ++d)
-          F[d * N + x] = 1e-6 * (((x * (d + 3) + t) % 11) - 5.0);
+        for (int d = 0; d < 3; ++d) F[d * N + x] = 1e-6 * (((x * (d + 3) + t) % 11) - 5.0);
     }
     f->step(/*want_moments=*/t % 2 == 0);
   }
@@ -111,7 +110,7 @@ TEST(SweepKernels, VectorEqualsReferenceForEveryBoundaryKind) {
                                                : "parabolic inlet, pressure outlet, pillars",
             base({25, 8, 6})};
     s.config.faces = {FaceKind::velocity_inlet, FaceKind::pressure_outlet, FaceKind::wall,
-                      FaceKind::wall, FaceKind::periodic, FaceKind::periodic};
+                      FaceKind::wall,           FaceKind::periodic,        FaceKind::periodic};
     s.config.inlet_mean_velocity = 0.02;
     s.config.inlet_profile = profile;
     s.config.outlet_density = 0.999;
@@ -120,9 +119,12 @@ TEST(SweepKernels, VectorEqualsReferenceForEveryBoundaryKind) {
   }
   {
     Scene s{"inlet along z, force field, pillars", base({19, 6, 9})};
-    s.config.faces = {FaceKind::wall,           FaceKind::wall,
-                      FaceKind::periodic,       FaceKind::periodic,
-                      FaceKind::pressure_outlet, FaceKind::velocity_inlet};
+    s.config.faces = {FaceKind::wall,
+                      FaceKind::wall,
+                      FaceKind::periodic,
+                      FaceKind::periodic,
+                      FaceKind::pressure_outlet,
+                      FaceKind::velocity_inlet};
     s.config.inlet_mean_velocity = 0.01;
     s.pillars = true;
     s.force_field = true;
