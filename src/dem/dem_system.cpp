@@ -319,16 +319,25 @@ void DemSystem::half_kick() {
     // the plain kick, a loop over the columns that the compiler vectorises across particles
     const double* const m = p.mass.data();
     const double* const inertia = p.inertia.data();
-    for (int d = 0; d < 3; ++d) {
-      double* const v = p.velocity[d].data();
-      double* const w = p.omega[d].data();
-      const double* const F = p.force[d].data();
-      const double* const T = p.torque[d].data();
+    double* const v0 = p.velocity[0].data();
+    double* const v1 = p.velocity[1].data();
+    double* const v2 = p.velocity[2].data();
+    double* const w0 = p.omega[0].data();
+    double* const w1 = p.omega[1].data();
+    double* const w2 = p.omega[2].data();
+    const double *const F0 = p.force[0].data(), *const F1 = p.force[1].data(),
+                        *const F2 = p.force[2].data();
+    const double *const T0 = p.torque[0].data(), *const T1 = p.torque[1].data(),
+                        *const T2 = p.torque[2].data();
 #pragma omp parallel for simd schedule(static) if (n > 4096)
-      for (int i = 0; i < n; ++i) {
-        v[i] += h * F[i] * (1.0 / m[i]);
-        w[i] += h * T[i] * (1.0 / inertia[i]);
-      }
+    for (int i = 0; i < n; ++i) {
+      const double im = 1.0 / m[i], iI = 1.0 / inertia[i];
+      v0[i] += h * F0[i] * im;
+      v1[i] += h * F1[i] * im;
+      v2[i] += h * F2[i] * im;
+      w0[i] += h * T0[i] * iI;
+      w1[i] += h * T1[i] * iI;
+      w2[i] += h * T2[i] * iI;
     }
   } else {
 #pragma omp parallel for schedule(static) if (n > 4096)

@@ -63,10 +63,12 @@ std::vector<std::pair<int, int>> NeighbourList::pairs_within(const Particles& p,
   };
   // The particles sorted by bucket (a counting sort, ascending index within a bucket), with
   // their positions in that order: each neighbouring cell's candidates are one contiguous range.
-  std::vector<std::int64_t> cell_key(n);
+  std::vector<std::int64_t> cell_key(n), cell_at[3];
+  for (auto& c : cell_at) c.resize(n);
   std::vector<std::int32_t> start(buckets + 1, 0), order(n);
   for (int i = 0; i < n; ++i) {
     const std::int64_t c[3] = {cell_of(i, 0), cell_of(i, 1), cell_of(i, 2)};
+    for (int a = 0; a < 3; ++a) cell_at[a][i] = c[a];
     cell_key[i] = key(c);
     ++start[bucket_of(cell_key[i]) + 1];
   }
@@ -87,7 +89,7 @@ std::vector<std::pair<int, int>> NeighbourList::pairs_within(const Particles& p,
     std::vector<std::pair<int, int>> mine;
 #pragma omp for schedule(static)
     for (int i = 0; i < n; ++i) {
-      const std::int64_t ci[3] = {cell_of(i, 0), cell_of(i, 1), cell_of(i, 2)};
+      const std::int64_t ci[3] = {cell_at[0][i], cell_at[1][i], cell_at[2][i]};
       const Eigen::Vector3d xi = p.x(i);
       // Half the stencil: the particle's own cell (partners of higher index) and the 13 cells
       // ahead of it; a pair in two different cells is found from the cell that has the other
