@@ -29,14 +29,17 @@ namespace cloglb::kernels {
 
 struct MarkerForcingProblem {
   Stencils stencils;                   // of the markers at their current positions
-  std::int64_t ncell = 0;              // padded cells (component stride of the cell fields)
+  // Component stride of the cell fields: the padded cells of a grid-wide field, or the support's
+  // size N when the fields are compact arrays of the support cells (support then 0 .. N - 1 and
+  // the stencils' cells indices into it, as the immersed boundary does).
+  std::int64_t ncell = 0;
   std::int64_t markers = 0;            // M
   const double* volume = nullptr;      // [M] marker volumes
   const double* target[3] = {};        // [3][M] rigid-body velocity at each marker
   std::int64_t spheres = 0;            // S
   const std::size_t* first = nullptr;  // [S + 1] sphere s owns markers [first[s], first[s+1])
   std::int64_t support_cells = 0;      // N
-  const std::int64_t* support = nullptr;  // [N] padded cells any stencil touches, sorted
+  const std::int64_t* support = nullptr;  // [N] the cells any stencil touches, sorted
   const double* rho = nullptr;            // [N] streamed density at the support cells
   const double* j[3] = {};                // [3][N] streamed momentum at the support cells
   const double* body_force = nullptr;     // [3] uniform body force density

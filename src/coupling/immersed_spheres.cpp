@@ -24,16 +24,14 @@ ImmersedSpheres::ImmersedSpheres(lbm::Fluid& fluid, const IbmParams& params)
                                 " cells; valid: 0 (no slip) or more");
   // the per-cell scratch arrays now rather than at the first step, so that the memory a run
   // reports at its start is what it holds
-  const std::int64_t n = fluid.grid().ncell;
-  in_support_.assign(n, 0);
-  scratch_.assign(3 * n, 0.0);
+  support_index_.assign(fluid.grid().ncell, -1);
   fluid.force_density();
 }
 
 MemoryUse ImmersedSpheres::memory_use(double radius, const IbmParams& params) {
   MemoryUse m;
   m.part = "immersed boundary";
-  m.per_cell = sizeof(char) + 3 * sizeof(double);
+  m.per_cell = sizeof(std::int32_t);
   const double retraction =
       params.retraction >= 0 ? params.retraction
                             : calibrated_retraction(2 * radius, params.iterations == 0);
@@ -45,11 +43,12 @@ MemoryUse ImmersedSpheres::memory_use(double radius, const IbmParams& params) {
   const double per_marker = 18 * sizeof(double) + sizeof(double) + sizeof(int) +
                             stencil * (sizeof(std::int64_t) + sizeof(double)) +
                             sizeof(Eigen::Vector3d);
-  // the cells of the shell the kernel reaches, with their index, density and momentum
+  // the cells of the shell the kernel reaches, with their index (in the grid and in the
+  // support), density, momentum, velocity and force
   const double w = 0.5 * kernels::delta_support(params.kernel), r = shape.marker_radius;
   const double support =
       4.0 / 3.0 * M_PI * (std::pow(r + w, 3) - std::pow(std::max(r - w, 0.0), 3));
-  const double per_support = sizeof(std::int64_t) + 4 * sizeof(double);
+  const double per_support = 2 * sizeof(std::int64_t) + 10 * sizeof(double);
   const double per_sphere = sizeof(ImmersedSphere) + sizeof(SphereMarkers) + 2 * sizeof(Vec3) +
                             sizeof(std::size_t) + sizeof(double);
   m.per_particle = markers * per_marker + support * per_support + per_sphere;
@@ -64,8 +63,9 @@ double ImmersedSpheres::held_bytes() const {
   double b = bytes_held(spheres_) + bytes_held(shapes_) + bytes_held(first_marker_) +
              bytes_held(volume_) + bytes_held(force_) + bytes_held(torque_) +
              bytes_held(stencil_count_) + bytes_held(stencil_cells_) +
-             bytes_held(stencil_weights_) + bytes_held(support_) + bytes_held(in_support_) +
-             bytes_held(rho_) + bytes_held(scratch_) + bytes_held(sphere_sum_);
+             bytes_held(stencil_weights_) + bytes_held(support_) + bytes_held(support_index_) +
+             bytes_held(support_ids_) + bytes_held(rho_) + bytes_held(scratch_) +
+             bytes_held(support_force_) + bytes_held(sphere_sum_);
   for (const auto& s : shapes_) b += bytes_held(s.offsets);
   for (int d = 0; d < 3; ++d)
     b += bytes_held(pos_[d]) + bytes_held(u_[d]) + bytes_held(dF_[d]) + bytes_held(target_[d]) +
@@ -199,7 +199,7 @@ kernels::MarkerGrid ImmersedSpheres::marker_grid() const {
 
 void ImmersedSpheres::collect_support_cells() {
   const auto& g = fluid_.grid();
-  if (in_support_.empty()) in_support_.assign(g.ncell, 0);
+  if (support_index_.empty()) support_index_.assign(g.ncell, -1);
   // the stencils once per step: the forcing iterations reuse them
   const std::int64_t m = std::int64_t(volume_.size());
   const int size = kernels::stencil_size(params_.kernel);
@@ -216,16 +216,26 @@ void ImmersedSpheres::collect_support_cells() {
   for (std::int64_t k = 0; k < m; ++k)
     for (int t = 0; t < stencil_count_[k]; ++t) {
       const std::int64_t idx = stencil_cells_[std::size_t(k) * size + t];
-      if (!in_support_[idx]) {
-        in_support_[idx] = 1;
+      if (support_index_[idx] < 0) {
+        support_index_[idx] = 0;
         support_.push_back(idx);
       }
     }
-  for (std::int64_t c : support_) in_support_[c] = 0;
   std::sort(support_.begin(), support_.end());  // streamed-moment gathers in memory order
   const std::size_t n = support_.size();
+  for (std::size_t k = 0; k < n; ++k) support_index_[support_[k]] = std::int32_t(k);
+  for (std::int64_t k = 0; k < m; ++k)
+    for (int t = 0; t < stencil_count_[k]; ++t) {
+      std::int64_t& cell = stencil_cells_[std::size_t(k) * size + t];
+      cell = support_index_[cell];
+    }
+  for (std::int64_t c : support_) support_index_[c] = -1;
+  support_ids_.resize(n);
+  for (std::size_t k = 0; k < n; ++k) support_ids_[k] = std::int64_t(k);
   rho_.resize(n);
   for (auto& j : j_) j.resize(n);
+  scratch_.resize(3 * n);
+  support_force_.resize(3 * n);
 }
 
 void ImmersedSpheres::forcing() {
@@ -239,11 +249,10 @@ void ImmersedSpheres::forcing() {
   double* j[3] = {j_[0].data(), j_[1].data(), j_[2].data()};
   fluid_.streamed_moments(support_.data(), n, rho_.data(), j);
   double* F = fluid_.force_density();
-  if (scratch_.empty()) scratch_.assign(3 * g.ncell, 0.0);
   const auto& body = fluid_.config().body_force;
-#pragma omp parallel for schedule(static) if (n > 4096)
-  for (std::int64_t k = 0; k < n; ++k)
-    for (int d = 0; d < 3; ++d) F[d * g.ncell + support_[k]] = 0.0;
+  // the force density at the support cells, compact ([3][n]), copied to the fluid's field below
+  double* Fs = support_force_.data();
+  std::fill(support_force_.begin(), support_force_.end(), 0.0);
   const kernels::Stencils st = stencils();
   for (std::size_t s = 0; s < spheres_.size(); ++s) {
     force_[s].setZero();
@@ -252,7 +261,7 @@ void ImmersedSpheres::forcing() {
   const std::int64_t m = std::int64_t(volume_.size());
   const std::int64_t ns = std::int64_t(spheres_.size());
   if (params_.iterations > 0) {
-    sweep_forcing(st, j, F);
+    sweep_forcing(st, j, Fs);
   } else {
     // the rigid-body velocity at each marker
 #pragma omp parallel for schedule(static) if (m > 4096)
@@ -273,7 +282,7 @@ void ImmersedSpheres::forcing() {
     }
     kernels::MarkerForcingProblem p;
     p.stencils = st;
-    p.ncell = g.ncell;
+    p.ncell = n;  // the cell fields are the compact arrays of the support
     p.markers = m;
     p.volume = volume_.data();
     for (int d = 0; d < 3; ++d) {
@@ -283,7 +292,7 @@ void ImmersedSpheres::forcing() {
     p.spheres = ns;
     p.first = first_marker_.data();
     p.support_cells = std::int64_t(support_.size());
-    p.support = support_.data();
+    p.support = support_ids_.data();
     p.rho = rho_.data();
     p.body_force = body.data();
     // slip velocity = (b / mu) x the stress a marker carries, f V / dA; V / dA = 1 + 1/(12 R^2)
@@ -299,7 +308,7 @@ void ImmersedSpheres::forcing() {
       w.direction[d] = direction_[d].data();
       w.image[d] = u_[d].data();
     }
-    w.cell_force = F;
+    w.cell_force = Fs;
     w.cell_scratch = scratch_.data();
     w.sphere_sum = sphere_sum_.data();
     last_solve_ = kernels::solve_marker_forcing(p, w, params_.slip_tolerance, params_.max_iterations);
@@ -308,6 +317,9 @@ void ImmersedSpheres::forcing() {
     statistics_.unconverged += !last_solve_.converged;
     statistics_.most_iterations = std::max(statistics_.most_iterations, last_solve_.iterations);
   }
+#pragma omp parallel for schedule(static) if (n > 4096)
+  for (std::int64_t k = 0; k < n; ++k)
+    for (int d = 0; d < 3; ++d) F[d * g.ncell + support_[k]] = Fs[d * n + k];
   // F_p = -sum_m f_m V_m, about the centre for the torque
 #pragma omp parallel for schedule(static) if (m > 4096)
   for (std::int64_t s = 0; s < ns; ++s)
@@ -320,8 +332,8 @@ void ImmersedSpheres::forcing() {
 }
 
 // Multi-direct forcing with a fixed number of sweeps, the force of the sweeps summed per marker.
+// F: the compact [3][N] force density at the support cells.
 void ImmersedSpheres::sweep_forcing(const kernels::Stencils& st, double* const j[3], double* F) {
-  const auto& g = fluid_.grid();
   const auto& body = fluid_.config().body_force;
   const std::int64_t n = std::int64_t(support_.size());
   const std::int64_t m = std::int64_t(volume_.size());
@@ -332,12 +344,10 @@ void ImmersedSpheres::sweep_forcing(const kernels::Stencils& st, double* const j
   for (int it = 0; it < params_.iterations; ++it) {
     // the velocity the collision would see with the force so far: u = (j + (F_body + F)/2) / rho
 #pragma omp parallel for schedule(static) if (n > 4096)
-    for (std::int64_t k = 0; k < n; ++k) {
-      const std::int64_t x = support_[k];
+    for (std::int64_t k = 0; k < n; ++k)
       for (int d = 0; d < 3; ++d)
-        scratch_[d * g.ncell + x] = (j[d][k] + 0.5 * (body[d] + F[d * g.ncell + x])) / rho_[k];
-    }
-    kernels::interpolate(st, g.ncell, scratch_.data(), m, up);
+        scratch_[d * n + k] = (j[d][k] + 0.5 * (body[d] + F[d * n + k])) / rho_[k];
+    kernels::interpolate(st, n, scratch_.data(), m, up);
     const std::int64_t ns = std::int64_t(spheres_.size());
 #pragma omp parallel for schedule(static) if (m > 4096)
     for (std::int64_t s = 0; s < ns; ++s) {
@@ -351,7 +361,7 @@ void ImmersedSpheres::sweep_forcing(const kernels::Stencils& st, double* const j
         }
       }
     }
-    kernels::spread(st, g.ncell, fp, volume_.data(), m, F);
+    kernels::spread(st, n, fp, volume_.data(), m, F);
   }
 }
 

@@ -140,13 +140,18 @@ class ImmersedSpheres {
   ForcingStatistics statistics_;
   std::vector<double> volume_;
   std::vector<Eigen::Vector3d> force_, torque_;
-  std::vector<int> stencil_count_;  // kernel stencils of all markers, rebuilt when they move
+  // Kernel stencils of all markers, rebuilt when they move. Their cells are indices into the
+  // support (not the grid): the forcing interpolates and spreads over compact arrays of the
+  // support cells, which stay in cache, instead of full-grid fields, scattered over memory.
+  std::vector<int> stencil_count_;
   std::vector<std::int64_t> stencil_cells_;
   std::vector<double> stencil_weights_;
-  std::vector<std::int64_t> support_;  // padded cells that any marker's kernel touches
-  std::vector<char> in_support_;       // [ncell] scratch for collect_support_cells
-  std::vector<double> rho_, j_[3];     // streamed moments at the support cells
-  std::vector<double> scratch_;        // [3][ncell] velocity at the support cells
+  std::vector<std::int64_t> support_;        // padded cells that any marker's kernel touches
+  std::vector<std::int32_t> support_index_;  // [ncell] -1, used by collect_support_cells
+  std::vector<std::int64_t> support_ids_;    // [N] 0 .. N - 1: the support in its own arrays
+  std::vector<double> rho_, j_[3];           // streamed moments at the support cells
+  std::vector<double> scratch_;              // [3][N] velocity at the support cells
+  std::vector<double> support_force_;        // [3][N] the forcing's force density there
   bool stale_ = true;                  // markers or support must be gathered again
 };
 

@@ -39,13 +39,16 @@ root = os.path.abspath(os.path.join(here, "..", ".."))
 sys.path.insert(0, os.path.join(root, "validation", "common"))
 import machine  # noqa: E402
 
+# the three devices' fluid-only cases, at the study's resolution (8 cells per particle diameter,
+# as cases/connected.toml), timed by bench lbm beside the cube
+DEVICE_CASES = ["cases/straight-flow.toml", "cases/connected-flow.toml",
+                "cases/staggered-flow.toml"]
+STUDY_DX = "0.625 um"
+TARGET_DEVICE = 0.85  # a device's fluid MLUPS over the periodic cube's, same threads
 RAW = {"lbm": "bench-lbm.txt", "dem": "bench-dem.txt", "coupling": "bench-coupling.txt"}
 FIRST_HEADING = "# Performance of the fluid sweep"
 # the section after ours: bench_terms/run.py's markers, else its heading
 NEXT_SECTION = ("<!-- terms:begin -->", "# Cost of each physics term")
-TARGET_FRACTION = 0.70  # the share of the roofline this page has set as the sweep's target
-# at or above this share of the one-thread triad the sweep counts as bandwidth-bound
-BANDWIDTH_BOUND = 0.80
 NOT_RECORDED = "not recorded in the raw output"
 default_cloglb = os.path.join(root, "build", "release", "cloglb")
 
@@ -195,6 +198,9 @@ def run_bench(cmd, raw_path, extra):
 def run_all(a):
     build = build_of(a.cloglb)
     lbm = [a.cloglb, "bench", "lbm"]
+    for case in DEVICE_CASES:
+        lbm += ["--device", case]
+    lbm += ["--device-set", f"domain.dx={STUDY_DX}"]
     if a.lbm_size:
         lbm += ["--size", str(a.lbm_size)]
     if a.lbm_steps:
@@ -231,26 +237,38 @@ def need(m, what, path):
 
 
 def parse_lbm(text, path):
-    h = need(re.search(r"STREAM-like triad \((.*?), (\d+) bytes/element, (\d+) elements, best "
-                       r"of (\d+)\)", text), "triad header", path)
-    before, _, after = text.partition("triad again after the sweeps:")
-    bw = lambda part: {int(t): float(g) for t, g in  # noqa: E731
-                       re.findall(r"^\s+threads\s+(\d+):\s+([0-9.]+) GB/s", part, re.M)}
+    before, _, after = text.partition("machine after the sweeps")
+    need(after, "machine references after the sweeps", path)
+    h = need(re.search(r"arrays of (\d+) doubles, best of (\d+)", text), "machine header", path)
+
+    def rates(part):
+        return {int(m[0]): {"triad": float(m[1]), "triad_wa": float(m[2]), "copy": float(m[3]),
+                            "plain_copy": bool(m[4]), "vector_ops": float(m[5])}
+                for m in re.findall(
+                    r"^\s+threads\s+(\d+): triad ([0-9.]+) GB/s as STREAM.*?, ([0-9.]+) GB/s with "
+                    r"its write-allocate.*?; non-temporal copy ([0-9.]+) GB/s \(16 B/element"
+                    r"(, plain stores[^)]*)?\); vector arithmetic ([0-9.e+]+) ops/s", part, re.M)}
     s = need(re.search(r"^(D3Q\d+) (.*?), (\d+)\^3 cells, best of (\d+) x (\d+) steps", text,
                        re.M), "sweep header", path)
-    # the fraction as the bench printed it (from its unrounded MLUPS and roofline)
-    rows = [{"domain": m[0], "storage": m[1], "threads": int(m[2]), "mlups": float(m[3]),
-             "bytes": float(m[4]), "roofline": float(m[5]), "fraction": float(m[6]) / 100}
-            for m in re.findall(r"^  (\S.*?)\s+(double|single)\s+(\d+)\s+([0-9.]+)\s+([0-9.]+)"
-                                r"\s+([0-9.]+)\s+(\d+)%\s*$", text, re.M)]
+    rows = [{"domain": m[0], "storage": m[1], "threads": int(m[2]), "kernel": m[3],
+             "mlups": float(m[4]), "min_bytes": float(m[5]), "real_bytes": float(m[6]),
+             "of_min": float(m[7]) / 100, "of_real": float(m[8]) / 100}
+            for m in re.findall(r"^  (\S.*?)\s+(double|single)\s+(\d+)\s+(\S+)\s+([0-9.]+)\s+"
+                                r"([0-9.]+)\s+([0-9.]+)\s+(\d+)%\s+(\d+)%\s*$", text, re.M)]
     need(rows, "sweep rows", path)
-    q = re.search(r"(\d+) populations read \+ (\d+) written", text)
-    return {"triad_kernel": h.group(1), "bytes_per_element": int(h.group(2)),
-            "elements": int(h.group(3)), "triad_repeats": int(h.group(4)),
-            "before": bw(before), "after": bw(after),
+    ops = re.search(r"^arithmetic: (\d+) vector operations per 8 cells", text, re.M)
+    dev_head = re.search(r"^device fluids \((.*)\), best of", text, re.M)
+    devices = [{"case": m[0], "threads": int(m[1]), "cells": int(m[2]), "fluid": int(m[3]),
+                "runs": int(m[4]), "mean_run": float(m[5]), "mlups": float(m[6]),
+                "of_cube": float(m[7]) / 100}
+               for m in re.findall(r"^  (\S+\.toml)\s+(\d+)\s+(\d+)\s+(\d+)\s+(\d+)\s+"
+                                   r"([0-9.]+)\s+([0-9.]+)\s+(\d+)%\s*$", text, re.M)]
+    return {"elements": int(h.group(1)), "repeats_bw": int(h.group(2)),
+            "before": rates(before), "after": rates(after),
             "lattice": s.group(1), "scheme": s.group(2), "size": int(s.group(3)),
             "repeats": int(s.group(4)), "steps": int(s.group(5)), "rows": rows,
-            "populations": (int(q.group(1)), int(q.group(2))) if q else None}
+            "ops_per_8": int(ops.group(1)) if ops else None,
+            "devices": devices, "device_setup": dev_head.group(1) if dev_head else None}
 
 
 def parse_dem(text, path):
@@ -304,159 +322,206 @@ STATUS = [
     'the DEM engine" and "Cost of the resolved coupling" are written by '
     '`validation/performance/run.py` from the raw benchmark outputs it saves in '
     '`validation/performance/`; a rerun rewrites their tables and their reading together. The '
-    'fluid roofline counts {bytes} B per double-precision cell update (the populations read and '
-    'written) and not the write-allocate traffic, which a store that misses the cache adds, so '
-    'it is an upper bound the sweep may not reach. "Cost of each physics term" is written by '
-    '`validation/bench_terms/run.py`.']
+    'fluid roofline counts the traffic two ways: the {bytes} B per double-precision update that '
+    'the populations need (the scheme\'s minimum) and the {real} B that the two-array sweep '
+    'really moves (plus the write-allocate of every destination line). "Cost of each physics '
+    'term" is written by `validation/bench_terms/run.py`.']
+
+TARGET_SPEEDUP = 1.6      # the fluid target: MLUPS of the new kernel over today's, same run
+TARGET_OF_MIN = 0.85      # ... and the share of the roofline at the scheme's minimum traffic
 
 
 def fluid_section(d, meta, raw_rel, writer):
     rows = d["rows"]
-    by = {(r["domain"], r["storage"], r["threads"]): r for r in rows}
+    by = {(r["domain"], r["storage"], r["threads"], r["kernel"]): r for r in rows}
     domains = list(dict.fromkeys(r["domain"] for r in rows))
     threads = sorted({r["threads"] for r in rows})
-    nbytes = {s: next(r["bytes"] for r in rows if r["storage"] == s) for s in ("double", "single")
-              if any(r["storage"] == s for r in rows)}
-    basis = {t: max(d["before"].get(t, 0), d["after"].get(t, 0)) for t in threads}
+    storages = list(dict.fromkeys(r["storage"] for r in rows))
+    mem = {t: max(max(d[w][t]["triad_wa"], d[w][t]["copy"]) for w in ("before", "after")
+                  if t in d[w]) for t in threads}
+    ops = {t: max(d[w][t]["vector_ops"] for w in ("before", "after") if t in d[w])
+           for t in threads}
+    dbl = next(r for r in rows if r["storage"] == "double")
     out = [FIRST_HEADING, ""]
-    out += [l.format(bytes=f"{nbytes.get('double', float('nan')):.0f}") for l in STATUS] + [""]
+    out += [l.format(bytes=f"{dbl['min_bytes']:.0f}", real=f"{dbl['real_bytes']:.0f}")
+            for l in STATUS] + [""]
     out.append(header(meta, f"{d['size']}^3 cells, best of {d['repeats']} x {d['steps']} steps per "
                       "row", raw_rel, writer))
+    lanes = source_number("kernels/stream_collide_trt.cpp", r"constexpr int kLanes = (\d+);")
+    ahead = source_number("kernels/stream_collide_trt.cpp",
+                          r"constexpr int kPrefetchBytes = (\d+);")
+    plain = any(v["plain_copy"] for w in ("before", "after") for v in d[w].values())
     out += ["", "## Method", ""]
-    array_mib = d["elements"] * d["bytes_per_element"] / 3 / 2 ** 20
-    l3 = meta.get("l3")
-    if not l3:
-        l3_text = ""
-    elif l3.startswith("not reported"):
-        l3_text = "; the L3 size of this machine is not reported by /sys"
-    else:
-        l3_text = f"; this machine's L3, as /sys reports it: {l3}"
-    out.append(f"- **Bandwidth**: a STREAM-like triad `{d['triad_kernel']}` over three arrays of "
-               f"{d['elements']:,} doubles ({array_mib:.0f} MiB each, {3 * array_mib:.0f} MiB "
-               f"together{l3_text}), best of {d['triad_repeats']}, counted as "
-               f"{d['bytes_per_element']} bytes per element as STREAM does. It runs before and "
-               "after the sweeps and the higher value is the roofline's basis, so machine noise "
-               "lowers the reported fraction rather than inflating it.")
-    pops = d["populations"]
-    pop_text = f"{pops[0]} populations read + {pops[1]} written = " if pops else ""
-    out.append(f"- **Bytes per cell update** of the scheme: {pop_text}" + " and ".join(
-        f"{b:.0f} B in {s} precision" for s, b in nbytes.items()) +
-        " (A-B pattern, pull; write-allocate traffic is not counted, as in the triad). Flags are "
-        "not read by the sweep: boundary conditions are writes into ghost slots before it, and "
-        "fluid cells are visited as precomputed runs along x.")
-    out.append("- **Roofline** MLUPS = bandwidth / bytes per cell update; fraction = measured / "
-               "roofline.")
-    lanes = source_number("kernels/stream_collide.cpp", r"constexpr int kLanes = (\d+);")
-    if lanes:
-        out.append(f"- **Kernel**: {d['lattice']} {d['scheme']}, {lanes} cells per block "
-                   "(`kLanes` in kernels/stream_collide.cpp) so that every statement is one SIMD "
-                   "instruction.")
+    out.append(f"- **Memory references**, measured before and after the sweeps over arrays of "
+               f"{d['elements']:,} doubles (256 MiB each), best of {d['repeats_bw']}: the "
+               "STREAM triad `a = b + s c`, counted as STREAM does (24 B per element) and with "
+               "the write-allocate of its destination (32 B per element: the line of `a` is "
+               "read before it is written), and a copy with non-temporal stores (16 B per "
+               "element, no write-allocate" + ("; on this machine it fell back to plain stores" if
+                                               plain else "") +
+               "). The roofline's memory rate is the better of the triad with its write-allocate "
+               "and the copy, each the higher of its two runs, so noise lowers a fraction rather "
+               "than inflating it.")
+    out.append(f"- **Bytes per cell update**: {dbl['min_bytes']:.0f} B in double precision (19 "
+               "populations read, 19 written; single precision half) is the minimum of any "
+               "two-array or in-place scheme. The sweep's stores are ordinary, so each "
+               "destination line is also read first: "
+               f"{dbl['real_bytes']:.0f} B really move. Flags are not read: boundary conditions "
+               "are writes into ghost slots before the sweep, and fluid cells are visited as "
+               "precomputed runs along x. \"of min\" and \"of real\" are the traffic at that "
+               "count over the memory rate.")
+    out.append("- **Arithmetic reference**: 8 independent multiply-add and 8 independent addition "
+               "chains on vectors of 8 doubles (`kernels::vector_arithmetic`), vector operations "
+               "per second per run." + (
+                   f" The collision needs {d['ops_per_8']} vector operations per 8 cells "
+                   "(counted in src/app/bench.cpp from the kernel)." if d["ops_per_8"] else ""))
+    out.append(f"- **Kernels**: `reference` is the lane-by-lane TRT of kernels/stream_collide.cpp "
+               "(the code before this kernel; built, like the new one, without floating-point "
+               "contraction, so that the two agree bit for bit, which "
+               "tests/coupling/test_sweep_kernels.cpp checks after 1000 steps for every boundary "
+               f"kind); `vector` is kernels/stream_collide_trt.cpp, {lanes} cells per explicit "
+               f"SIMD vector, every block prefetching its 38 streams {ahead} B ahead; "
+               "`stream-only` moves the populations along the pull pattern with the same "
+               "prefetch and no arithmetic; `collide-only` does all the arithmetic with each "
+               "cell reading its own populations (kernels/sweep_probes.hpp). The probes run in "
+               "the periodic cube.")
     out += ["", f"## Results ({meta.get('started', 'date ' + NOT_RECORDED)})", "",
-            "| domain | storage | threads | MLUPS | bytes/cell | roofline MLUPS | fraction |",
-            "|---|---|---|---|---|---|---|"]
-    for r in rows:
-        out.append(f"| {show(r['domain'], d['size'])} | {r['storage']} | {r['threads']} | "
-                   f"{r['mlups']:.1f} | {r['bytes']:.0f} | {r['roofline']:.1f} | "
-                   f"{pct(r['fraction'])} |")
+            "| domain | storage | threads | reference MLUPS | vector MLUPS | speed-up | "
+            "stream-only | collide-only | vector: of real | vector: of min |",
+            "|---|---|---|---|---|---|---|---|---|---|"]
+    for dm in domains:
+        for st in storages:
+            for t in threads:
+                ref, vec = by.get((dm, st, t, "reference")), by.get((dm, st, t, "vector"))
+                if not ref or not vec:
+                    continue
+                probes = [by.get((dm, st, t, k)) for k in ("stream-only", "collide-only")]
+                probe_text = " | ".join(f"{p['mlups']:.1f}" if p else "-" for p in probes)
+                out.append(f"| {show(dm, d['size'])} | {st} | {t} | {ref['mlups']:.1f} | "
+                           f"{vec['mlups']:.1f} | {times(vec['mlups'] / ref['mlups'])} | "
+                           f"{probe_text} | ")
+                out[-1] += f"{pct(vec['of_real'])} | {pct(vec['of_min'])} |"
 
-    def triad(part):
-        return ", ".join(f"{part[t]:.1f} GB/s on {t} thread{'s' if t > 1 else ''}"
-                         for t in threads if t in part)
+    def refs(part):
+        return "; ".join(
+            f"{t} thread{'s' if t > 1 else ''}: triad {v['triad']:.1f} GB/s (STREAM count), "
+            f"{v['triad_wa']:.1f} with its write-allocate, non-temporal copy {v['copy']:.1f} GB/s, "
+            f"{v['vector_ops']:.3g} vector ops/s" for t, v in sorted(part.items()))
 
-    out += ["", f"Triad bandwidth in this run: {triad(d['before'])} before the sweeps; "
-            f"{triad(d['after'])} after them. The roofline uses the higher of each pair."]
+    out += ["", f"Machine references in this run, before the sweeps: {refs(d['before'])}. After "
+            f"them: {refs(d['after'])}."]
+    if d["devices"]:
+        out += ["", f"### The three devices, fluid only ({d['device_setup']})", "",
+                "| case | threads | cells | fluid cells | runs along x | mean run | MLUPS | of the "
+                "cube |", "|---|---|---|---|---|---|---|---|"]
+        for v in d["devices"]:
+            out.append(f"| {v['case']} | {v['threads']} | {v['cells']:,} | {v['fluid']:,} | "
+                       f"{v['runs']:,} | {v['mean_run']:.1f} | {v['mlups']:.1f} | "
+                       f"{pct(v['of_cube'])} |")
     out += ["", "## Reading the numbers", ""]
-    out += fluid_reading(d, by, domains, threads, nbytes, basis)
+    out += fluid_reading(d, by, domains, threads, mem, ops)
     return out
 
 
-def fluid_reading(d, by, domains, threads, nbytes, basis):
+def fluid_reading(d, by, domains, threads, mem, ops):
     out = []
+    speed = {(dm, t): by[(dm, "double", t, "vector")]["mlups"] /
+             by[(dm, "double", t, "reference")]["mlups"]
+             for dm in domains for t in threads
+             if (dm, "double", t, "vector") in by and (dm, "double", t, "reference") in by}
+    if speed:
+        g = list(speed.values())
+        met = "met" if min(g) >= TARGET_SPEEDUP else (
+            "not met" if max(g) < TARGET_SPEEDUP else "met by some rows")
+        out.append(f"- **Speed-up in double precision: {span(g, times)}** the reference's MLUPS "
+                   "in the same run (" + listing(
+                       f"{times(x)} in the {show(dm)} on {t} thread{'s' if t > 1 else ''}"
+                       for (dm, t), x in speed.items()) +
+                   f"; target {times(TARGET_SPEEDUP)}: {met}).")
+    vec = [by[(dm, "double", t, "vector")] for dm in domains for t in threads
+           if (dm, "double", t, "vector") in by]
+    if vec:
+        fr = [r["of_min"] for r in vec]
+        real = [r["of_real"] for r in vec]
+        met = "met" if min(fr) >= TARGET_OF_MIN else "not met"
+        out.append(f"- **Roofline, double**: the vector sweep moves {span(real, pct)} of the "
+                   f"memory rate at the traffic it really causes ({vec[0]['real_bytes']:.0f} B), "
+                   f"{span(fr, pct)} at the scheme's minimum ({vec[0]['min_bytes']:.0f} B; target "
+                   f"{pct(TARGET_OF_MIN)}: {met}). The gap between the two is the write-allocate: "
+                   "only a scheme whose stores do not read their lines first (non-temporal "
+                   "stores, or in-place AA/esoteric streaming, where each store hits a line the "
+                   "sweep has just read) can close it.")
+    cube = next((dm for dm in domains if "periodic" in dm), None)
     t1 = threads[0]
-    one = [by[(dm, "double", t1)] for dm in domains if (dm, "double", t1) in by]
-    if one:
-        fr = [r["fraction"] for r in one]
-        met = "met" if min(fr) >= TARGET_FRACTION else (
-            "not met" if max(fr) < TARGET_FRACTION else "met by some rows")
-        if min(fr) >= BANDWIDTH_BOUND:
-            bound = (f"At {pct(BANDWIDTH_BOUND)} or more of the one-thread triad's bandwidth the "
-                     "sweep is bandwidth-bound on one core.")
-        elif max(fr) < BANDWIDTH_BOUND:
-            bound = (f"Below {pct(BANDWIDTH_BOUND)} of the one-thread triad's bandwidth, the "
-                     "sweep is not bandwidth-bound on one core: its arithmetic (or memory "
-                     "latency) limits it.")
-        else:
-            bound = (f"Some rows reach {pct(BANDWIDTH_BOUND)} of the one-thread triad's bandwidth "
-                     "and some do not: the run does not settle whether one core is "
-                     "bandwidth-bound.")
-        out.append(f"- **Double precision, one thread: {span(fr, pct)} of the roofline** "
-                   f"(target {pct(TARGET_FRACTION)}: {met}). {bound}")
-    if len(threads) > 1 and basis.get(t1):
+    so, co = by.get((cube, "double", t1, "stream-only")), by.get((cube, "double", t1,
+                                                                  "collide-only"))
+    ref, vc = by.get((cube, "double", t1, "reference")), by.get((cube, "double", t1, "vector"))
+    if so and co and ref and vc:
+        cap = ops[t1] / d["ops_per_8"] * 8 / 1e6 if d["ops_per_8"] else None
+        cap_text = (f"; the arithmetic alone would allow {cap:.0f} MLUPS at the measured vector "
+                    f"rate ({d['ops_per_8']} operations per 8 cells), so the collision uses "
+                    f"{pct(co['mlups'] / cap)} of it" if cap else "")
+        verdict = ("memory-bound: the arithmetic costs little on top of the data movement"
+                   if vc["mlups"] >= 0.8 * so["mlups"] else
+                   "still limited by more than memory: the full sweep runs well below streaming "
+                   "alone")
+        out.append(f"- **Memory or compute, one thread** ({show(cube)}, double): streaming alone "
+                   f"runs at {so['mlups']:.1f} MLUPS ({pct(so['of_real'])} of the memory rate at "
+                   f"its real traffic), the collision alone at {co['mlups']:.1f}, the full vector "
+                   f"sweep at {vc['mlups']:.1f} and the reference at {ref['mlups']:.1f}"
+                   f"{cap_text}. The vector sweep is {verdict}. The reference was neither: its "
+                   "38 streams outran the hardware prefetchers (what the software prefetch fixes) "
+                   "and the compiler turned part of its lane loops into scalar code (what the "
+                   "explicit vectors fix). The collision-only probe reads and writes the same "
+                   "offsets in the two arrays, which can alias in the caches' address bits: it "
+                   "bounds the arithmetic's cost from above.")
+    if len(threads) > 1:
         t2 = threads[1]
-        pairs = [(dm, by[(dm, "double", t2)]["mlups"] / by[(dm, "double", t1)]["mlups"])
-                 for dm in domains if (dm, "double", t1) in by and (dm, "double", t2) in by]
-        bw_gain = basis[t2] / basis[t1]
-        if pairs:
-            fr2 = [by[(dm, "double", t2)]["fraction"] for dm, _ in pairs]
-            full = [show(dm) for dm, g in pairs if g >= 0.9 * bw_gain]
-            less = [show(dm) for dm, g in pairs if g < 0.9 * bw_gain]
-            cores = "the extra core" + ("s" if t2 - t1 > 1 else "")
-            if not less:
-                verdict = f"the sweep gains as much from {cores} as the bandwidth does"
-            elif not full:
-                verdict = f"the sweep gains less from {cores} than the bandwidth does"
-            else:
-                verdict = (f"the sweep gains as much from {cores} as the bandwidth does in the "
-                           f"{listing(full)}, less in the {listing(less)}")
-            out.append(f"- **{t2} threads** give " + listing(
+        pairs = [(dm, by[(dm, "double", t2, "vector")]["mlups"] /
+                  by[(dm, "double", t1, "vector")]["mlups"]) for dm in domains
+                 if (dm, "double", t1, "vector") in by and (dm, "double", t2, "vector") in by]
+        if pairs and mem.get(t1):
+            out.append(f"- **{t2} threads** give the vector sweep " + listing(
                 f"{times(g)} ({show(dm)})" for dm, g in pairs) +
-                f" the one-thread MLUPS in double precision, against the triad's "
-                f"{times(bw_gain)}: {verdict} ({span(fr2, pct)} of the {t2}-thread roofline).")
-    if "double" in nbytes and "single" in nbytes:
-        ideal = nbytes["double"] / nbytes["single"]
-        gains = [(dm, by[(dm, "single", t1)]["mlups"] / by[(dm, "double", t1)]["mlups"])
-                 for dm in domains if (dm, "single", t1) in by and (dm, "double", t1) in by]
-        if gains:
-            g = [x for _, x in gains]
-            fs = [by[(dm, "single", t1)]["fraction"] for dm, _ in gains]
-            fd = [by[(dm, "double", t1)]["fraction"] for dm, _ in gains]
-            if max(g) < 0.8 * ideal:
-                why = (f"well short of the {ideal:.1f}x that the smaller traffic would give a "
-                       "bandwidth-bound sweep, so the arithmetic limits it")
-            elif min(g) >= 0.8 * ideal:
-                why = f"close to the {ideal:.1f}x of the smaller traffic: bandwidth-bound"
-            else:
-                why = f"near the {ideal:.1f}x of the smaller traffic in some rows only"
-            lower = (f"; it reaches a lower fraction of its higher roofline ({span(fs, pct)} "
-                     f"against {span(fd, pct)})" if max(fs) < min(fd) else
-                     f"; fraction of its roofline {span(fs, pct)} (double: {span(fd, pct)})")
-            out.append(f"- **Single precision** moves {nbytes['single']:.0f} B per update "
-                       f"instead of {nbytes['double']:.0f} but does not do less arithmetic (it "
-                       "computes in double and stores deviations f − w in float). On one thread "
-                       "its gain over double is " +
-                       listing(f"{times(x)} ({show(dm)})" for dm, x in gains) + f", {why}{lower}.")
-    drift = [abs(d["before"][t] - d["after"][t]) / max(d["before"][t], d["after"][t])
+                f" its one-thread MLUPS, against {times(mem[t2] / mem[t1])} for the memory rate.")
+    sg = [(dm, t, by[(dm, "single", t, "vector")], by[(dm, "double", t, "vector")])
+          for dm in domains for t in threads
+          if (dm, "single", t, "vector") in by and (dm, "double", t, "vector") in by]
+    if sg:
+        out.append("- **Single precision** (float storage of the deviations f - w, double "
+                   "arithmetic, the same vector kernel): " + listing(
+                       f"{times(s['mlups'] / dd['mlups'])} the double MLUPS, {pct(s['of_real'])} "
+                       f"of the memory rate at its real traffic ({show(dm)}, {t} "
+                       f"thread{'s' if t > 1 else ''})" for dm, t, s, dd in sg) +
+                   ". Halving the bytes does not halve the time: the double arithmetic and the "
+                   "conversions now weigh as much as the traffic.")
+    if d["devices"]:
+        fr = [v["of_cube"] for v in d["devices"]]
+        met = "met" if min(fr) >= TARGET_DEVICE else (
+            "not met" if max(fr) < TARGET_DEVICE else "met by some rows")
+        worst = min(d["devices"], key=lambda v: v["of_cube"])
+        out.append(f"- **Devices**: their fluid runs at {span(fr, pct)} of the periodic cube's "
+                   f"MLUPS (target {pct(TARGET_DEVICE)}: {met}); the lowest is {worst['case']} "
+                   f"on {worst['threads']} thread{'s' if worst['threads'] > 1 else ''}, whose "
+                   f"rows break into runs of {worst['mean_run']:.0f} fluid cells on average. A "
+                   "device pays for its bounce-back links (a gather and a scatter per wall link, "
+                   "before the sweep) and for every run's start, where the 38 streams begin "
+                   "again.")
+    drift = [abs(d["before"][t]["triad"] - d["after"][t]["triad"]) /
+             max(d["before"][t]["triad"], d["after"][t]["triad"])
              for t in threads if t in d["before"] and t in d["after"]]
-    slower = [(r, by[(r["domain"], r["storage"], t1)]) for r in by.values()
-              if r["threads"] > t1 and (r["domain"], r["storage"], t1) in by
-              and r["mlups"] < by[(r["domain"], r["storage"], t1)]["mlups"]]
-    noise = "- **Noise**: "
-    if drift:
-        noise += (f"the triad bandwidth changed by up to {pct(max(drift))} between its runs "
-                  "before and after the sweeps. ")
-    noise += "The machine is shared; compare rows within one run only."
-    if slower:
-        rows_text = listing(
-            f"{r['threads']}-thread {r['storage']} {show(r['domain'])} row ({r['mlups']:.1f}, "
-            f"below its one-thread {r1['mlups']:.1f})" for r, r1 in slower)
-        noise += (f" The {rows_text} {'is' if len(slower) == 1 else 'are'} slower than one "
-                  "thread: noise of the shared machine, or a parallel region that costs more "
-                  "than the grid gains from it.")
-    out.append(noise)
-    out.append("- What would raise it: AA-pattern in-place streaming (halves memory, same traffic "
-               "per update), non-temporal stores (remove the write-allocate traffic, which the "
-               "roofline does not count), and trimming the arithmetic (precomputed w_q-scaled "
-               "constants, single-precision arithmetic for single storage).")
+    out.append("- **Noise**: " + (f"the triad changed by up to {pct(max(drift))} between its runs "
+                                  "before and after the sweeps. " if drift else "") +
+               "The machine is shared; compare rows within one run only.")
+    out.append("- **Why two arrays with prefetch, not in-place streaming**: the two-array pull "
+               "keeps the boundary writes into ghost slots, the immersed boundary's reads of the "
+               "streamed populations, the checkpoint (one array, no parity) and a later halo "
+               "exchange (the ghost layer of the source) as they are. Non-temporal stores would "
+               "keep that layout and remove the write-allocate, but a cell's 19 destination "
+               "streams exceed the write-combining buffers a core has, and in development "
+               "measurements (not recorded on this page) they ran slower than ordinary stores. An AA-pattern sweep would reach the "
+               "minimum traffic at the price of two kernels of opposite parity and every "
+               "boundary, the immersed boundary and the checkpoints aware of the parity.")
     return out
 
 
@@ -599,6 +664,14 @@ def coupling_section(d, meta, raw_rel, writer):
             "and component), a parallel spreading (it is serial because neighbouring spheres "
             "share cells; colouring the spheres would allow it), and rebuilding the stencils only "
             "when a sphere has moved by a fraction of a cell."]
+    profile = os.path.join(here, "coupling_profile.md")
+    if os.path.exists(profile):
+        parts = re.findall(r"^\| ([a-z][^|]*?) \| ([0-9.]+)% \|$", open(profile).read(), re.M)
+        if parts:
+            out += ["", "Where the time goes, sampled by perf on one thread (" + listing(
+                f"{name} {share}%" for name, share in parts[:3]) + " of the samples): "
+                "validation/performance/coupling_profile.md, written by "
+                "validation/performance/profile_coupling.py."]
     return out
 
 
