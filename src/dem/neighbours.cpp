@@ -113,9 +113,12 @@ std::vector<std::pair<int, int>> NeighbourList::pairs_within(const Particles& p,
         for (std::int32_t m = start[b]; m < start[b + 1]; ++m) {
           const int j = order[m];
           if ((own && j <= i) || (hashed && cell_key[j] != k)) continue;
-          const double dist = box.separation(xi, {sorted[0][m], sorted[1][m], sorted[2][m]}).norm();
-          if (dist - p.radius[i] - p.radius[j] < gap_cutoff)
-            mine.emplace_back(std::min(i, j), std::max(i, j));
+          // squared distances, no root: a pair within rounding of the list's cutoff is beyond
+          // every interaction's range (the skin lies between), so its side makes no difference
+          const double d2 =
+              box.separation(xi, {sorted[0][m], sorted[1][m], sorted[2][m]}).squaredNorm();
+          const double reach_ij = p.radius[i] + p.radius[j] + gap_cutoff;
+          if (d2 < reach_ij * reach_ij) mine.emplace_back(std::min(i, j), std::max(i, j));
         }
       }
     }
