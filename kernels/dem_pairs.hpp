@@ -37,19 +37,20 @@ struct DemPairs {
 struct DemPairLaws {
   const dem::ContactTable* table;
   const dem::Box* box;
-  const dem::DlvoParams* dlvo;             // null: no DLVO
-  double dlvo_range;                       // m: DLVO is zero beyond (its switch-off's end)
-  double dt;                               // DEM step (s)
+  const dem::DlvoParams* dlvo;  // null: no DLVO
+  double dlvo_range;            // m: DLVO is zero beyond (its switch-off's end)
+  double dt;                    // DEM step (s)
 };
 
-// Force of pair k on its first particle, and the torques on both; updates the pair's history.
-dem::ContactResult dem_pair_force(const DemBodies& b, const DemPairs& pairs,
-                                  const DemPairLaws& laws, std::size_t k);
+// Force of pair k on its first particle, and the torques on both, into r; updates the pair's
+// history. Returns false, r left zero, for a pair neither in contact nor within the DLVO range.
+bool dem_pair_force(const DemBodies& b, const DemPairs& pairs, const DemPairLaws& laws,
+                    std::size_t k, dem::ContactResult& r);
 
 // Adds every pair's force and torques to `buffer` ([6][particles]: force x, y, z, torque x, y,
 // z): +F on i, -F on j. Called inside a parallel region it shares the pairs among the threads
 // (static schedule, each thread its own buffer); outside one it runs them all.
-void accumulate_dem_pair_forces(const DemBodies& b, const DemPairs& pairs,
-                                const DemPairLaws& laws, int particles, double* buffer);
+void accumulate_dem_pair_forces(const DemBodies& b, const DemPairs& pairs, const DemPairLaws& laws,
+                                int particles, double* buffer);
 
 }  // namespace cloglb::kernels
