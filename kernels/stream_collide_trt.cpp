@@ -61,34 +61,31 @@ inline Vec dot(int q, Vec vx, Vec vy, Vec vz) {
 }
 
 // Where one vector of 8 cells reads and writes: population q of lane l is read at
-// src[q * src_stride - pull[q] + l] and written at dst[q * dst_stride + l]; the force density of
-// axis d at F[d * F_stride + l], the moments at rho[l] and u[d * u_stride + l]. A full block
-// points into the arrays (strides ncell, pull the lattice offsets), a partial block into lane
-// buffers (strides kLanes, no pull).
+// src[q * stride - pull[q] + l] and written at dst[q * stride + l]; the force density of axis d
+// at F[d * stride + l], the moments at rho[l] and u[d * stride + l]. A full block points into the
+// arrays (stride ncell, pull the lattice offsets), a partial block into lane buffers (stride
+// kLanes, no pull).
 template <class Real>
 struct Block {
+  std::int64_t stride;
   const Real* src;
-  std::int64_t src_stride;
   const std::int64_t* pull;
   Real* dst;
-  std::int64_t dst_stride;
   const double* F;
-  std::int64_t F_stride;
   double* rho;
   double* u;
-  std::int64_t u_stride;
 };
 
 template <class Real, bool kForceField, bool kMoments>
 inline void collide(const Block<Real>& b, const double body[3], double le, double lo) {
   Vec f[Q];
 #pragma GCC unroll 19
-  for (int q = 0; q < Q; ++q) f[q] = w[q] + load(b.src + q * b.src_stride - b.pull[q]);
+  for (int q = 0; q < Q; ++q) f[q] = w[q] + load(b.src + q * b.stride - b.pull[q]);
   Vec Fx = splat(body[0]), Fy = splat(body[1]), Fz = splat(body[2]);
   if constexpr (kForceField) {
     Fx += load(b.F);
-    Fy += load(b.F + b.F_stride);
-    Fz += load(b.F + 2 * b.F_stride);
+    Fy += load(b.F + b.stride);
+    Fz += load(b.F + 2 * b.stride);
   }
   Vec rho = splat(0.0), ux = rho, uy = rho, uz = rho;
 #pragma GCC unroll 19
@@ -121,14 +118,14 @@ inline void collide(const Block<Real>& b, const double body[3], double le, doubl
     const Vec f_odd = 0.5 * (f[q] - f[p]);
     const Vec n_even = f_even - le * (f_even - feq_even) + ge * w[q] * (9.0 * cu * cF - 3.0 * uF);
     const Vec n_odd = f_odd - lo * (f_odd - feq_odd) + go * w[q] * 3.0 * cF;
-    store(b.dst + q * b.dst_stride, n_even + n_odd - w[q]);
-    store(b.dst + p * b.dst_stride, n_even - n_odd - w[q]);
+    store(b.dst + q * b.stride, n_even + n_odd - w[q]);
+    store(b.dst + p * b.stride, n_even - n_odd - w[q]);
   }
   if constexpr (kMoments) {
     store(b.rho, rho);
     store(b.u, ux);
-    store(b.u + b.u_stride, uy);
-    store(b.u + 2 * b.u_stride, uz);
+    store(b.u + b.stride, uy);
+    store(b.u + 2 * b.stride, uz);
   }
 }
 
@@ -142,16 +139,13 @@ inline void full_block(const SweepArrays<Real>& a, TrtRates r, std::int64_t firs
         reinterpret_cast<const char*>(a.f_src + q * N + first - pull[q]) + kPrefetchBytes, 0, 3);
     __builtin_prefetch(reinterpret_cast<char*>(a.f_dst + q * N + first) + kPrefetchBytes, 1, 3);
   }
-  const Block<Real> b{a.f_src + first,
-                      N,
+  const Block<Real> b{N,
+                      a.f_src + first,
                       pull,
                       a.f_dst + first,
-                      N,
                       kForceField ? a.force_density + first : nullptr,
-                      N,
                       kMoments ? a.rho_out + first : nullptr,
-                      kMoments ? a.u_out + first : nullptr,
-                      N};
+                      kMoments ? a.u_out + first : nullptr};
   collide<Real, kForceField, kMoments>(b, a.body_force, r.even, r.odd);
 }
 
@@ -170,8 +164,7 @@ inline void partial_block(const SweepArrays<Real>& a, TrtRates r, std::int64_t f
     for (int d = 0; d < 3; ++d)
       for (int l = 0; l < kLanes; ++l) F[d][l] = a.force_density[d * N + lane(l)];
   constexpr std::int64_t no_pull[Q] = {};
-  const Block<Real> b{&in[0][0], kLanes, no_pull, &out[0][0], kLanes,
-                      &F[0][0],  kLanes, rho,     &u[0][0],   kLanes};
+  const Block<Real> b{kLanes, &in[0][0], no_pull, &out[0][0], &F[0][0], rho, &u[0][0]};
   collide<Real, kForceField, kMoments>(b, a.body_force, r.even, r.odd);
   for (int q = 0; q < Q; ++q)
     for (int l = 0; l < count; ++l) a.f_dst[q * N + first + l] = out[q][l];

@@ -248,8 +248,7 @@ struct DeviceRate {
 DeviceRate device_mlups(const std::string& path, const std::vector<std::string>& sets, int threads,
                         int steps) {
   omp_set_num_threads(threads);
-  const io::Case c = io::load_case(path, sets);
-  if (!c.fluid_enabled) throw UsageError("bench lbm --device " + path + ": the case has no fluid");
+  const io::Case c = io::load_case(path, sets);  // checked in lbm_bench
   const sim::Setup s = sim::make_setup(c);
   lbm::Fluid fluid(sim::fluid_config(c, s));
   if (c.device) sim::add_device_solids(fluid, geometry::build_device(*c.device), s.units.dx());
@@ -287,6 +286,12 @@ int lbm_bench(const LbmBenchOptions& o) {
   if (max_threads >= 2) thread_counts.push_back(2);
   if (max_threads > 2) thread_counts.push_back(max_threads);
 
+  // a device case that cannot be read fails now, not after the minutes of the cube's rows
+  for (const std::string& path : o.device_cases) {
+    const io::Case c = io::load_case(path, o.device_sets);
+    if (!c.fluid_enabled)
+      throw UsageError("bench lbm --device " + path + ": the case has no fluid");
+  }
   const std::int64_t n = std::int64_t(1) << 25;  // 3 x 256 MiB, far beyond the caches
   auto print_rates = [&](const char* when, std::vector<MachineRates>& rates) {
     std::printf("machine %s (arrays of %lld doubles, best of 10; vector arithmetic best of 3):\n",
