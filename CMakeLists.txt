@@ -16,6 +16,13 @@ option(CLOGLB_NATIVE "Tune for the building machine's CPU (-march=native)" ON)
 option(CLOGLB_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
 option(CLOGLB_BUILD_TESTS "Build the test suite" ON)
 option(CLOGLB_FUZZ "Build the libFuzzer target (clang; the fuzz preset)" OFF)
+# The population storage a case or a test gets when it names none (lbm.precision): the single
+# preset builds the whole suite with single to see which tests hold in it.
+set(CLOGLB_DEFAULT_PRECISION "double" CACHE STRING "Default population storage: double or single")
+set_property(CACHE CLOGLB_DEFAULT_PRECISION PROPERTY STRINGS double single)
+if(NOT CLOGLB_DEFAULT_PRECISION MATCHES "^(double|single)$")
+  message(FATAL_ERROR "CLOGLB_DEFAULT_PRECISION is '${CLOGLB_DEFAULT_PRECISION}'; valid: double, single")
+endif()
 
 add_library(cloglb_warnings INTERFACE)
 target_compile_options(cloglb_warnings INTERFACE -Wall -Wextra -Wpedantic)

@@ -1,6 +1,7 @@
 #include "ibm.hpp"
 
 #include <cmath>
+#include <cstdint>
 
 namespace cloglb::kernels {
 
@@ -34,7 +35,7 @@ inline int taps(DeltaKernel k, double width) {
 // The 3-D stencil of one marker: padded cell indices and normalised weights, written to `cell`
 // and `w` (room for taps^3); returns how many.
 int stencil(const MarkerGrid& g, DeltaKernel k, double width, const double x[3],
-            std::int64_t* cell_out, double* w_out) {
+            std::int64_t* cell_out, double* w_out, double* axis_out) {
   const int support = taps(k, width);
   int first[3];
   double w1[3][kMaxTaps];
@@ -51,11 +52,15 @@ int stencil(const MarkerGrid& g, DeltaKernel k, double width, const double x[3],
       idx[a][t] = wrap(c, g.n[a], g.periodic[a]) + 1;
     }
   }
+  if (axis_out)
+    for (int a = 0; a < 3; ++a)
+      for (int t = 0; t < support; ++t) axis_out[a * support + t] = w1[a][t];
   int count = 0;
   double total = 0, full = 0;
   for (int c = 0; c < support; ++c)
     for (int b = 0; b < support; ++b)
       for (int a = 0; a < support; ++a) {
+        // the row-form kernels form this product in this order too (bit-identical weights)
         const double w = w1[0][a] * w1[1][b] * w1[2][c];
         full += w;
         if (w == 0.0 || !(inside[0][a] && inside[1][b] && inside[2][c])) continue;
@@ -86,7 +91,71 @@ inline void scatter(int count, const std::int64_t* cell, const double* w, std::i
   }
 }
 
+// Interleaved fields: component d of field cell x at 3 x + d.
+inline void gather_interleaved(int count, const std::int64_t* cell, const double* w,
+                               const double* field, double u[3]) {
+  u[0] = u[1] = u[2] = 0;
+  for (int t = 0; t < count; ++t)
+    for (int d = 0; d < 3; ++d) u[d] += w[t] * field[3 * cell[t] + d];
+}
+
+inline void scatter_interleaved(int count, const std::int64_t* cell, const double* w,
+                                const double f[3], double volume, double* field) {
+  for (int t = 0; t < count; ++t) {
+    const double wv = w[t] * volume;
+    for (int d = 0; d < 3; ++d) field[3 * cell[t] + d] += wv * f[d];
+  }
+}
+
+// The row form of the Roma kernel (3 taps), unrolled: the listed order is z, then y, then x.
+inline void gather_rows3(const std::int32_t* row, const double* axis, const double* field,
+                         double u[3]) {
+  u[0] = u[1] = u[2] = 0;
+  for (int c = 0; c < 3; ++c)
+    for (int b = 0; b < 3; ++b) {
+      const double* f = field + 3 * std::int64_t(row[b + 3 * c]);
+      for (int a = 0; a < 3; ++a) {
+        const double w = axis[a] * axis[3 + b] * axis[6 + c];
+        for (int d = 0; d < 3; ++d) u[d] += w * f[3 * a + d];
+      }
+    }
+}
+
+inline void scatter_rows3(const std::int32_t* row, const double* axis, const double f[3],
+                          double volume, double* field) {
+  for (int c = 0; c < 3; ++c)
+    for (int b = 0; b < 3; ++b) {
+      double* out = field + 3 * std::int64_t(row[b + 3 * c]);
+      for (int a = 0; a < 3; ++a) {
+        const double wv = axis[a] * axis[3 + b] * axis[6 + c] * volume;
+        for (int d = 0; d < 3; ++d) out[3 * a + d] += wv * f[d];
+      }
+    }
+}
+
 }  // namespace
+
+int row_taps(const Stencils& s) { return int(std::lround(std::cbrt(double(s.size)))); }
+
+void find_rows(const Stencils& s, std::int64_t markers) {
+  const int n = row_taps(s), rows = n * n;
+#pragma omp parallel for schedule(static) if (markers > 256)
+  for (std::int64_t m = 0; m < markers; ++m) {
+    const std::int64_t* cell = s.cells + m * s.size;
+    std::int32_t* row = s.rows + m * rows;
+    // only the Roma kernel's 3 taps have the unrolled row kernels
+    bool whole = n == 3 && s.count[m] == s.size;
+    for (int r = 0; whole && r < rows; ++r) {
+      for (int a = 1; a < n; ++a) whole = whole && cell[r * n + a] == cell[r * n] + a;
+      whole = whole && cell[r * n] <= INT32_MAX;
+    }
+    if (!whole) {
+      row[0] = -1;
+      continue;
+    }
+    for (int r = 0; r < rows; ++r) row[r] = std::int32_t(cell[r * n]);
+  }
+}
 
 int stencil_size(DeltaKernel k, double width) {
   const int t = taps(k, width);
@@ -98,7 +167,9 @@ void build_stencils(const MarkerGrid& g, DeltaKernel k, double width, const doub
 #pragma omp parallel for schedule(static) if (markers > 256)
   for (std::int64_t m = 0; m < markers; ++m) {
     const double xm[3] = {x[0][m], x[1][m], x[2][m]};
-    out.count[m] = stencil(g, k, width, xm, out.cells + m * out.size, out.weights + m * out.size);
+    const int axis = 3 * taps(k, width);
+    out.count[m] = stencil(g, k, width, xm, out.cells + m * out.size, out.weights + m * out.size,
+                           out.axis ? out.axis + m * axis : nullptr);
   }
 }
 
@@ -119,6 +190,34 @@ void spread(const Stencils& s, std::int64_t ncell, const double* const force[3],
     const double f[3] = {force[0][m], force[1][m], force[2][m]};
     scatter(s.count[m], s.cells + m * s.size, s.weights + m * s.size, ncell, f, volume[m],
             cell_field);
+  }
+}
+
+void interpolate_interleaved(const Stencils& s, const double* cell_field, std::int64_t markers,
+                             double* const out[3]) {
+  const int rows = s.rows ? row_taps(s) * row_taps(s) : 0, axis = s.rows ? 3 * row_taps(s) : 0;
+#pragma omp parallel for schedule(static) if (markers > 256)
+  for (std::int64_t m = 0; m < markers; ++m) {
+    double u[3];
+    if (s.rows && s.rows[m * rows] >= 0)
+      gather_rows3(s.rows + m * rows, s.axis + m * axis, cell_field, u);
+    else
+      gather_interleaved(s.count[m], s.cells + m * s.size, s.weights + m * s.size, cell_field, u);
+    for (int d = 0; d < 3; ++d) out[d][m] = u[d];
+  }
+}
+
+void spread_interleaved(const Stencils& s, const double* const force[3], const double* volume,
+                        std::int64_t markers, double* cell_field) {
+  const int rows = s.rows ? row_taps(s) * row_taps(s) : 0, axis = s.rows ? 3 * row_taps(s) : 0;
+  // serial: markers of neighbouring spheres share cells
+  for (std::int64_t m = 0; m < markers; ++m) {
+    const double f[3] = {force[0][m], force[1][m], force[2][m]};
+    if (s.rows && s.rows[m * rows] >= 0)
+      scatter_rows3(s.rows + m * rows, s.axis + m * axis, f, volume[m], cell_field);
+    else
+      scatter_interleaved(s.count[m], s.cells + m * s.size, s.weights + m * s.size, f, volume[m],
+                          cell_field);
   }
 }
 

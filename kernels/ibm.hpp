@@ -40,6 +40,10 @@ struct Stencils {
   int* count;           // [markers]
   std::int64_t* cells;  // [markers * size] padded cell indices
   double* weights;      // [markers * size] normalised weights
+  // Optional: the 1-D weights of each marker, [markers * 3 * taps] (x taps, y taps, z taps), which
+  // build_stencils writes when given, and the row form that find_rows derives from them.
+  double* axis = nullptr;
+  std::int32_t* rows = nullptr;  // [markers * taps^2]
 };
 // `width` stretches the kernel to width cells per kernel unit (weights w(r / width) / width per
 // axis, support width * delta_support(k)): 1 for the immersed boundary, 1-2 for the unresolved
@@ -51,6 +55,16 @@ inline void build_stencils(const MarkerGrid& g, DeltaKernel k, const double* con
                            std::int64_t markers, const Stencils& out) {
   build_stencils(g, k, 1.0, x, markers, out);
 }
+// The row form, for stencils whose cells index a compact field: a marker whose whole taps^3 block
+// was kept (every cell inside the domain, fluid and of nonzero weight, so its weights are the
+// unnormalised products of its 1-D weights) and whose x-rows are runs of consecutive indices
+// keeps the first index of each row, rows[m * taps^2 + b + taps c]; any other marker gets
+// rows[m * taps^2] = -1 and stays listed. The row-form kernels form each weight as the listed
+// form computed it, (w_x w_y) w_z, and sum in the listed order, so both give the same bits; they
+// read 9 indices and 9 weights per marker instead of 27 of each.
+int row_taps(const Stencils& s);
+void find_rows(const Stencils& s, std::int64_t markers);
+
 // u_marker[3][m] = sum over the stencil of w * u_cell[3][ncell].
 void interpolate(const Stencils& s, std::int64_t ncell, const double* cell_field,
                  std::int64_t markers, double* const out[3]);
@@ -58,5 +72,11 @@ void interpolate(const Stencils& s, std::int64_t ncell, const double* cell_field
 // density).
 void spread(const Stencils& s, std::int64_t ncell, const double* const force[3],
             const double* volume, std::int64_t markers, double* cell_field);
+// The same over a compact field of interleaved components, field[3 x + d], through the row form
+// where a marker has it (find_rows) and the listed form otherwise.
+void interpolate_interleaved(const Stencils& s, const double* cell_field, std::int64_t markers,
+                             double* const out[3]);
+void spread_interleaved(const Stencils& s, const double* const force[3], const double* volume,
+                        std::int64_t markers, double* cell_field);
 
 }  // namespace cloglb::kernels

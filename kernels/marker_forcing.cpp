@@ -33,11 +33,32 @@ inline void add_compliance(const MarkerForcingProblem& p, double* const x[3], st
   }
 }
 
+// The cell fields' layout: component d of cell x at d * component + x * cell.
+struct Layout {
+  std::int64_t component, cell;
+  std::int64_t operator()(int d, std::int64_t x) const { return d * component + x * cell; }
+};
+
+void interpolate_cells(const MarkerForcingProblem& p, const double* field, double* const out[3]) {
+  if (p.interleaved)
+    interpolate_interleaved(p.stencils, field, p.markers, out);
+  else
+    interpolate(p.stencils, p.ncell, field, p.markers, out);
+}
+
+void spread_cells(const MarkerForcingProblem& p, double* const force[3], double* field) {
+  if (p.interleaved)
+    spread_interleaved(p.stencils, force, p.volume, p.markers, field);
+  else
+    spread(p.stencils, p.ncell, force, p.volume, p.markers, field);
+}
+
 }  // namespace
 
 MarkerForcingResult solve_marker_forcing(const MarkerForcingProblem& p, const MarkerForcingWork& w,
                                          double tolerance, int max_iterations) {
-  const std::int64_t N = p.support_cells, M = p.markers, nc = p.ncell;
+  const std::int64_t N = p.support_cells, M = p.markers;
+  const Layout at = p.interleaved ? Layout{1, 3} : Layout{p.ncell, 1};
   double* const* f = w.force;
   double* const* r = w.residual;
   double* const* dir = w.direction;
@@ -49,11 +70,11 @@ MarkerForcingResult solve_marker_forcing(const MarkerForcingProblem& p, const Ma
   for (std::int64_t k = 0; k < N; ++k) {
     const std::int64_t x = p.support[k];
     for (int d = 0; d < 3; ++d) {
-      F[d * nc + x] = 0.0;
-      G[d * nc + x] = (p.j[d][k] + 0.5 * p.body_force[d]) / p.rho[k];
+      F[at(d, x)] = 0.0;
+      G[at(d, x)] = (p.j[d][k] + 0.5 * p.body_force[d]) / p.rho[k];
     }
   }
-  interpolate(p.stencils, nc, G, M, img);
+  interpolate_cells(p, G, img);
   double volume_sum = 0;
   for (std::int64_t m = 0; m < M; ++m) volume_sum += p.volume[m];
   // the slip without forcing, the scale of the stopping test
@@ -64,14 +85,14 @@ MarkerForcingResult solve_marker_forcing(const MarkerForcingProblem& p, const Ma
       r[d][m] = p.stencils.count[m] > 0 ? p.target[d][m] - img[d][m] : 0.0;
   const double rr0 = volume_dot(p, w.sphere_sum, r, r);
   // the starting guess: its force at the cells and the slip left with it
-  spread(p.stencils, nc, f, p.volume, M, F);
+  spread_cells(p, f, F);
 #pragma omp parallel for schedule(static) if (N > 4096)
   for (std::int64_t k = 0; k < N; ++k)
     for (int d = 0; d < 3; ++d) {
-      const std::int64_t x = d * nc + p.support[k];
+      const std::int64_t x = at(d, p.support[k]);
       G[x] = F[x] / (2.0 * p.rho[k]);
     }
-  interpolate(p.stencils, nc, G, M, img);
+  interpolate_cells(p, G, img);
 #pragma omp parallel for schedule(static) if (M > 4096)
   for (std::int64_t m = 0; m < M; ++m)
   {
@@ -99,12 +120,12 @@ MarkerForcingResult solve_marker_forcing(const MarkerForcingProblem& p, const Ma
     // A dir: spread, divide by 2 rho, interpolate
 #pragma omp parallel for schedule(static) if (N > 4096)
     for (std::int64_t k = 0; k < N; ++k)
-      for (int d = 0; d < 3; ++d) G[d * nc + p.support[k]] = 0.0;
-    spread(p.stencils, nc, dir, p.volume, M, G);
+      for (int d = 0; d < 3; ++d) G[at(d, p.support[k])] = 0.0;
+    spread_cells(p, dir, G);
 #pragma omp parallel for schedule(static) if (N > 4096)
     for (std::int64_t k = 0; k < N; ++k)
-      for (int d = 0; d < 3; ++d) G[d * nc + p.support[k]] /= 2.0 * p.rho[k];
-    interpolate(p.stencils, nc, G, M, img);
+      for (int d = 0; d < 3; ++d) G[at(d, p.support[k])] /= 2.0 * p.rho[k];
+    interpolate_cells(p, G, img);
     if (p.compliance != 0)
 #pragma omp parallel for schedule(static) if (M > 4096)
       for (std::int64_t m = 0; m < M; ++m) add_compliance(p, dir, m, 1.0, img);
@@ -114,7 +135,7 @@ MarkerForcingResult solve_marker_forcing(const MarkerForcingProblem& p, const Ma
 #pragma omp parallel for schedule(static) if (N > 4096)
     for (std::int64_t k = 0; k < N; ++k)
       for (int d = 0; d < 3; ++d) {
-        const std::int64_t x = d * nc + p.support[k];
+        const std::int64_t x = at(d, p.support[k]);
         F[x] += alpha * 2.0 * p.rho[k] * G[x];
       }
 #pragma omp parallel for schedule(static) if (M > 4096)

@@ -33,6 +33,10 @@ struct MarkerForcingProblem {
   // size N when the fields are compact arrays of the support cells (support then 0 .. N - 1 and
   // the stencils' cells indices into it, as the immersed boundary does).
   std::int64_t ncell = 0;
+  // Compact cell fields with interleaved components (component d of support cell k at 3 k + d,
+  // ncell = N), interpolated and spread through the stencils' row form where they have it; the
+  // immersed boundary's layout: a stencil row's three cells are then nine consecutive values.
+  bool interleaved = false;
   std::int64_t markers = 0;            // M
   const double* volume = nullptr;      // [M] marker volumes
   const double* target[3] = {};        // [3][M] rigid-body velocity at each marker
@@ -54,8 +58,9 @@ struct MarkerForcingWork {
   double* residual[3];   // [3][M]
   double* direction[3];  // [3][M]
   double* image[3];      // [3][M] A applied to the direction
-  double* cell_force;    // [3][ncell] out: F at the support cells (other cells untouched)
-  double* cell_scratch;  // [3][ncell] scratch at the support cells
+  double* cell_force;    // [3][ncell] (or [ncell][3], interleaved) out: F at the support cells
+                         // (other cells untouched)
+  double* cell_scratch;  // [3][ncell] (or [ncell][3]) scratch at the support cells
   double* sphere_sum;    // [S] per-sphere partial sums
 };
 

@@ -37,6 +37,7 @@ struct CouplingCost {
   int cells_per_side;
   double fluid_s, coupled_s;  // seconds per fluid step
   std::size_t markers;
+  double iterations;  // mean forcing-solve iterations per step over the timed steps
 };
 
 CouplingCost coupling_cost(int n, int steps) {
@@ -47,7 +48,7 @@ CouplingCost coupling_cost(int n, int steps) {
   fc.collision.tau = 1.0;
   const double dx = 1e-6, nu = 1e-6, rho = 1000;
   const Units units = Units::from_tau(dx, nu, 1.0, rho);
-  CouplingCost cost{L, 0, 0, 0};
+  CouplingCost cost{L, 0, 0, 0, 0};
   {
     lbm::Fluid fluid(fc);
     fluid.initialize([](int, int, int, double&, double*) {});
@@ -78,8 +79,12 @@ CouplingCost coupling_cost(int n, int steps) {
   coupling::ResolvedCouplingConfig cc;
   coupling::ResolvedCoupling coupled(fluid, dem, units, cc);
   coupled.step();
+  const auto before = coupled.spheres().forcing_statistics();
   cost.coupled_s = best_of_three(steps, [&] { coupled.step(); });
+  const auto after = coupled.spheres().forcing_statistics();
   cost.markers = coupled.spheres().markers();
+  cost.iterations =
+      double(after.iterations - before.iterations) / double(std::max<std::int64_t>(1, after.solves - before.solves));
   return cost;
 }
 
@@ -91,18 +96,19 @@ int coupling_bench(int steps) {
       "Roma kernel, the forcing solved (warm-started), lubrication on, 1 DEM step per fluid step; "
       "%d steps, %d threads, best of 3 blocks\n",
       steps, omp_get_max_threads());
-  std::printf("  %-6s %-7s %-9s %14s %14s %16s %12s\n", "N", "cells", "markers", "fluid s/step",
-              "coupled s/step", "us/particle-step", "IBM share");
+  std::printf("  %-6s %-7s %-9s %14s %14s %16s %12s %11s\n", "N", "cells", "markers",
+              "fluid s/step", "coupled s/step", "us/particle-step", "IBM share", "iterations");
   for (int n : {100, 1000}) {
     const CouplingCost c = coupling_cost(n, steps);
     const double extra = c.coupled_s - c.fluid_s;
-    std::printf("  %-6d %-7s %-9zu %14.4f %14.4f %16.1f %11.0f%%\n", n,
+    std::printf("  %-6d %-7s %-9zu %14.4f %14.4f %16.1f %11.0f%% %11.1f\n", n,
                 (std::to_string(c.cells_per_side) + "^3").c_str(), c.markers, c.fluid_s,
-                c.coupled_s, 1e6 * extra / n, 100 * extra / c.coupled_s);
+                c.coupled_s, 1e6 * extra / n, 100 * extra / c.coupled_s, c.iterations);
   }
   std::printf(
       "\nus/particle-step: (coupled - fluid-only step time) / N, which includes writing the "
-      "moments each step, the forcing, the internal-fluid integrals and the DEM step.\n");
+      "moments each step, the forcing, the internal-fluid integrals and the DEM step. iterations: the forcing solve's mean per step "
+      "over the timed steps.\n");
   return 0;
 }
 

@@ -40,8 +40,10 @@ MemoryUse ImmersedSpheres::memory_use(double radius, const IbmParams& params) {
   const int stencil = kernels::stencil_size(params.kernel);
   // positions, velocities, forces, the solve's targets, residuals and directions, volume,
   // stencil count, cells and weights, offset
+  const int taps = kernels::delta_support(params.kernel);
   const double per_marker = 18 * sizeof(double) + sizeof(double) + sizeof(int) +
                             stencil * (sizeof(std::int64_t) + sizeof(double)) +
+                            3 * taps * sizeof(double) + taps * taps * sizeof(std::int32_t) +
                             sizeof(Eigen::Vector3d);
   // the cells of the shell the kernel reaches, with their index (in the grid and in the
   // support), density, momentum, velocity and force
@@ -63,7 +65,8 @@ double ImmersedSpheres::held_bytes() const {
   double b = bytes_held(spheres_) + bytes_held(shapes_) + bytes_held(first_marker_) +
              bytes_held(volume_) + bytes_held(force_) + bytes_held(torque_) +
              bytes_held(stencil_count_) + bytes_held(stencil_cells_) +
-             bytes_held(stencil_weights_) + bytes_held(support_) + bytes_held(support_index_) +
+             bytes_held(stencil_weights_) + bytes_held(stencil_axis_) +
+             bytes_held(stencil_rows_) + bytes_held(support_) + bytes_held(support_index_) +
              bytes_held(support_ids_) + bytes_held(rho_) + bytes_held(scratch_) +
              bytes_held(support_force_) + bytes_held(sphere_sum_);
   for (const auto& s : shapes_) b += bytes_held(s.offsets);
@@ -206,6 +209,9 @@ void ImmersedSpheres::collect_support_cells() {
   stencil_count_.resize(m);
   stencil_cells_.resize(std::size_t(m) * size);
   stencil_weights_.resize(std::size_t(m) * size);
+  const int taps = kernels::delta_support(params_.kernel);
+  stencil_axis_.resize(std::size_t(m) * 3 * taps);
+  stencil_rows_.resize(std::size_t(m) * taps * taps);
   const double* xp[3] = {pos_[0].data(), pos_[1].data(), pos_[2].data()};
   kernels::build_stencils(marker_grid(), params_.kernel, xp, m, stencils());
   // the force of the previous support goes: the spheres may have left those cells
@@ -229,6 +235,7 @@ void ImmersedSpheres::collect_support_cells() {
       std::int64_t& cell = stencil_cells_[std::size_t(k) * size + t];
       cell = support_index_[cell];
     }
+  kernels::find_rows(stencils(), m);
   for (std::int64_t c : support_) support_index_[c] = -1;
   support_ids_.resize(n);
   for (std::size_t k = 0; k < n; ++k) support_ids_[k] = std::int64_t(k);
@@ -250,7 +257,8 @@ void ImmersedSpheres::forcing() {
   fluid_.streamed_moments(support_.data(), n, rho_.data(), j);
   double* F = fluid_.force_density();
   const auto& body = fluid_.config().body_force;
-  // the force density at the support cells, compact ([3][n]), copied to the fluid's field below
+  // the force density at the support cells, compact and interleaved ([n][3]), copied to the
+  // fluid's field below
   double* Fs = support_force_.data();
   std::fill(support_force_.begin(), support_force_.end(), 0.0);
   const kernels::Stencils st = stencils();
@@ -283,6 +291,7 @@ void ImmersedSpheres::forcing() {
     kernels::MarkerForcingProblem p;
     p.stencils = st;
     p.ncell = n;  // the cell fields are the compact arrays of the support
+    p.interleaved = true;
     p.markers = m;
     p.volume = volume_.data();
     for (int d = 0; d < 3; ++d) {
@@ -319,7 +328,7 @@ void ImmersedSpheres::forcing() {
   }
 #pragma omp parallel for schedule(static) if (n > 4096)
   for (std::int64_t k = 0; k < n; ++k)
-    for (int d = 0; d < 3; ++d) F[d * g.ncell + support_[k]] = Fs[d * n + k];
+    for (int d = 0; d < 3; ++d) F[d * g.ncell + support_[k]] = Fs[3 * k + d];
   // F_p = -sum_m f_m V_m, about the centre for the torque
 #pragma omp parallel for schedule(static) if (m > 4096)
   for (std::int64_t s = 0; s < ns; ++s)
@@ -332,7 +341,7 @@ void ImmersedSpheres::forcing() {
 }
 
 // Multi-direct forcing with a fixed number of sweeps, the force of the sweeps summed per marker.
-// F: the compact [3][N] force density at the support cells.
+// F: the compact, interleaved [N][3] force density at the support cells.
 void ImmersedSpheres::sweep_forcing(const kernels::Stencils& st, double* const j[3], double* F) {
   const auto& body = fluid_.config().body_force;
   const std::int64_t n = std::int64_t(support_.size());
@@ -346,8 +355,8 @@ void ImmersedSpheres::sweep_forcing(const kernels::Stencils& st, double* const j
 #pragma omp parallel for schedule(static) if (n > 4096)
     for (std::int64_t k = 0; k < n; ++k)
       for (int d = 0; d < 3; ++d)
-        scratch_[d * n + k] = (j[d][k] + 0.5 * (body[d] + F[d * n + k])) / rho_[k];
-    kernels::interpolate(st, n, scratch_.data(), m, up);
+        scratch_[3 * k + d] = (j[d][k] + 0.5 * (body[d] + F[3 * k + d])) / rho_[k];
+    kernels::interpolate_interleaved(st, scratch_.data(), m, up);
     const std::int64_t ns = std::int64_t(spheres_.size());
 #pragma omp parallel for schedule(static) if (m > 4096)
     for (std::int64_t s = 0; s < ns; ++s) {
@@ -361,7 +370,7 @@ void ImmersedSpheres::sweep_forcing(const kernels::Stencils& st, double* const j
         }
       }
     }
-    kernels::spread(st, n, fp, volume_.data(), m, F);
+    kernels::spread_interleaved(st, fp, volume_.data(), m, F);
   }
 }
 

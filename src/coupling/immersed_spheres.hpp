@@ -122,7 +122,7 @@ class ImmersedSpheres {
   kernels::MarkerGrid marker_grid() const;
   kernels::Stencils stencils() {
     return {kernels::stencil_size(params_.kernel), stencil_count_.data(), stencil_cells_.data(),
-            stencil_weights_.data()};
+            stencil_weights_.data(), stencil_axis_.data(), stencil_rows_.data()};
   }
   void place_markers();
   void sweep_forcing(const kernels::Stencils& st, double* const j[3], double* F);
@@ -146,6 +146,8 @@ class ImmersedSpheres {
   std::vector<int> stencil_count_;
   std::vector<std::int64_t> stencil_cells_;
   std::vector<double> stencil_weights_;
+  std::vector<double> stencil_axis_;         // [M][3 taps] 1-D weights
+  std::vector<std::int32_t> stencil_rows_;   // [M][taps^2] the row form (kernels::find_rows)
   std::vector<std::int64_t> support_;        // padded cells that any marker's kernel touches
   std::vector<std::int32_t> support_index_;  // [ncell] -1, used by collect_support_cells
   std::vector<std::int64_t> support_ids_;    // [N] 0 .. N - 1: the support in its own arrays

@@ -165,7 +165,7 @@ void read_lbm(CaseReader& r, Case& c) {
   if (col.model != lbm::CollisionModel::mrt && r.has("lbm.mrt"))
     r.fail("lbm.mrt", "MRT rates given but lbm.collision is \"" + lbm::to_string(col.model) + "\"",
            "set lbm.collision = \"mrt\" or remove [lbm.mrt]");
-  c.lbm.precision = r.choice("lbm.precision", lbm::kPrecisionNames, {lbm::Precision::float64});
+  c.lbm.precision = r.choice("lbm.precision", lbm::kPrecisionNames, {lbm::kDefaultPrecision});
 }
 
 void read_run(CaseReader& r, Case& c) {

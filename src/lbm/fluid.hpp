@@ -33,6 +33,13 @@ inline constexpr Named<InletProfile> kInletProfileNames[] = {
     {InletProfile::plug, "plug"}, {InletProfile::parabolic, "parabolic"}};
 inline constexpr Named<Precision> kPrecisionNames[] = {{Precision::float64, "double"},
                                                        {Precision::float32, "single"}};
+// The storage of a fluid that names none: double, or single in a build configured with
+// CLOGLB_DEFAULT_PRECISION=single (the single preset, which runs the test suite in single).
+#if defined(CLOGLB_DEFAULT_SINGLE) && CLOGLB_DEFAULT_SINGLE
+inline constexpr Precision kDefaultPrecision = Precision::float32;
+#else
+inline constexpr Precision kDefaultPrecision = Precision::float64;
+#endif
 // Which TRT sweep runs: the vector kernel, or the lane-by-lane reference it reproduces bit for
 // bit (kept to test that and to benchmark before against after). The two probes are for `cloglb
 // bench lbm` only and compute no physics: streaming alone and the collision alone
@@ -59,7 +66,7 @@ double bytes_per_cell(Precision p, bool moments, bool force_field);
 struct FluidConfig {
   std::array<int, 3> cells{1, 1, 1};
   CollisionParams collision;
-  Precision precision = Precision::float64;
+  Precision precision = kDefaultPrecision;
   Faces faces{FaceKind::periodic, FaceKind::periodic, FaceKind::periodic,
               FaceKind::periodic, FaceKind::periodic, FaceKind::periodic};
   std::array<double, 3> body_force{0, 0, 0};  // uniform force density

@@ -6,8 +6,10 @@
 // (build_stencils), then interpolate and spread over them. Tolerance: round-off (1e-12).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <random>
 #include <vector>
 
@@ -185,6 +187,85 @@ TEST(Ibm, MarkersNextToSolidsKeepTheirForceOutOfTheSolid) {
     for (auto& v : g.data) v = 0.25;
     interpolate(mg, k, g.data.data(), pos, m, out);
     for (int i = 0; i < m; ++i) EXPECT_NEAR(ux[i], 0.25, 1e-14);
+  }
+}
+
+}  // namespace
+}  // namespace cloglb::kernels
+
+namespace cloglb::kernels {
+namespace {
+
+// The row form over a compact interleaved field against the listed form over the grid's planar
+// field: the same interpolated velocities and spread forces bit for bit (memcmp), for markers
+// anywhere in a periodic box (rows that wrap stay listed), next to a solid slab and beside a
+// non-periodic face (cut stencils stay listed), and most of them in row form.
+TEST(Ibm, RowFormOverACompactFieldIsBitIdenticalToTheListedForm) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u01(0, 1);
+  for (bool periodic : {true, false}) {
+    Field grid;
+    std::vector<std::uint8_t> solid(grid.ncell, 0);
+    for (int k = 0; k < 9; ++k)
+      for (int j = 0; j < 10; ++j)
+        for (int i = 0; i < 3; ++i) solid[(i + 1) + grid.sx * (j + 1) + grid.sxy * (k + 1)] = 1;
+    MarkerGrid mg = grid.grid(periodic);
+    mg.solid = solid.data();
+    const int m = 60, size = stencil_size(DeltaKernel::roma3);
+    std::vector<double> x(m), y(m), z(m), fx(m), fy(m), fz(m), vol(m);
+    for (int i = 0; i < m; ++i) {
+      x[i] = 3.0 + 9.0 * u01(rng), y[i] = 10 * u01(rng), z[i] = 9 * u01(rng);
+      fx[i] = u01(rng) - 0.5, fy[i] = u01(rng), fz[i] = -u01(rng), vol[i] = 0.5 + u01(rng);
+    }
+    const double* pos[3] = {x.data(), y.data(), z.data()};
+    const double* F[3] = {fx.data(), fy.data(), fz.data()};
+    MarkerStencils listed(mg, DeltaKernel::roma3, pos, m);
+    // the same stencils, with their 1-D weights, over the sorted union of their cells
+    std::vector<int> count(m);
+    std::vector<std::int64_t> cells(m * size);
+    std::vector<double> weights(m * size), axis(m * 9);
+    std::vector<std::int32_t> rows(m * 9);
+    Stencils compact{size, count.data(), cells.data(), weights.data(), axis.data(), rows.data()};
+    build_stencils(mg, DeltaKernel::roma3, pos, m, compact);
+    std::vector<std::int64_t> support;
+    for (int i = 0; i < m; ++i)
+      for (int t = 0; t < count[i]; ++t) support.push_back(cells[i * size + t]);
+    std::sort(support.begin(), support.end());
+    support.erase(std::unique(support.begin(), support.end()), support.end());
+    for (int i = 0; i < m; ++i)
+      for (int t = 0; t < count[i]; ++t)
+        cells[i * size + t] =
+            std::lower_bound(support.begin(), support.end(), cells[i * size + t]) -
+            support.begin();
+    find_rows(compact, m);
+    int in_rows = 0;
+    for (int i = 0; i < m; ++i) in_rows += rows[i * 9] >= 0;
+    EXPECT_GT(in_rows, m / 4);
+    EXPECT_LT(in_rows, m);  // some stay listed: cut by the slab or a face, or wrapped
+    // interpolation of a random field
+    for (auto& v : grid.data) v = u01(rng) - 0.5;
+    const std::int64_t n = std::int64_t(support.size());
+    std::vector<double> field(3 * n);
+    for (std::int64_t k = 0; k < n; ++k)
+      for (int d = 0; d < 3; ++d) field[3 * k + d] = grid.data[d * grid.ncell + support[k]];
+    std::vector<double> a[3], b[3];
+    for (int d = 0; d < 3; ++d) a[d].assign(m, 0.0), b[d].assign(m, 0.0);
+    double* pa[3] = {a[0].data(), a[1].data(), a[2].data()};
+    double* pb[3] = {b[0].data(), b[1].data(), b[2].data()};
+    interpolate(listed.view, grid.ncell, grid.data.data(), m, pa);
+    interpolate_interleaved(compact, field.data(), m, pb);
+    for (int d = 0; d < 3; ++d)
+      EXPECT_EQ(std::memcmp(a[d].data(), b[d].data(), m * sizeof(double)), 0) << "component " << d;
+    // spreading
+    std::vector<double> spread_grid(3 * grid.ncell, 0.0), spread_compact(3 * n, 0.0);
+    spread(listed.view, grid.ncell, F, vol.data(), m, spread_grid.data());
+    spread_interleaved(compact, F, vol.data(), m, spread_compact.data());
+    for (std::int64_t k = 0; k < n; ++k)
+      for (int d = 0; d < 3; ++d)
+        EXPECT_EQ(std::memcmp(&spread_compact[3 * k + d], &spread_grid[d * grid.ncell + support[k]],
+                              sizeof(double)),
+                  0)
+            << "support cell " << k << " component " << d;
   }
 }
 

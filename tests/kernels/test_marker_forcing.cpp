@@ -212,6 +212,62 @@ TEST(MarkerForcing, ResultDoesNotDependOnTheStartingGuess) {
   EXPECT_EQ(solve(s, 1e-6, &exact).result.iterations, 0);
 }
 
+// The immersed boundary's layout: the cell fields compact over the support with interleaved
+// components, the stencils in row form where they have it. The same solve as over the grid's
+// planar fields, bit for bit: same iterations, marker forces and cell forces.
+TEST(MarkerForcing, CompactInterleavedFieldsSolveBitIdenticallyToTheGridsFields) {
+  Scene s(16, 3, 60, 7);
+  s.compliance = 0.12;
+  s.tangential = true;
+  const Solution grid = solve(s, 1e-8);
+  // the stencils again, with their 1-D weights, indexing the support
+  const std::int64_t M = s.markers();
+  const int size = s.stencils.size;
+  std::vector<int> count(M);
+  std::vector<std::int64_t> cells(M * size), ids(s.support.size());
+  std::vector<double> weights(M * size), axis(M * 9);
+  std::vector<std::int32_t> rows(M * 9);
+  const Stencils compact{size, count.data(), cells.data(), weights.data(), axis.data(),
+                         rows.data()};
+  const MarkerGrid g{s.ncell, s.sx, s.sxy, {s.n, s.n, s.n}, {true, true, true}};
+  const double* xp[3] = {s.x[0].data(), s.x[1].data(), s.x[2].data()};
+  build_stencils(g, DeltaKernel::roma3, xp, M, compact);
+  for (std::int64_t m = 0; m < M; ++m)
+    for (int t = 0; t < count[m]; ++t)
+      cells[m * size + t] =
+          std::lower_bound(s.support.begin(), s.support.end(), cells[m * size + t]) -
+          s.support.begin();
+  find_rows(compact, M);
+  for (std::size_t k = 0; k < ids.size(); ++k) ids[k] = std::int64_t(k);
+  MarkerForcingProblem p = s.problem();
+  p.stencils = compact;
+  p.ncell = std::int64_t(ids.size());
+  p.support = ids.data();
+  p.interleaved = true;
+  std::vector<double> f[3], r[3], dir[3], img[3], sums(s.first.size());
+  std::vector<double> cell_force(3 * ids.size(), 0.0), scratch(3 * ids.size(), 0.0);
+  MarkerForcingWork w;
+  for (int d = 0; d < 3; ++d) {
+    f[d].assign(M, 0.0), r[d].assign(M, 0.0), dir[d].assign(M, 0.0), img[d].assign(M, 0.0);
+    w.force[d] = f[d].data(), w.residual[d] = r[d].data();
+    w.direction[d] = dir[d].data(), w.image[d] = img[d].data();
+  }
+  w.cell_force = cell_force.data();
+  w.cell_scratch = scratch.data();
+  w.sphere_sum = sums.data();
+  const MarkerForcingResult result = solve_marker_forcing(p, w, 1e-8, 1000);
+  EXPECT_EQ(result.iterations, grid.result.iterations);
+  for (int d = 0; d < 3; ++d) EXPECT_TRUE(f[d] == grid.f[d]) << "component " << d;
+  bool same = true;
+  for (std::size_t k = 0; k < ids.size(); ++k)
+    for (int d = 0; d < 3; ++d)
+      same = same && cell_force[3 * k + d] == grid.cell_force[d * s.ncell + s.support[k]];
+  EXPECT_TRUE(same);
+  int in_rows = 0;
+  for (std::int64_t m = 0; m < M; ++m) in_rows += rows[m * 9] >= 0;
+  EXPECT_GT(in_rows, M / 2);
+}
+
 TEST(MarkerForcing, BitwiseTheSameOnOneAndTwoThreads) {
   // enough markers for the parallel loops to run in parallel
   const Scene s(40, 30, 200, 5);
