@@ -1,25 +1,46 @@
 #include "moments.hpp"
 
+#include <utility>
+
 #include "d3q19.hpp"
 
 namespace cloglb::kernels {
 
 using namespace d3q19;
 
+namespace {
+
+// Population q's part of the moments, with c_q's components known at compile time: products with
+// 0 are left out and those with +-1 are the population itself. The same sums bit for bit as
+// f * c: f * 0 is a signed zero that leaves a sum unchanged (a sum started at +0 never becomes
+// -0), and f * (-1) = -f.
+template <int q>
+inline void add_moment(double f, double& r, double& jx, double& jy, double& jz) {
+  r += f;
+  if constexpr (cx[q] > 0) jx += f;
+  if constexpr (cx[q] < 0) jx -= f;
+  if constexpr (cy[q] > 0) jy += f;
+  if constexpr (cy[q] < 0) jy -= f;
+  if constexpr (cz[q] > 0) jz += f;
+  if constexpr (cz[q] < 0) jz -= f;
+}
+
+template <class Real, int... q>
+inline void pull_cell(const Real* g, std::int64_t ncell, std::int64_t sx, std::int64_t sxy,
+                      std::int64_t x, double& r, double& jx, double& jy, double& jz,
+                      std::integer_sequence<int, q...>) {
+  (add_moment<q>(static_cast<double>(g[q * ncell + x - offset(q, sx, sxy)]), r, jx, jy, jz), ...);
+}
+
+}  // namespace
+
 template <class Real>
 void pull_moments(const Real* g, std::int64_t ncell, std::int64_t sx, std::int64_t sxy,
                   const std::int64_t* cells, std::int64_t n, double* rho, double* const j[3]) {
 #pragma omp parallel for schedule(static) if (n > 4096)
   for (std::int64_t k = 0; k < n; ++k) {
-    const std::int64_t x = cells[k];
     double r = 1.0, jx = 0, jy = 0, jz = 0;  // sum_q w_q = 1, sum_q w_q c_q = 0
-    for (int q = 0; q < Q; ++q) {
-      const double f = static_cast<double>(g[q * ncell + x - offset(q, sx, sxy)]);
-      r += f;
-      jx += f * cx[q];
-      jy += f * cy[q];
-      jz += f * cz[q];
-    }
+    pull_cell(g, ncell, sx, sxy, cells[k], r, jx, jy, jz, std::make_integer_sequence<int, Q>());
     rho[k] = r;
     j[0][k] = jx;
     j[1][k] = jy;

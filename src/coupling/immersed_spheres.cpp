@@ -15,6 +15,33 @@ namespace cloglb::coupling {
 
 using Vec3 = Eigen::Vector3d;
 
+namespace {
+
+// Sorts non-negative keys in ascending order: least-significant-digit radix sort, 11 bits a pass,
+// as many passes as the largest key needs (3 for a grid of up to 8.6e9 cells). The support's few
+// thousand cells each step sort several times faster this way than by comparisons.
+void radix_sort(std::vector<std::int64_t>& keys, std::vector<std::int64_t>& scratch) {
+  constexpr int kBits = 11, kBuckets = 1 << kBits;
+  std::int64_t largest = 0;
+  for (std::int64_t k : keys) largest = std::max(largest, k);
+  scratch.resize(keys.size());
+  std::size_t count[kBuckets];
+  for (int shift = 0; shift < 63 && (largest >> shift) > 0; shift += kBits) {
+    std::fill(std::begin(count), std::end(count), std::size_t(0));
+    for (std::int64_t k : keys) ++count[(k >> shift) & (kBuckets - 1)];
+    std::size_t at = 0;
+    for (auto& c : count) {
+      const std::size_t n = c;
+      c = at;
+      at += n;
+    }
+    for (std::int64_t k : keys) scratch[count[(k >> shift) & (kBuckets - 1)]++] = k;
+    keys.swap(scratch);
+  }
+}
+
+}  // namespace
+
 ImmersedSpheres::ImmersedSpheres(lbm::Fluid& fluid, const IbmParams& params)
     : fluid_(fluid), params_(params) {
   // a negative compliance would make the forcing system indefinite
@@ -50,7 +77,8 @@ MemoryUse ImmersedSpheres::memory_use(double radius, const IbmParams& params) {
   const double w = 0.5 * kernels::delta_support(params.kernel), r = shape.marker_radius;
   const double support =
       4.0 / 3.0 * M_PI * (std::pow(r + w, 3) - std::pow(std::max(r - w, 0.0), 3));
-  const double per_support = 2 * sizeof(std::int64_t) + 10 * sizeof(double);
+  // (the grid index, its radix sort's scratch and the support index)
+  const double per_support = 3 * sizeof(std::int64_t) + 10 * sizeof(double);
   const double per_sphere = sizeof(ImmersedSphere) + sizeof(SphereMarkers) + 2 * sizeof(Vec3) +
                             sizeof(std::size_t) + sizeof(double);
   m.per_particle = markers * per_marker + support * per_support + per_sphere;
@@ -66,7 +94,8 @@ double ImmersedSpheres::held_bytes() const {
              bytes_held(volume_) + bytes_held(force_) + bytes_held(torque_) +
              bytes_held(stencil_count_) + bytes_held(stencil_cells_) +
              bytes_held(stencil_weights_) + bytes_held(stencil_axis_) +
-             bytes_held(stencil_rows_) + bytes_held(support_) + bytes_held(support_index_) +
+             bytes_held(stencil_rows_) + bytes_held(support_) + bytes_held(sort_scratch_) +
+             bytes_held(support_index_) +
              bytes_held(support_ids_) + bytes_held(rho_) + bytes_held(scratch_) +
              bytes_held(support_force_) + bytes_held(sphere_sum_);
   for (const auto& s : shapes_) b += bytes_held(s.offsets);
@@ -227,7 +256,8 @@ void ImmersedSpheres::collect_support_cells() {
         support_.push_back(idx);
       }
     }
-  std::sort(support_.begin(), support_.end());  // streamed-moment gathers in memory order
+  // memory order: the streamed-moment gathers run along the rows, which the row form needs
+  radix_sort(support_, sort_scratch_);
   const std::size_t n = support_.size();
   for (std::size_t k = 0; k < n; ++k) support_index_[support_[k]] = std::int32_t(k);
   for (std::int64_t k = 0; k < m; ++k)

@@ -148,6 +148,7 @@ class ImmersedSpheres {
   std::vector<double> stencil_weights_;
   std::vector<double> stencil_axis_;         // [M][3 taps] 1-D weights
   std::vector<std::int32_t> stencil_rows_;   // [M][taps^2] the row form (kernels::find_rows)
+  std::vector<std::int64_t> sort_scratch_;   // the support's radix sort
   std::vector<std::int64_t> support_;        // padded cells that any marker's kernel touches
   std::vector<std::int32_t> support_index_;  // [ncell] -1, used by collect_support_cells
   std::vector<std::int64_t> support_ids_;    // [N] 0 .. N - 1: the support in its own arrays

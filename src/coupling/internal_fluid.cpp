@@ -43,14 +43,20 @@ InternalFluid internal_fluid(const lbm::Fluid& fluid, const Vec3& centre, double
     lo[a] = int(std::floor(centre[a] - radius - 1.0));
     hi[a] = int(std::ceil(centre[a] + radius + 1.0));
   }
+  // cells fully outside or inside need no corner test (half a cell diagonal: 0.8661); a cell
+  // whose squared distance is clearly beyond the reach is skipped before the exact test (the
+  // margin is far above the rounding of either side, so the same cells pass)
+  const double reach = radius + 0.8661, clearly_beyond = reach * reach * (1 + 1e-9);
   for (int k = lo[2]; k <= hi[2]; ++k)
-    for (int j = lo[1]; j <= hi[1]; ++j)
+    for (int j = lo[1]; j <= hi[1]; ++j) {
+      const double dy = j + 0.5 - centre[1], dz = k + 0.5 - centre[2];
+      if (dy * dy + dz * dz > clearly_beyond) continue;
       for (int i = lo[0]; i <= hi[0]; ++i) {
         const Vec3 x(i + 0.5, j + 0.5, k + 0.5);
         const Vec3 rel = x - centre;
-        // cells fully outside or inside need no corner test (half a cell diagonal: 0.8661)
+        if (rel.squaredNorm() > clearly_beyond) continue;
         const double dist = rel.norm();
-        if (dist > radius + 0.8661) continue;
+        if (dist > reach) continue;
         const double alpha = dist < radius - 0.8661 ? 1.0 : cell_solid_fraction(x, centre, radius);
         if (alpha == 0) continue;
         full += alpha;
@@ -67,6 +73,7 @@ InternalFluid internal_fluid(const lbm::Fluid& fluid, const Vec3& centre, double
         r.angular_momentum += alpha * rel.cross(v);
         r.volume += alpha;
       }
+    }
   // The corner interpolation misses the surface's curvature (2% of the volume at R = 4 cells,
   // 0.5% at 8, too low); rescaling by the exact volume over the domain's full sphere removes that
   // bias (a sphere cut by a wall or a solid keeps the part it lost).

@@ -40,8 +40,10 @@ MemoryUse ResolvedCoupling::memory_use(double radius_cells, const IbmParams& par
   MemoryUse m = ImmersedSpheres::memory_use(radius_cells, params);
   // the drag reaction's shell cells: 4 pi R_s^2 cells of one thickness at R_s = R_c + 1.5
   const double shell = 4 * M_PI * std::pow(radius_cells + 2.0, 2);
-  const double own = sizeof(InternalFluid) + sizeof(char) + 3 * sizeof(Vec3) + 2 * sizeof(double) +
-                     shell * sizeof(std::int64_t);
+  // (before and after a step; the shell's cells held for the step and listed per sphere)
+  const double own = 2 * sizeof(InternalFluid) + sizeof(char) + 3 * sizeof(Vec3) +
+                     2 * sizeof(double) + 2 * shell * sizeof(std::int64_t) +
+                     sizeof(std::vector<std::int64_t>);
   m.per_particle += own;
   m.detail += ", control volume, loads and drag reaction " + std::to_string(int(own)) +
               " B per particle";
@@ -145,25 +147,39 @@ void ResolvedCoupling::clear_drag_reactions() {
 void ResolvedCoupling::spread_drag_reactions() {
   const auto& g = fluid_.grid();
   double* F = fluid_.force_density();
-  std::vector<std::int64_t> shell;
-  for (std::size_t s = 0; s < reaction_.size(); ++s) {
+  const std::int64_t n = std::int64_t(reaction_.size());
+  shells_.resize(reaction_.size());
+  // the shells in parallel (each sphere its own list), the forces added in sphere order
+#pragma omp parallel for schedule(dynamic) if (n > 1)
+  for (std::int64_t s = 0; s < n; ++s) {
+    auto& shell = shells_[s];
+    shell.clear();
     if (reaction_[s].isZero()) continue;
     const Vec3 centre = ibm_.sphere(int(s)).centre;
     const double inner = control_radius(s) + 1.0, outer = inner + 1.0;
-    shell.clear();
     int lo[3], hi[3];
     for (int a = 0; a < 3; ++a) {
       lo[a] = int(std::floor(centre[a] - outer));
       hi[a] = int(std::ceil(centre[a] + outer));
     }
+    // a cell clearly outside the shell by its squared distance is skipped before the exact test
+    // (the margins are far above the rounding of either side, so the same cells pass)
+    const double clearly_inside = inner * inner * (1 - 1e-9);
+    const double clearly_outside = outer * outer * (1 + 1e-9);
     for (int k = lo[2]; k <= hi[2]; ++k)
       for (int j = lo[1]; j <= hi[1]; ++j)
         for (int i = lo[0]; i <= hi[0]; ++i) {
-          const double r = (Vec3(i + 0.5, j + 0.5, k + 0.5) - centre).norm();
+          const Vec3 rel = Vec3(i + 0.5, j + 0.5, k + 0.5) - centre;
+          const double r2 = rel.squaredNorm();
+          if (r2 < clearly_inside || r2 > clearly_outside) continue;
+          const double r = rel.norm();
           if (r < inner || r >= outer) continue;
           const std::int64_t idx = fluid_cell_at(fluid_, i, j, k);
           if (idx >= 0) shell.push_back(idx);
         }
+  }
+  for (std::int64_t s = 0; s < n; ++s) {
+    const auto& shell = shells_[s];
     // a sphere walled in on every side keeps its drag's momentum in the walls
     if (shell.empty()) continue;
     const Vec3 f = reaction_[s] / double(shell.size());
@@ -195,9 +211,14 @@ void ResolvedCoupling::step() {
   const double rho_f = units_.density(), dx = units_.dx();
   const double nu = (fluid_.config().collision.tau - 0.5) / 3 * dx * dx / units_.dt();
   const Vec3 g = dem_.config().gravity;
+  // the control volumes' integrals in parallel, one particle each (the same sums on any count)
+  after_.resize(n);
+#pragma omp parallel for schedule(dynamic) if (n > 1)
+  for (std::int64_t i = 0; i < std::int64_t(n); ++i)
+    after_[i] = internal_fluid(fluid_, ibm_.sphere(int(i)).centre, control_radius(i));
   for (std::size_t i = 0; i < n; ++i) {
     const double Rc = control_radius(i);
-    const InternalFluid after = internal_fluid(fluid_, ibm_.sphere(int(i)).centre, Rc);
+    const InternalFluid& after = after_[i];
     const Vec3 F = ibm_.force(int(i)) + (after.momentum - before_[i].momentum);
     const Vec3 T = ibm_.torque(int(i)) + (after.angular_momentum - before_[i].angular_momentum);
     before_[i] = after;

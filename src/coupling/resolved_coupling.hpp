@@ -107,6 +107,8 @@ class ResolvedCoupling : public Coupling {
   std::vector<Eigen::Vector3d> force_, torque_;
   std::vector<Eigen::Vector3d> reaction_;        // lattice force for the next step, per particle
   std::vector<std::int64_t> reaction_cells_;     // where the last step's reactions went
+  std::vector<InternalFluid> after_;              // scratch: the control volumes after a step
+  std::vector<std::vector<std::int64_t>> shells_;  // scratch: each reaction's shell cells
   std::int64_t steps_ = 0;
 };
 
