@@ -112,13 +112,20 @@ void print_report(std::ostream& os, const io::Case& c, const sim::Setup& s,
     }
   }
   if (c.fluid_enabled) {
-    const double particles = s.particles ? s.particles->expected_particles : 0;
-    row("memory",
-        num(s.memory_bytes / 1e6) + " MB (estimated, for " + num(particles) + " particles)");
+    const double most = s.particles ? s.particles->most_particles : 0;
+    const double mean = s.particles ? s.particles->mean_particles : 0;
+    if (s.particles && s.particles->feed_rate > 0)
+      row("particles fed",
+          num(s.particles->feed_rate) + " per s; in the domain " + num(mean) +
+              " on average over the run (each about one transit, " +
+              num(s.particles->transit_time) + " s, without deposits), at most " + num(most));
+    row("memory", num(s.memory_bytes / 1e6) + " MB (estimated, for at most " + num(most) +
+                      " particles)");
     sim::print_memory(
         os, sim::case_memory(c, sim::estimated_fluid_memory(c), c.domain.dx, omp_get_max_threads()),
-        sim::padded_cells(c), particles);
-    sim::print_ladder(os, sim::ladder_costs(c, s), particles);
+        sim::padded_cells(c), most);
+    // the cost of a step grows with the particles in the domain: their mean over the run
+    sim::print_ladder(os, sim::ladder_costs(c, s), mean);
   }
   for (const auto& f : findings.list) {
     const char* tag = f.severity == sim::Severity::error

@@ -87,7 +87,7 @@ int run_command(const CaseArgs& a) {
     const auto& g = sim.fluid().grid();
     sim::print_memory(
         std::cerr, sim::case_memory(c, sim.fluid().memory_use(), c.domain.dx, omp_get_max_threads()),
-        double(g.ncell), s.particles ? s.particles->expected_particles : 0);
+        double(g.ncell), s.particles ? s.particles->most_particles : 0);
   }
   if (!a.restart.empty()) {
     sim.restore(a.restart);

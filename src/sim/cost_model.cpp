@@ -92,7 +92,8 @@ void print_ladder(std::ostream& os, const std::vector<RungCost>& rungs, double p
   if (rungs.empty()) return;
   char line[256];
   std::snprintf(line, sizeof line,
-                "  cost (one core, estimated; validation/speed_accuracy) for %.0f particles:\n",
+                "  cost (one core, estimated; validation/speed_accuracy) for %.0f particles (their "
+                "mean in the domain over the run):\n",
                 particles);
   os << line;
   std::snprintf(line, sizeof line, "    %-26s %10s %9s %4s %8s %12s %14s %14s %10s\n", "rung",

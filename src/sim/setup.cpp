@@ -103,7 +103,7 @@ ParticleNumbers particle_numbers(const io::Case& c, const Setup& s) {
   const dem::Material& m = p.material;
   ParticleNumbers d;
   d.particles = p.positions.size();
-  d.expected_particles = double(d.particles);
+  d.most_particles = d.mean_particles = double(d.particles);
   d.rayleigh_time = dem::rayleigh_time(p.radius, m);
   // the fastest impact to expect: the initial particle speeds, or the fluid's velocity scale
   for (const auto& v : p.velocities) d.impact_speed = std::max(d.impact_speed, v.norm());
@@ -147,7 +147,14 @@ ParticleNumbers particle_numbers(const io::Case& c, const Setup& s) {
   if (c.feed) {
     d.feed_rate = feed_rate(c);
     const double duration = double(s.steps) * s.units.dt();
-    d.expected_particles += d.feed_rate * duration;
+    d.most_particles += d.feed_rate * duration;
+    // N(t) = N0 + rate min(t, transit): its mean over the run
+    const int axis = lbm::find_face(c.domain.faces, lbm::FaceKind::velocity_inlet) / 2;
+    if (c.inlet.mean_velocity > 0)
+      d.transit_time = c.domain.cells[axis] * c.domain.dx / c.inlet.mean_velocity;
+    const double stay = d.transit_time > 0 ? std::min(d.transit_time, duration) : duration;
+    if (duration > 0)
+      d.mean_particles += d.feed_rate * (stay - stay * stay / (2 * duration));
   }
   return d;
 }
@@ -218,7 +225,7 @@ Setup make_setup(const io::Case& c) {
   if (c.fluid_enabled)
     s.memory_bytes =
         total_bytes(case_memory(c, estimated_fluid_memory(c), c.domain.dx, omp_get_max_threads()),
-                    padded_cells(c), s.particles ? s.particles->expected_particles : 0);
+                    padded_cells(c), s.particles ? s.particles->most_particles : 0);
   return s;
 }
 

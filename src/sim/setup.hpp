@@ -36,7 +36,14 @@ struct ParticleNumbers {
   double stokes_settling = 0;     // m/s, Stokes' law (coupled cases; an upper estimate)
   std::size_t particles = 0;      // placed at the start
   double feed_rate = 0;           // particles per second the [feed] brings
-  double expected_particles = 0;  // the initial ones plus what the feed brings over the run
+  // At most the initial ones plus all that the feed brings over the run (what memory must hold),
+  // and on average over the run those in the domain (what each step costs): a fed particle
+  // stays about one transit, the domain's length along the inlet's normal over the inlet's mean
+  // velocity, and leaves through the outlet (deposits, which stay, are not known in advance: a
+  // clogging run holds more)
+  double most_particles = 0;
+  double mean_particles = 0;
+  double transit_time = 0;  // s; 0 without a feed
   // DLVO's switch-off onsets D_on (switched to zero at 2 D_on), particle-particle and -wall: given
   // as dem.dlvo.range / 2, or where the force falls below dlvo_force_floor (N), the drag share of
   // dem/dlvo.hpp at the deposit speed; 0 without DLVO

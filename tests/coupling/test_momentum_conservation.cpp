@@ -29,10 +29,10 @@ namespace {
 using Vec3 = Eigen::Vector3d;
 
 // Post-collision lattice momentum of all fluid cells (the stored populations, deviations from
-// the weights, whose first moment is the same).
-Vec3 fluid_momentum(const lbm::Fluid& fluid) {
+// the weights, whose first moment is the same), in the storage's precision.
+template <class Real>
+Vec3 fluid_momentum(const lbm::Fluid& fluid, const std::vector<Real>& f) {
   const auto& g = fluid.grid();
-  const auto& f = fluid.state64();
   Vec3 m = Vec3::Zero();
   for (int k = 0; k < g.n[2]; ++k)
     for (int j = 0; j < g.n[1]; ++j)
@@ -44,6 +44,12 @@ Vec3 fluid_momentum(const lbm::Fluid& fluid) {
         }
       }
   return m;
+}
+
+Vec3 fluid_momentum(const lbm::Fluid& fluid) {
+  return fluid.config().precision == lbm::Precision::float64
+             ? fluid_momentum(fluid, fluid.state64())
+             : fluid_momentum(fluid, fluid.state32());
 }
 
 TEST(MomentumConservation, ClosedPeriodicBoxWithCollidingLubricatedDlvoParticles) {

@@ -169,6 +169,7 @@ TEST(SweepKernels, VectorEqualsReferenceWithTheImmersedBoundary) {
   const auto ref = sphere_in_channel(lbm::SweepKernel::reference);
   const auto vec = sphere_in_channel(lbm::SweepKernel::vector);
   EXPECT_TRUE(same_bits(ref->fluid->state64(), vec->fluid->state64()));
+  EXPECT_TRUE(same_bits(ref->fluid->state32(), vec->fluid->state32()));  // a single build's
   const Eigen::Vector3d a = ref->dem->particles().x(0), b = vec->dem->particles().x(0);
   EXPECT_EQ(std::memcmp(a.data(), b.data(), sizeof(double) * 3), 0);
   const Eigen::Vector3d f = ref->coupling->hydrodynamic_force(0);

@@ -5,7 +5,9 @@
 // validation/speed_accuracy/report.md, not asserted here: timing is never a test).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <string>
 
 #include "sim/setup.hpp"
 #include "sim/cost_model.hpp"
@@ -38,6 +40,27 @@ TEST(CostModel, NeighboursOfTheDemoScaleWithTheResolution) {
   EXPECT_DOUBLE_EQ(rungs[3].fluid_core_s_per_ms, own.fluid_core_s_per_ms);
   EXPECT_LT(rungs[3].particle_core_s_per_ms, own.particle_core_s_per_ms);
   EXPECT_TRUE(rungs[2].drag_error_known);
+}
+
+// The particles a step pays for: N(t) = N0 + rate min(t, transit), whose mean over a run of
+// length T is N0 + rate (s - s^2 / 2T) with s = min(transit, T); transit = the domain's length
+// along the inlet normal over the inlet's mean velocity. Memory holds the most, N0 + rate T.
+// Against the demo's measured mean (validation/speed_accuracy/results.json, base rung: 67.0
+// particles over 5 ms) the estimate is within 3%, not asserted here (a measurement).
+TEST(CostModel, ChargesTheParticlesInTheDomainOnAverage) {
+  for (const char* end : {"5 ms", "40 ms"}) {
+    const io::Case c = io::load_case(CLOGLB_SOURCE_DIR "/cases/connected-demo.toml",
+                                     {std::string("run.end_time=\"") + end + "\""});
+    const sim::Setup r = sim::make_setup(c);
+    const sim::ParticleNumbers& p = *r.particles;
+    const double T = double(r.steps) * r.units.dt();
+    const double length = c.domain.cells[1] * c.domain.dx;  // the device's inlet is at y_max
+    EXPECT_NEAR(p.transit_time, length / c.inlet.mean_velocity, 1e-12);
+    const double s = std::min(p.transit_time, T);
+    EXPECT_NEAR(p.most_particles, p.feed_rate * T, 1e-9 * p.most_particles);
+    EXPECT_NEAR(p.mean_particles, p.feed_rate * (s - s * s / (2 * T)), 1e-9 * p.mean_particles);
+    EXPECT_LT(p.mean_particles, p.most_particles);
+  }
 }
 
 TEST(CostModel, FluidOnlyCaseHasNoLadder) {

@@ -61,10 +61,16 @@ TEST(RunSafety, StopSignalEndsAtTheNextStepAndTheContinuationIsExact) {
   sim::Simulation resumed(on_case, sim::make_setup(on_case));
   resumed.restore((stop_dir / "checkpoint.h5").string());
   resumed.run();
+  // the populations in whichever precision they are stored (the other array is empty)
   const auto& a = whole.fluid().state64();
   const auto& b = resumed.fluid().state64();
+  const auto& a32 = whole.fluid().state32();
+  const auto& b32 = resumed.fluid().state32();
   ASSERT_EQ(a.size(), b.size());
+  ASSERT_EQ(a32.size(), b32.size());
+  ASSERT_GT(a.size() + a32.size(), 0u);
   EXPECT_EQ(std::memcmp(a.data(), b.data(), a.size() * sizeof(double)), 0);
+  EXPECT_EQ(std::memcmp(a32.data(), b32.data(), a32.size() * sizeof(float)), 0);
   // the stopped run's own last row (step 13) stays in the series; the others are the same
   auto rows = resumed.diagnostics().rows;
   ASSERT_EQ(rows.size(), whole.diagnostics().rows.size() + 1);

@@ -37,6 +37,12 @@ FOULING_GROUPS = [
 ]
 
 
+def commit():
+    r = subprocess.run(["git", "-C", ROOT, "describe", "--always", "--dirty"], capture_output=True,
+                       text=True)
+    return r.stdout.strip() or "unknown"
+
+
 def run_label(build_dir, label, junit):
     env = dict(os.environ, OMP_NUM_THREADS="1")
     start = time.time()
@@ -66,6 +72,24 @@ def read_junit(path):
     return out
 
 
+MEMORY_TESTS = re.compile(r"^(Memory\.|Switches\.|app\.check_prints_memory)")
+BOUND = re.compile(r"[(<]\s*([0-9.]+)e-(\d+)")
+
+
+def kind_of(name, message):
+    """Why a test fails in single: it counts double storage's bytes, it bounds an error at
+    double's round-off (a literal tolerance of 1e-8 or tighter in the failed assertion), it
+    crashed, or otherwise (a physics result)."""
+    if MEMORY_TESTS.search(name):
+        return "counts the bytes of double storage"
+    if not message:
+        return "no assertion message: crashed or aborted (see the ctest log)"
+    exponents = [int(m.group(2)) for m in BOUND.finditer(message)]
+    if exponents and max(exponents) >= 8:
+        return f"a bound at double's round-off (1e-{max(exponents)})"
+    return "physics"
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--build-dir", default=os.path.join(ROOT, "build", "single"))
@@ -87,7 +111,7 @@ def main():
         "Written by `/usr/bin/python3 validation/precision/run.py`"
         + (" (`--reuse`: the JUnit files of an earlier run)" if a.reuse else "")
         + f", run {time.strftime('%Y-%m-%d %H:%M UTC', time.gmtime())} on "
-        + machine.describe("1") + ". Build: the `single` preset (`cmake --preset single && "
+        + machine.describe("1") + ", code at commit " + commit() + ". Build: the `single` preset (`cmake --preset single && "
         "cmake --build --preset single`), where a fluid that names no precision stores its "
         "populations in single (CLOGLB_DEFAULT_PRECISION=single); moments, forces, particles and "
         "every sum stay double. The tests and their tolerances are the double build's, unchanged; "
@@ -108,16 +132,22 @@ def main():
     if not failed:
         lines.append("None.")
     else:
-        lines.append("| label | test | what it reported |")
-        lines.append("|---|---|---|")
+        lines.append("Kinds: a test that counts the bytes of double storage; a bound at double's "
+                     "round-off, which single storage (relative round-off 6e-8 per population) "
+                     "cannot meet by construction; a crash; or physics.")
+        lines.append("")
+        lines.append("| label | test | kind | what it reported |")
+        lines.append("|---|---|---|---|")
         for label, (name, _, _, msg) in failed:
-            lines.append(f"| {label} | `{name}` | {msg.replace('|', '/') or '(see ctest log)'} |")
+            lines.append(f"| {label} | `{name}` | {kind_of(name, msg)} | "
+                         f"{msg.replace('|', '/') or '(see ctest log)'} |")
     lines.append("")
     lines.append("## The fouling-relevant tests")
     lines.append("")
     lines.append("| group | test | label | result |")
     lines.append("|---|---|---|---|")
     every_pass = True
+    failing_relevant = []
     for group, pattern in FOULING_GROUPS:
         rx = re.compile(pattern)
         for label in ("validation", "unit"):
@@ -125,6 +155,8 @@ def main():
                 if rx.search(name) and status != "disabled":
                     lines.append(f"| {group} | `{name}` | {label} | {status} |")
                     every_pass = every_pass and status == "passed"
+                    if status != "passed":
+                        failing_relevant.append(f"`{name}`")
     lines.append("")
     lines.append("## Verdict")
     lines.append("")
@@ -134,9 +166,10 @@ def main():
         lines.append("Every fouling-relevant test passes in single precision; the failures above are "
                      "elsewhere.")
     else:
-        lines.append("Not every fouling-relevant test passes in single precision, so the default "
-                     "storage stays double (CLOGLB_DEFAULT_PRECISION=double); single remains the "
-                     "case option `lbm.precision = \"single\"`.")
+        lines.append("Not every fouling-relevant test passes in single precision ("
+                     + ", ".join(failing_relevant) + "), so the default storage stays double "
+                     "(CLOGLB_DEFAULT_PRECISION=double); single remains the case option "
+                     "`lbm.precision = \"single\"`.")
     with open(os.path.join(HERE, "report.md"), "w") as f:
         f.write("\n".join(lines) + "\n")
     print("\n".join(lines))
