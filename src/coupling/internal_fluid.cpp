@@ -2,20 +2,35 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <limits>
+#include <vector>
 
 namespace cloglb::coupling {
 
 using Vec3 = Eigen::Vector3d;
 
-double cell_solid_fraction(const Vec3& x, const Vec3& centre, double radius) {
+namespace {
+
+// Kempe & Froehlich's fraction from the signed distances at a cell's eight corners (corner c at
+// +1/2 along axis a where bit a of c is set, else -1/2).
+double solid_fraction_of_corners(const double phi[8]) {
   double inside = 0, total = 0;
   for (int c = 0; c < 8; ++c) {
-    const Vec3 corner = x + 0.5 * Vec3(c & 1 ? 1 : -1, c & 2 ? 1 : -1, c & 4 ? 1 : -1);
-    const double phi = (corner - centre).norm() - radius;
-    total += std::abs(phi);
-    if (phi < 0) inside -= phi;
+    total += std::abs(phi[c]);
+    if (phi[c] < 0) inside -= phi[c];
   }
   return total > 0 ? inside / total : 1.0;
+}
+
+}  // namespace
+
+double cell_solid_fraction(const Vec3& x, const Vec3& centre, double radius) {
+  double phi[8];
+  for (int c = 0; c < 8; ++c) {
+    const Vec3 corner = x + 0.5 * Vec3(c & 1 ? 1 : -1, c & 2 ? 1 : -1, c & 4 ? 1 : -1);
+    phi[c] = (corner - centre).norm() - radius;
+  }
+  return solid_fraction_of_corners(phi);
 }
 
 std::int64_t fluid_cell_at(const lbm::Fluid& fluid, int i, int j, int k) {
@@ -30,6 +45,41 @@ std::int64_t fluid_cell_at(const lbm::Fluid& fluid, int i, int j, int k) {
   const std::int64_t idx = g.interior(c[0], c[1], c[2]);
   return fluid.cell_type(idx) == lbm::CellType::fluid ? idx : -1;
 }
+
+namespace {
+
+// The signed distances at the grid nodes of a box, each computed once when first asked for: a
+// node is a corner of eight cells. A cell's corner x + (+-1/2, +-1/2, +-1/2) is a node exactly (x
+// is a cell centre, a half-integer), so each distance has the bits cell_solid_fraction computes.
+class NodeDistances {
+ public:
+  NodeDistances(const int lo[3], const int hi[3], const Vec3& centre, double radius)
+      : centre_(centre), radius_(radius) {
+    for (int a = 0; a < 3; ++a) lo_[a] = lo[a], n_[a] = hi[a] - lo[a] + 2;
+    thread_local std::vector<double> memo;
+    memo.assign(std::size_t(n_[0]) * n_[1] * n_[2], std::numeric_limits<double>::quiet_NaN());
+    phi_ = memo.data();
+  }
+  double at(int i, int j, int k) {
+    double& phi = phi_[(i - lo_[0]) + std::size_t(n_[0]) * ((j - lo_[1]) + std::size_t(n_[1]) * (k - lo_[2]))];
+    if (std::isnan(phi)) phi = (Vec3(i, j, k) - centre_).norm() - radius_;
+    return phi;
+  }
+  // cell_solid_fraction of cell (i, j, k), its corners in the same order
+  double solid_fraction(int i, int j, int k) {
+    double phi[8];
+    for (int c = 0; c < 8; ++c) phi[c] = at(i + (c & 1), j + ((c >> 1) & 1), k + ((c >> 2) & 1));
+    return solid_fraction_of_corners(phi);
+  }
+
+ private:
+  Vec3 centre_;
+  double radius_;
+  int lo_[3], n_[3];
+  double* phi_;
+};
+
+}  // namespace
 
 InternalFluid internal_fluid(const lbm::Fluid& fluid, const Vec3& centre, double radius) {
   const auto& g = fluid.grid();
@@ -47,6 +97,7 @@ InternalFluid internal_fluid(const lbm::Fluid& fluid, const Vec3& centre, double
   // whose squared distance is clearly beyond the reach is skipped before the exact test (the
   // margin is far above the rounding of either side, so the same cells pass)
   const double reach = radius + 0.8661, clearly_beyond = reach * reach * (1 + 1e-9);
+  NodeDistances nodes(lo, hi, centre, radius);
   for (int k = lo[2]; k <= hi[2]; ++k)
     for (int j = lo[1]; j <= hi[1]; ++j) {
       const double dy = j + 0.5 - centre[1], dz = k + 0.5 - centre[2];
@@ -57,7 +108,7 @@ InternalFluid internal_fluid(const lbm::Fluid& fluid, const Vec3& centre, double
         if (rel.squaredNorm() > clearly_beyond) continue;
         const double dist = rel.norm();
         if (dist > reach) continue;
-        const double alpha = dist < radius - 0.8661 ? 1.0 : cell_solid_fraction(x, centre, radius);
+        const double alpha = dist < radius - 0.8661 ? 1.0 : nodes.solid_fraction(i, j, k);
         if (alpha == 0) continue;
         full += alpha;
         const std::int64_t idx = fluid_cell_at(fluid, i, j, k);
