@@ -1,5 +1,7 @@
 #include "ibm.hpp"
 
+#include <omp.h>
+
 #include <cmath>
 #include <cstdint>
 
@@ -99,9 +101,12 @@ inline void gather_interleaved(int count, const std::int64_t* cell, const double
     for (int d = 0; d < 3; ++d) u[d] += w[t] * field[3 * cell[t] + d];
 }
 
+// Only the cells in [lo, hi) of the field: a thread's range of a parallel spreading.
 inline void scatter_interleaved(int count, const std::int64_t* cell, const double* w,
-                                const double f[3], double volume, double* field) {
+                                const double f[3], double volume, std::int64_t lo,
+                                std::int64_t hi, double* field) {
   for (int t = 0; t < count; ++t) {
+    if (cell[t] < lo || cell[t] >= hi) continue;
     const double wv = w[t] * volume;
     for (int d = 0; d < 3; ++d) field[3 * cell[t] + d] += wv * f[d];
   }
@@ -122,11 +127,15 @@ inline void gather_rows3(const std::int32_t* row, const double* axis, const doub
 }
 
 inline void scatter_rows3(const std::int32_t* row, const double* axis, const double f[3],
-                          double volume, double* field) {
+                          double volume, std::int64_t lo, std::int64_t hi, double* field) {
   for (int c = 0; c < 3; ++c)
     for (int b = 0; b < 3; ++b) {
-      double* out = field + 3 * std::int64_t(row[b + 3 * c]);
+      const std::int64_t first = row[b + 3 * c];
+      if (first + 2 < lo || first >= hi) continue;  // the whole row is another thread's
+      double* out = field + 3 * first;
+      const bool whole = first >= lo && first + 2 < hi;
       for (int a = 0; a < 3; ++a) {
+        if (!whole && (first + a < lo || first + a >= hi)) continue;
         const double wv = axis[a] * axis[3 + b] * axis[6 + c] * volume;
         for (int d = 0; d < 3; ++d) out[3 * a + d] += wv * f[d];
       }
@@ -207,17 +216,22 @@ void interpolate_interleaved(const Stencils& s, const double* cell_field, std::i
   }
 }
 
-void spread_interleaved(const Stencils& s, const double* const force[3], const double* volume,
-                        std::int64_t markers, double* cell_field) {
+void spread_interleaved(const Stencils& s, std::int64_t cells, const double* const force[3],
+                        const double* volume, std::int64_t markers, double* cell_field) {
   const int rows = s.rows ? row_taps(s) * row_taps(s) : 0, axis = s.rows ? 3 * row_taps(s) : 0;
-  // serial: markers of neighbouring spheres share cells
-  for (std::int64_t m = 0; m < markers; ++m) {
-    const double f[3] = {force[0][m], force[1][m], force[2][m]};
-    if (s.rows && s.rows[m * rows] >= 0)
-      scatter_rows3(s.rows + m * rows, s.axis + m * axis, f, volume[m], cell_field);
-    else
-      scatter_interleaved(s.count[m], s.cells + m * s.size, s.weights + m * s.size, f, volume[m],
-                          cell_field);
+  // markers of neighbouring spheres share cells: the threads split the cells, not the markers
+#pragma omp parallel if (markers > 256)
+  {
+    const std::int64_t threads = omp_get_num_threads(), t = omp_get_thread_num();
+    const std::int64_t lo = cells * t / threads, hi = cells * (t + 1) / threads;
+    for (std::int64_t m = 0; m < markers; ++m) {
+      const double f[3] = {force[0][m], force[1][m], force[2][m]};
+      if (s.rows && s.rows[m * rows] >= 0)
+        scatter_rows3(s.rows + m * rows, s.axis + m * axis, f, volume[m], lo, hi, cell_field);
+      else
+        scatter_interleaved(s.count[m], s.cells + m * s.size, s.weights + m * s.size, f,
+                            volume[m], lo, hi, cell_field);
+    }
   }
 }
 

@@ -72,11 +72,14 @@ void interpolate(const Stencils& s, std::int64_t ncell, const double* cell_field
 // density).
 void spread(const Stencils& s, std::int64_t ncell, const double* const force[3],
             const double* volume, std::int64_t markers, double* cell_field);
-// The same over a compact field of interleaved components, field[3 x + d], through the row form
-// where a marker has it (find_rows) and the listed form otherwise.
+// The same over a compact field of interleaved components, field[3 x + d] for `cells` cells,
+// through the row form where a marker has it (find_rows) and the listed form otherwise.
+// Spreading runs in parallel by cells, not by markers: each thread owns a range of the field and
+// goes through every marker, adding only the contributions that land in its range, so each cell
+// receives them in marker order as in a serial loop: the same bits on any thread count.
 void interpolate_interleaved(const Stencils& s, const double* cell_field, std::int64_t markers,
                              double* const out[3]);
-void spread_interleaved(const Stencils& s, const double* const force[3], const double* volume,
-                        std::int64_t markers, double* cell_field);
+void spread_interleaved(const Stencils& s, std::int64_t cells, const double* const force[3],
+                        const double* volume, std::int64_t markers, double* cell_field);
 
 }  // namespace cloglb::kernels

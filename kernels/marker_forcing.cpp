@@ -48,7 +48,7 @@ void interpolate_cells(const MarkerForcingProblem& p, const double* field, doubl
 
 void spread_cells(const MarkerForcingProblem& p, double* const force[3], double* field) {
   if (p.interleaved)
-    spread_interleaved(p.stencils, force, p.volume, p.markers, field);
+    spread_interleaved(p.stencils, p.ncell, force, p.volume, p.markers, field);
   else
     spread(p.stencils, p.ncell, force, p.volume, p.markers, field);
 }

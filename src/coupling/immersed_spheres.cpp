@@ -400,7 +400,7 @@ void ImmersedSpheres::sweep_forcing(const kernels::Stencils& st, double* const j
         }
       }
     }
-    kernels::spread_interleaved(st, fp, volume_.data(), m, F);
+    kernels::spread_interleaved(st, n, fp, volume_.data(), m, F);
   }
 }
 

@@ -5,6 +5,7 @@
 // spreading are adjoint. Tested through the API the immersed boundary uses: stencils built once
 // (build_stencils), then interpolate and spread over them. Tolerance: round-off (1e-12).
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include <algorithm>
 #include <cmath>
@@ -211,7 +212,8 @@ TEST(Ibm, RowFormOverACompactFieldIsBitIdenticalToTheListedForm) {
         for (int i = 0; i < 3; ++i) solid[(i + 1) + grid.sx * (j + 1) + grid.sxy * (k + 1)] = 1;
     MarkerGrid mg = grid.grid(periodic);
     mg.solid = solid.data();
-    const int m = 60, size = stencil_size(DeltaKernel::roma3);
+    // more markers than the parallel spreading's threshold (256)
+    const int m = 300, size = stencil_size(DeltaKernel::roma3);
     std::vector<double> x(m), y(m), z(m), fx(m), fy(m), fz(m), vol(m);
     for (int i = 0; i < m; ++i) {
       x[i] = 3.0 + 9.0 * u01(rng), y[i] = 10 * u01(rng), z[i] = 9 * u01(rng);
@@ -256,16 +258,23 @@ TEST(Ibm, RowFormOverACompactFieldIsBitIdenticalToTheListedForm) {
     interpolate_interleaved(compact, field.data(), m, pb);
     for (int d = 0; d < 3; ++d)
       EXPECT_EQ(std::memcmp(a[d].data(), b[d].data(), m * sizeof(double)), 0) << "component " << d;
-    // spreading
-    std::vector<double> spread_grid(3 * grid.ncell, 0.0), spread_compact(3 * n, 0.0);
+    // spreading, serial over the grid against the compact one on 1, 2 and 3 threads (each
+    // thread its range of cells)
+    std::vector<double> spread_grid(3 * grid.ncell, 0.0);
     spread(listed.view, grid.ncell, F, vol.data(), m, spread_grid.data());
-    spread_interleaved(compact, F, vol.data(), m, spread_compact.data());
-    for (std::int64_t k = 0; k < n; ++k)
-      for (int d = 0; d < 3; ++d)
-        EXPECT_EQ(std::memcmp(&spread_compact[3 * k + d], &spread_grid[d * grid.ncell + support[k]],
-                              sizeof(double)),
-                  0)
-            << "support cell " << k << " component " << d;
+    const int threads = omp_get_max_threads();
+    for (int t : {1, 2, 3}) {
+      omp_set_num_threads(t);
+      std::vector<double> spread_compact(3 * n, 0.0);
+      spread_interleaved(compact, n, F, vol.data(), m, spread_compact.data());
+      bool same = true;
+      for (std::int64_t k = 0; k < n; ++k)
+        for (int d = 0; d < 3; ++d)
+          same = same && std::memcmp(&spread_compact[3 * k + d],
+                                     &spread_grid[d * grid.ncell + support[k]], sizeof(double)) == 0;
+      EXPECT_TRUE(same) << t << " threads";
+    }
+    omp_set_num_threads(threads);
   }
 }
 
