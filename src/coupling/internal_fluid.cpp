@@ -101,8 +101,12 @@ InternalFluid internal_fluid(const lbm::Fluid& fluid, const Vec3& centre, double
   for (int k = lo[2]; k <= hi[2]; ++k)
     for (int j = lo[1]; j <= hi[1]; ++j) {
       const double dy = j + 0.5 - centre[1], dz = k + 0.5 - centre[2];
-      if (dy * dy + dz * dz > clearly_beyond) continue;
-      for (int i = lo[0]; i <= hi[0]; ++i) {
+      const double across = dy * dy + dz * dz;
+      if (across > clearly_beyond) continue;
+      int first, last;
+      row_within(centre[0], std::sqrt(std::max(0.0, reach * reach - across)), lo[0], hi[0], first,
+                 last);
+      for (int i = first; i <= last; ++i) {
         const Vec3 x(i + 0.5, j + 0.5, k + 0.5);
         const Vec3 rel = x - centre;
         if (rel.squaredNorm() > clearly_beyond) continue;

@@ -12,6 +12,8 @@
 // (Kempe & Froehlich 2012, eq. 33): alpha = sum(-phi H(-phi)) / sum |phi|, rescaled so that the
 // fractions of a whole sphere add up to its exact volume.
 #include <Eigen/Core>
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 
 #include "lbm/fluid.hpp"
@@ -31,6 +33,14 @@ double cell_solid_fraction(const Eigen::Vector3d& cell_centre, const Eigen::Vect
 // The padded index of the fluid cell at interior coordinates (i, j, k), periodic axes wrapped;
 // -1 beyond a non-periodic face or where the cell is not fluid.
 std::int64_t fluid_cell_at(const lbm::Fluid& fluid, int i, int j, int k);
+
+// The cells i of a grid row whose centres i + 1/2 may lie within h of x, with a cell to spare on
+// each side (so that rounding never drops one an exact test would keep), clipped to [lo, hi]:
+// a sphere's box visited row by row along its chord instead of whole.
+inline void row_within(double x, double h, int lo, int hi, int& first, int& last) {
+  first = std::max(lo, int(std::floor(x - 0.5 - h)) - 1);
+  last = std::min(hi, int(std::ceil(x - 0.5 + h)) + 1);
+}
 
 // Integrals over the sphere (interior coordinates, radius in cells) of the fluid's last moments
 // (Fluid::velocity()); periodic axes wrap, cells beyond other faces and non-fluid cells are left

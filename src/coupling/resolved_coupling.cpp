@@ -167,8 +167,24 @@ void ResolvedCoupling::spread_drag_reactions() {
     const double clearly_inside = inner * inner * (1 - 1e-9);
     const double clearly_outside = outer * outer * (1 + 1e-9);
     for (int k = lo[2]; k <= hi[2]; ++k)
-      for (int j = lo[1]; j <= hi[1]; ++j)
-        for (int i = lo[0]; i <= hi[0]; ++i) {
+      for (int j = lo[1]; j <= hi[1]; ++j) {
+        const double dy = j + 0.5 - centre[1], dz = k + 0.5 - centre[2];
+        const double across = dy * dy + dz * dz;
+        if (across > clearly_outside) continue;
+        // the row's chord through the outer sphere, less the part clearly inside the inner one
+        int first, last, hole_first = 1, hole_last = 0;
+        row_within(centre[0], std::sqrt(std::max(0.0, outer * outer - across)), lo[0], hi[0],
+                   first, last);
+        if (across < inner * inner) {
+          const double h = std::sqrt(inner * inner - across);
+          hole_first = int(std::ceil(centre[0] - 0.5 - h)) + 1;
+          hole_last = int(std::floor(centre[0] - 0.5 + h)) - 1;
+        }
+        for (int i = first; i <= last; ++i) {
+          if (i >= hole_first && i <= hole_last) {
+            i = hole_last;
+            continue;
+          }
           const Vec3 rel = Vec3(i + 0.5, j + 0.5, k + 0.5) - centre;
           const double r2 = rel.squaredNorm();
           if (r2 < clearly_inside || r2 > clearly_outside) continue;
@@ -177,6 +193,7 @@ void ResolvedCoupling::spread_drag_reactions() {
           const std::int64_t idx = fluid_cell_at(fluid_, i, j, k);
           if (idx >= 0) shell.push_back(idx);
         }
+      }
   }
   for (std::int64_t s = 0; s < n; ++s) {
     const auto& shell = shells_[s];
