@@ -62,7 +62,7 @@ def read_junit(path):
             status = "failed"
             text = case.findtext("system-out") or ""
             lines = [l for l in text.splitlines() if "Failure" in l or "Expected" in l
-                     or "Which is" in l or "actual" in l.lower()]
+                     or "Which is" in l or "actual" in l.lower() or "exceeds" in l]
             message = " ".join(l.strip() for l in lines[:4])[:300]
         elif status in ("disabled", "notrun") or case.find("skipped") is not None:
             status = "disabled" if status == "disabled" else "skipped"
@@ -73,7 +73,7 @@ def read_junit(path):
 
 
 MEMORY_TESTS = re.compile(r"^(Memory\.|Switches\.|app\.check_prints_memory)")
-BOUND = re.compile(r"[(<]\s*([0-9.]+)e-(\d+)")
+BOUND = re.compile(r"(?:[(<]|exceeds)\s*([0-9.]+)e-(\d+)")
 
 
 def kind_of(name, message):
@@ -86,7 +86,7 @@ def kind_of(name, message):
         return "no assertion message: crashed or aborted (see the ctest log)"
     exponents = [int(m.group(2)) for m in BOUND.finditer(message)]
     if exponents and max(exponents) >= 8:
-        return f"a bound at double's round-off (1e-{max(exponents)})"
+        return f"a bound at double's round-off (1e-{max(exponents)} or tighter)"
     return "physics"
 
 
@@ -105,12 +105,16 @@ def main():
         for label, path in junit.items():
             walls[label] = run_label(a.build_dir, label, path)
     results = {label: read_junit(path) for label, path in junit.items()}
+    for label, path in junit.items():
+        walls.setdefault(label, float(ET.parse(path).getroot().get("time", "0")))
 
     lines = ["# The test suite in single precision", ""]
     lines.append(
         "Written by `/usr/bin/python3 validation/precision/run.py`"
-        + (" (`--reuse`: the JUnit files of an earlier run)" if a.reuse else "")
-        + f", run {time.strftime('%Y-%m-%d %H:%M UTC', time.gmtime())} on "
+        + (" (`--reuse`: from the JUnit files of the run started "
+           + ET.parse(junit["validation"]).getroot().get("timestamp", "?") + " UTC)"
+           if a.reuse else "")
+        + f", written {time.strftime('%Y-%m-%d %H:%M UTC', time.gmtime())} on "
         + machine.describe("1") + ", code at commit " + commit() + ". Build: the `single` preset (`cmake --preset single && "
         "cmake --build --preset single`), where a fluid that names no precision stores its "
         "populations in single (CLOGLB_DEFAULT_PRECISION=single); moments, forces, particles and "
@@ -159,6 +163,13 @@ def main():
                         failing_relevant.append(f"`{name}`")
     lines.append("")
     lines.append("## Verdict")
+    lines.append("")
+    kinds = [kind_of(name, msg) for _, (name, _, _, msg) in failed]
+    physics = sum(1 for k in kinds if k in ("physics",) or k.startswith("no assertion"))
+    lines.append(f"Of the {len(failed)} failures, {sum(1 for k in kinds if k.startswith('a bound'))} "
+                 f"bound an error at double's round-off, "
+                 f"{sum(1 for k in kinds if k.startswith('counts'))} count double storage's bytes, "
+                 f"and {physics} are physics results or crashes.")
     lines.append("")
     if every_pass and not failed:
         lines.append("Every test passes in single precision, the fouling-relevant ones included.")
