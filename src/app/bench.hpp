@@ -31,7 +31,7 @@ struct DemBenchOptions {
 // DEM particle-steps per second.
 int dem_bench(const DemBenchOptions& o);
 
-// Resolved-coupling cost per particle per fluid step.
-int coupling_bench(int steps);
+// Resolved-coupling cost per particle per fluid step, timed after `warmup` coupled steps.
+int coupling_bench(int steps, int warmup);
 
 }  // namespace cloglb::app

@@ -40,7 +40,7 @@ struct CouplingCost {
   double iterations;  // mean forcing-solve iterations per step over the timed steps
 };
 
-CouplingCost coupling_cost(int n, int steps) {
+CouplingCost coupling_cost(int n, int steps, int warmup) {
   const double a = 4.0, fraction = 0.1;  // radius in cells
   const int L = int(std::ceil(std::cbrt(n * 4.0 / 3.0 * M_PI * a * a * a / fraction)));
   lbm::FluidConfig fc;
@@ -78,28 +78,28 @@ CouplingCost coupling_cost(int n, int steps) {
       }
   coupling::ResolvedCouplingConfig cc;
   coupling::ResolvedCoupling coupled(fluid, dem, units, cc);
-  coupled.step();
+  for (int s = 0; s < warmup; ++s) coupled.step();
   const auto before = coupled.spheres().forcing_statistics();
   cost.coupled_s = best_of_three(steps, [&] { coupled.step(); });
   const auto after = coupled.spheres().forcing_statistics();
   cost.markers = coupled.spheres().markers();
-  cost.iterations =
-      double(after.iterations - before.iterations) / double(std::max<std::int64_t>(1, after.solves - before.solves));
+  const std::int64_t solves = std::max<std::int64_t>(1, after.solves - before.solves);
+  cost.iterations = double(after.iterations - before.iterations) / double(solves);
   return cost;
 }
 
 }  // namespace
 
-int coupling_bench(int steps) {
+int coupling_bench(int steps, int warmup) {
   std::printf(
       "Resolved coupling: free spheres, 8 cells per diameter, solid fraction 0.1, periodic box, "
       "Roma kernel, the forcing solved (warm-started), lubrication on, 1 DEM step per fluid step; "
-      "%d steps, %d threads, best of 3 blocks\n",
-      steps, omp_get_max_threads());
+      "%d steps after %d warm-up step%s, %d threads, best of 3 blocks\n",
+      steps, warmup, warmup == 1 ? "" : "s", omp_get_max_threads());
   std::printf("  %-6s %-7s %-9s %14s %14s %16s %12s %11s\n", "N", "cells", "markers",
               "fluid s/step", "coupled s/step", "us/particle-step", "IBM share", "iterations");
   for (int n : {100, 1000}) {
-    const CouplingCost c = coupling_cost(n, steps);
+    const CouplingCost c = coupling_cost(n, steps, warmup);
     const double extra = c.coupled_s - c.fluid_s;
     std::printf("  %-6d %-7s %-9zu %14.4f %14.4f %16.1f %11.0f%% %11.1f\n", n,
                 (std::to_string(c.cells_per_side) + "^3").c_str(), c.markers, c.fluid_s,
@@ -107,8 +107,8 @@ int coupling_bench(int steps) {
   }
   std::printf(
       "\nus/particle-step: (coupled - fluid-only step time) / N, which includes writing the "
-      "moments each step, the forcing, the internal-fluid integrals and the DEM step. iterations: the forcing solve's mean per step "
-      "over the timed steps.\n");
+      "moments each step, the forcing, the internal-fluid integrals and the DEM step. "
+      "iterations: the forcing solve's mean per step over the timed steps.\n");
   return 0;
 }
 

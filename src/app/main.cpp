@@ -176,6 +176,13 @@ int cli(int argc, char** argv) {
   CLI::App* bench_coupling =
       bench->add_subcommand("coupling", "resolved-coupling cost per particle per fluid step");
   bench_coupling->add_option("--steps", coupling_steps)->check(CLI::Range(1, 1 << 20));
+  int coupling_warmup = 1;
+  bench_coupling
+      ->add_option("--warmup", coupling_warmup,
+                   "coupled steps before the timing (default 1: the timing sees the start-up "
+                   "transient of spheres set moving in a fluid at rest; some hundreds reach the "
+                   "steady flow of a run)")
+      ->check(CLI::Range(1, 1 << 20));
 
   if (argc < 2) {
     std::cout << app.help();
@@ -202,7 +209,7 @@ int cli(int argc, char** argv) {
   if (*dlvo) return dlvo_command(dlvo_args.path, dlvo_args.sets, dlvo_args.out);
   if (*bench_lbm) return lbm_bench(lbm_options);
   if (*bench_dem) return dem_bench(dem_options);
-  return coupling_bench(coupling_steps);
+  return coupling_bench(coupling_steps, coupling_warmup);
 }
 
 }  // namespace

@@ -61,7 +61,9 @@ class NodeDistances {
     phi_ = memo.data();
   }
   double at(int i, int j, int k) {
-    double& phi = phi_[(i - lo_[0]) + std::size_t(n_[0]) * ((j - lo_[1]) + std::size_t(n_[1]) * (k - lo_[2]))];
+    const std::size_t node =
+        (i - lo_[0]) + std::size_t(n_[0]) * ((j - lo_[1]) + std::size_t(n_[1]) * (k - lo_[2]));
+    double& phi = phi_[node];
     if (std::isnan(phi)) phi = (Vec3(i, j, k) - centre_).norm() - radius_;
     return phi;
   }

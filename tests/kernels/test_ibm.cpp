@@ -271,7 +271,8 @@ TEST(Ibm, RowFormOverACompactFieldIsBitIdenticalToTheListedForm) {
       for (std::int64_t k = 0; k < n; ++k)
         for (int d = 0; d < 3; ++d)
           same = same && std::memcmp(&spread_compact[3 * k + d],
-                                     &spread_grid[d * grid.ncell + support[k]], sizeof(double)) == 0;
+                                     &spread_grid[d * grid.ncell + support[k]],
+                                     sizeof(double)) == 0;
       EXPECT_TRUE(same) << t << " threads";
     }
     omp_set_num_threads(threads);

@@ -115,7 +115,8 @@ def main():
            + ET.parse(junit["validation"]).getroot().get("timestamp", "?") + " UTC)"
            if a.reuse else "")
         + f", written {time.strftime('%Y-%m-%d %H:%M UTC', time.gmtime())} on "
-        + machine.describe("1") + ", code at commit " + commit() + ". Build: the `single` preset (`cmake --preset single && "
+        + machine.describe("1") + ", code at commit " + commit()
+        + ". Build: the `single` preset (`cmake --preset single && "
         "cmake --build --preset single`), where a fluid that names no precision stores its "
         "populations in single (CLOGLB_DEFAULT_PRECISION=single); moments, forces, particles and "
         "every sum stay double. The tests and their tolerances are the double build's, unchanged; "
