@@ -291,16 +291,20 @@ def parse_dem(text, path):
 
 
 def parse_coupling(text, path):
-    h = need(re.search(r"^Resolved coupling: (.*); (\d+) steps, (\d+) threads, best of (\d+) "
-                       r"blocks", text, re.M), "coupling header", path)
+    # the warm-up and the iterations column are printed since the benchmark has them; older raw
+    # outputs (one warm-up step, no column) still parse
+    h = need(re.search(r"^Resolved coupling: (.*); (\d+) steps(?: after (\d+) warm-up steps?)?, "
+                       r"(\d+) threads, best of (\d+) blocks", text, re.M), "coupling header", path)
     rows = [{"n": int(m[0]), "side": int(m[1]), "markers": int(m[2]), "fluid_s": float(m[3]),
-             "coupled_s": float(m[4]), "us": float(m[5]), "share": float(m[6]) / 100}
+             "coupled_s": float(m[4]), "us": float(m[5]), "share": float(m[6]) / 100,
+             "iterations": float(m[7]) if m[7] else None}
             for m in re.findall(r"^\s+(\d+)\s+(\d+)\^3\s+(\d+)\s+([0-9.]+)\s+([0-9.]+)\s+"
-                                r"([0-9.]+)\s+(\d+)%\s*$", text, re.M)]
+                                r"([0-9.]+)\s+(\d+)%(?:\s+([0-9.]+))?\s*$", text, re.M)]
     need(rows, "coupling rows", path)
     foot = re.search(r"^us/particle-step: (.*)$", text, re.M)
-    return {"scene": h.group(1), "steps": int(h.group(2)), "threads": int(h.group(3)),
-            "blocks": int(h.group(4)), "rows": rows, "definition": foot.group(1) if foot else None}
+    return {"scene": h.group(1), "steps": int(h.group(2)),
+            "warmup": int(h.group(3)) if h.group(3) else 1, "threads": int(h.group(4)),
+            "blocks": int(h.group(5)), "rows": rows, "definition": foot.group(1) if foot else None}
 
 
 # ---------------------------------------------------------------- writing
@@ -633,10 +637,15 @@ def coupling_section(d, meta, raw_rel, writer):
             "plain fluid step of the same grid; \"coupled\" is ResolvedCoupling::step." +
             definition, "",
             "| N | grid | markers | fluid s/step | coupled s/step | coupling us per particle "
-            "per step | coupling share of a step |", "|---|---|---|---|---|---|---|"]
+            "per step | coupling share of a step | forcing iterations per step |",
+            "|---|---|---|---|---|---|---|---|"]
     for r in rows:
+        its = f"{r['iterations']:.1f}" if r["iterations"] is not None else "not printed"
         out.append(f"| {r['n']} | {r['side']}^3 | {r['markers']:,} | {r['fluid_s']:.4f} | "
-                   f"{r['coupled_s']:.4f} | {r['us']:.0f} | {pct(r['share'])} |")
+                   f"{r['coupled_s']:.4f} | {r['us']:.0f} | {pct(r['share'])} | {its} |")
+    out += ["", f"Timed after {plural(d['warmup'], 'warm-up step')}: spheres set moving in a fluid "
+            "at rest, a start-up transient in which the forcing solve needs more iterations than "
+            "in a run's steady flow (`bench coupling --warmup W` times later steps)."]
     diameter = re.search(r"(\d+) cells per diameter", d["scene"])
     fraction = re.search(r"solid fraction ([0-9.]+)", d["scene"])
     per_cell = {r["n"]: r["fluid_s"] / r["side"] ** 3 for r in rows}
@@ -655,15 +664,17 @@ def coupling_section(d, meta, raw_rel, writer):
         f"{r['us'] * r['n'] / r['markers']:.2f} us (N = {r['n']}, {r['markers'] / r['n']:.0f} "
         "markers per sphere)" for r in rows) + " per step.")
     out.append(line)
-    out += ["", "What was done: the kernel stencils are built once per step and reused by the "
-            "iterations of the forcing, and the support set comes from them; the per-sphere "
-            "marker loop runs in parallel; the control-sphere integral skips the corner test for "
-            "interior cells. What may remain, in order of expected gain: interpolating from a "
-            "compact array of the support cells instead of the full-grid scratch field (the "
-            "interpolation is memory-latency bound: one scattered read per stencil cell, marker "
-            "and component), a parallel spreading (it is serial because neighbouring spheres "
-            "share cells; colouring the spheres would allow it), and rebuilding the stencils only "
-            "when a sphere has moved by a fraction of a cell."]
+    out += ["", "What was done (docs/design.md, section 5): the stencils are built once per "
+            "step and reused by the forcing's iterations; the support is one compact, sorted array "
+            "with interleaved components, and whole stencils are stored in row form (nine row "
+            "starts and nine 1-D weights per marker), bit-identical to the listed form; "
+            "interpolation runs in parallel by markers and spreading by cells (each thread adds "
+            "what lands in its range of the support, in marker order); the control volumes' "
+            "integrals and the drag reactions' shells run per particle in parallel along each "
+            "row's chord. What may remain: fewer iterations where the tolerance allows it (a "
+            "preconditioner changes the forces within the tolerance, not to round-off), stencils "
+            "rebuilt only when a sphere has moved (an option: it changes the weights), and the "
+            "serial DEM sub-steps with their lubrication solve."]
     profile = os.path.join(here, "coupling_profile.md")
     if os.path.exists(profile):
         parts = re.findall(r"^\| ([a-z][^|]*?) \| ([0-9.]+)% \|$", open(profile).read(), re.M)
