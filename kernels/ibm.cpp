@@ -78,37 +78,24 @@ int stencil(const MarkerGrid& g, DeltaKernel k, double width, const double x[3],
   return count;
 }
 
-inline void gather(int count, const std::int64_t* cell, const double* w, std::int64_t ncell,
-                   const double* field, double u[3]) {
+// A listed stencil's gather and scatter over a cell field whose component d of cell x is at
+// d * component + x * stride: planar grid fields (component = ncell, stride = 1) or compact
+// interleaved ones (component = 1, stride = 3). The scatter adds only to cells in [lo, hi): a
+// thread's range of a parallel spreading.
+inline void gather(int count, const std::int64_t* cell, const double* w, std::int64_t component,
+                   std::int64_t stride, const double* field, double u[3]) {
   u[0] = u[1] = u[2] = 0;
   for (int t = 0; t < count; ++t)
-    for (int d = 0; d < 3; ++d) u[d] += w[t] * field[d * ncell + cell[t]];
+    for (int d = 0; d < 3; ++d) u[d] += w[t] * field[d * component + stride * cell[t]];
 }
 
-inline void scatter(int count, const std::int64_t* cell, const double* w, std::int64_t ncell,
-                    const double f[3], double volume, double* field) {
-  for (int t = 0; t < count; ++t) {
-    const double wv = w[t] * volume;
-    for (int d = 0; d < 3; ++d) field[d * ncell + cell[t]] += wv * f[d];
-  }
-}
-
-// Interleaved fields: component d of field cell x at 3 x + d.
-inline void gather_interleaved(int count, const std::int64_t* cell, const double* w,
-                               const double* field, double u[3]) {
-  u[0] = u[1] = u[2] = 0;
-  for (int t = 0; t < count; ++t)
-    for (int d = 0; d < 3; ++d) u[d] += w[t] * field[3 * cell[t] + d];
-}
-
-// Only the cells in [lo, hi) of the field: a thread's range of a parallel spreading.
-inline void scatter_interleaved(int count, const std::int64_t* cell, const double* w,
-                                const double f[3], double volume, std::int64_t lo,
-                                std::int64_t hi, double* field) {
+inline void scatter(int count, const std::int64_t* cell, const double* w, std::int64_t component,
+                    std::int64_t stride, const double f[3], double volume, std::int64_t lo,
+                    std::int64_t hi, double* field) {
   for (int t = 0; t < count; ++t) {
     if (cell[t] < lo || cell[t] >= hi) continue;
     const double wv = w[t] * volume;
-    for (int d = 0; d < 3; ++d) field[3 * cell[t] + d] += wv * f[d];
+    for (int d = 0; d < 3; ++d) field[d * component + stride * cell[t]] += wv * f[d];
   }
 }
 
@@ -187,7 +174,7 @@ void interpolate(const Stencils& s, std::int64_t ncell, const double* cell_field
 #pragma omp parallel for schedule(static) if (markers > 256)
   for (std::int64_t m = 0; m < markers; ++m) {
     double u[3];
-    gather(s.count[m], s.cells + m * s.size, s.weights + m * s.size, ncell, cell_field, u);
+    gather(s.count[m], s.cells + m * s.size, s.weights + m * s.size, ncell, 1, cell_field, u);
     for (int d = 0; d < 3; ++d) out[d][m] = u[d];
   }
 }
@@ -197,8 +184,8 @@ void spread(const Stencils& s, std::int64_t ncell, const double* const force[3],
   // serial: markers of neighbouring spheres share cells
   for (std::int64_t m = 0; m < markers; ++m) {
     const double f[3] = {force[0][m], force[1][m], force[2][m]};
-    scatter(s.count[m], s.cells + m * s.size, s.weights + m * s.size, ncell, f, volume[m],
-            cell_field);
+    scatter(s.count[m], s.cells + m * s.size, s.weights + m * s.size, ncell, 1, f, volume[m], 0,
+            ncell, cell_field);
   }
 }
 
@@ -211,7 +198,7 @@ void interpolate_interleaved(const Stencils& s, const double* cell_field, std::i
     if (s.rows && s.rows[m * rows] >= 0)
       gather_rows3(s.rows + m * rows, s.axis + m * axis, cell_field, u);
     else
-      gather_interleaved(s.count[m], s.cells + m * s.size, s.weights + m * s.size, cell_field, u);
+      gather(s.count[m], s.cells + m * s.size, s.weights + m * s.size, 1, 3, cell_field, u);
     for (int d = 0; d < 3; ++d) out[d][m] = u[d];
   }
 }
@@ -229,8 +216,8 @@ void spread_interleaved(const Stencils& s, std::int64_t cells, const double* con
       if (s.rows && s.rows[m * rows] >= 0)
         scatter_rows3(s.rows + m * rows, s.axis + m * axis, f, volume[m], lo, hi, cell_field);
       else
-        scatter_interleaved(s.count[m], s.cells + m * s.size, s.weights + m * s.size, f,
-                            volume[m], lo, hi, cell_field);
+        scatter(s.count[m], s.cells + m * s.size, s.weights + m * s.size, 1, 3, f, volume[m], lo,
+                hi, cell_field);
     }
   }
 }

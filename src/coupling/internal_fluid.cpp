@@ -9,30 +9,6 @@ namespace cloglb::coupling {
 
 using Vec3 = Eigen::Vector3d;
 
-namespace {
-
-// Kempe & Froehlich's fraction from the signed distances at a cell's eight corners (corner c at
-// +1/2 along axis a where bit a of c is set, else -1/2).
-double solid_fraction_of_corners(const double phi[8]) {
-  double inside = 0, total = 0;
-  for (int c = 0; c < 8; ++c) {
-    total += std::abs(phi[c]);
-    if (phi[c] < 0) inside -= phi[c];
-  }
-  return total > 0 ? inside / total : 1.0;
-}
-
-}  // namespace
-
-double cell_solid_fraction(const Vec3& x, const Vec3& centre, double radius) {
-  double phi[8];
-  for (int c = 0; c < 8; ++c) {
-    const Vec3 corner = x + 0.5 * Vec3(c & 1 ? 1 : -1, c & 2 ? 1 : -1, c & 4 ? 1 : -1);
-    phi[c] = (corner - centre).norm() - radius;
-  }
-  return solid_fraction_of_corners(phi);
-}
-
 std::int64_t fluid_cell_at(const lbm::Fluid& fluid, int i, int j, int k) {
   const auto& g = fluid.grid();
   int c[3] = {i, j, k};
@@ -49,8 +25,7 @@ std::int64_t fluid_cell_at(const lbm::Fluid& fluid, int i, int j, int k) {
 namespace {
 
 // The signed distances at the grid nodes of a box, each computed once when first asked for: a
-// node is a corner of eight cells. A cell's corner x + (+-1/2, +-1/2, +-1/2) is a node exactly (x
-// is a cell centre, a half-integer), so each distance has the bits cell_solid_fraction computes.
+// node (integer coordinates) is a corner of the eight cells around it.
 class NodeDistances {
  public:
   NodeDistances(const int lo[3], const int hi[3], const Vec3& centre, double radius)
@@ -67,11 +42,15 @@ class NodeDistances {
     if (std::isnan(phi)) phi = (Vec3(i, j, k) - centre_).norm() - radius_;
     return phi;
   }
-  // cell_solid_fraction of cell (i, j, k), its corners in the same order
+  // Kempe & Froehlich's fraction of cell (i, j, k) from the distances at its eight corners
   double solid_fraction(int i, int j, int k) {
-    double phi[8];
-    for (int c = 0; c < 8; ++c) phi[c] = at(i + (c & 1), j + ((c >> 1) & 1), k + ((c >> 2) & 1));
-    return solid_fraction_of_corners(phi);
+    double inside = 0, total = 0;
+    for (int c = 0; c < 8; ++c) {
+      const double phi = at(i + (c & 1), j + ((c >> 1) & 1), k + ((c >> 2) & 1));
+      total += std::abs(phi);
+      if (phi < 0) inside -= phi;
+    }
+    return total > 0 ? inside / total : 1.0;
   }
 
  private:

@@ -26,9 +26,6 @@ struct InternalFluid {
   double volume = 0;                                           // int alpha dV
 };
 
-// Solid fraction of the unit cell centred at `cell_centre` covered by a sphere.
-double cell_solid_fraction(const Eigen::Vector3d& cell_centre, const Eigen::Vector3d& centre,
-                           double radius);
 
 // The padded index of the fluid cell at interior coordinates (i, j, k), periodic axes wrapped;
 // -1 beyond a non-periodic face or where the cell is not fluid.
