@@ -132,7 +132,7 @@ struct DemTerms {
 
 // Speeds of 0.5 m/s make the lattice's ~1 um gaps close within the warm-up, so the timed steps
 // see a colliding gas, not free flight.
-DemRate dem_rate(int threads, int n, int steps, const DemTerms& terms) {
+DemRate dem_rate(int threads, int n, int steps, const DemTerms& terms, double skin) {
   omp_set_num_threads(threads);
   dem::DemConfig c;
   c.dt = 1e-8;
@@ -143,6 +143,7 @@ DemRate dem_rate(int threads, int n, int steps, const DemTerms& terms) {
   c.resistance = coupling::pair_resistance(
       coupling::lubrication_params(terms.lubrication, 1e-3, 0.625e-6, 2.5e-6));
   const double r = 2.5e-6;
+  c.skin = skin * r;
   for (dem::DlvoParams* d : {&c.dlvo_pp, &c.dlvo_pw}) {
     d->kappa = dem::inverse_debye_length(100.0, 298.15, 78.5);
     d->Z = dem::interaction_constant(-37e-3, -37e-3, 298.15, 78.5);
@@ -168,18 +169,21 @@ DemRate dem_rate(int threads, int n, int steps, const DemTerms& terms) {
   for (int k = 0; k < 400; ++k) s.step();  // 4 us: the gas is colliding
   double contacts = 0;
   const int builds = s.neighbour_builds();
-  const auto t = Clock::now();
+  // only the steps are timed: counting the contacts (a diagnostic LIGGGHTS does not run) is not
+  double seconds = 0;
   for (int k = 0; k < steps; ++k) {
+    const auto t = Clock::now();
     s.step();
+    seconds += seconds_since(t);
     contacts += double(s.contacts());
   }
-  const double rate = double(n) * steps / seconds_since(t);
+  const double rate = double(n) * steps / seconds;
   return {rate, contacts / steps / n, 100.0 * (s.neighbour_builds() - builds) / steps};
 }
 
 // `--terms LIST`: one configuration (Hertz plus the listed terms) at the largest size, one
 // thread, best of `--repeat` runs: the cost of each term when on.
-int dem_terms_bench(const std::string& list, int n, int steps, int repeat) {
+int dem_terms_bench(const std::string& list, int n, int steps, int repeat, double skin) {
   DemTerms t{false, dem::RollingModel::none, false, false};
   std::string names;
   for (std::size_t start = 0; start < list.size();) {
@@ -200,13 +204,13 @@ int dem_terms_bench(const std::string& list, int n, int steps, int repeat) {
   }
   DemRate best{0, 0, 0};
   for (int k = 0; k < repeat; ++k) {
-    const DemRate r = dem_rate(1, n, steps, t);
+    const DemRate r = dem_rate(1, n, steps, t, skin);
     if (r.rate > best.rate) best = r;
   }
   std::printf(
-      "terms %s N %d steps %d best-of %d particle-steps/s %.4e ns/particle-step %.2f "
+      "terms %s N %d steps %d skin %g best-of %d particle-steps/s %.4e ns/particle-step %.2f "
       "contacts/particle %.3f list-builds/100-steps %.1f\n",
-      list.c_str(), n, steps, repeat, best.rate, 1e9 / best.rate, best.contacts, best.rebuilds);
+      list.c_str(), n, steps, skin, repeat, best.rate, 1e9 / best.rate, best.contacts, best.rebuilds);
   return 0;
 }
 
@@ -217,11 +221,12 @@ int dem_bench(const DemBenchOptions& o) {
   std::erase_if(sizes, [&](int n) { return n > o.max; });
   const int steps = o.steps;
   if (!o.terms.empty())
-    return dem_terms_bench(o.terms, sizes.empty() ? 1000 : sizes.back(), steps, o.repeat);
+    return dem_terms_bench(o.terms, sizes.empty() ? 1000 : sizes.back(), steps, o.repeat,
+                            o.skin);
   std::printf(
       "DEM gas, solid fraction 0.3, 5 um spheres at 0.5 m/s, Table 1, dt = 10 ns, periodic box, %d "
-      "steps\n",
-      steps);
+      "steps, Verlet skin %g radii\n",
+      steps, o.skin);
   std::printf("  %-8s %-22s %7s %16s %16s %18s\n", "N", "model", "threads", "particle-steps/s",
               "ns/particle-step", "contacts/particle");
   for (int n : sizes)
@@ -229,7 +234,7 @@ int dem_bench(const DemBenchOptions& o) {
       for (int threads : {1, 2}) {
         DemTerms t;
         t.dlvo = dlvo;
-        const DemRate r = dem_rate(threads, n, steps, t);
+        const DemRate r = dem_rate(threads, n, steps, t, o.skin);
         std::printf("  %-8d %-22s %7d %16.3e %16.1f %18.3f\n", n,
                     dlvo ? "Hertz+history+CDT+DLVO" : "Hertz+history+CDT", threads, r.rate,
                     1e9 / r.rate, r.contacts);

@@ -27,6 +27,7 @@ struct DemBenchOptions {
   int max = 100000;   // the largest particle count (of 10^3, 10^4, 10^5)
   std::string terms;  // one set of pair terms ("hertz,dlvo,..."); empty: the standard table
   int repeat = 3;
+  double skin = 0.1;  // Verlet skin in particle radii (the engine's default: 0.1)
 };
 // DEM particle-steps per second.
 int dem_bench(const DemBenchOptions& o);

@@ -172,6 +172,8 @@ int cli(int argc, char** argv) {
                         "one set of pair terms: hertz, tangential, rolling, dlvo, lubrication");
   bench_dem->add_option("--repeat", dem_options.repeat, "best of R runs")
       ->check(CLI::Range(1, 1000));
+  bench_dem->add_option("--skin", dem_options.skin, "Verlet skin in particle radii (default 0.1)")
+      ->check(CLI::Range(1e-3, 10.0));
   int coupling_steps = 20;
   CLI::App* bench_coupling =
       bench->add_subcommand("coupling", "resolved-coupling cost per particle per fluid step");

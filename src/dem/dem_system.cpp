@@ -136,29 +136,38 @@ void DemSystem::compute_forces() {
     double* buf = thread_forces_.data() + std::size_t(t) * 6 * n;
     kernels::accumulate_dem_pair_forces(bodies, pairs, laws, n, buf);
     // the body forces and the pair forces, summed in thread order: loops over the columns,
-    // which the compiler vectorises across particles
+    // which the compiler vectorises across particles (one pass per term, each element adding its
+    // terms in the same order as a single sum would)
     for (int d = 0; d < 3; ++d) {
       const double g = config_.gravity[d], damping = config_.viscous_damping;
       const double* const m = p.mass.data();
       const double* const v = p.velocity[d].data();
-      const double* const ext = external_force_[d].empty() ? nullptr : external_force_[d].data();
-      const double* const app = applied_force_[d].empty() ? nullptr : applied_force_[d].data();
-      const double* const ext_t =
-          external_torque_[d].empty() ? nullptr : external_torque_[d].data();
       double* const F = p.force[d].data();
       double* const T = p.torque[d].data();
 #pragma omp for simd schedule(static)
       for (int i = 0; i < n; ++i) {
-        double f = m[i] * (g - damping * v[i]), tq = 0;
-        if (ext) f += ext[i];
-        if (app) f += app[i];
-        if (ext_t) tq += ext_t[i];
-        for (int s = 0; s < threads; ++s) {
-          f += thread_forces_[(std::size_t(s) * 6 + d) * n + i];
-          tq += thread_forces_[(std::size_t(s) * 6 + 3 + d) * n + i];
+        F[i] = m[i] * (g - damping * v[i]);
+        T[i] = 0.0;
+      }
+      const double* const terms[3] = {
+          external_force_[d].empty() ? nullptr : external_force_[d].data(),
+          applied_force_[d].empty() ? nullptr : applied_force_[d].data(),
+          external_torque_[d].empty() ? nullptr : external_torque_[d].data()};
+      for (int k = 0; k < 3; ++k) {
+        if (!terms[k]) continue;
+        const double* const add = terms[k];
+        double* const to = k < 2 ? F : T;
+#pragma omp for simd schedule(static)
+        for (int i = 0; i < n; ++i) to[i] += add[i];
+      }
+      for (int s = 0; s < threads; ++s) {
+        const double* const f = thread_forces_.data() + (std::size_t(s) * 6 + d) * n;
+        const double* const tq = thread_forces_.data() + (std::size_t(s) * 6 + 3 + d) * n;
+#pragma omp for simd schedule(static)
+        for (int i = 0; i < n; ++i) {
+          F[i] += f[i];
+          T[i] += tq[i];
         }
-        F[i] = f;
-        T[i] = tq;
       }
     }
     // then the walls' forces on top (each loop above ends with a barrier)
@@ -210,16 +219,44 @@ void DemSystem::step() {
   const double dt = config_.dt;
   const int n = int(p.size());
   half_kick();
+  // the drift, wrapped into the box along periodic axes (Box::wrap's formula): over the columns,
+  // which the compiler vectorises across particles, with a position outside the box before its
+  // wrap (at most a few per step) finished by the general formula afterwards
   bool wrapped = false;
-#pragma omp parallel for schedule(static) if (n > 4096) reduction(|| : wrapped)
-  for (int i = 0; i < n; ++i) {
-    for (int d = 0; d < 3; ++d) p.position[d][i] += dt * p.velocity[d][i];
-    Vec3 x = p.x(i);
-    config_.box.wrap(x);
-    // across a periodic face the distances to the walls jump: the candidates are found again
-    wrapped = wrapped || x != p.x(i);
-    for (int d = 0; d < 3; ++d) p.position[d][i] = x[d];
+  drift_outside_.resize(p.size());
+  for (int d = 0; d < 3; ++d) {
+    double* const x = p.position[d].data();
+    const double* const v = p.velocity[d].data();
+    if (!config_.box.periodic[d]) {
+#pragma omp parallel for simd schedule(static) if (n > 4096)
+      for (int i = 0; i < n; ++i) x[i] += dt * v[i];
+      continue;
+    }
+    const double lo = config_.box.lo[d], L = config_.box.hi[d] - lo;
+    char* const outside = drift_outside_.data();
+    int any_outside = 0, changed = 0;
+#pragma omp parallel for simd schedule(static) if (n > 4096) reduction(| : any_outside, changed)
+    for (int i = 0; i < n; ++i) {
+      const double moved = x[i] + dt * v[i], s = moved - lo, t = s + L;
+      // inside: lo + fmod(t, L), with fmod(t, L) = t - L exactly for L <= t < 2 L (Sterbenz)
+      const bool inside = s >= 0 && s < L && t < 2 * L;
+      const double at = inside ? lo + (t - L) : moved;
+      outside[i] = !inside;
+      any_outside |= !inside;
+      changed |= at != moved;
+      x[i] = at;
+    }
+    if (changed) wrapped = true;
+    if (!any_outside) continue;
+    for (int i = 0; i < n; ++i)
+      if (outside[i]) {
+        const double moved = x[i], s = moved - lo;
+        x[i] = s >= 0 && s < L ? lo + std::fmod(s + L, L)
+                               : lo + std::fmod(std::fmod(s, L) + L, L);
+        wrapped = wrapped || x[i] != moved;
+      }
   }
+  // across a periodic face the distances to the walls jump: the candidates are found again
   // orientation: dq/dt = 1/2 (0, omega) q. A loop of its own over the columns, which the
   // compiler vectorises across particles; inside the position loop it packed one particle's four
   // components into a vector and stored them with a scatter, the slowest part of the step.

@@ -154,6 +154,7 @@ class DemSystem {
   // per particle: (solid index, history) of its wall contacts, so particles update in parallel
   std::vector<std::vector<std::pair<std::size_t, ContactHistory>>> wall_history_;
   std::vector<double> thread_forces_;  // per-thread force/torque buffers, [thread][6][N]
+  std::vector<char> drift_outside_;    // per particle: outside the box before its wrap (step)
   std::array<std::vector<double>, 3> external_force_;   // empty until set_external_force
   std::array<std::vector<double>, 3> external_torque_;  // empty until set_external_torque
   std::array<std::vector<double>, 3> applied_force_;    // empty until set_applied_force

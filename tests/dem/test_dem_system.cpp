@@ -63,6 +63,47 @@ TEST(Neighbours, MatchBruteForceIncludingPeriodicImages) {
   }
 }
 
+// The search's paths: rows of cells (the common case), rows across a periodic face, the general
+// stencil at the grid's edges, a hashed sparse box, a box one cell thin, and the parallel loop
+// (above 4096 particles), each against all pairs by brute force.
+TEST(Neighbours, EverySearchPathMatchesBruteForce) {
+  struct Scene {
+    Vector3d size;
+    int count;
+    std::array<bool, 3> periodic;
+  };
+  const Scene scenes[] = {
+      {{60e-6, 45e-6, 50e-6}, 5000, {true, true, true}},     // parallel, dense, periodic
+      {{60e-6, 45e-6, 50e-6}, 5000, {false, true, false}},   // parallel, walls on two axes
+      {{2e-3, 2e-3, 2e-3}, 300, {true, true, true}},         // sparse: hashed cells
+      {{60e-6, 45e-6, 9e-6}, 600, {true, true, true}},       // one cell along z
+      {{20e-6, 60e-6, 50e-6}, 600, {true, false, true}}};    // two cells along x: no rows
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> ux(0, 1);
+  for (const Scene& sc : scenes) {
+    dem::Box box;
+    box.hi = sc.size;
+    box.periodic = sc.periodic;
+    dem::Particles p;
+    const bool sparse = sc.count == 300;
+    for (int i = 0; i < sc.count; ++i) {
+      Vector3d x(box.hi.x() * ux(rng), box.hi.y() * ux(rng), box.hi.z() * ux(rng));
+      if (sparse)  // a clump of 60 um around the corner, across the periodic faces
+        for (int a = 0; a < 3; ++a) x[a] = std::fmod(box.hi[a] + 60e-6 * (ux(rng) - 0.5), box.hi[a]);
+      p.add(x, Vector3d::Zero(), kRadius * (0.5 + ux(rng)), 1000);
+    }
+    const double cutoff = 0.8e-6;
+    std::vector<std::pair<int, int>> brute;
+    for (int i = 0; i < int(p.size()); ++i)
+      for (int j = i + 1; j < int(p.size()); ++j)
+        if (box.separation(p.x(i), p.x(j)).norm() - p.radius[i] - p.radius[j] < cutoff)
+          brute.emplace_back(i, j);
+    EXPECT_EQ(dem::NeighbourList::pairs_within(p, box, cutoff), brute)
+        << "box " << sc.size.transpose() << ", " << sc.count << " particles";
+    EXPECT_GT(brute.size(), 50u);
+  }
+}
+
 TEST(DemSystem, ElasticGasConservesEnergy) {
   dem::DemConfig c = testing::table1_config(2e-9);
   c.particle.restitution = c.wall.restitution = 1.0;  // beta = 0: no damping
