@@ -131,8 +131,11 @@ void DemSystem::compute_forces() {
 #pragma omp parallel if (npairs + std::size_t(n) > 4096)
   {
     const int threads = omp_get_num_threads(), t = omp_get_thread_num();
+    // the buffers are zero between calls (the sums below clear what they read), so only a new
+    // size needs filling
 #pragma omp single
-    thread_forces_.assign(std::size_t(threads) * 6 * n, 0.0);
+    if (thread_forces_.size() != std::size_t(threads) * 6 * n)
+      thread_forces_.assign(std::size_t(threads) * 6 * n, 0.0);
     double* buf = thread_forces_.data() + std::size_t(t) * 6 * n;
     kernels::accumulate_dem_pair_forces(bodies, pairs, laws, n, buf);
     // the body forces and the pair forces, summed in thread order: loops over the columns,
@@ -161,12 +164,14 @@ void DemSystem::compute_forces() {
         for (int i = 0; i < n; ++i) to[i] += add[i];
       }
       for (int s = 0; s < threads; ++s) {
-        const double* const f = thread_forces_.data() + (std::size_t(s) * 6 + d) * n;
-        const double* const tq = thread_forces_.data() + (std::size_t(s) * 6 + 3 + d) * n;
+        double* const f = thread_forces_.data() + (std::size_t(s) * 6 + d) * n;
+        double* const tq = thread_forces_.data() + (std::size_t(s) * 6 + 3 + d) * n;
 #pragma omp for simd schedule(static)
         for (int i = 0; i < n; ++i) {
           F[i] += f[i];
           T[i] += tq[i];
+          f[i] = 0.0;  // cleared for the next call while its line is at hand
+          tq[i] = 0.0;
         }
       }
     }

@@ -13,7 +13,7 @@ them is parsed from the benchmarks' output, computed from it, or read from a nam
    per fluid step at the 100 and 1,000 spheres the benchmark fixes.
 
     /usr/bin/python3 validation/performance/run.py [--cloglb PATH] [--coupling-steps S]
-        [--lbm-size N] [--lbm-steps S] [--dem-max N] [--out FILE]
+        [--lbm-size N] [--lbm-steps S] [--dem-max N] [--only lbm,dem,coupling] [--out FILE]
     /usr/bin/python3 validation/performance/run.py --from-outputs DIR [--out FILE]
 
 A run saves each benchmark's raw output beside this script (bench-lbm.txt, bench-dem.txt,
@@ -21,7 +21,8 @@ bench-coupling.txt), headed by `# key: value` lines: the command, its start, the
 (validation/common/machine.py), the build and the wall time. `--from-outputs DIR` parses those
 files from DIR instead of running; a raw output without that header is read too, and its machine
 and date are then reported as not recorded. `--out` is the page whose three sections are
-replaced (default validation/performance.md); the rest of the page is kept as it is.
+replaced (default validation/performance.md); the rest of the page is kept as it is. `--only`
+runs the named benchmarks and reads the others' raw outputs saved beside this script.
 """
 import argparse
 import datetime
@@ -197,6 +198,7 @@ def run_bench(cmd, raw_path, extra):
 
 def run_all(a):
     build = build_of(a.cloglb)
+    wanted = a.only.split(",") if a.only else list(RAW)
     lbm = [a.cloglb, "bench", "lbm"]
     for case in DEVICE_CASES:
         lbm += ["--device", case]
@@ -205,15 +207,19 @@ def run_all(a):
         lbm += ["--size", str(a.lbm_size)]
     if a.lbm_steps:
         lbm += ["--steps", str(a.lbm_steps)]
-    run_bench(lbm, os.path.join(here, RAW["lbm"]), {"build": build, "l3": l3_size()})
+    if "lbm" in wanted:
+        run_bench(lbm, os.path.join(here, RAW["lbm"]), {"build": build, "l3": l3_size()})
     dem = [sys.executable, os.path.join(root, "validation", "bench_dem", "run.py")]
     if os.path.abspath(a.cloglb) != os.path.abspath(default_cloglb):
         dem += ["--cloglb", a.cloglb]
     if a.dem_max:
         dem += ["--max", str(a.dem_max)]
-    run_bench(dem, os.path.join(here, RAW["dem"]), {"build": build, "liggghts": liggghts_version()})
-    run_bench([a.cloglb, "bench", "coupling", "--steps", str(a.coupling_steps)],
-              os.path.join(here, RAW["coupling"]), {"build": build})
+    if "dem" in wanted:
+        run_bench(dem, os.path.join(here, RAW["dem"]),
+                  {"build": build, "liggghts": liggghts_version()})
+    if "coupling" in wanted:
+        run_bench([a.cloglb, "bench", "coupling", "--steps", str(a.coupling_steps)],
+                  os.path.join(here, RAW["coupling"]), {"build": build})
 
 
 # ---------------------------------------------------------------- parsing
@@ -272,21 +278,37 @@ def parse_lbm(text, path):
 
 
 def parse_dem(text, path):
-    h = need(re.search(r"^DEM gas, (.*), (\d+) steps$", text, re.M), "cloglb bench dem header",
-             path)
+    h = need(re.search(r"^DEM gas, (.*), (\d+) steps(?:, Verlet skin ([0-9.]+) radii)?$", text,
+                       re.M), "cloglb bench dem header", path)
     ours = {(int(n), model, int(t)): {"rate": float(r), "ns": float(ns), "contacts": float(c)}
             for n, model, t, r, ns, c in re.findall(
                 r"^\s+(\d+)\s+(\S+)\s+(\d+)\s+([0-9.e+-]+)\s+([0-9.]+)\s+([0-9.]+)\s*$", text,
                 re.M)}
     need(ours, "cloglb rows", path)
-    liggghts = {}
+    # the Markdown tables of bench_dem/run.py, told apart by their widths: the main table (7
+    # columns), the skin sweep (6; absent from older outputs) and each code's best skin (5)
+    liggghts, sweep, best = {}, [], {}
     for line in text.splitlines():
         cells = [c.strip() for c in line.strip().strip("|").split("|")]
-        if line.startswith("|") and len(cells) == 7 and cells[0].isdigit():
+        if not (line.startswith("|") and cells[0].isdigit()):
+            continue
+        if len(cells) == 7:
             liggghts[int(cells[0])] = (float(cells[4]), float(cells[5]))
+        elif len(cells) == 6:
+            sweep.append({"n": int(cells[0]), "skin": float(cells[1]), "ours": float(cells[2]),
+                          "ours_rounds": [float(x) for x in cells[3].split()],
+                          "liggghts": float(cells[4]),
+                          "liggghts_rounds": [float(x) for x in cells[5].split()]})
+        elif len(cells) == 5:
+            lo, hi = cells[4].split("-")
+            best[int(cells[0])] = {"ours_skin": float(cells[1]), "liggghts_skin": float(cells[2]),
+                                   "ratio": float(cells[3]), "low": float(lo), "high": float(hi)}
     need(liggghts, "LIGGGHTS table (the Markdown table of bench_dem/run.py)", path)
     note = re.search(r"^bench dem: (.*)$", text, re.M)
-    return {"scene": h.group(1), "steps": int(h.group(2)), "ours": ours, "liggghts": liggghts,
+    rounds = re.search(r"^skin sweep: .*?, (\d+) alternating rounds", text, re.M)
+    return {"scene": h.group(1), "steps": int(h.group(2)),
+            "skin": float(h.group(3)) if h.group(3) else None, "ours": ours, "liggghts": liggghts,
+            "sweep": sweep, "best": best, "rounds": int(rounds.group(1)) if rounds else None,
             "note": note.group(1) if note else None}
 
 
@@ -531,6 +553,7 @@ def fluid_reading(d, by, domains, threads, mem, ops):
 
 def dem_section(d, meta, raw_rel, writer):
     ours, lig = d["ours"], d["liggghts"]
+    sweep, best = d["sweep"], d["best"]
     base, dlvo = "Hertz+history+CDT", "Hertz+history+CDT+DLVO"
     sizes = sorted(n for n in lig if (n, base, 1) in ours)
     version = meta.get("liggghts", f"LIGGGHTS (version {NOT_RECORDED})")
@@ -552,27 +575,62 @@ def dem_section(d, meta, raw_rel, writer):
             f"({span(c_base, fmt3)} contacts per particle in the timed steps"
             + (f", {span(c_dlvo, fmt3)} with DLVO" if c_dlvo else "") + "). LIGGGHTS has no "
             "DLVO, so the ratio is taken without it. LIGGGHTS's particles are placed by the same "
-            "rule with another random stream.", "",
+            "rule with another random stream." + (
+                f" cloglb's rows of this table run at its default Verlet skin ({d['skin']:g} "
+                "radii); the LIGGGHTS 1-rank column and the ratio are the medians at each code's "
+                "best skin from the sweep below, the 2-rank column one run at LIGGGHTS's best "
+                "skin." if best else ""), "",
             f"Particle-steps per second ({meta.get('started', 'date ' + NOT_RECORDED)}):", "",
             "| N | cloglb, Hertz+history+CDT (1 thread) | cloglb, + DLVO (1 thread) | cloglb, + "
             "DLVO (2 threads) | LIGGGHTS 1 rank | LIGGGHTS 2 ranks | cloglb / LIGGGHTS (1 core, "
             "no DLVO) |", "|---|---|---|---|---|---|---|"]
     rate = lambda key: f"{ours[key]['rate']:.3e}" if key in ours else "–"  # noqa: E731
+    ratio = {n: best[n]["ratio"] if n in best else ours[(n, base, 1)]["rate"] / lig[n][0]
+             for n in sizes}
     for n in sizes:
         out.append(f"| {n} | {rate((n, base, 1))} | {rate((n, dlvo, 1))} | {rate((n, dlvo, 2))} | "
-                   f"{lig[n][0]:.3e} | {lig[n][1]:.3e} | "
-                   f"{ours[(n, base, 1)]['rate'] / lig[n][0]:.2f} |")
+                   f"{lig[n][0]:.3e} | {lig[n][1]:.3e} | {ratio[n]:.2f} |")
+    if sweep:
+        out += ["", f"Verlet skin sweep, one core, Hertz + history + CDT, {d['rounds']} rounds "
+                "alternating the two codes (particle-steps per second; median, then each round):",
+                "", "| N | skin (radii) | cloglb median | cloglb rounds | LIGGGHTS median | "
+                "LIGGGHTS rounds |", "|---|---|---|---|---|---|"]
+        for r in sweep:
+            out.append(f"| {r['n']} | {r['skin']:g} | {r['ours']:.3e} | "
+                       + " ".join(f"{x:.3e}" for x in r["ours_rounds"]) + f" | "
+                       f"{r['liggghts']:.3e} | " + " ".join(f"{x:.3e}" for x in r["liggghts_rounds"])
+                       + " |")
     out += ["", "Reading the numbers:"]
-    ratio = {n: ours[(n, base, 1)]["rate"] / lig[n][0] for n in sizes}
-    line = ("- On one core cloglb's DEM runs at " + listing(
+    where = " at each code's best skin (medians)" if best else ""
+    line = (f"- On one core{where} cloglb's DEM runs at " + listing(
         f"{ratio[n]:.2f} of LIGGGHTS's speed at {n_text(n)}" if i == 0 else
-        f"{ratio[n]:.2f} at {n_text(n)}" for i, n in enumerate(sizes)) + " particles.")
+        f"{ratio[n]:.2f} at {n_text(n)}" for i, n in enumerate(sizes)) + " particles")
+    if best:
+        line += (" (" + listing(f"{best[n]['low']:.2f}–{best[n]['high']:.2f} over the rounds at "
+                                f"{n_text(n)}" for n in sizes if n in best) + "; best skins: "
+                 + listing(f"cloglb {best[n]['ours_skin']:g}, LIGGGHTS "
+                           f"{best[n]['liggghts_skin']:g} radii at {n_text(n)}"
+                           for n in sizes if n in best) + ")")
+    line += "."
+    big_sizes = [n for n in sizes if n >= 10000 and n in best]
+    if big_sizes:
+        every = all(best[n]["low"] >= 1.0 for n in big_sizes)
+        line += (" Target (at least 1.0 at " + listing(n_text(n) for n in big_sizes) + "): "
+                 + ("met in every round" if every else "not met in every round")
+                 + "; the aim of 2.0: " + ("reached." if all(ratio[n] >= 2.0 for n in big_sizes)
+                                          else "not reached.")
+                 )
     if len(sizes) > 1 and ratio[sizes[0]] < min(ratio[n] for n in sizes[1:]):
         line += (f" It is lowest at {n_text(sizes[0])}, where its per-step fixed costs are "
                  "shared by the fewest particles.")
     out.append(line)
-    ns_ours = {n: ours[(n, base, 1)]["ns"] for n in sizes}
-    ns_lig = {n: 1e9 / lig[n][0] for n in sizes}
+    at_best = {(r["n"], r["skin"]): r for r in sweep}
+    if best:
+        ns_ours = {n: 1e9 / at_best[(n, best[n]["ours_skin"])]["ours"] for n in sizes}
+        ns_lig = {n: 1e9 / at_best[(n, best[n]["liggghts_skin"])]["liggghts"] for n in sizes}
+    else:
+        ns_ours = {n: ours[(n, base, 1)]["ns"] for n in sizes}
+        ns_lig = {n: 1e9 / lig[n][0] for n in sizes}
     line = ("- Cost per particle-step on one thread: " + listing(
         f"{ns_ours[n]:.0f} ns at {n_text(n)}" for n in sizes) + " (LIGGGHTS: " + listing(
         f"{ns_lig[n]:.0f}" for n in sizes) + " ns).")
@@ -581,7 +639,8 @@ def dem_section(d, meta, raw_rel, writer):
         g_o, g_l = ns_ours[b] / ns_ours[a], ns_lig[b] / ns_lig[a]
         line += (f" From {n_text(a)} to {n_text(b)} cloglb's grows by {times(g_o)}, LIGGGHTS's "
                  f"by {times(g_l)}.")
-    line += " The particles are not sorted by cell in memory."
+    line += (" The particles are not sorted by cell in memory (the neighbour search walks them in "
+             "cell order, over a sorted copy of their positions).")
     out.append(line)
     threshold = source_number("src/dem/dem_system.cpp",
                               r"parallel for schedule\(static\) if \(n > (\d+)\)")
@@ -608,7 +667,10 @@ def dem_section(d, meta, raw_rel, writer):
     line = "- " + (" ".join(sentences) or "No two-thread rows.")
     line += (" How it is done: per-pair contact histories kept beside the Verlet-list pairs "
              "(carried over at rebuilds), per-particle wall histories, per-thread force buffers "
-             "summed in thread order.")
+             "summed in thread order; the neighbour search visits five ranges of adjacent cells "
+             "per particle (its own row and four rows of three cells) and sorts the pairs by "
+             "counting; the per-particle passes (list check, drift, force sums) are vectorised "
+             "over the columns.")
     if d["note"]:
         line += f" The benchmark notes: \"{d['note']}\""
     out.append(line)
@@ -719,11 +781,14 @@ def main():
     p.add_argument("--lbm-size", type=int, help="bench lbm --size (its default: 128)")
     p.add_argument("--lbm-steps", type=int, help="bench lbm --steps (its default: 10)")
     p.add_argument("--dem-max", type=int, help="bench_dem/run.py --max (its default: 100000)")
+    p.add_argument("--only", help="comma-separated: run only these of lbm, dem, coupling")
     p.add_argument("--from-outputs", metavar="DIR",
                    help="parse DIR/bench-lbm.txt, bench-dem.txt, bench-coupling.txt; run nothing")
     p.add_argument("--out", default=os.path.join(root, "validation", "performance.md"),
                    help="the page to rewrite (default validation/performance.md)")
     a = p.parse_args()
+    if a.only and not set(a.only.split(",")) <= set(RAW):
+        p.error(f"--only {a.only}: valid names are {', '.join(RAW)}")
     a.cloglb = os.path.abspath(a.cloglb)
     raw_dir = a.from_outputs or here
     if a.from_outputs:
