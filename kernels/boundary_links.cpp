@@ -61,6 +61,32 @@ void wrap_periodic(Real* g, const std::int64_t n[3], int axis) {
   }
 }
 
+template <class Real>
+void wrap_periodic_aa(Real* g, const std::int64_t n[3], int axis, bool before_odd) {
+  const std::int64_t p[3] = {n[0] + 2, n[1] + 2, n[2] + 2};
+  const std::int64_t stride[3] = {1, p[0], p[0] * p[1]};
+  const std::int64_t ncell = p[0] * p[1] * p[2];
+  const int a1 = (axis + 1) % 3, a2 = (axis + 2) % 3;
+  for (int q = 1; q < Q; ++q) {
+    const int c = axis == 0 ? cx[q] : (axis == 1 ? cy[q] : cz[q]);
+    if (c == 0) continue;
+    // before odd: slot q (c < 0) is read from the low ghost 0, an image of layer n; (c > 0) from
+    // the high ghost n + 1, an image of layer 1. Before even: slot q (c > 0) was written into the
+    // high ghost n + 1 and belongs to layer 1; (c < 0) into the low ghost 0, layer n's.
+    const std::int64_t ghost = before_odd ? (c < 0 ? 0 : n[axis] + 1) : (c > 0 ? n[axis] + 1 : 0);
+    const std::int64_t image = before_odd ? (c < 0 ? n[axis] : 1) : (c > 0 ? 1 : n[axis]);
+    const std::int64_t from = before_odd ? image : ghost, to = before_odd ? ghost : image;
+    Real* gq = g + q * ncell;
+#pragma omp parallel for collapse(2) schedule(static) if (p[a1] * p[a2] > 4096)
+    for (std::int64_t j = 0; j < p[a2]; ++j) {
+      for (std::int64_t i = 0; i < p[a1]; ++i) {
+        const std::int64_t base = i * stride[a1] + j * stride[a2];
+        gq[base + to * stride[axis]] = gq[base + from * stride[axis]];
+      }
+    }
+  }
+}
+
 template void apply_bounce_links<double>(double*, const BounceLink*, std::int64_t);
 template void apply_bounce_links<float>(float*, const BounceLink*, std::int64_t);
 template void apply_pressure_links<double>(double*, std::int64_t, const PressureLink*,
@@ -68,5 +94,7 @@ template void apply_pressure_links<double>(double*, std::int64_t, const Pressure
 template void apply_pressure_links<float>(float*, std::int64_t, const PressureLink*, std::int64_t);
 template void wrap_periodic<double>(double*, const std::int64_t*, int);
 template void wrap_periodic<float>(float*, const std::int64_t*, int);
+template void wrap_periodic_aa<double>(double*, const std::int64_t*, int, bool);
+template void wrap_periodic_aa<float>(float*, const std::int64_t*, int, bool);
 
 }  // namespace cloglb::kernels

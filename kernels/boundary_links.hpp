@@ -40,4 +40,12 @@ void apply_pressure_links(Real* g, std::int64_t ncell, const PressureLink* links
 template <class Real>
 void wrap_periodic(Real* g, const std::int64_t n[3], int axis);
 
+// The periodic wrap of the in-place AA sweep (stream_collide_trt_aa), along one axis. Before an
+// odd step (before_odd true) the ghosts receive the images of the slots the odd step reads there
+// (slot opposite(q) of x - c_q: the even step's results); before an even step the populations
+// the odd step wrote into the ghosts (slot q of x + c_q) are moved to the interior cells they
+// belong to. Calling it for x, then y, then z handles edges and corners as well.
+template <class Real>
+void wrap_periodic_aa(Real* g, const std::int64_t n[3], int axis, bool before_odd);
+
 }  // namespace cloglb::kernels

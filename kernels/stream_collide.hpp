@@ -44,6 +44,13 @@ struct TrtRates {
 // explicit 8-cell SIMD vectors (stream_collide_trt.cpp).
 template <class Real>
 void stream_collide_trt(const SweepArrays<Real>& a, TrtRates rates);
+// The same collision in place in one array by the AA pattern (stream_collide_trt.cpp): the even
+// step (odd false) collides each cell within its own slots, the odd step streams in and out; a.f_src
+// and a.f_dst are the same array. Bit for bit the pull's collision: after an odd step, slot q of
+// cell x holds what the pull's source would give cell x for q (its post-collision population of
+// x - c_q). Ghost slots are filled per parity by the boundary kernels (boundary_links.hpp).
+template <class Real>
+void stream_collide_trt_aa(const SweepArrays<Real>& a, TrtRates rates, bool odd);
 // The same update written lane by lane for the compiler to vectorise: the reference that fixes
 // every operation's order, which the vector kernel reproduces bit for bit (and the "before" of
 // `cloglb bench lbm`).

@@ -61,16 +61,18 @@ inline Vec dot(int q, Vec vx, Vec vy, Vec vz) {
 }
 
 // Where one vector of 8 cells reads and writes: population q of lane l is read at
-// src[q * stride - pull[q] + l] and written at dst[q * stride + l]; the force density of axis d
-// at F[d * stride + l], the moments at rho[l] and u[d * stride + l]. A full block points into the
-// arrays (stride ncell, pull the lattice offsets), a partial block into lane buffers (stride
-// kLanes, no pull).
+// src[load_at[q] + l] and written at dst[store_at[q] + l]; the force density of axis d at
+// F[d * stride + l], the moments at rho[l] and u[d * stride + l]. A full block of the pull points
+// into the two arrays (load_at q ncell minus the lattice offset, store_at q ncell), one of the
+// in-place AA pattern into the one array (Offsets below), a partial block into lane buffers
+// (stride kLanes).
 template <class Real>
 struct Block {
   std::int64_t stride;
   const Real* src;
-  const std::int64_t* pull;
+  const std::int64_t* load_at;
   Real* dst;
+  const std::int64_t* store_at;
   const double* F;
   double* rho;
   double* u;
@@ -80,7 +82,7 @@ template <class Real, bool kForceField, bool kMoments>
 inline void collide(const Block<Real>& b, const double body[3], double le, double lo) {
   Vec f[Q];
 #pragma GCC unroll 19
-  for (int q = 0; q < Q; ++q) f[q] = w[q] + load(b.src + q * b.stride - b.pull[q]);
+  for (int q = 0; q < Q; ++q) f[q] = w[q] + load(b.src + b.load_at[q]);
   Vec Fx = splat(body[0]), Fy = splat(body[1]), Fz = splat(body[2]);
   if constexpr (kForceField) {
     Fx += load(b.F);
@@ -105,7 +107,7 @@ inline void collide(const Block<Real>& b, const double body[3], double le, doubl
   const double ge = 1.0 - 0.5 * le, go = 1.0 - 0.5 * lo;
   {
     const Vec feq = w[0] * rho * (1.0 - 1.5 * usq);
-    store(b.dst, f[0] - le * (f[0] - feq) - ge * w[0] * 3.0 * uF - w[0]);
+    store(b.dst + b.store_at[0], f[0] - le * (f[0] - feq) - ge * w[0] * 3.0 * uF - w[0]);
   }
 #pragma GCC unroll 9
   for (int q = 1; q < Q; q += 2) {
@@ -118,8 +120,8 @@ inline void collide(const Block<Real>& b, const double body[3], double le, doubl
     const Vec f_odd = 0.5 * (f[q] - f[p]);
     const Vec n_even = f_even - le * (f_even - feq_even) + ge * w[q] * (9.0 * cu * cF - 3.0 * uF);
     const Vec n_odd = f_odd - lo * (f_odd - feq_odd) + go * w[q] * 3.0 * cF;
-    store(b.dst + q * b.stride, n_even + n_odd - w[q]);
-    store(b.dst + p * b.stride, n_even - n_odd - w[q]);
+    store(b.dst + b.store_at[q], n_even + n_odd - w[q]);
+    store(b.dst + b.store_at[p], n_even - n_odd - w[q]);
   }
   if constexpr (kMoments) {
     store(b.rho, rho);
@@ -129,20 +131,61 @@ inline void collide(const Block<Real>& b, const double body[3], double le, doubl
   }
 }
 
+// The offsets of one sweep pattern, relative to a block's first cell: where population q is read
+// and written, and which lines to prefetch for writing (only where the stores do not hit the
+// lines just read).
+struct Offsets {
+  std::int64_t load_at[Q], store_at[Q];
+  bool prefetch_stores;
+};
+
+// The two-array pull (kStream false: each cell reads its own populations, the collide-only probe).
+inline Offsets pull_offsets(std::int64_t N, std::int64_t sx, std::int64_t sxy, bool kStream) {
+  Offsets o{};
+  for (int q = 0; q < Q; ++q) {
+    o.load_at[q] = q * N - (kStream ? offset(q, sx, sxy) : 0);
+    o.store_at[q] = q * N;
+  }
+  o.prefetch_stores = true;
+  return o;
+}
+
+// The AA pattern (Bailey et al. 2009, "Accelerating lattice Boltzmann fluid flow simulations
+// using graphics processors", ICPP), in place in one array. Even step: a cell reads its own
+// populations in their slots and writes population q into the slot of its opposite, all within
+// the cell. Odd step: a cell reads population q from the slot opposite(q) of its upstream
+// neighbour x - c_q (where the even step left it) and writes it into slot q of its downstream
+// neighbour x + c_q, which leaves the lattice streamed. Every slot is read and written by one
+// cell only, so the sweep runs in place in any order; its stores hit lines it has just read (even
+// step) or reads within the block's neighbourhood (odd), so no line is read for its stores alone.
+inline Offsets aa_offsets(std::int64_t N, std::int64_t sx, std::int64_t sxy, bool odd) {
+  Offsets o{};
+  for (int q = 0; q < Q; ++q) {
+    const std::int64_t c = offset(q, sx, sxy);
+    o.load_at[q] = odd ? opposite(q) * N - c : q * N;
+    o.store_at[q] = odd ? q * N + c : opposite(q) * N;
+  }
+  o.prefetch_stores = odd;
+  return o;
+}
+
 template <class Real, bool kForceField, bool kMoments>
 inline void full_block(const SweepArrays<Real>& a, TrtRates r, std::int64_t first,
-                       const std::int64_t* pull) {
+                       const Offsets& o) {
   const std::int64_t N = a.ncell;
 #pragma GCC unroll 19
   for (int q = 0; q < Q; ++q) {
-    __builtin_prefetch(
-        reinterpret_cast<const char*>(a.f_src + q * N + first - pull[q]) + kPrefetchBytes, 0, 3);
-    __builtin_prefetch(reinterpret_cast<char*>(a.f_dst + q * N + first) + kPrefetchBytes, 1, 3);
+    __builtin_prefetch(reinterpret_cast<const char*>(a.f_src + o.load_at[q] + first) + kPrefetchBytes,
+                       0, 3);
+    if (o.prefetch_stores)
+      __builtin_prefetch(reinterpret_cast<char*>(a.f_dst + o.store_at[q] + first) + kPrefetchBytes,
+                         1, 3);
   }
   const Block<Real> b{N,
                       a.f_src + first,
-                      pull,
+                      o.load_at,
                       a.f_dst + first,
+                      o.store_at,
                       kForceField ? a.force_density + first : nullptr,
                       kMoments ? a.rho_out + first : nullptr,
                       kMoments ? a.u_out + first : nullptr};
@@ -151,23 +194,25 @@ inline void full_block(const SweepArrays<Real>& a, TrtRates r, std::int64_t firs
 
 // A segment of `count` < 8 cells: gathered into lane buffers (the spare lanes repeat the
 // first cell, so they compute finite values that are thrown away), collided, scattered back.
+// In place (AA) too: every load of the block comes before its first store.
 template <class Real, bool kForceField, bool kMoments>
 inline void partial_block(const SweepArrays<Real>& a, TrtRates r, std::int64_t first, int count,
-                          const std::int64_t* pull) {
+                          const Offsets& o) {
   const std::int64_t N = a.ncell;
   Real in[Q][kLanes], out[Q][kLanes];
   double F[3][kLanes], rho[kLanes], u[3][kLanes];
   auto lane = [&](int l) { return first + (l < count ? l : 0); };
   for (int q = 0; q < Q; ++q)
-    for (int l = 0; l < kLanes; ++l) in[q][l] = a.f_src[q * N + lane(l) - pull[q]];
+    for (int l = 0; l < kLanes; ++l) in[q][l] = a.f_src[o.load_at[q] + lane(l)];
   if constexpr (kForceField)
     for (int d = 0; d < 3; ++d)
       for (int l = 0; l < kLanes; ++l) F[d][l] = a.force_density[d * N + lane(l)];
-  constexpr std::int64_t no_pull[Q] = {};
-  const Block<Real> b{kLanes, &in[0][0], no_pull, &out[0][0], &F[0][0], rho, &u[0][0]};
+  std::int64_t lanes_at[Q];
+  for (int q = 0; q < Q; ++q) lanes_at[q] = q * kLanes;
+  const Block<Real> b{kLanes, &in[0][0], lanes_at, &out[0][0], lanes_at, &F[0][0], rho, &u[0][0]};
   collide<Real, kForceField, kMoments>(b, a.body_force, r.even, r.odd);
   for (int q = 0; q < Q; ++q)
-    for (int l = 0; l < count; ++l) a.f_dst[q * N + first + l] = out[q][l];
+    for (int l = 0; l < count; ++l) a.f_dst[o.store_at[q] + first + l] = out[q][l];
   if constexpr (kMoments)
     for (int l = 0; l < count; ++l) {
       a.rho_out[first + l] = rho[l];
@@ -175,38 +220,44 @@ inline void partial_block(const SweepArrays<Real>& a, TrtRates r, std::int64_t f
     }
 }
 
-// kStream false: every cell reads its own populations (no streaming), the collision alone with
-// the same memory traffic, for the benchmark's question whether the sweep is memory- or
-// compute-bound.
-template <class Real, bool kStream>
+// The segment loop over one pattern: kPattern 0 the pull, 1 the collide-only probe, 2 and 3 the
+// AA pattern's even and odd steps.
+template <class Real, int kPattern>
 struct VectorTrt {
   template <bool F, bool M>
   struct Fn {
     static void run(const SweepArrays<Real>& a, TrtRates r, const Segment& s) {
-      std::int64_t pull[Q];
-      for (int q = 0; q < Q; ++q) pull[q] = kStream ? offset(q, a.sx, a.sxy) : 0;
+      const Offsets o = kPattern >= 2 ? aa_offsets(a.ncell, a.sx, a.sxy, kPattern == 3)
+                                      : pull_offsets(a.ncell, a.sx, a.sxy, kPattern == 0);
       // the first kPrefetchBytes of the next segment, which the blocks' own prefetch (always
       // ahead within a segment) never reaches: without it every segment starts by waiting on 38
       // cache misses, which short runs between pillars cannot hide (s is an element of
       // a.segments)
       if (&s + 1 < a.segments + a.nsegments) {
-        const std::int64_t next = (&s + 1)->first, N = a.ncell;
+        const std::int64_t next = (&s + 1)->first;
         for (int q = 0; q < Q; ++q)
           for (int b = 0; b < kPrefetchBytes; b += 64) {
-            __builtin_prefetch(reinterpret_cast<const char*>(a.f_src + q * N + next - pull[q]) + b,
+            __builtin_prefetch(reinterpret_cast<const char*>(a.f_src + o.load_at[q] + next) + b,
                                0, 3);
-            __builtin_prefetch(reinterpret_cast<char*>(a.f_dst + q * N + next) + b, 1, 3);
+            if (o.prefetch_stores)
+              __builtin_prefetch(reinterpret_cast<char*>(a.f_dst + o.store_at[q] + next) + b, 1, 3);
           }
       }
       if (s.count < kLanes) {
-        partial_block<Real, F, M>(a, r, s.first, s.count, pull);
+        partial_block<Real, F, M>(a, r, s.first, s.count, o);
         return;
       }
       std::int32_t k = 0;
-      for (; k + kLanes <= s.count; k += kLanes) full_block<Real, F, M>(a, r, s.first + k, pull);
-      // the tail as a full block that ends at the segment's end: the cells it shares with the
-      // block before are computed again from the same source, so written with the same values
-      if (k < s.count) full_block<Real, F, M>(a, r, s.first + s.count - kLanes, pull);
+      for (; k + kLanes <= s.count; k += kLanes) full_block<Real, F, M>(a, r, s.first + k, o);
+      if (k == s.count) return;
+      if constexpr (kPattern >= 2) {
+        // in place, a cell must not be computed twice: the rest of the row as a partial block
+        partial_block<Real, F, M>(a, r, s.first + k, s.count - k, o);
+      } else {
+        // the tail as a full block that ends at the segment's end: the cells it shares with the
+        // block before are computed again from the same source, so written with the same values
+        full_block<Real, F, M>(a, r, s.first + s.count - kLanes, o);
+      }
     }
   };
 };
@@ -215,16 +266,26 @@ struct VectorTrt {
 
 template <class Real>
 void stream_collide_trt(const SweepArrays<Real>& a, TrtRates rates) {
-  for_all_segments<VectorTrt<Real, true>::template Fn>(a, rates);
+  for_all_segments<VectorTrt<Real, 0>::template Fn>(a, rates);
+}
+
+template <class Real>
+void stream_collide_trt_aa(const SweepArrays<Real>& a, TrtRates rates, bool odd) {
+  if (odd)
+    for_all_segments<VectorTrt<Real, 3>::template Fn>(a, rates);
+  else
+    for_all_segments<VectorTrt<Real, 2>::template Fn>(a, rates);
 }
 
 template <class Real>
 void collide_only_trt(const SweepArrays<Real>& a, TrtRates rates) {
-  for_all_segments<VectorTrt<Real, false>::template Fn>(a, rates);
+  for_all_segments<VectorTrt<Real, 1>::template Fn>(a, rates);
 }
 
 template void stream_collide_trt<double>(const SweepArrays<double>&, TrtRates);
 template void stream_collide_trt<float>(const SweepArrays<float>&, TrtRates);
+template void stream_collide_trt_aa<double>(const SweepArrays<double>&, TrtRates, bool);
+template void stream_collide_trt_aa<float>(const SweepArrays<float>&, TrtRates, bool);
 template void collide_only_trt<double>(const SweepArrays<double>&, TrtRates);
 template void collide_only_trt<float>(const SweepArrays<float>&, TrtRates);
 

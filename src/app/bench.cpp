@@ -333,16 +333,22 @@ int lbm_bench(const LbmBenchOptions& o) {
   const std::pair<lbm::SweepKernel, const char*> kernels_run[] = {
       {lbm::SweepKernel::reference, "reference"},
       {lbm::SweepKernel::vector, "vector"},
+      {lbm::SweepKernel::aa, "aa"},
       {lbm::SweepKernel::stream_probe, "stream-only"},
-      {lbm::SweepKernel::collide_probe, "collide-only"}};
+      {lbm::SweepKernel::collide_probe, "collide-only"},
+      {lbm::SweepKernel::stream_nt_probe, "stream-NT"},
+      {lbm::SweepKernel::in_place_probe, "in-place"}};
   std::vector<Row> rows;
   for (bool walls : {false, true})
     for (auto prec : {lbm::Precision::float64, lbm::Precision::float32})
       for (std::size_t k = 0; k < thread_counts.size(); ++k)
         for (const auto& [kernel, name] : kernels_run) {
           const bool probe =
-              kernel == lbm::SweepKernel::stream_probe || kernel == lbm::SweepKernel::collide_probe;
-          if (probe && walls) continue;  // the probes answer one question: the periodic cube
+              kernel == lbm::SweepKernel::stream_probe || kernel == lbm::SweepKernel::collide_probe ||
+              kernel == lbm::SweepKernel::stream_nt_probe ||
+              kernel == lbm::SweepKernel::in_place_probe;
+          // the probes answer one question, in the periodic cube; the AA sweep has no walls yet
+          if ((probe || kernel == lbm::SweepKernel::aa) && walls) continue;
           rows.push_back({k, walls, prec, kernel,
                           lbm_mlups(thread_counts[k], size, steps, walls, prec, kernel)});
         }
@@ -364,8 +370,13 @@ int lbm_bench(const LbmBenchOptions& o) {
   for (const Row& row : rows) {
     const double memory = rates[row.threads].memory_bytes_per_s();
     const double min_bytes = row.result.bytes_per_cell;
-    // the two-array pull also reads every destination line before writing it (write-allocate)
-    const double real_bytes = 1.5 * min_bytes;
+    // the two-array pull also reads every destination line before writing it (write-allocate);
+    // in place (AA, the swap) every store hits a line just read, and non-temporal stores read
+    // none (but a row's first and last line, written by ordinary stores)
+    const bool no_allocate = row.kernel == lbm::SweepKernel::aa ||
+                             row.kernel == lbm::SweepKernel::in_place_probe ||
+                             row.kernel == lbm::SweepKernel::stream_nt_probe;
+    const double real_bytes = no_allocate ? min_bytes : 1.5 * min_bytes;
     const char* name = "";
     for (const auto& [kernel, label] : kernels_run)
       if (kernel == row.kernel) name = label;
@@ -378,7 +389,8 @@ int lbm_bench(const LbmBenchOptions& o) {
   }
   std::printf(
       "\nmin B: populations read + written per cell update (19 + 19); real B: plus the "
-      "write-allocate of the destination (the stores are ordinary); of min / of real: the "
+      "write-allocate of the destination (the stores are ordinary; none for aa, in-place and "
+      "stream-NT, whose stores read no line); of min / of real: the "
       "traffic at that count over the better of the triad with its write-allocate and the "
       "non-temporal copy (the higher run of the two).\n");
   if (!devices.empty()) {

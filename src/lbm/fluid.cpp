@@ -1,6 +1,7 @@
 #include "lbm/fluid.hpp"
 
 #include <cmath>
+#include <type_traits>
 #include <stdexcept>
 
 #include "kernels/d3q19.hpp"
@@ -258,6 +259,8 @@ void Fluid::initialize(const InitialState& state) {
 }
 
 void Fluid::restore(const std::vector<double>& populations, std::int64_t steps_done) {
+  if (config_.kernel == SweepKernel::aa)
+    throw std::invalid_argument("the AA sweep does not restore checkpoints yet (use the vector sweep)");
   if (config_.precision != Precision::float64 || populations.size() != f64_[current_].size())
     throw std::invalid_argument(
         "checkpoint populations do not match this grid in double precision");
@@ -266,6 +269,8 @@ void Fluid::restore(const std::vector<double>& populations, std::int64_t steps_d
 }
 
 void Fluid::restore(const std::vector<float>& populations, std::int64_t steps_done) {
+  if (config_.kernel == SweepKernel::aa)
+    throw std::invalid_argument("the AA sweep does not restore checkpoints yet (use the vector sweep)");
   if (config_.precision != Precision::float32 || populations.size() != f32_[current_].size())
     throw std::invalid_argument(
         "checkpoint populations do not match this grid in single precision");
@@ -278,9 +283,64 @@ double* Fluid::force_density() {
   return force_.data();
 }
 
+// The AA sweep alternates an even step (each cell within its own slots, which leaves its
+// post-collision populations in their opposites' slots) and an odd step (streaming in and out,
+// which leaves the lattice streamed: slot q of x holds what the pull would read for x). The
+// periodic ghosts are filled before the odd step and emptied into the interior after it.
+template <class Real>
+void Fluid::step_aa(std::vector<Real>* f, bool want_moments, const BeforeSweep& before_sweep) {
+  const std::int64_t n[3] = {grid_.n[0], grid_.n[1], grid_.n[2]};
+  bool periodic = true;
+  for (const FaceKind k : config_.faces) periodic = periodic && k == FaceKind::periodic;
+  if (!periodic || !bounce_.empty() || !pressure_.empty() || before_sweep ||
+      config_.collision.model == CollisionModel::mrt)
+    throw std::invalid_argument(
+        "the AA sweep runs only TRT in fully periodic domains without solids or a before-sweep "
+        "hook (use the vector sweep)");
+  if (!aa_streamed_) {  // the initial post-collision populations, streamed once by the pull
+    Real* g = f[current_].data();
+    for (int a = 0; a < 3; ++a) kernels::wrap_periodic(g, n, a);
+    const kernels::SweepArrays<Real> s{g,       f[1 - current_].data(), grid_.ncell, grid_.sx,
+                                       grid_.sxy, segments_.data(), std::int64_t(segments_.size()),
+                                       {0, 0, 0}, nullptr, nullptr, nullptr};
+    kernels::stream_only(s);
+    current_ = 1 - current_;
+    f[1 - current_] = {};  // one array from here on
+    aa_streamed_ = true;
+  }
+  if (want_moments && rho_.empty()) {
+    rho_.assign(grid_.ncell, 1.0);
+    u_.assign(3 * grid_.ncell, 0.0);
+  }
+  Real* g = f[current_].data();
+  const bool odd = steps_ % 2 == 1;
+  if (odd)
+    for (int a = 0; a < 3; ++a) kernels::wrap_periodic_aa(g, n, a, true);
+  const kernels::SweepArrays<Real> a{
+      g,
+      g,
+      grid_.ncell,
+      grid_.sx,
+      grid_.sxy,
+      segments_.data(),
+      std::int64_t(segments_.size()),
+      {config_.body_force[0], config_.body_force[1], config_.body_force[2]},
+      force_.empty() ? nullptr : force_.data(),
+      want_moments ? rho_.data() : nullptr,
+      want_moments ? u_.data() : nullptr};
+  kernels::stream_collide_trt_aa(a, trt_rates(config_.collision), odd);
+  if (odd)
+    for (int a = 0; a < 3; ++a) kernels::wrap_periodic_aa(g, n, a, false);
+  ++steps_;
+}
+
 template <class Real>
 void Fluid::step_impl(std::vector<Real>* f, bool want_moments, const BeforeSweep& before_sweep) {
   if (!prepared_) prepare();
+  if (config_.kernel == SweepKernel::aa) {
+    step_aa(f, want_moments, before_sweep);
+    return;
+  }
   Real* g = f[current_].data();
   const std::int64_t n[3] = {grid_.n[0], grid_.n[1], grid_.n[2]};
   for (int a = 0; a < 3; ++a)
@@ -314,11 +374,25 @@ void Fluid::step_impl(std::vector<Real>* f, bool want_moments, const BeforeSweep
       case SweepKernel::reference:
         kernels::stream_collide_trt_reference(a, trt_rates(config_.collision));
         break;
+      case SweepKernel::aa:  // step_aa
+        break;
       case SweepKernel::stream_probe:
         kernels::stream_only(a);
         break;
       case SweepKernel::collide_probe:
         kernels::collide_only_trt(a, trt_rates(config_.collision));
+        break;
+      case SweepKernel::stream_nt_probe:
+        if constexpr (std::is_same_v<Real, double>)
+          kernels::stream_only_nontemporal(a);
+        else
+          kernels::stream_only(a);
+        break;
+      case SweepKernel::in_place_probe:
+        if constexpr (std::is_same_v<Real, double>)
+          kernels::swap_in_place(a);
+        else
+          kernels::stream_only(a);
         break;
     }
   current_ = 1 - current_;

@@ -41,10 +41,22 @@ inline constexpr Precision kDefaultPrecision = Precision::float32;
 inline constexpr Precision kDefaultPrecision = Precision::float64;
 #endif
 // Which TRT sweep runs: the vector kernel, or the lane-by-lane reference it reproduces bit for
-// bit (kept to test that and to benchmark before against after). The two probes are for `cloglb
-// bench lbm` only and compute no physics: streaming alone and the collision alone
+// bit (kept to test that and to benchmark before against after). `aa` is the vector kernel's
+// collision in place in one array by the AA pattern (stream_collide_trt_aa), for now only in
+// fully periodic domains without solids or a before-sweep hook; its state() holds the streamed
+// populations (slot q of x: what the pull would read for x), not the pull's post-collision ones.
+// The probes are for `cloglb bench lbm` only and compute no physics: streaming alone (ordinary
+// and non-temporal stores), the collision alone, and the in-place swap of each cell's populations
 // (kernels/sweep_probes.hpp). MRT has one kernel.
-enum class SweepKernel { vector, reference, stream_probe, collide_probe };
+enum class SweepKernel {
+  vector,
+  reference,
+  aa,
+  stream_probe,
+  collide_probe,
+  stream_nt_probe,
+  in_place_probe
+};
 enum class CellType : std::uint8_t { fluid = 0, solid = 1, inlet = 2, outlet = 3 };
 
 inline int axis_of(Face f) { return int(f) / 2; }
@@ -159,6 +171,8 @@ class Fluid {
   template <class Real>
   void step_impl(std::vector<Real>* f, bool want_moments, const BeforeSweep& before_sweep);
   template <class Real>
+  void step_aa(std::vector<Real>* f, bool want_moments, const BeforeSweep& before_sweep);
+  template <class Real>
   void fill_equilibrium(std::vector<Real>& f, const InitialState& state);
 
   FluidConfig config_;
@@ -173,6 +187,7 @@ class Fluid {
   std::vector<kernels::PressureLink> pressure_;
   MrtMatrices mrt_;
   bool prepared_ = false;
+  bool aa_streamed_ = false;  // the AA state: the initial populations streamed once
   std::int64_t steps_ = 0;
 };
 
