@@ -136,7 +136,7 @@ inline void collide(const Block<Real>& b, const double body[3], double le, doubl
 // lines just read).
 struct Offsets {
   std::int64_t load_at[Q], store_at[Q];
-  bool prefetch_stores;
+  bool prefetch_stores, in_place;
 };
 
 // The two-array pull (kStream false: each cell reads its own populations, the collide-only probe).
@@ -147,6 +147,7 @@ inline Offsets pull_offsets(std::int64_t N, std::int64_t sx, std::int64_t sxy, b
     o.store_at[q] = q * N;
   }
   o.prefetch_stores = true;
+  o.in_place = false;
   return o;
 }
 
@@ -165,7 +166,8 @@ inline Offsets aa_offsets(std::int64_t N, std::int64_t sx, std::int64_t sxy, boo
     o.load_at[q] = odd ? opposite(q) * N - c : q * N;
     o.store_at[q] = odd ? q * N + c : opposite(q) * N;
   }
-  o.prefetch_stores = odd;
+  o.prefetch_stores = false;
+  o.in_place = true;
   return o;
 }
 
@@ -175,8 +177,12 @@ inline void full_block(const SweepArrays<Real>& a, TrtRates r, std::int64_t firs
   const std::int64_t N = a.ncell;
 #pragma GCC unroll 19
   for (int q = 0; q < Q; ++q) {
-    __builtin_prefetch(reinterpret_cast<const char*>(a.f_src + o.load_at[q] + first) + kPrefetchBytes,
-                       0, 3);
+    if (o.in_place)  // its loads' lines are the ones it stores into: fetched for writing
+      __builtin_prefetch(reinterpret_cast<const char*>(a.f_src + o.load_at[q] + first) + kPrefetchBytes,
+                         1, 3);
+    else
+      __builtin_prefetch(reinterpret_cast<const char*>(a.f_src + o.load_at[q] + first) + kPrefetchBytes,
+                         0, 3);
     if (o.prefetch_stores)
       __builtin_prefetch(reinterpret_cast<char*>(a.f_dst + o.store_at[q] + first) + kPrefetchBytes,
                          1, 3);

@@ -428,6 +428,31 @@ def fluid_section(d, meta, raw_rel, writer):
                            f"{probe_text} | ")
                 out[-1] += f"{pct(vec['of_real'])} | {pct(vec['of_min'])} |"
 
+    inplace = [(st, t) for st in storages for t in threads
+               if any((dm, st, t, "aa") in by for dm in domains)]
+    if inplace:
+        cube = next(dm for dm in domains if (dm, inplace[0][0], inplace[0][1], "aa") in by)
+        out += ["", f"### Traffic without the write-allocate ({show(cube, d['size'])})", "",
+                "`aa` is the in-place AA-pattern sweep (kernels/stream_collide_trt.cpp, "
+                "`stream_collide_trt_aa`: the vector kernel's collision with per-pattern load and "
+                "store offsets, even and odd steps alternating; periodic domains only so far); "
+                "`stream-NT` is streaming alone with non-temporal stores wherever a block is one "
+                "whole aligned line, `in-place` each cell's populations swapped with their "
+                "opposites in place (kernels/sweep_probes.hpp). Their stores read no line, so "
+                "their real traffic is the minimum.", "",
+                "| storage | threads | vector MLUPS | aa MLUPS | aa / vector | aa: of min | "
+                "stream-only | stream-NT | in-place | in-place: of min |",
+                "|---|---|---|---|---|---|---|---|---|---|"]
+        for st, t in inplace:
+            v, a = by.get((cube, st, t, "vector")), by.get((cube, st, t, "aa"))
+            so, nt, ip = (by.get((cube, st, t, k)) for k in ("stream-only", "stream-NT",
+                                                              "in-place"))
+            cell = lambda r: f"{r['mlups']:.1f}" if r else "-"  # noqa: E731
+            out.append(f"| {st} | {t} | {cell(v)} | {cell(a)} | "
+                       f"{times(a['mlups'] / v['mlups']) if a and v else '-'} | "
+                       f"{pct(a['of_min']) if a else '-'} | {cell(so)} | {cell(nt)} | {cell(ip)} | "
+                       f"{pct(ip['of_min']) if ip else '-'} |")
+
     def refs(part):
         return "; ".join(
             f"{t} thread{'s' if t > 1 else ''}: triad {v['triad']:.1f} GB/s (STREAM count), "
@@ -539,15 +564,42 @@ def fluid_reading(d, by, domains, threads, mem, ops):
     out.append("- **Noise**: " + (f"the triad changed by up to {pct(max(drift))} between its runs "
                                   "before and after the sweeps. " if drift else "") +
                "The machine is shared; compare rows within one run only.")
-    out.append("- **Why two arrays with prefetch, not in-place streaming**: the two-array pull "
-               "keeps the boundary writes into ghost slots, the immersed boundary's reads of the "
-               "streamed populations, the checkpoint (one array, no parity) and a later halo "
-               "exchange (the ghost layer of the source) as they are. Non-temporal stores would "
-               "keep that layout and remove the write-allocate, but a cell's 19 destination "
-               "streams exceed the write-combining buffers a core has, and in development "
-               "measurements (not recorded on this page) they ran slower than ordinary stores. An AA-pattern sweep would reach the "
-               "minimum traffic at the price of two kernels of opposite parity and every "
-               "boundary, the immersed boundary and the checkpoints aware of the parity.")
+    aa = [(t, by[(dm, "double", t, "aa")], by.get((dm, "double", t, "vector")),
+           by.get((dm, "double", t, "in-place")), by.get((dm, "double", t, "stream-NT")),
+           by.get((dm, "double", t, "stream-only")))
+          for dm in domains for t in threads if (dm, "double", t, "aa") in by]
+    if aa:
+        parts = [f"{r['mlups']:.1f} MLUPS on {t} thread{'s' if t > 1 else ''} "
+                 f"({times(r['mlups'] / v['mlups'])} the vector sweep, {pct(r['of_min'])} of the "
+                 "memory rate at its 304 B)".replace("304", f"{r['min_bytes']:.0f}")
+                 for t, r, v, _, _, _ in aa if v]
+        probes = [f"on {t} thread{'s' if t > 1 else ''} the in-place swap moves the same bytes at "
+                  f"{pct(ip['of_min'])} of the memory rate, streaming with non-temporal stores at "
+                  f"{pct(nt['of_min'])} ({times(nt['mlups'] / so['mlups'])} streaming with "
+                  "ordinary stores)" for t, _, _, ip, nt, so in aa if ip and nt and so]
+        fr = [r["of_min"] for _, r, _, _, _, _ in aa]
+        out.append("- **In place, double (periodic cube)**: the AA sweep runs at " + listing(parts)
+                   + "; " + listing(probes) + ". At best, stores into lines just read came to "
+                   f"{pct(max(ip['of_min'] for *_, ip, _, _ in aa if ip))} of the memory rate "
+                   "and non-temporal stores to "
+                   f"{pct(max(nt['of_min'] for *_, nt, _ in aa if nt))} (a cell's 19 "
+                   "destination streams are more than the write-combining buffers hold), which "
+                   "settles the scheme: in place. "
+                   "The AA sweep is bit for bit the vector sweep "
+                   "(tests/coupling/test_sweep_kernels.cpp, after 1000 steps), but its collision "
+                   "still keeps it from the swap's rate: " + span(fr, pct) + " of the roofline at "
+                   f"the minimum traffic against the target {pct(TARGET_OF_MIN)} ("
+                   + ("met" if min(fr) >= TARGET_OF_MIN else "not met") + ").")
+    out.append("- **Why the AA pattern, and why it is not yet the default**: it needs one array "
+               "(half the populations' memory) and moves the minimum traffic, while non-temporal "
+               "stores, which would keep the two-array layout, gain little here (above). Its "
+               "price is parity: boundary links become gathers and scatters that differ between "
+               "even and odd steps, the immersed boundary reads the streamed populations where "
+               "the parity puts them, checkpoints store the parity, and a halo exchange sends "
+               "the ghost slots after the odd step. So far it runs periodic domains (the "
+               "ghosts wrapped per parity, kernels::wrap_periodic_aa); the two-array vector "
+               "sweep stays the default until walls, inlets, outlets, the immersed boundary and "
+               "checkpoints run on it too.")
     return out
 
 
