@@ -6,6 +6,7 @@
 // (q, s) before the sweep. Each slot (q, s) is read by exactly one fluid cell, so the writes never
 // collide. All values are deviations g = f - w (see stream_collide.hpp).
 #include <cstdint>
+#include <vector>
 
 namespace cloglb::kernels {
 
@@ -39,6 +40,22 @@ void apply_pressure_links(Real* g, std::int64_t ncell, const PressureLink* links
 // ghost are copied. Calling it for x, then y, then z fills edges and corners as well.
 template <class Real>
 void wrap_periodic(Real* g, const std::int64_t n[3], int axis);
+
+// The bounce links of the in-place AA sweep, from the pull's (dst = q ncell + s, src = qbar ncell +
+// x): before an odd step x reads its incoming q from slot qbar of s, where the even step left x's
+// outgoing qbar in x's slot q, so the link is (dst = qbar ncell + s, src = q ncell + x); before an
+// even step x reads slot q of itself, where the odd step wrote x's outgoing qbar into slot qbar of
+// s, so (dst = q ncell + x, src = qbar ncell + s). The same add either way.
+std::vector<BounceLink> aa_bounce_links(const std::vector<BounceLink>& pull, std::int64_t ncell,
+                                        bool before_odd);
+
+// The pressure links of the in-place AA sweep: the pull's formula with each post-collision
+// population p of x read where the parity leaves it (before an odd step slot pbar of x, before an
+// even step slot p of x + c_p) and the incoming q written where the next step reads it (slot qbar
+// of s, or slot q of x).
+template <class Real>
+void apply_pressure_links_aa(Real* g, std::int64_t ncell, std::int64_t sx, std::int64_t sxy,
+                             const PressureLink* links, std::int64_t n, bool before_odd);
 
 // The periodic wrap of the in-place AA sweep (stream_collide_trt_aa), along one axis. Before an
 // odd step (before_odd true) the ghosts receive the images of the slots the odd step reads there

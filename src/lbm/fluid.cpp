@@ -285,22 +285,35 @@ double* Fluid::force_density() {
 
 // The AA sweep alternates an even step (each cell within its own slots, which leaves its
 // post-collision populations in their opposites' slots) and an odd step (streaming in and out,
-// which leaves the lattice streamed: slot q of x holds what the pull would read for x). The
-// periodic ghosts are filled before the odd step and emptied into the interior after it.
+// which leaves the lattice streamed: slot q of x holds what the pull would read for x). Around the
+// odd step the boundaries do what the pull's do before its sweep, per parity: before it the
+// ghosts and solid slots receive what it reads there, after it what it wrote there goes to the
+// cells it belongs to.
 template <class Real>
 void Fluid::step_aa(std::vector<Real>* f, bool want_moments, const BeforeSweep& before_sweep) {
   const std::int64_t n[3] = {grid_.n[0], grid_.n[1], grid_.n[2]};
-  bool periodic = true;
-  for (const FaceKind k : config_.faces) periodic = periodic && k == FaceKind::periodic;
-  if (!periodic || !bounce_.empty() || !pressure_.empty() || before_sweep ||
-      config_.collision.model == CollisionModel::mrt)
+  if (before_sweep || config_.collision.model == CollisionModel::mrt)
     throw std::invalid_argument(
-        "the AA sweep runs only TRT in fully periodic domains without solids or a before-sweep "
-        "hook (use the vector sweep)");
+        "the AA sweep runs only TRT without a before-sweep hook (the immersed boundary) so far "
+        "(use the vector sweep)");
+  const std::int64_t N = grid_.ncell;
+  auto boundaries = [&](Real* g, bool before_odd) {
+    for (int a = 0; a < 3; ++a)
+      if (config_.faces[2 * a] == FaceKind::periodic) kernels::wrap_periodic_aa(g, n, a, before_odd);
+    const auto& links = before_odd ? aa_bounce_odd_ : aa_bounce_even_;
+    kernels::apply_bounce_links(g, links.data(), std::int64_t(links.size()));
+    kernels::apply_pressure_links_aa(g, N, grid_.sx, grid_.sxy, pressure_.data(),
+                                     std::int64_t(pressure_.size()), before_odd);
+  };
   if (!aa_streamed_) {  // the initial post-collision populations, streamed once by the pull
+    aa_bounce_odd_ = kernels::aa_bounce_links(bounce_, N, true);
+    aa_bounce_even_ = kernels::aa_bounce_links(bounce_, N, false);
     Real* g = f[current_].data();
-    for (int a = 0; a < 3; ++a) kernels::wrap_periodic(g, n, a);
-    const kernels::SweepArrays<Real> s{g,       f[1 - current_].data(), grid_.ncell, grid_.sx,
+    for (int a = 0; a < 3; ++a)
+      if (config_.faces[2 * a] == FaceKind::periodic) kernels::wrap_periodic(g, n, a);
+    kernels::apply_bounce_links(g, bounce_.data(), std::int64_t(bounce_.size()));
+    kernels::apply_pressure_links(g, N, pressure_.data(), std::int64_t(pressure_.size()));
+    const kernels::SweepArrays<Real> s{g,       f[1 - current_].data(), N, grid_.sx,
                                        grid_.sxy, segments_.data(), std::int64_t(segments_.size()),
                                        {0, 0, 0}, nullptr, nullptr, nullptr};
     kernels::stream_only(s);
@@ -309,17 +322,16 @@ void Fluid::step_aa(std::vector<Real>* f, bool want_moments, const BeforeSweep& 
     aa_streamed_ = true;
   }
   if (want_moments && rho_.empty()) {
-    rho_.assign(grid_.ncell, 1.0);
-    u_.assign(3 * grid_.ncell, 0.0);
+    rho_.assign(N, 1.0);
+    u_.assign(3 * N, 0.0);
   }
   Real* g = f[current_].data();
   const bool odd = steps_ % 2 == 1;
-  if (odd)
-    for (int a = 0; a < 3; ++a) kernels::wrap_periodic_aa(g, n, a, true);
+  if (odd) boundaries(g, true);
   const kernels::SweepArrays<Real> a{
       g,
       g,
-      grid_.ncell,
+      N,
       grid_.sx,
       grid_.sxy,
       segments_.data(),
@@ -329,10 +341,42 @@ void Fluid::step_aa(std::vector<Real>* f, bool want_moments, const BeforeSweep& 
       want_moments ? rho_.data() : nullptr,
       want_moments ? u_.data() : nullptr};
   kernels::stream_collide_trt_aa(a, trt_rates(config_.collision), odd);
-  if (odd)
-    for (int a = 0; a < 3; ++a) kernels::wrap_periodic_aa(g, n, a, false);
+  if (odd) boundaries(g, false);
   ++steps_;
 }
+
+template <class Real>
+std::vector<Real> Fluid::streamed_state(const std::vector<Real>& state) const {
+  const std::int64_t N = grid_.ncell;
+  std::vector<Real> out(state.size(), Real(0));
+  if (config_.kernel == SweepKernel::aa && aa_streamed_) {
+    if (steps_ % 2 == 1)
+      throw std::logic_error("the AA sweep's streamed state exists after an even number of steps");
+    for (const auto& seg : segments_)
+      for (int q = 0; q < Q; ++q)
+        for (std::int64_t x = seg.first; x < seg.first + seg.count; ++x)
+          out[q * N + x] = state[q * N + x];
+    return out;
+  }
+  std::vector<Real> g = state;
+  const std::int64_t n[3] = {grid_.n[0], grid_.n[1], grid_.n[2]};
+  if (prepared_) {  // the boundaries as the next step applies them
+    for (int a = 0; a < 3; ++a)
+      if (config_.faces[2 * a] == FaceKind::periodic) kernels::wrap_periodic(g.data(), n, a);
+    kernels::apply_bounce_links(g.data(), bounce_.data(), std::int64_t(bounce_.size()));
+    kernels::apply_pressure_links(g.data(), N, pressure_.data(), std::int64_t(pressure_.size()));
+  }
+  for (const auto& seg : segments_)
+    for (int q = 0; q < Q; ++q) {
+      const std::int64_t c = offset(q, grid_.sx, grid_.sxy);
+      for (std::int64_t x = seg.first; x < seg.first + seg.count; ++x)
+        out[q * N + x] = g[q * N + x - c];
+    }
+  return out;
+}
+
+std::vector<double> Fluid::streamed_state64() const { return streamed_state(state64()); }
+std::vector<float> Fluid::streamed_state32() const { return streamed_state(state32()); }
 
 template <class Real>
 void Fluid::step_impl(std::vector<Real>* f, bool want_moments, const BeforeSweep& before_sweep) {

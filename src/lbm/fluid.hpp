@@ -42,9 +42,10 @@ inline constexpr Precision kDefaultPrecision = Precision::float64;
 #endif
 // Which TRT sweep runs: the vector kernel, or the lane-by-lane reference it reproduces bit for
 // bit (kept to test that and to benchmark before against after). `aa` is the vector kernel's
-// collision in place in one array by the AA pattern (stream_collide_trt_aa), for now only in
-// fully periodic domains without solids or a before-sweep hook; its state() holds the streamed
-// populations (slot q of x: what the pull would read for x), not the pull's post-collision ones.
+// collision in place in one array by the AA pattern (stream_collide_trt_aa), every boundary kind
+// but not yet the immersed boundary (a before-sweep hook) or checkpoints; after an even number of
+// steps its state64()/state32() holds the streamed populations (slot q of x: what the pull would
+// read for x), not the pull's post-collision ones (streamed_state gives both sweeps' alike).
 // The probes are for `cloglb bench lbm` only and compute no physics: streaming alone (ordinary
 // and non-temporal stores), the collision alone, and the in-place swap of each cell's populations
 // (kernels/sweep_probes.hpp). MRT has one kernel.
@@ -141,6 +142,11 @@ class Fluid {
   // Checkpoint access: the stored (post-collision) populations as deviations f - w, [19][ncell].
   const std::vector<double>& state64() const { return f64_[current_]; }
   const std::vector<float>& state32() const { return f32_[current_]; }
+  // What the next collision reads, slot q of each fluid cell (ghost and solid slots 0): the pull's
+  // state after its boundaries and streaming, the AA sweep's state itself (after an even number
+  // of steps; std::logic_error after an odd one). For comparing the two sweeps.
+  std::vector<double> streamed_state64() const;
+  std::vector<float> streamed_state32() const;
   // Continues from a saved state; throws std::invalid_argument if its size or precision differ.
   void restore(const std::vector<double>& populations, std::int64_t steps_done);
   void restore(const std::vector<float>& populations, std::int64_t steps_done);
@@ -173,6 +179,8 @@ class Fluid {
   template <class Real>
   void step_aa(std::vector<Real>* f, bool want_moments, const BeforeSweep& before_sweep);
   template <class Real>
+  std::vector<Real> streamed_state(const std::vector<Real>& state) const;
+  template <class Real>
   void fill_equilibrium(std::vector<Real>& f, const InitialState& state);
 
   FluidConfig config_;
@@ -185,6 +193,7 @@ class Fluid {
   std::vector<kernels::Segment> segments_;
   std::vector<kernels::BounceLink> bounce_;
   std::vector<kernels::PressureLink> pressure_;
+  std::vector<kernels::BounceLink> aa_bounce_odd_, aa_bounce_even_;  // the AA sweep's, per parity
   MrtMatrices mrt_;
   bool prepared_ = false;
   bool aa_streamed_ = false;  // the AA state: the initial populations streamed once

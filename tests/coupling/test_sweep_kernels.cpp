@@ -11,8 +11,6 @@
 #include <cstring>
 #include <vector>
 
-#include "kernels/boundary_links.hpp"
-#include "kernels/d3q19.hpp"
 #include "support/coupled_scene.hpp"
 
 namespace cloglb {
@@ -91,7 +89,8 @@ lbm::FluidConfig base(std::array<int, 3> cells) {
   return c;
 }
 
-TEST(SweepKernels, VectorEqualsReferenceForEveryBoundaryKind) {
+// Every boundary kind of the fluid, in double and single storage.
+std::vector<Scene> boundary_scenes() {
   std::vector<Scene> scenes;
   {
     Scene s{"periodic, body force", base({21, 6, 5})};
@@ -144,54 +143,20 @@ TEST(SweepKernels, VectorEqualsReferenceForEveryBoundaryKind) {
     s.force_field = true;
     scenes.push_back(s);
   }
+  return scenes;
+}
+
+TEST(SweepKernels, VectorEqualsReferenceForEveryBoundaryKind) {
+  const std::vector<Scene> scenes = boundary_scenes();
   for (const Scene& s : scenes) expect_identical(s);
 }
 
-// The pull's state streamed: slot q of each interior cell x gets the post-collision population q
-// of x - c_q (through the periodic images), what the AA sweep holds after an odd step.
-template <class Real>
-std::vector<Real> streamed(const lbm::Fluid& f, std::vector<Real> g) {
-  const auto& grid = f.grid();
-  const std::int64_t n[3] = {grid.n[0], grid.n[1], grid.n[2]};
-  for (int a = 0; a < 3; ++a) kernels::wrap_periodic(g.data(), n, a);
-  std::vector<Real> out(g.size(), Real(0));
-  for (int k = 0; k < n[2]; ++k)
-    for (int j = 0; j < n[1]; ++j)
-      for (int i = 0; i < n[0]; ++i) {
-        const std::int64_t x = grid.interior(i, j, k);
-        for (int q = 0; q < d3q19::Q; ++q)
-          out[q * grid.ncell + x] =
-              g[q * grid.ncell + x - d3q19::offset(q, grid.sx, grid.sxy)];
-      }
-  return out;
-}
-
-// The interior slots of an AA state (its ghosts hold stale copies).
-template <class Real>
-std::vector<Real> interior(const lbm::Fluid& f, const std::vector<Real>& g) {
-  const auto& grid = f.grid();
-  std::vector<Real> out(g.size(), Real(0));
-  for (int k = 0; k < grid.n[2]; ++k)
-    for (int j = 0; j < grid.n[1]; ++j)
-      for (int i = 0; i < grid.n[0]; ++i)
-        for (int q = 0; q < d3q19::Q; ++q) {
-          const std::int64_t at = q * grid.ncell + grid.interior(i, j, k);
-          out[at] = g[at];
-        }
-  return out;
-}
-
-// The in-place AA sweep against the two-array vector sweep, after 1000 steps (an even count, so
-// the AA state is the streamed one): every population and moment the same bit for bit (memcmp).
-// Rows of 21 cells (two full blocks and a partial tail), 5 cells (one partial block) and 16
-// (full blocks only); periodic on every axis, with a body force, a changing force field and BGK.
-TEST(SweepKernels, InPlaceAaEqualsTheVectorSweepInPeriodicDomains) {
-  std::vector<Scene> scenes;
-  {
-    Scene s{"periodic, body force", base({21, 6, 5})};
-    s.config.body_force = {1e-5, -2e-6, 3e-6};
-    scenes.push_back(s);
-  }
+// The in-place AA sweep against the two-array vector sweep after 1000 steps (an even count, where
+// the AA state is the streamed one), in every boundary scene and in periodic boxes whose rows end
+// in partial blocks or hold one: what the next collision reads, and every moment, the same bit for
+// bit (memcmp).
+TEST(SweepKernels, InPlaceAaEqualsTheVectorSweepForEveryBoundaryKind) {
+  std::vector<Scene> scenes = boundary_scenes();
   {
     Scene s{"short rows, force field", base({5, 7, 6})};
     s.force_field = true;
@@ -203,20 +168,14 @@ TEST(SweepKernels, InPlaceAaEqualsTheVectorSweepInPeriodicDomains) {
     s.force_field = true;
     scenes.push_back(s);
   }
-  const std::size_t n = scenes.size();
-  for (std::size_t k = 0; k < n; ++k) {
-    Scene s = scenes[k];
-    s.config.precision = lbm::Precision::float32;
-    scenes.push_back(s);
-  }
   for (const Scene& s : scenes) {
     const auto vec = run(s, lbm::SweepKernel::vector, 1000);
     const auto aa = run(s, lbm::SweepKernel::aa, 1000);
     if (s.config.precision == lbm::Precision::float64)
-      EXPECT_TRUE(same_bits(streamed(*vec, vec->state64()), interior(*aa, aa->state64())))
+      EXPECT_TRUE(same_bits(vec->streamed_state64(), aa->streamed_state64()))
           << s.name << ": populations";
     else
-      EXPECT_TRUE(same_bits(streamed(*vec, vec->state32()), interior(*aa, aa->state32())))
+      EXPECT_TRUE(same_bits(vec->streamed_state32(), aa->streamed_state32()))
           << s.name << ": populations";
     EXPECT_TRUE(same_bits(vec->density(), aa->density())) << s.name << ": density";
     EXPECT_TRUE(same_bits(vec->velocity(), aa->velocity())) << s.name << ": velocity";
@@ -227,10 +186,12 @@ TEST(SweepKernels, InPlaceAaEqualsTheVectorSweepInPeriodicDomains) {
 TEST(SweepKernels, InPlaceAaRefusesWhatItDoesNotHandleYet) {
   lbm::FluidConfig c = base({12, 6, 5});
   c.kernel = lbm::SweepKernel::aa;
-  c.faces[2] = c.faces[3] = FaceKind::wall;
   lbm::Fluid f(c);
   f.initialize([](int, int, int, double&, double*) {});
-  EXPECT_THROW(f.step(false), std::invalid_argument);
+  EXPECT_THROW(f.step(false, [] {}), std::invalid_argument);  // the immersed boundary's hook
+  EXPECT_THROW(f.restore(f.state64(), 0), std::invalid_argument);
+  f.step(false);
+  EXPECT_THROW(f.streamed_state64(), std::logic_error);  // after an odd number of steps
 }
 
 // A resolved sphere settling past a wall: the immersed boundary's forcing, its reads of the
