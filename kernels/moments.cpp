@@ -25,22 +25,35 @@ inline void add_moment(double f, double& r, double& jx, double& jy, double& jz) 
   if constexpr (cz[q] < 0) jz -= f;
 }
 
-template <class Real, int... q>
+// Where population q of cell x is found after streaming, by layout: the pull's (post-collision at
+// x - c_q), the AA sweep's after an odd step (slot q of x) and after an even one (slot opposite(q)
+// of x - c_q).
+enum class Layout { pull, aa_streamed, aa_collided };
+
+template <Layout kLayout, int q>
+constexpr std::int64_t streamed_at(std::int64_t ncell, std::int64_t sx, std::int64_t sxy) {
+  if constexpr (kLayout == Layout::pull) return q * ncell - offset(q, sx, sxy);
+  if constexpr (kLayout == Layout::aa_streamed) return q * ncell;
+  return opposite(q) * ncell - offset(q, sx, sxy);
+}
+
+template <Layout kLayout, class Real, int... q>
 inline void pull_cell(const Real* g, std::int64_t ncell, std::int64_t sx, std::int64_t sxy,
                       std::int64_t x, double& r, double& jx, double& jy, double& jz,
                       std::integer_sequence<int, q...>) {
-  (add_moment<q>(static_cast<double>(g[q * ncell + x - offset(q, sx, sxy)]), r, jx, jy, jz), ...);
+  (add_moment<q>(static_cast<double>(g[x + streamed_at<kLayout, q>(ncell, sx, sxy)]), r, jx, jy,
+                 jz),
+   ...);
 }
 
-}  // namespace
-
-template <class Real>
-void pull_moments(const Real* g, std::int64_t ncell, std::int64_t sx, std::int64_t sxy,
-                  const std::int64_t* cells, std::int64_t n, double* rho, double* const j[3]) {
+template <Layout kLayout, class Real>
+void moments_of(const Real* g, std::int64_t ncell, std::int64_t sx, std::int64_t sxy,
+                const std::int64_t* cells, std::int64_t n, double* rho, double* const j[3]) {
 #pragma omp parallel for schedule(static) if (n > 4096)
   for (std::int64_t k = 0; k < n; ++k) {
     double r = 1.0, jx = 0, jy = 0, jz = 0;  // sum_q w_q = 1, sum_q w_q c_q = 0
-    pull_cell(g, ncell, sx, sxy, cells[k], r, jx, jy, jz, std::make_integer_sequence<int, Q>());
+    pull_cell<kLayout>(g, ncell, sx, sxy, cells[k], r, jx, jy, jz,
+                       std::make_integer_sequence<int, Q>());
     rho[k] = r;
     j[0][k] = jx;
     j[1][k] = jy;
@@ -48,9 +61,32 @@ void pull_moments(const Real* g, std::int64_t ncell, std::int64_t sx, std::int64
   }
 }
 
+}  // namespace
+
+template <class Real>
+void pull_moments(const Real* g, std::int64_t ncell, std::int64_t sx, std::int64_t sxy,
+                  const std::int64_t* cells, std::int64_t n, double* rho, double* const j[3]) {
+  moments_of<Layout::pull>(g, ncell, sx, sxy, cells, n, rho, j);
+}
+
+template <class Real>
+void aa_moments(const Real* g, std::int64_t ncell, std::int64_t sx, std::int64_t sxy,
+                const std::int64_t* cells, std::int64_t n, double* rho, double* const j[3],
+                bool before_odd) {
+  if (before_odd)
+    moments_of<Layout::aa_collided>(g, ncell, sx, sxy, cells, n, rho, j);
+  else
+    moments_of<Layout::aa_streamed>(g, ncell, sx, sxy, cells, n, rho, j);
+}
+
 template void pull_moments<double>(const double*, std::int64_t, std::int64_t, std::int64_t,
                                    const std::int64_t*, std::int64_t, double*, double* const[3]);
 template void pull_moments<float>(const float*, std::int64_t, std::int64_t, std::int64_t,
                                   const std::int64_t*, std::int64_t, double*, double* const[3]);
+template void aa_moments<double>(const double*, std::int64_t, std::int64_t, std::int64_t,
+                                 const std::int64_t*, std::int64_t, double*, double* const[3],
+                                 bool);
+template void aa_moments<float>(const float*, std::int64_t, std::int64_t, std::int64_t,
+                                const std::int64_t*, std::int64_t, double*, double* const[3], bool);
 
 }  // namespace cloglb::kernels

@@ -10,4 +10,12 @@ template <class Real>
 void pull_moments(const Real* g, std::int64_t ncell, std::int64_t sx, std::int64_t sxy,
                   const std::int64_t* cells, std::int64_t n, double* rho, double* const j[3]);
 
+// The same for the in-place AA sweep's state (stream_collide.hpp): before an even step (after an
+// odd one, before_odd false) the streamed populations are each cell's own slots; before an odd
+// step population q of x is in slot opposite(q) of x - c_q (after the boundaries of that step).
+template <class Real>
+void aa_moments(const Real* g, std::int64_t ncell, std::int64_t sx, std::int64_t sxy,
+                const std::int64_t* cells, std::int64_t n, double* rho, double* const j[3],
+                bool before_odd);
+
 }  // namespace cloglb::kernels

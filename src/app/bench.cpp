@@ -246,7 +246,7 @@ int dem_bench(const DemBenchOptions& o) {
 
 // The fluid of a case file (its device's solids, its faces and collision), timed like the cube.
 struct DeviceRate {
-  double mlups;
+  double mlups, aa_mlups;  // the vector sweep's and the in-place AA sweep's
   std::int64_t cells, fluid_cells, segments;
 };
 
@@ -255,16 +255,30 @@ DeviceRate device_mlups(const std::string& path, const std::vector<std::string>&
   omp_set_num_threads(threads);
   const io::Case c = io::load_case(path, sets);  // checked in lbm_bench
   const sim::Setup s = sim::make_setup(c);
-  lbm::Fluid fluid(sim::fluid_config(c, s));
-  if (c.device) sim::add_device_solids(fluid, geometry::build_device(*c.device), s.units.dx());
-  fluid.initialize([](int, int, int, double&, double*) {});
-  fluid.step();  // builds boundary lists, touches memory
-  fluid.step();
-  const double best = best_seconds(5, [&] {
-    for (int k = 0; k < steps; ++k) fluid.step();
-  });
-  return {double(fluid.fluid_cells()) * steps / best / 1e6, fluid.grid().interior_cells(),
-          fluid.fluid_cells(), std::int64_t(fluid.segment_count())};
+  auto rate = [&](lbm::SweepKernel kernel, std::int64_t* counts) {
+    lbm::FluidConfig fc = sim::fluid_config(c, s);
+    if (fc.collision.model == lbm::CollisionModel::mrt && kernel == lbm::SweepKernel::aa)
+      return 0.0;  // the AA sweep is TRT's
+    fc.kernel = kernel;
+    lbm::Fluid fluid(fc);
+    if (c.device) sim::add_device_solids(fluid, geometry::build_device(*c.device), s.units.dx());
+    fluid.initialize([](int, int, int, double&, double*) {});
+    fluid.step();  // builds boundary lists, touches memory
+    fluid.step();
+    // an even number of steps per timing, so that the AA sweep's two parities weigh alike
+    const int even = steps + steps % 2;
+    const double best = best_seconds(5, [&] {
+      for (int k = 0; k < even; ++k) fluid.step();
+    });
+    counts[0] = fluid.grid().interior_cells();
+    counts[1] = fluid.fluid_cells();
+    counts[2] = std::int64_t(fluid.segment_count());
+    return double(fluid.fluid_cells()) * even / best / 1e6;
+  };
+  std::int64_t counts[3];
+  const double vector = rate(lbm::SweepKernel::vector, counts);
+  const double aa = rate(lbm::SweepKernel::aa, counts);
+  return {vector, aa, counts[0], counts[1], counts[2]};
 }
 
 // Vector operations of the TRT collision per 8 cells, counted from kernels/stream_collide_trt.cpp
@@ -347,8 +361,7 @@ int lbm_bench(const LbmBenchOptions& o) {
               kernel == lbm::SweepKernel::stream_probe || kernel == lbm::SweepKernel::collide_probe ||
               kernel == lbm::SweepKernel::stream_nt_probe ||
               kernel == lbm::SweepKernel::in_place_probe;
-          // the probes answer one question, in the periodic cube; the AA sweep has no walls yet
-          if ((probe || kernel == lbm::SweepKernel::aa) && walls) continue;
+          if (probe && walls) continue;  // the probes answer one question: the periodic cube
           rows.push_back({k, walls, prec, kernel,
                           lbm_mlups(thread_counts[k], size, steps, walls, prec, kernel)});
         }
@@ -400,22 +413,25 @@ int lbm_bench(const LbmBenchOptions& o) {
         "\ndevice fluids (vector kernel, as the case sets precision and collision%s%s), "
         "best of 5 x %d steps\n",
         sets.empty() ? "" : "; with", sets.c_str(), steps);
-    std::printf("  %-32s %7s %10s %10s %9s %10s %8s %8s\n", "case", "threads", "cells", "fluid",
-                "runs", "mean run", "MLUPS", "of cube");
+    std::printf("  %-32s %7s %10s %10s %9s %10s %8s %8s %8s %8s\n", "case", "threads", "cells",
+                "fluid", "runs", "mean run", "MLUPS", "of cube", "aa MLUPS", "of cube");
     for (const DeviceRow& d : devices) {
-      double cube = 0;
+      double cube = 0, cube_aa = 0;
       for (const Row& row : rows)
-        if (!row.walls && row.precision == lbm::Precision::float64 &&
-            row.kernel == lbm::SweepKernel::vector && row.threads == d.threads)
-          cube = row.result.mlups;
-      std::printf("  %-32s %7d %10lld %10lld %9lld %10.1f %8.1f %7.0f%%\n", d.path.c_str(),
-                  thread_counts[d.threads], (long long)d.rate.cells, (long long)d.rate.fluid_cells,
-                  (long long)d.rate.segments, double(d.rate.fluid_cells) / double(d.rate.segments),
-                  d.rate.mlups, 100.0 * d.rate.mlups / cube);
+        if (!row.walls && row.precision == lbm::Precision::float64 && row.threads == d.threads) {
+          if (row.kernel == lbm::SweepKernel::vector) cube = row.result.mlups;
+          if (row.kernel == lbm::SweepKernel::aa) cube_aa = row.result.mlups;
+        }
+      std::printf("  %-32s %7d %10lld %10lld %9lld %10.1f %8.1f %7.0f%% %8.1f %7.0f%%\n",
+                  d.path.c_str(), thread_counts[d.threads], (long long)d.rate.cells,
+                  (long long)d.rate.fluid_cells, (long long)d.rate.segments,
+                  double(d.rate.fluid_cells) / double(d.rate.segments), d.rate.mlups,
+                  100.0 * d.rate.mlups / cube, d.rate.aa_mlups,
+                  cube_aa > 0 ? 100.0 * d.rate.aa_mlups / cube_aa : 0.0);
     }
     std::printf(
         "runs: the runs of fluid cells along x the sweep visits; of cube: MLUPS over the "
-        "periodic cube's (double, vector kernel, same threads).\n");
+        "periodic cube's (double, same kernel, same threads); aa: the in-place AA sweep.\n");
   }
   std::printf(
       "arithmetic: %d vector operations per 8 cells in double (counted from the kernel); at the "

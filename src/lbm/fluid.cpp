@@ -292,10 +292,8 @@ double* Fluid::force_density() {
 template <class Real>
 void Fluid::step_aa(std::vector<Real>* f, bool want_moments, const BeforeSweep& before_sweep) {
   const std::int64_t n[3] = {grid_.n[0], grid_.n[1], grid_.n[2]};
-  if (before_sweep || config_.collision.model == CollisionModel::mrt)
-    throw std::invalid_argument(
-        "the AA sweep runs only TRT without a before-sweep hook (the immersed boundary) so far "
-        "(use the vector sweep)");
+  if (config_.collision.model == CollisionModel::mrt)
+    throw std::invalid_argument("the AA sweep runs only TRT so far (use the vector sweep for MRT)");
   const std::int64_t N = grid_.ncell;
   auto boundaries = [&](Real* g, bool before_odd) {
     for (int a = 0; a < 3; ++a)
@@ -328,6 +326,9 @@ void Fluid::step_aa(std::vector<Real>* f, bool want_moments, const BeforeSweep& 
   Real* g = f[current_].data();
   const bool odd = steps_ % 2 == 1;
   if (odd) boundaries(g, true);
+  // the hook (the immersed boundary) sees the streamed state as with the pull: after the
+  // boundaries, before the sweep
+  if (before_sweep) before_sweep();
   const kernels::SweepArrays<Real> a{
       g,
       g,
@@ -348,6 +349,7 @@ void Fluid::step_aa(std::vector<Real>* f, bool want_moments, const BeforeSweep& 
 template <class Real>
 std::vector<Real> Fluid::streamed_state(const std::vector<Real>& state) const {
   const std::int64_t N = grid_.ncell;
+  if (state.empty()) return {};  // the other precision's storage
   std::vector<Real> out(state.size(), Real(0));
   if (config_.kernel == SweepKernel::aa && aa_streamed_) {
     if (steps_ % 2 == 1)
@@ -452,6 +454,16 @@ void Fluid::step(bool want_moments, const BeforeSweep& before_sweep) {
 
 void Fluid::streamed_moments(const std::int64_t* cells, std::int64_t n, double* rho,
                              double* const j[3]) const {
+  if (aa_streamed_) {  // the AA sweep's layout, by the parity of the step to come
+    const bool before_odd = steps_ % 2 == 1;
+    if (config_.precision == Precision::float64)
+      kernels::aa_moments(f64_[current_].data(), grid_.ncell, grid_.sx, grid_.sxy, cells, n, rho, j,
+                          before_odd);
+    else
+      kernels::aa_moments(f32_[current_].data(), grid_.ncell, grid_.sx, grid_.sxy, cells, n, rho, j,
+                          before_odd);
+    return;
+  }
   if (config_.precision == Precision::float64)
     kernels::pull_moments(f64_[current_].data(), grid_.ncell, grid_.sx, grid_.sxy, cells, n, rho,
                           j);

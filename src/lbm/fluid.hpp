@@ -43,7 +43,8 @@ inline constexpr Precision kDefaultPrecision = Precision::float64;
 // Which TRT sweep runs: the vector kernel, or the lane-by-lane reference it reproduces bit for
 // bit (kept to test that and to benchmark before against after). `aa` is the vector kernel's
 // collision in place in one array by the AA pattern (stream_collide_trt_aa), every boundary kind
-// but not yet the immersed boundary (a before-sweep hook) or checkpoints; after an even number of
+// and the immersed boundary (streamed_moments reads by parity), TRT only, no checkpoints yet;
+// after an even number of
 // steps its state64()/state32() holds the streamed populations (slot q of x: what the pull would
 // read for x), not the pull's post-collision ones (streamed_state gives both sweeps' alike).
 // The probes are for `cloglb bench lbm` only and compute no physics: streaming alone (ordinary

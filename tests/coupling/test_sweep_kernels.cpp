@@ -186,9 +186,15 @@ TEST(SweepKernels, InPlaceAaEqualsTheVectorSweepForEveryBoundaryKind) {
 TEST(SweepKernels, InPlaceAaRefusesWhatItDoesNotHandleYet) {
   lbm::FluidConfig c = base({12, 6, 5});
   c.kernel = lbm::SweepKernel::aa;
+  {
+    lbm::FluidConfig m = c;
+    m.collision.model = lbm::CollisionModel::mrt;
+    lbm::Fluid f(m);
+    f.initialize([](int, int, int, double&, double*) {});
+    EXPECT_THROW(f.step(false), std::invalid_argument);
+  }
   lbm::Fluid f(c);
   f.initialize([](int, int, int, double&, double*) {});
-  EXPECT_THROW(f.step(false, [] {}), std::invalid_argument);  // the immersed boundary's hook
   EXPECT_THROW(f.restore(f.state64(), 0), std::invalid_argument);
   f.step(false);
   EXPECT_THROW(f.streamed_state64(), std::logic_error);  // after an odd number of steps
@@ -224,6 +230,21 @@ TEST(SweepKernels, VectorEqualsReferenceWithTheImmersedBoundary) {
   const Eigen::Vector3d f = ref->coupling->hydrodynamic_force(0);
   EXPECT_GT(f.norm(), 0.0);  // the sphere is coupled
   EXPECT_EQ(std::memcmp(f.data(), vec->coupling->hydrodynamic_force(0).data(), 3 * sizeof(double)),
+            0);
+}
+
+// The AA sweep under the immersed boundary: the coupling reads the streamed moments by the
+// sweep's parity, so the sphere, its force and the fluid are the vector sweep's bit for bit.
+TEST(SweepKernels, InPlaceAaEqualsTheVectorSweepWithTheImmersedBoundary) {
+  const auto vec = sphere_in_channel(lbm::SweepKernel::vector);
+  const auto aa = sphere_in_channel(lbm::SweepKernel::aa);
+  EXPECT_TRUE(same_bits(vec->fluid->streamed_state64(), aa->fluid->streamed_state64()));
+  EXPECT_TRUE(same_bits(vec->fluid->streamed_state32(), aa->fluid->streamed_state32()));
+  const Eigen::Vector3d a = vec->dem->particles().x(0), b = aa->dem->particles().x(0);
+  EXPECT_EQ(std::memcmp(a.data(), b.data(), sizeof(double) * 3), 0);
+  const Eigen::Vector3d f = vec->coupling->hydrodynamic_force(0);
+  EXPECT_GT(f.norm(), 0.0);
+  EXPECT_EQ(std::memcmp(f.data(), aa->coupling->hydrodynamic_force(0).data(), 3 * sizeof(double)),
             0);
 }
 

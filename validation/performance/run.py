@@ -264,11 +264,15 @@ def parse_lbm(text, path):
     need(rows, "sweep rows", path)
     ops = re.search(r"^arithmetic: (\d+) vector operations per 8 cells", text, re.M)
     dev_head = re.search(r"^device fluids \((.*)\), best of", text, re.M)
+    # the AA sweep's two columns are printed since it runs the devices; older outputs lack them
     devices = [{"case": m[0], "threads": int(m[1]), "cells": int(m[2]), "fluid": int(m[3]),
                 "runs": int(m[4]), "mean_run": float(m[5]), "mlups": float(m[6]),
-                "of_cube": float(m[7]) / 100}
+                "of_cube": float(m[7]) / 100,
+                "aa_mlups": float(m[8]) if m[8] else None,
+                "aa_of_cube": float(m[9]) / 100 if m[9] else None}
                for m in re.findall(r"^  (\S+\.toml)\s+(\d+)\s+(\d+)\s+(\d+)\s+(\d+)\s+"
-                                   r"([0-9.]+)\s+([0-9.]+)\s+(\d+)%\s*$", text, re.M)]
+                                   r"([0-9.]+)\s+([0-9.]+)\s+(\d+)%(?:\s+([0-9.]+)\s+(\d+)%)?\s*$",
+                                   text, re.M)]
     return {"elements": int(h.group(1)), "repeats_bw": int(h.group(2)),
             "before": rates(before), "after": rates(after),
             "lattice": s.group(1), "scheme": s.group(2), "size": int(s.group(3)),
@@ -464,11 +468,13 @@ def fluid_section(d, meta, raw_rel, writer):
     if d["devices"]:
         out += ["", f"### The three devices, fluid only ({d['device_setup']})", "",
                 "| case | threads | cells | fluid cells | runs along x | mean run | MLUPS | of the "
-                "cube |", "|---|---|---|---|---|---|---|---|"]
+                "cube | aa MLUPS | aa: of the aa cube |", "|---|---|---|---|---|---|---|---|---|---|"]
         for v in d["devices"]:
+            aa_cells = (f"{v['aa_mlups']:.1f} | {pct(v['aa_of_cube'])}" if v["aa_mlups"] else
+                        "- | -")
             out.append(f"| {v['case']} | {v['threads']} | {v['cells']:,} | {v['fluid']:,} | "
                        f"{v['runs']:,} | {v['mean_run']:.1f} | {v['mlups']:.1f} | "
-                       f"{pct(v['of_cube'])} |")
+                       f"{pct(v['of_cube'])} | {aa_cells} |")
     out += ["", "## Reading the numbers", ""]
     out += fluid_reading(d, by, domains, threads, mem, ops)
     return out
@@ -558,6 +564,14 @@ def fluid_reading(d, by, domains, threads, mem, ops):
                    "device pays for its bounce-back links (a gather and a scatter per wall link, "
                    "before the sweep) and for every run's start, where the 38 streams begin "
                    "again.")
+        aa_dev = [v for v in d["devices"] if v["aa_mlups"]]
+        if aa_dev:
+            gain = [v["aa_mlups"] / v["mlups"] for v in aa_dev]
+            fa = [v["aa_of_cube"] for v in aa_dev]
+            out.append(f"- **Devices with the AA sweep**: {span(gain, times)} the vector sweep's "
+                       f"MLUPS, {span(fa, pct)} of the AA sweep's own cube (its links are the "
+                       "pull's, applied around the odd step; its rows' tails run as partial "
+                       "blocks, since in place no cell may be computed twice).")
     drift = [abs(d["before"][t]["triad"] - d["after"][t]["triad"]) /
              max(d["before"][t]["triad"], d["after"][t]["triad"])
              for t in threads if t in d["before"] and t in d["after"]]
