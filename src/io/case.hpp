@@ -64,6 +64,7 @@ struct Case {
     bool tau_given = false;          // else dt was given
     double dt = 0;                   // s, when given
     lbm::Precision precision = lbm::Precision::float64;
+    lbm::SweepKernel streaming = lbm::SweepKernel::vector;  // two_arrays or aa
   } lbm;
 
   struct Initial {

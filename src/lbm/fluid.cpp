@@ -259,23 +259,21 @@ void Fluid::initialize(const InitialState& state) {
 }
 
 void Fluid::restore(const std::vector<double>& populations, std::int64_t steps_done) {
-  if (config_.kernel == SweepKernel::aa)
-    throw std::invalid_argument("the AA sweep does not restore checkpoints yet (use the vector sweep)");
   if (config_.precision != Precision::float64 || populations.size() != f64_[current_].size())
     throw std::invalid_argument(
         "checkpoint populations do not match this grid in double precision");
   f64_[current_] = populations;
   steps_ = steps_done;
+  aa_streamed_ = false;  // a checkpoint holds the pull's layout: the AA sweep streams it again
 }
 
 void Fluid::restore(const std::vector<float>& populations, std::int64_t steps_done) {
-  if (config_.kernel == SweepKernel::aa)
-    throw std::invalid_argument("the AA sweep does not restore checkpoints yet (use the vector sweep)");
   if (config_.precision != Precision::float32 || populations.size() != f32_[current_].size())
     throw std::invalid_argument(
         "checkpoint populations do not match this grid in single precision");
   f32_[current_] = populations;
   steps_ = steps_done;
+  aa_streamed_ = false;
 }
 
 double* Fluid::force_density() {
@@ -311,6 +309,7 @@ void Fluid::step_aa(std::vector<Real>* f, bool want_moments, const BeforeSweep& 
       if (config_.faces[2 * a] == FaceKind::periodic) kernels::wrap_periodic(g, n, a);
     kernels::apply_bounce_links(g, bounce_.data(), std::int64_t(bounce_.size()));
     kernels::apply_pressure_links(g, N, pressure_.data(), std::int64_t(pressure_.size()));
+    f[1 - current_].resize(f[current_].size());  // scratch (freed after a restore)
     const kernels::SweepArrays<Real> s{g,       f[1 - current_].data(), N, grid_.sx,
                                        grid_.sxy, segments_.data(), std::int64_t(segments_.size()),
                                        {0, 0, 0}, nullptr, nullptr, nullptr};
@@ -318,13 +317,14 @@ void Fluid::step_aa(std::vector<Real>* f, bool want_moments, const BeforeSweep& 
     current_ = 1 - current_;
     f[1 - current_] = {};  // one array from here on
     aa_streamed_ = true;
+    aa_steps_ = 0;
   }
   if (want_moments && rho_.empty()) {
     rho_.assign(N, 1.0);
     u_.assign(3 * N, 0.0);
   }
   Real* g = f[current_].data();
-  const bool odd = steps_ % 2 == 1;
+  const bool odd = aa_steps_ % 2 == 1;
   if (odd) boundaries(g, true);
   // the hook (the immersed boundary) sees the streamed state as with the pull: after the
   // boundaries, before the sweep
@@ -343,6 +343,7 @@ void Fluid::step_aa(std::vector<Real>* f, bool want_moments, const BeforeSweep& 
       want_moments ? u_.data() : nullptr};
   kernels::stream_collide_trt_aa(a, trt_rates(config_.collision), odd);
   if (odd) boundaries(g, false);
+  ++aa_steps_;
   ++steps_;
 }
 
@@ -351,8 +352,8 @@ std::vector<Real> Fluid::streamed_state(const std::vector<Real>& state) const {
   const std::int64_t N = grid_.ncell;
   if (state.empty()) return {};  // the other precision's storage
   std::vector<Real> out(state.size(), Real(0));
-  if (config_.kernel == SweepKernel::aa && aa_streamed_) {
-    if (steps_ % 2 == 1)
+  if (aa_streamed_) {
+    if (aa_steps_ % 2 == 1)
       throw std::logic_error("the AA sweep's streamed state exists after an even number of steps");
     for (const auto& seg : segments_)
       for (int q = 0; q < Q; ++q)
@@ -455,7 +456,7 @@ void Fluid::step(bool want_moments, const BeforeSweep& before_sweep) {
 void Fluid::streamed_moments(const std::int64_t* cells, std::int64_t n, double* rho,
                              double* const j[3]) const {
   if (aa_streamed_) {  // the AA sweep's layout, by the parity of the step to come
-    const bool before_odd = steps_ % 2 == 1;
+    const bool before_odd = aa_steps_ % 2 == 1;
     if (config_.precision == Precision::float64)
       kernels::aa_moments(f64_[current_].data(), grid_.ncell, grid_.sx, grid_.sxy, cells, n, rho, j,
                           before_odd);
@@ -472,8 +473,34 @@ void Fluid::streamed_moments(const std::int64_t* cells, std::int64_t n, double* 
                           j);
 }
 
+std::int64_t Fluid::post_collision_at(int q, std::int64_t x) const {
+  if (!aa_streamed_) return q * grid_.ncell + x;
+  // the AA sweep: after an odd step x's outgoing q sits in slot q of x + c_q, after an even one
+  // in slot opposite(q) of x (the boundaries of either parity write other slots only)
+  return aa_steps_ % 2 == 0 ? q * grid_.ncell + x + offset(q, grid_.sx, grid_.sxy)
+                            : opposite(q) * grid_.ncell + x;
+}
+
+template <class Real>
+std::vector<Real> Fluid::post_collision_state(const std::vector<Real>& state) const {
+  if (!aa_streamed_ || state.empty()) return state;
+  std::vector<Real> out(state.size(), Real(0));
+  for (const auto& seg : segments_)
+    for (int q = 0; q < Q; ++q)
+      for (std::int64_t x = seg.first; x < seg.first + seg.count; ++x)
+        out[q * grid_.ncell + x] = state[post_collision_at(q, x)];
+  return out;
+}
+
+std::vector<double> Fluid::post_collision_state64() const {
+  return post_collision_state(state64());
+}
+std::vector<float> Fluid::post_collision_state32() const {
+  return post_collision_state(state32());
+}
+
 double Fluid::population(int q, std::int64_t idx) const {
-  const std::size_t at = std::size_t(q) * grid_.ncell + idx;
+  const std::size_t at = std::size_t(post_collision_at(q, idx));
   const double g =
       config_.precision == Precision::float64 ? f64_[current_][at] : double(f32_[current_][at]);
   return w[q] + g;

@@ -43,8 +43,8 @@ inline constexpr Precision kDefaultPrecision = Precision::float64;
 // Which TRT sweep runs: the vector kernel, or the lane-by-lane reference it reproduces bit for
 // bit (kept to test that and to benchmark before against after). `aa` is the vector kernel's
 // collision in place in one array by the AA pattern (stream_collide_trt_aa), every boundary kind
-// and the immersed boundary (streamed_moments reads by parity), TRT only, no checkpoints yet;
-// after an even number of
+// and the immersed boundary (streamed_moments reads by parity), TRT only; checkpoints through
+// post_collision_state and restore. After an even number of
 // steps its state64()/state32() holds the streamed populations (slot q of x: what the pull would
 // read for x), not the pull's post-collision ones (streamed_state gives both sweeps' alike).
 // The probes are for `cloglb bench lbm` only and compute no physics: streaming alone (ordinary
@@ -59,6 +59,10 @@ enum class SweepKernel {
   stream_nt_probe,
   in_place_probe
 };
+// How a case streams: the two-array pull (the vector sweep) or in place by the AA pattern. Both
+// give the same populations bit for bit; the AA sweep needs one array and moves less memory.
+inline constexpr Named<SweepKernel> kStreamingNames[] = {{SweepKernel::vector, "two_arrays"},
+                                                         {SweepKernel::aa, "aa"}};
 enum class CellType : std::uint8_t { fluid = 0, solid = 1, inlet = 2, outlet = 3 };
 
 inline int axis_of(Face f) { return int(f) / 2; }
@@ -148,6 +152,10 @@ class Fluid {
   // of steps; std::logic_error after an odd one). For comparing the two sweeps.
   std::vector<double> streamed_state64() const;
   std::vector<float> streamed_state32() const;
+  // The post-collision populations in the pull's layout (slot q of x), whichever sweep runs: what
+  // a checkpoint stores and restore() takes (ghost and solid slots 0 for the AA sweep).
+  std::vector<double> post_collision_state64() const;
+  std::vector<float> post_collision_state32() const;
   // Continues from a saved state; throws std::invalid_argument if its size or precision differ.
   void restore(const std::vector<double>& populations, std::int64_t steps_done);
   void restore(const std::vector<float>& populations, std::int64_t steps_done);
@@ -182,6 +190,9 @@ class Fluid {
   template <class Real>
   std::vector<Real> streamed_state(const std::vector<Real>& state) const;
   template <class Real>
+  std::vector<Real> post_collision_state(const std::vector<Real>& state) const;
+  std::int64_t post_collision_at(int q, std::int64_t x) const;  // where x's outgoing q is now
+  template <class Real>
   void fill_equilibrium(std::vector<Real>& f, const InitialState& state);
 
   FluidConfig config_;
@@ -198,6 +209,7 @@ class Fluid {
   MrtMatrices mrt_;
   bool prepared_ = false;
   bool aa_streamed_ = false;  // the AA state: the initial populations streamed once
+  std::int64_t aa_steps_ = 0;  // AA steps since then (their parity: the layout)
   std::int64_t steps_ = 0;
 };
 

@@ -244,9 +244,9 @@ void CheckpointWriter::observe(std::int64_t) {
   cp.cells = c.domain.cells;
   cp.single_precision = c.lbm.precision == lbm::Precision::float32;
   if (cp.single_precision)
-    cp.populations32 = sim_.fluid().state32();
+    cp.populations32 = sim_.fluid().post_collision_state32();
   else
-    cp.populations64 = sim_.fluid().state64();
+    cp.populations64 = sim_.fluid().post_collision_state64();
   cp.diagnostics = sim_.diagnostics();
   sim_.save_state(cp.state);
   const std::string path = sim_.output_path("checkpoint.h5");

@@ -37,6 +37,7 @@ lbm::FluidConfig fluid_config(const io::Case& c, const Setup& s) {
   f.collision = c.lbm.collision;
   f.collision.tau = s.tau;
   f.precision = c.lbm.precision;
+  f.kernel = c.lbm.streaming;
   f.faces = c.domain.faces;
   for (int d = 0; d < 3; ++d)
     f.body_force[d] = u.force_density_to_lattice(c.fluid.body_force_density[d]);

@@ -183,21 +183,43 @@ TEST(SweepKernels, InPlaceAaEqualsTheVectorSweepForEveryBoundaryKind) {
   }
 }
 
-TEST(SweepKernels, InPlaceAaRefusesWhatItDoesNotHandleYet) {
-  lbm::FluidConfig c = base({12, 6, 5});
-  c.kernel = lbm::SweepKernel::aa;
+std::vector<double> vec_state_at_7(const Scene& s) {
+  return run(s, lbm::SweepKernel::vector, 7)->post_collision_state64();
+}
+
+// Checkpoints hold the pull's layout whichever sweep wrote them: a run of either sweep restored
+// from the other's state after an odd number of steps (the AA sweep's collided layout) goes on bit
+// for bit as the uninterrupted vector run. MRT is refused.
+TEST(SweepKernels, InPlaceAaCheckpointsInThePullsLayoutAndRefusesMrt) {
   {
-    lbm::FluidConfig m = c;
+    lbm::FluidConfig m = base({12, 6, 5});
+    m.kernel = lbm::SweepKernel::aa;
     m.collision.model = lbm::CollisionModel::mrt;
     lbm::Fluid f(m);
     f.initialize([](int, int, int, double&, double*) {});
     EXPECT_THROW(f.step(false), std::invalid_argument);
   }
-  lbm::Fluid f(c);
-  f.initialize([](int, int, int, double&, double*) {});
-  EXPECT_THROW(f.restore(f.state64(), 0), std::invalid_argument);
-  f.step(false);
-  EXPECT_THROW(f.streamed_state64(), std::logic_error);  // after an odd number of steps
+  const Scene s = boundary_scenes()[2];  // plug inlet, pressure outlet, pillars
+  const auto vec = run(s, lbm::SweepKernel::vector, 7);
+  const auto aa = run(s, lbm::SweepKernel::aa, 7);
+  EXPECT_THROW(aa->streamed_state64(), std::logic_error);  // after an odd number of steps
+  const auto resumed = [&](lbm::SweepKernel kernel, const std::vector<double>& state) {
+    lbm::FluidConfig c = s.config;
+    c.kernel = kernel;
+    auto f = std::make_unique<lbm::Fluid>(c);
+    if (s.pillars) add_pillars(*f);
+    f->initialize([](int, int, int, double&, double*) {});
+    f->restore(state, 7);
+    for (int t = 0; t < 6; ++t) f->step(true);
+    return f;
+  };
+  for (int t = 0; t < 6; ++t) vec->step(true);
+  const auto a = resumed(lbm::SweepKernel::vector, aa->post_collision_state64());
+  const auto b = resumed(lbm::SweepKernel::aa, vec_state_at_7(s));
+  EXPECT_TRUE(same_bits(vec->streamed_state64(), a->streamed_state64()));
+  EXPECT_TRUE(same_bits(vec->streamed_state64(), b->streamed_state64()));
+  EXPECT_TRUE(same_bits(vec->velocity(), a->velocity()));
+  EXPECT_TRUE(same_bits(vec->velocity(), b->velocity()));
 }
 
 // A resolved sphere settling past a wall: the immersed boundary's forcing, its reads of the

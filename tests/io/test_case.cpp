@@ -84,6 +84,16 @@ TEST(Case, OverridesApplyAndAreNamedInErrors) {
       0u);
 }
 
+// lbm.streaming picks the sweep (the two-array pull by default, or in place by the AA pattern,
+// which runs TRT and BGK only).
+TEST(Case, StreamingChoosesTheSweepAndRefusesAaWithMrt) {
+  EXPECT_EQ(io::parse_case(kCase, "t.toml").lbm.streaming, lbm::SweepKernel::vector);
+  const std::string e = error_of(kCase, {"lbm.streaming=aa"});
+  EXPECT_NE(e.find("key 'lbm.streaming'"), std::string::npos) << e;
+  EXPECT_NE(e.find("not MRT"), std::string::npos) << e;
+  EXPECT_NE(error_of(kCase, {"lbm.streaming=pull"}).find("two_arrays"), std::string::npos);
+}
+
 TEST(Case, RejectsBothViscosities) {
   std::string bad = kCase;
   bad.replace(bad.find("density = 998.2"), 15, "density = 998.2\nkinematic_viscosity = 1e-6");
