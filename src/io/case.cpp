@@ -166,7 +166,11 @@ void read_lbm(CaseReader& r, Case& c) {
     r.fail("lbm.mrt", "MRT rates given but lbm.collision is \"" + lbm::to_string(col.model) + "\"",
            "set lbm.collision = \"mrt\" or remove [lbm.mrt]");
   c.lbm.precision = r.choice("lbm.precision", lbm::kPrecisionNames, {lbm::kDefaultPrecision});
-  c.lbm.streaming = r.choice("lbm.streaming", lbm::kStreamingNames, {lbm::SweepKernel::vector});
+  // in place by default; MRT has the two-array sweep only
+  c.lbm.streaming =
+      r.choice("lbm.streaming", lbm::kStreamingNames,
+               {col.model == lbm::CollisionModel::mrt ? lbm::SweepKernel::vector
+                                                      : lbm::SweepKernel::aa});
   if (c.lbm.streaming == lbm::SweepKernel::aa && col.model == lbm::CollisionModel::mrt)
     r.fail("lbm.streaming", "the AA sweep runs the TRT and BGK collisions, not MRT",
            "lbm.streaming = \"two_arrays\" with MRT, or lbm.collision = \"trt\"");

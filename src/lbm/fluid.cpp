@@ -1,6 +1,7 @@
 #include "lbm/fluid.hpp"
 
 #include <cmath>
+#include <cstring>
 #include <type_traits>
 #include <stdexcept>
 
@@ -18,9 +19,14 @@ int find_face(const Faces& faces, FaceKind kind) {
   return -1;
 }
 
-double bytes_per_cell(Precision p, bool moments, bool force_field) {
+double bytes_per_cell(Precision p, bool moments, bool force_field, bool in_place) {
   const double real = p == Precision::float64 ? 8.0 : 4.0;
-  return 2.0 * Q * real + 1.0 + (moments ? 4 * 8.0 : 0.0) + (force_field ? 3 * 8.0 : 0.0);
+  return (in_place ? 1.0 : 2.0) * Q * real + 1.0 + (moments ? 4 * 8.0 : 0.0) +
+         (force_field ? 3 * 8.0 : 0.0);
+}
+
+bool streams_in_place(const FluidConfig& c) {
+  return c.kernel == SweepKernel::aa && c.collision.model != CollisionModel::mrt;
 }
 
 void validate(const FluidConfig& c) {
@@ -62,12 +68,13 @@ Fluid::Fluid(const FluidConfig& config) : config_(config), grid_(config.cells) {
   flags_.assign(grid_.ncell, std::uint8_t(CellType::fluid));
   if (config_.collision.model == CollisionModel::mrt) mrt_ = mrt_matrices(config_.collision);
   const std::size_t n = std::size_t(Q) * grid_.ncell;
+  const bool two = !streams_in_place(config_);  // the AA sweep holds one array
   if (config_.precision == Precision::float64) {
     f64_[0].assign(n, 0.0);
-    f64_[1].assign(n, 0.0);
+    if (two) f64_[1].assign(n, 0.0);
   } else {
     f32_[0].assign(n, 0.0f);
-    f32_[1].assign(n, 0.0f);
+    if (two) f32_[1].assign(n, 0.0f);
   }
 }
 
@@ -290,8 +297,6 @@ double* Fluid::force_density() {
 template <class Real>
 void Fluid::step_aa(std::vector<Real>* f, bool want_moments, const BeforeSweep& before_sweep) {
   const std::int64_t n[3] = {grid_.n[0], grid_.n[1], grid_.n[2]};
-  if (config_.collision.model == CollisionModel::mrt)
-    throw std::invalid_argument("the AA sweep runs only TRT so far (use the vector sweep for MRT)");
   const std::int64_t N = grid_.ncell;
   auto boundaries = [&](Real* g, bool before_odd) {
     for (int a = 0; a < 3; ++a)
@@ -301,21 +306,23 @@ void Fluid::step_aa(std::vector<Real>* f, bool want_moments, const BeforeSweep& 
     kernels::apply_pressure_links_aa(g, N, grid_.sx, grid_.sxy, pressure_.data(),
                                      std::int64_t(pressure_.size()), before_odd);
   };
-  if (!aa_streamed_) {  // the initial post-collision populations, streamed once by the pull
-    aa_bounce_odd_ = kernels::aa_bounce_links(bounce_, N, true);
-    aa_bounce_even_ = kernels::aa_bounce_links(bounce_, N, false);
+  if (!aa_streamed_) {
+    // the post-collision populations (initial or restored) streamed once as the pull would, in
+    // place: after the pull's boundaries each population is one shift of its array by c_q
+    // (what lands in ghost and solid slots is never read)
     Real* g = f[current_].data();
     for (int a = 0; a < 3; ++a)
       if (config_.faces[2 * a] == FaceKind::periodic) kernels::wrap_periodic(g, n, a);
     kernels::apply_bounce_links(g, bounce_.data(), std::int64_t(bounce_.size()));
     kernels::apply_pressure_links(g, N, pressure_.data(), std::int64_t(pressure_.size()));
-    f[1 - current_].resize(f[current_].size());  // scratch (freed after a restore)
-    const kernels::SweepArrays<Real> s{g,       f[1 - current_].data(), N, grid_.sx,
-                                       grid_.sxy, segments_.data(), std::int64_t(segments_.size()),
-                                       {0, 0, 0}, nullptr, nullptr, nullptr};
-    kernels::stream_only(s);
-    current_ = 1 - current_;
-    f[1 - current_] = {};  // one array from here on
+    for (int q = 1; q < Q; ++q) {
+      Real* const gq = g + q * N;
+      const std::int64_t c = offset(q, grid_.sx, grid_.sxy);
+      if (c > 0) std::memmove(gq + c, gq, std::size_t(N - c) * sizeof(Real));
+      if (c < 0) std::memmove(gq, gq - c, std::size_t(N + c) * sizeof(Real));
+    }
+    aa_bounce_odd_ = kernels::aa_bounce_links(bounce_, N, true);
+    aa_bounce_even_ = kernels::aa_bounce_links(bounce_, N, false);
     aa_streamed_ = true;
     aa_steps_ = 0;
   }
@@ -384,8 +391,8 @@ std::vector<float> Fluid::streamed_state32() const { return streamed_state(state
 template <class Real>
 void Fluid::step_impl(std::vector<Real>* f, bool want_moments, const BeforeSweep& before_sweep) {
   if (!prepared_) prepare();
-  if (config_.kernel == SweepKernel::aa) {
-    step_aa(f, want_moments, before_sweep);
+  if (config_.kernel == SweepKernel::aa && config_.collision.model != CollisionModel::mrt) {
+    step_aa(f, want_moments, before_sweep);  // MRT has one kernel, the two-array one
     return;
   }
   Real* g = f[current_].data();
@@ -555,7 +562,8 @@ double Fluid::memory_bytes() const {
   const double links = double(bounce_.size() * sizeof(kernels::BounceLink) +
                               pressure_.size() * sizeof(kernels::PressureLink) +
                               segments_.size() * sizeof(kernels::Segment));
-  return double(grid_.ncell) * bytes_per_cell(config_.precision, !rho_.empty(), !force_.empty()) +
+  return double(grid_.ncell) * bytes_per_cell(config_.precision, !rho_.empty(), !force_.empty(),
+                                              streams_in_place(config_)) +
          links;
 }
 

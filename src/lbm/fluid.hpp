@@ -43,7 +43,8 @@ inline constexpr Precision kDefaultPrecision = Precision::float64;
 // Which TRT sweep runs: the vector kernel, or the lane-by-lane reference it reproduces bit for
 // bit (kept to test that and to benchmark before against after). `aa` is the vector kernel's
 // collision in place in one array by the AA pattern (stream_collide_trt_aa), every boundary kind
-// and the immersed boundary (streamed_moments reads by parity), TRT only; checkpoints through
+// and the immersed boundary (streamed_moments reads by parity), TRT and BGK (MRT has one kernel,
+// the two-array one, whatever is set); checkpoints through
 // post_collision_state and restore. After an even number of
 // steps its state64()/state32() holds the streamed populations (slot q of x: what the pull would
 // read for x), not the pull's post-collision ones (streamed_state gives both sweeps' alike).
@@ -79,7 +80,7 @@ inline bool walled_axis(const Faces& faces, int axis) {
 }
 // Memory per padded cell: two population arrays, the flags, and the optional moment fields
 // (density + velocity) and force-density field.
-double bytes_per_cell(Precision p, bool moments, bool force_field);
+double bytes_per_cell(Precision p, bool moments, bool force_field, bool in_place = false);
 
 struct FluidConfig {
   std::array<int, 3> cells{1, 1, 1};
@@ -94,12 +95,14 @@ struct FluidConfig {
   // Tangential velocity of each wall face (lattice units; ignored for other face kinds): a moving
   // wall, e.g. the two plates of a simple shear flow.
   std::array<std::array<double, 3>, 6> wall_velocity{};
-  SweepKernel kernel = SweepKernel::vector;
+  SweepKernel kernel = SweepKernel::aa;
 };
 
 // Checks a configuration and throws std::invalid_argument naming what is inconsistent (unpaired
 // periodic faces, two inlets, zero cells, tau <= 1/2, ...).
 void validate(const FluidConfig& c);
+// Whether a fluid of this configuration streams in place (the AA sweep; MRT has two arrays).
+bool streams_in_place(const FluidConfig& c);
 
 class Fluid {
  public:

@@ -15,9 +15,12 @@ MemoryUse estimated_fluid_memory(const io::Case& c) {
   MemoryUse m;
   m.part = "fluid";
   const bool force = c.coupling.has_value();
-  m.per_cell = lbm::bytes_per_cell(c.lbm.precision, /*moments=*/true, force);
+  const bool in_place = c.lbm.streaming == lbm::SweepKernel::aa &&
+                        c.lbm.collision.model != lbm::CollisionModel::mrt;
+  m.per_cell = lbm::bytes_per_cell(c.lbm.precision, /*moments=*/true, force, in_place);
   m.detail = std::string(c.lbm.precision == lbm::Precision::float64 ? "double" : "single") +
-             " populations, flags, moments" + (force ? ", force field" : "");
+             (in_place ? " populations (one array, in place)" : " populations (two arrays)") +
+             ", flags, moments" + (force ? ", force field" : "");
   return m;
 }
 

@@ -89,7 +89,7 @@ cloglb_expect(fouling_demo_runs 0 "particles_inserted +[1-9].*deposits_upstream.
 # 50 ns (0.21 of the Rayleigh time): deposits stay at rest there (tests/coupling/test_adhered_particle.cpp), no warning
 cloglb_expect(adhesion_step_is_usual 0 "0.1-0.3 is the usual range\\).*check: ok" check ${FOUL} --set "dem.dt=\"50 ns\"")
 # what check prints of the memory and the cost ladder, and the lubrication warning
-cloglb_expect(check_prints_memory 0 "memory fluid +361 B/cell.*memory immersed boundary +4 B/cell +[0-9]+ B/particle.*memory DEM" check ${FOUL})
+cloglb_expect(check_prints_memory 0 "memory fluid +209 B/cell.*memory immersed boundary +4 B/cell +[0-9]+ B/particle.*memory DEM" check ${FOUL})
 cloglb_expect(check_prints_ladder 0 "cost \\(one core, estimated.*resolved, 4 cells/D.*> resolved, 6 cells/D.*resolved, 8 cells/D.*unresolved, this grid" check ${FOUL})
 cloglb_expect(lubrication_off_warns 0 "coupling.lubrication = false: resolved particles that meet are not kept apart" check ${FOUL} --set coupling.lubrication=false)
 # derived numbers a double cannot hold, and sub-steps past what a run can take

@@ -28,8 +28,9 @@ namespace {
 
 using Vec3 = Eigen::Vector3d;
 
-// Post-collision lattice momentum of all fluid cells (the stored populations, deviations from
-// the weights, whose first moment is the same), in the storage's precision.
+// Post-collision lattice momentum of all fluid cells (the populations in the pull's layout,
+// whichever sweep runs; deviations from the weights, whose first moment is the same), in the
+// storage's precision.
 template <class Real>
 Vec3 fluid_momentum(const lbm::Fluid& fluid, const std::vector<Real>& f) {
   const auto& g = fluid.grid();
@@ -48,8 +49,8 @@ Vec3 fluid_momentum(const lbm::Fluid& fluid, const std::vector<Real>& f) {
 
 Vec3 fluid_momentum(const lbm::Fluid& fluid) {
   return fluid.config().precision == lbm::Precision::float64
-             ? fluid_momentum(fluid, fluid.state64())
-             : fluid_momentum(fluid, fluid.state32());
+             ? fluid_momentum(fluid, fluid.post_collision_state64())
+             : fluid_momentum(fluid, fluid.post_collision_state32());
 }
 
 TEST(MomentumConservation, ClosedPeriodicBoxWithCollidingLubricatedDlvoParticles) {

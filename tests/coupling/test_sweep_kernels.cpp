@@ -189,15 +189,13 @@ std::vector<double> vec_state_at_7(const Scene& s) {
 
 // Checkpoints hold the pull's layout whichever sweep wrote them: a run of either sweep restored
 // from the other's state after an odd number of steps (the AA sweep's collided layout) goes on bit
-// for bit as the uninterrupted vector run. MRT is refused.
-TEST(SweepKernels, InPlaceAaCheckpointsInThePullsLayoutAndRefusesMrt) {
+// for bit as the uninterrupted vector run. MRT has one kernel, the two-array one, whichever is set.
+TEST(SweepKernels, InPlaceAaCheckpointsInThePullsLayoutAndLeavesMrtToTwoArrays) {
   {
-    lbm::FluidConfig m = base({12, 6, 5});
-    m.kernel = lbm::SweepKernel::aa;
-    m.collision.model = lbm::CollisionModel::mrt;
-    lbm::Fluid f(m);
-    f.initialize([](int, int, int, double&, double*) {});
-    EXPECT_THROW(f.step(false), std::invalid_argument);
+    Scene m{"MRT", base({12, 6, 5})};
+    m.config.collision.model = lbm::CollisionModel::mrt;
+    const auto a = run(m, lbm::SweepKernel::aa, 20), v = run(m, lbm::SweepKernel::vector, 20);
+    EXPECT_TRUE(same_bits(a->state64(), v->state64()));
   }
   const Scene s = boundary_scenes()[2];  // plug inlet, pressure outlet, pillars
   const auto vec = run(s, lbm::SweepKernel::vector, 7);

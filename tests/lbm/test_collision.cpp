@@ -128,11 +128,14 @@ TEST(Collision, MrtWithTrtRatesEqualsTrt) {
     a.step();
     b.step();
   }
-  double diff = 0;
+  double diff = 0;  // over the interior (a ghost's populations are a sweep's bookkeeping)
   for (int q = 0; q < Q; ++q)
-    for (std::int64_t x = 0; x < a.grid().ncell; ++x)
-      if (a.cell_type(x) == lbm::CellType::fluid)
-        diff = std::max(diff, std::abs(a.population(q, x) - b.population(q, x)));
+    for (int k = 0; k < 4; ++k)
+      for (int j = 0; j < 5; ++j)
+        for (int i = 0; i < 6; ++i) {
+          const std::int64_t x = a.grid().interior(i, j, k);
+          diff = std::max(diff, std::abs(a.population(q, x) - b.population(q, x)));
+        }
   EXPECT_LT(diff, 1e-13);
 }
 

@@ -61,11 +61,12 @@ TEST(RunSafety, StopSignalEndsAtTheNextStepAndTheContinuationIsExact) {
   sim::Simulation resumed(on_case, sim::make_setup(on_case));
   resumed.restore((stop_dir / "checkpoint.h5").string());
   resumed.run();
-  // the populations in whichever precision they are stored (the other array is empty)
-  const auto& a = whole.fluid().state64();
-  const auto& b = resumed.fluid().state64();
-  const auto& a32 = whole.fluid().state32();
-  const auto& b32 = resumed.fluid().state32();
+  // the populations in whichever precision they are stored (the other array is empty), in the
+  // pull's layout (the in-place sweep's parity counts from the restore)
+  const auto a = whole.fluid().post_collision_state64();
+  const auto b = resumed.fluid().post_collision_state64();
+  const auto a32 = whole.fluid().post_collision_state32();
+  const auto b32 = resumed.fluid().post_collision_state32();
   ASSERT_EQ(a.size(), b.size());
   ASSERT_EQ(a32.size(), b32.size());
   ASSERT_GT(a.size() + a32.size(), 0u);

@@ -44,16 +44,20 @@ TEST(Switches, FluidOnlyCaseHoldsNoParticleCouplingOrForceState) {
   EXPECT_EQ(b.sim->particle_flow(), nullptr);
   EXPECT_EQ(b.sim->fouling(), nullptr);
   EXPECT_EQ(b.sim->fluid().force_field(), nullptr);
-  // 2 x 19 populations of 8 B, flags 1 B, density and velocity 32 B: 337 B per padded cell
-  EXPECT_DOUBLE_EQ(b.sim->fluid().memory_use().per_cell, 337.0);
-  EXPECT_DOUBLE_EQ(sim::estimated_fluid_memory(b.c).per_cell, 337.0);
+  // 19 populations of 8 B in place, flags 1 B, density and velocity 32 B: 185 B per padded cell
+  EXPECT_DOUBLE_EQ(b.sim->fluid().memory_use().per_cell, 185.0);
+  EXPECT_DOUBLE_EQ(sim::estimated_fluid_memory(b.c).per_cell, 185.0);
   EXPECT_EQ(sim::case_memory(b.c, b.sim->fluid().memory_use(), b.c.domain.dx, 1).size(), 1u);
+  // the two-array pull holds 2 x 19 populations: 337 B
+  const Built two = build(kGood, {"lbm.streaming=\"two_arrays\""});
+  EXPECT_DOUBLE_EQ(two.sim->fluid().memory_use().per_cell, 337.0);
+  EXPECT_DOUBLE_EQ(sim::estimated_fluid_memory(two.c).per_cell, 337.0);
 }
 
 TEST(Switches, SinglePrecisionHalvesThePopulations) {
   const Built b = build(kGood, {"lbm.precision=\"single\""});
-  EXPECT_DOUBLE_EQ(b.sim->fluid().memory_use().per_cell, 2 * 19 * 4 + 1 + 32.0);
-  EXPECT_DOUBLE_EQ(sim::estimated_fluid_memory(b.c).per_cell, 2 * 19 * 4 + 1 + 32.0);
+  EXPECT_DOUBLE_EQ(b.sim->fluid().memory_use().per_cell, 19 * 4 + 1 + 32.0);
+  EXPECT_DOUBLE_EQ(sim::estimated_fluid_memory(b.c).per_cell, 19 * 4 + 1 + 32.0);
 }
 
 TEST(Switches, ResolvedCaseHoldsWhatCheckEstimates) {
@@ -61,9 +65,9 @@ TEST(Switches, ResolvedCaseHoldsWhatCheckEstimates) {
   ASSERT_NE(b.sim->resolved(), nullptr);
   EXPECT_EQ(b.sim->unresolved(), nullptr);
   ASSERT_NE(b.sim->fouling(), nullptr);
-  // the force field is held from the start: 337 + 24 B per cell
-  EXPECT_DOUBLE_EQ(b.sim->fluid().memory_use().per_cell, 361.0);
-  EXPECT_DOUBLE_EQ(sim::estimated_fluid_memory(b.c).per_cell, 361.0);
+  // the force field is held from the start: 185 + 24 B per cell
+  EXPECT_DOUBLE_EQ(b.sim->fluid().memory_use().per_cell, 209.0);
+  EXPECT_DOUBLE_EQ(sim::estimated_fluid_memory(b.c).per_cell, 209.0);
   const auto parts = sim::case_memory(b.c, b.sim->fluid().memory_use(), b.c.domain.dx, 1);
   ASSERT_EQ(parts.size(), 3u);
   EXPECT_EQ(parts[1].part, "immersed boundary");

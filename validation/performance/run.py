@@ -439,7 +439,7 @@ def fluid_section(d, meta, raw_rel, writer):
         out += ["", f"### Traffic without the write-allocate ({show(cube, d['size'])})", "",
                 "`aa` is the in-place AA-pattern sweep (kernels/stream_collide_trt.cpp, "
                 "`stream_collide_trt_aa`: the vector kernel's collision with per-pattern load and "
-                "store offsets, even and odd steps alternating; periodic domains only so far); "
+                "store offsets, even and odd steps alternating); "
                 "`stream-NT` is streaming alone with non-temporal stores wherever a block is one "
                 "whole aligned line, `in-place` each cell's populations swapped with their "
                 "opposites in place (kernels/sweep_probes.hpp). Their stores read no line, so "
@@ -604,16 +604,19 @@ def fluid_reading(d, by, domains, threads, mem, ops):
                    "still keeps it from the swap's rate: " + span(fr, pct) + " of the roofline at "
                    f"the minimum traffic against the target {pct(TARGET_OF_MIN)} ("
                    + ("met" if min(fr) >= TARGET_OF_MIN else "not met") + ").")
-    out.append("- **Why the AA pattern, and why it is not yet the default**: it needs one array "
-               "(half the populations' memory) and moves the minimum traffic, while non-temporal "
-               "stores, which would keep the two-array layout, gain little here (above). Its "
-               "price is parity: boundary links become gathers and scatters that differ between "
-               "even and odd steps, the immersed boundary reads the streamed populations where "
-               "the parity puts them, checkpoints store the parity, and a halo exchange sends "
-               "the ghost slots after the odd step. So far it runs periodic domains (the "
-               "ghosts wrapped per parity, kernels::wrap_periodic_aa); the two-array vector "
-               "sweep stays the default until walls, inlets, outlets, the immersed boundary and "
-               "checkpoints run on it too.")
+    default = source_number("src/io/case.cpp",
+                            r"\? lbm::SweepKernel::vector\s*:\s*lbm::SweepKernel::(\w+)\}")
+    out.append("- **Why the AA pattern" + (" is the default" if default == "aa" else "") +
+               "**: it needs one array (half the populations' memory) and moves the minimum "
+               "traffic, while non-temporal stores, which would keep the two-array layout, gain "
+               "little here (above). Its price is parity: the boundary links are the pull's "
+               "re-addressed for each parity and applied around the odd step, the immersed "
+               "boundary reads the streamed populations where the parity puts them, checkpoints "
+               "hold the pull's layout (either sweep restarts from either's), and a halo exchange "
+               "will send the ghost slots after the odd step. " + (
+                   "Cases stream in place unless they set lbm.streaming = \"two_arrays\" (MRT "
+                   "always has two arrays)." if default == "aa" else
+                   "The two-array sweep is still the default."))
     return out
 
 
