@@ -36,8 +36,9 @@ Run run_case(const std::string& file, std::vector<std::string> sets, const std::
   if (!restart.empty()) sim.restore(restart);
   const sim::RunSummary summary = sim.run();
   Run result;
-  result.state64 = sim.fluid().state64();
-  result.state32 = sim.fluid().state32();
+  result.state64 = sim.fluid().post_collision_state64();  // the pull's layout: the parity
+  // of the in-place sweep counts from the restore
+  result.state32 = sim.fluid().post_collision_state32();
   result.diagnostics = sim.diagnostics();
   result.steps_taken = summary.steps;
   if (sim.dem()) {
