@@ -1,5 +1,7 @@
 #include "boundary_links.hpp"
 
+#include <utility>
+
 #include "d3q19.hpp"
 
 namespace cloglb::kernels {
@@ -75,32 +77,13 @@ std::vector<BounceLink> aa_bounce_links(const std::vector<BounceLink>& pull, std
   return out;
 }
 
-template <class Real>
-void wrap_periodic(Real* g, const std::int64_t n[3], int axis) {
-  const std::int64_t p[3] = {n[0] + 2, n[1] + 2, n[2] + 2};
-  const std::int64_t stride[3] = {1, p[0], p[0] * p[1]};
-  const std::int64_t ncell = p[0] * p[1] * p[2];
-  const int a1 = (axis + 1) % 3, a2 = (axis + 2) % 3;
-  for (int q = 1; q < Q; ++q) {
-    const int c = axis == 0 ? cx[q] : (axis == 1 ? cy[q] : cz[q]);
-    if (c == 0) continue;
-    // c > 0: pulled from the low ghost (index 0), an image of the last interior layer n.
-    // c < 0: pulled from the high ghost (index n+1), an image of the first interior layer 1.
-    const std::int64_t ghost = c > 0 ? 0 : n[axis] + 1;
-    const std::int64_t image = c > 0 ? n[axis] : 1;
-    Real* gq = g + q * ncell;
-#pragma omp parallel for collapse(2) schedule(static) if (p[a1] * p[a2] > 4096)
-    for (std::int64_t j = 0; j < p[a2]; ++j) {
-      for (std::int64_t i = 0; i < p[a1]; ++i) {
-        const std::int64_t base = i * stride[a1] + j * stride[a2];
-        gq[base + ghost * stride[axis]] = gq[base + image * stride[axis]];
-      }
-    }
-  }
-}
+namespace {
 
-template <class Real>
-void wrap_periodic_aa(Real* g, const std::int64_t n[3], int axis, bool before_odd) {
+// Copies, for every population q with a component c != 0 along `axis`, the face layer
+// layers(c).first onto the layer layers(c).second over the whole padded face (ghost rows
+// included, so that calling it for x, then y, then z also reaches edges and corners).
+template <class Real, class Layers>
+void copy_face_layers(Real* g, const std::int64_t n[3], int axis, Layers layers) {
   const std::int64_t p[3] = {n[0] + 2, n[1] + 2, n[2] + 2};
   const std::int64_t stride[3] = {1, p[0], p[0] * p[1]};
   const std::int64_t ncell = p[0] * p[1] * p[2];
@@ -108,12 +91,7 @@ void wrap_periodic_aa(Real* g, const std::int64_t n[3], int axis, bool before_od
   for (int q = 1; q < Q; ++q) {
     const int c = axis == 0 ? cx[q] : (axis == 1 ? cy[q] : cz[q]);
     if (c == 0) continue;
-    // before odd: slot q (c < 0) is read from the low ghost 0, an image of layer n; (c > 0) from
-    // the high ghost n + 1, an image of layer 1. Before even: slot q (c > 0) was written into the
-    // high ghost n + 1 and belongs to layer 1; (c < 0) into the low ghost 0, layer n's.
-    const std::int64_t ghost = before_odd ? (c < 0 ? 0 : n[axis] + 1) : (c > 0 ? n[axis] + 1 : 0);
-    const std::int64_t image = before_odd ? (c < 0 ? n[axis] : 1) : (c > 0 ? 1 : n[axis]);
-    const std::int64_t from = before_odd ? image : ghost, to = before_odd ? ghost : image;
+    const auto [from, to] = layers(c);
     Real* gq = g + q * ncell;
 #pragma omp parallel for collapse(2) schedule(static) if (p[a1] * p[a2] > 4096)
     for (std::int64_t j = 0; j < p[a2]; ++j) {
@@ -123,6 +101,32 @@ void wrap_periodic_aa(Real* g, const std::int64_t n[3], int axis, bool before_od
       }
     }
   }
+}
+
+}  // namespace
+
+template <class Real>
+void wrap_periodic(Real* g, const std::int64_t n[3], int axis) {
+  const std::int64_t last = n[axis];
+  // c > 0: pulled from the low ghost (index 0), an image of the last interior layer n.
+  // c < 0: pulled from the high ghost (index n+1), an image of the first interior layer 1.
+  copy_face_layers(g, n, axis, [last](int c) {
+    return c > 0 ? std::pair<std::int64_t, std::int64_t>{last, 0}
+                 : std::pair<std::int64_t, std::int64_t>{1, last + 1};
+  });
+}
+
+template <class Real>
+void wrap_periodic_aa(Real* g, const std::int64_t n[3], int axis, bool before_odd) {
+  const std::int64_t last = n[axis];
+  // before odd: slot q (c < 0) is read from the low ghost 0, an image of layer n; (c > 0) from
+  // the high ghost n + 1, an image of layer 1. Before even: slot q (c > 0) was written into the
+  // high ghost n + 1 and belongs to layer 1; (c < 0) into the low ghost 0, layer n's.
+  using Layers = std::pair<std::int64_t, std::int64_t>;
+  copy_face_layers(g, n, axis, [last, before_odd](int c) {
+    if (before_odd) return c < 0 ? Layers{last, 0} : Layers{1, last + 1};
+    return c > 0 ? Layers{last + 1, 1} : Layers{0, last};
+  });
 }
 
 template void apply_bounce_links<double>(double*, const BounceLink*, std::int64_t);

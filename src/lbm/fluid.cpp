@@ -288,6 +288,21 @@ double* Fluid::force_density() {
   return force_.data();
 }
 
+template <class Real>
+kernels::SweepArrays<Real> Fluid::sweep_arrays(const Real* src, Real* dst, bool want_moments) {
+  return {src,
+          dst,
+          grid_.ncell,
+          grid_.sx,
+          grid_.sxy,
+          segments_.data(),
+          std::int64_t(segments_.size()),
+          {config_.body_force[0], config_.body_force[1], config_.body_force[2]},
+          force_.empty() ? nullptr : force_.data(),
+          want_moments ? rho_.data() : nullptr,
+          want_moments ? u_.data() : nullptr};
+}
+
 // The AA sweep alternates an even step (each cell within its own slots, which leaves its
 // post-collision populations in their opposites' slots) and an odd step (streaming in and out,
 // which leaves the lattice streamed: slot q of x holds what the pull would read for x). Around the
@@ -336,19 +351,8 @@ void Fluid::step_aa(std::vector<Real>* f, bool want_moments, const BeforeSweep& 
   // the hook (the immersed boundary) sees the streamed state as with the pull: after the
   // boundaries, before the sweep
   if (before_sweep) before_sweep();
-  const kernels::SweepArrays<Real> a{
-      g,
-      g,
-      N,
-      grid_.sx,
-      grid_.sxy,
-      segments_.data(),
-      std::int64_t(segments_.size()),
-      {config_.body_force[0], config_.body_force[1], config_.body_force[2]},
-      force_.empty() ? nullptr : force_.data(),
-      want_moments ? rho_.data() : nullptr,
-      want_moments ? u_.data() : nullptr};
-  kernels::stream_collide_trt_aa(a, trt_rates(config_.collision), odd);
+  kernels::stream_collide_trt_aa(sweep_arrays(g, g, want_moments), trt_rates(config_.collision),
+                                 odd);
   if (odd) boundaries(g, false);
   ++aa_steps_;
   ++steps_;
@@ -406,18 +410,7 @@ void Fluid::step_impl(std::vector<Real>* f, bool want_moments, const BeforeSweep
     rho_.assign(grid_.ncell, 1.0);
     u_.assign(3 * grid_.ncell, 0.0);
   }
-  kernels::SweepArrays<Real> a{
-      g,
-      f[1 - current_].data(),
-      grid_.ncell,
-      grid_.sx,
-      grid_.sxy,
-      segments_.data(),
-      std::int64_t(segments_.size()),
-      {config_.body_force[0], config_.body_force[1], config_.body_force[2]},
-      force_.empty() ? nullptr : force_.data(),
-      want_moments ? rho_.data() : nullptr,
-      want_moments ? u_.data() : nullptr};
+  const kernels::SweepArrays<Real> a = sweep_arrays(g, f[1 - current_].data(), want_moments);
   if (config_.collision.model == CollisionModel::mrt)
     kernels::stream_collide_mrt(a, mrt_.K.data(), mrt_.P.data());
   else

@@ -39,6 +39,17 @@ void fill(dem::Particles& p, const dem::Box& box, int n, double speed, std::mt19
       }
 }
 
+// All pairs with surface gap below the cutoff, by the minimum image, ascending.
+std::vector<std::pair<int, int>> brute_force_pairs(const dem::Particles& p, const dem::Box& box,
+                                                   double cutoff) {
+  std::vector<std::pair<int, int>> pairs;
+  for (int i = 0; i < int(p.size()); ++i)
+    for (int j = i + 1; j < int(p.size()); ++j)
+      if (box.separation(p.x(i), p.x(j)).norm() - p.radius[i] - p.radius[j] < cutoff)
+        pairs.emplace_back(i, j);
+  return pairs;
+}
+
 TEST(Neighbours, MatchBruteForceIncludingPeriodicImages) {
   std::mt19937 rng(42);
   for (int trial = 0; trial < 6; ++trial) {
@@ -52,11 +63,7 @@ TEST(Neighbours, MatchBruteForceIncludingPeriodicImages) {
       p.add(x, Vector3d::Zero(), kRadius * (0.5 + ux(rng)), 1000);
     }
     const double cutoff = 0.8e-6;
-    std::vector<std::pair<int, int>> brute;
-    for (int i = 0; i < int(p.size()); ++i)
-      for (int j = i + 1; j < int(p.size()); ++j)
-        if (box.separation(p.x(i), p.x(j)).norm() - p.radius[i] - p.radius[j] < cutoff)
-          brute.emplace_back(i, j);
+    const auto brute = brute_force_pairs(p, box, cutoff);
     const auto found = dem::NeighbourList::pairs_within(p, box, cutoff);
     EXPECT_EQ(found, brute) << "trial " << trial;
     EXPECT_GT(brute.size(), 50u);
@@ -93,11 +100,7 @@ TEST(Neighbours, EverySearchPathMatchesBruteForce) {
       p.add(x, Vector3d::Zero(), kRadius * (0.5 + ux(rng)), 1000);
     }
     const double cutoff = 0.8e-6;
-    std::vector<std::pair<int, int>> brute;
-    for (int i = 0; i < int(p.size()); ++i)
-      for (int j = i + 1; j < int(p.size()); ++j)
-        if (box.separation(p.x(i), p.x(j)).norm() - p.radius[i] - p.radius[j] < cutoff)
-          brute.emplace_back(i, j);
+    const auto brute = brute_force_pairs(p, box, cutoff);
     EXPECT_EQ(dem::NeighbourList::pairs_within(p, box, cutoff), brute)
         << "box " << sc.size.transpose() << ", " << sc.count << " particles";
     EXPECT_GT(brute.size(), 50u);
