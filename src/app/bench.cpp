@@ -362,6 +362,9 @@ int lbm_bench(const LbmBenchOptions& o) {
               kernel == lbm::SweepKernel::stream_nt_probe ||
               kernel == lbm::SweepKernel::in_place_probe;
           if (probe && walls) continue;  // the probes answer one question: the periodic cube
+          const bool double_only = kernel == lbm::SweepKernel::stream_nt_probe ||
+                                   kernel == lbm::SweepKernel::in_place_probe;
+          if (double_only && prec == lbm::Precision::float32) continue;
           rows.push_back({k, walls, prec, kernel,
                           lbm_mlups(thread_counts[k], size, steps, walls, prec, kernel)});
         }

@@ -288,6 +288,17 @@ double* Fluid::force_density() {
   return force_.data();
 }
 
+// The two-array pull's boundaries: the ghost and solid slots its sweep reads, written from the
+// post-collision populations (periodic images, bounce-back and pressure links).
+template <class Real>
+void Fluid::pull_boundaries(Real* g) const {
+  const std::int64_t n[3] = {grid_.n[0], grid_.n[1], grid_.n[2]};
+  for (int a = 0; a < 3; ++a)
+    if (config_.faces[2 * a] == FaceKind::periodic) kernels::wrap_periodic(g, n, a);
+  kernels::apply_bounce_links(g, bounce_.data(), std::int64_t(bounce_.size()));
+  kernels::apply_pressure_links(g, grid_.ncell, pressure_.data(), std::int64_t(pressure_.size()));
+}
+
 template <class Real>
 kernels::SweepArrays<Real> Fluid::sweep_arrays(const Real* src, Real* dst, bool want_moments) {
   return {src,
@@ -326,10 +337,7 @@ void Fluid::step_aa(std::vector<Real>* f, bool want_moments, const BeforeSweep& 
     // place: after the pull's boundaries each population is one shift of its array by c_q
     // (what lands in ghost and solid slots is never read)
     Real* g = f[current_].data();
-    for (int a = 0; a < 3; ++a)
-      if (config_.faces[2 * a] == FaceKind::periodic) kernels::wrap_periodic(g, n, a);
-    kernels::apply_bounce_links(g, bounce_.data(), std::int64_t(bounce_.size()));
-    kernels::apply_pressure_links(g, N, pressure_.data(), std::int64_t(pressure_.size()));
+    pull_boundaries(g);
     for (int q = 1; q < Q; ++q) {
       Real* const gq = g + q * N;
       const std::int64_t c = offset(q, grid_.sx, grid_.sxy);
@@ -373,13 +381,7 @@ std::vector<Real> Fluid::streamed_state(const std::vector<Real>& state) const {
     return out;
   }
   std::vector<Real> g = state;
-  const std::int64_t n[3] = {grid_.n[0], grid_.n[1], grid_.n[2]};
-  if (prepared_) {  // the boundaries as the next step applies them
-    for (int a = 0; a < 3; ++a)
-      if (config_.faces[2 * a] == FaceKind::periodic) kernels::wrap_periodic(g.data(), n, a);
-    kernels::apply_bounce_links(g.data(), bounce_.data(), std::int64_t(bounce_.size()));
-    kernels::apply_pressure_links(g.data(), N, pressure_.data(), std::int64_t(pressure_.size()));
-  }
+  if (prepared_) pull_boundaries(g.data());  // the boundaries as the next step applies them
   for (const auto& seg : segments_)
     for (int q = 0; q < Q; ++q) {
       const std::int64_t c = offset(q, grid_.sx, grid_.sxy);
@@ -395,16 +397,12 @@ std::vector<float> Fluid::streamed_state32() const { return streamed_state(state
 template <class Real>
 void Fluid::step_impl(std::vector<Real>* f, bool want_moments, const BeforeSweep& before_sweep) {
   if (!prepared_) prepare();
-  if (config_.kernel == SweepKernel::aa && config_.collision.model != CollisionModel::mrt) {
-    step_aa(f, want_moments, before_sweep);  // MRT has one kernel, the two-array one
+  if (streams_in_place(config_)) {
+    step_aa(f, want_moments, before_sweep);
     return;
   }
   Real* g = f[current_].data();
-  const std::int64_t n[3] = {grid_.n[0], grid_.n[1], grid_.n[2]};
-  for (int a = 0; a < 3; ++a)
-    if (config_.faces[2 * a] == FaceKind::periodic) kernels::wrap_periodic(g, n, a);
-  kernels::apply_bounce_links(g, bounce_.data(), std::int64_t(bounce_.size()));
-  kernels::apply_pressure_links(g, grid_.ncell, pressure_.data(), std::int64_t(pressure_.size()));
+  pull_boundaries(g);
   if (before_sweep) before_sweep();
   if (want_moments && rho_.empty()) {
     rho_.assign(grid_.ncell, 1.0);
@@ -430,16 +428,15 @@ void Fluid::step_impl(std::vector<Real>* f, bool want_moments, const BeforeSweep
         kernels::collide_only_trt(a, trt_rates(config_.collision));
         break;
       case SweepKernel::stream_nt_probe:
-        if constexpr (std::is_same_v<Real, double>)
-          kernels::stream_only_nontemporal(a);
-        else
-          kernels::stream_only(a);
-        break;
       case SweepKernel::in_place_probe:
-        if constexpr (std::is_same_v<Real, double>)
-          kernels::swap_in_place(a);
-        else
-          kernels::stream_only(a);
+        if constexpr (std::is_same_v<Real, double>) {
+          if (config_.kernel == SweepKernel::stream_nt_probe)
+            kernels::stream_only_nontemporal(a);
+          else
+            kernels::swap_in_place(a);
+        } else {
+          throw std::invalid_argument("the non-temporal and in-place probes are double only");
+        }
         break;
     }
   current_ = 1 - current_;

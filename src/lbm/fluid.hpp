@@ -190,6 +190,8 @@ class Fluid {
   void step_impl(std::vector<Real>* f, bool want_moments, const BeforeSweep& before_sweep);
   template <class Real>
   void step_aa(std::vector<Real>* f, bool want_moments, const BeforeSweep& before_sweep);
+  template <class Real>
+  void pull_boundaries(Real* g) const;
   // What a sweep reads and writes: the populations, this fluid's segments, forces and moments.
   template <class Real>
   kernels::SweepArrays<Real> sweep_arrays(const Real* src, Real* dst, bool want_moments);
