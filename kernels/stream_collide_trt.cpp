@@ -8,7 +8,8 @@
 // left out: x + 0 * y is x for finite y, and the sum keeps its order, so leaving them out changes
 // no bit but saves a third of the moment arithmetic. The tail of a row of 8 cells or more is one
 // more full block ending at the row's end (overlapping the one before: the sweep only reads the
-// source array, so a cell computed twice is written twice with the same value); rows shorter than
+// source array, so a cell computed twice is written twice with the same value; in place, that
+// block stores only the cells the one before did not); rows shorter than
 // 8 cells run the same vector code on lanes gathered into a small buffer (the spare lanes repeat
 // a valid cell), which keeps the short runs between pillars vectorised.
 //
@@ -49,6 +50,14 @@ inline void store(float* p, Vec v) {
   const VecF f = __builtin_convertvector(v, VecF);
   std::memcpy(p, &f, sizeof f);
 }
+// Lanes [from, kLanes) of v only: the tail block of an in-place row, whose lower lanes are cells
+// that the block before has already updated.
+inline void store_from(double* p, Vec v, int from) {
+  for (int l = from; l < kLanes; ++l) p[l] = v[l];
+}
+inline void store_from(float* p, Vec v, int from) {
+  for (int l = from; l < kLanes; ++l) p[l] = float(v[l]);
+}
 
 // c_q . v without its zero terms, summed in the reference's order (x, then y, then z).
 inline Vec dot(int q, Vec vx, Vec vy, Vec vz) {
@@ -65,7 +74,7 @@ inline Vec dot(int q, Vec vx, Vec vy, Vec vz) {
 // F[d * stride + l], the moments at rho[l] and u[d * stride + l]. A full block of the pull points
 // into the two arrays (load_at q ncell minus the lattice offset, store_at q ncell), one of the
 // in-place AA pattern into the one array (Offsets below), a partial block into lane buffers
-// (stride kLanes).
+// (stride kLanes). A tail block (kTail) stores lanes [from, kLanes) only.
 template <class Real>
 struct Block {
   std::int64_t stride;
@@ -76,9 +85,25 @@ struct Block {
   const double* F;
   double* rho;
   double* u;
+  int from = 0;
 };
 
-template <class Real, bool kForceField, bool kMoments>
+template <bool kTail, class T>
+inline void put(const Block<T>& b, T* p, Vec v) {
+  if constexpr (kTail)
+    store_from(p, v, b.from);
+  else
+    store(p, v);
+}
+template <bool kTail, class T>
+inline void put_moment(const Block<T>& b, double* p, Vec v) {
+  if constexpr (kTail)
+    store_from(p, v, b.from);
+  else
+    store(p, v);
+}
+
+template <class Real, bool kForceField, bool kMoments, bool kTail = false>
 inline void collide(const Block<Real>& b, const double body[3], double le, double lo) {
   Vec f[Q];
 #pragma GCC unroll 19
@@ -107,7 +132,7 @@ inline void collide(const Block<Real>& b, const double body[3], double le, doubl
   const double ge = 1.0 - 0.5 * le, go = 1.0 - 0.5 * lo;
   {
     const Vec feq = w[0] * rho * (1.0 - 1.5 * usq);
-    store(b.dst + b.store_at[0], f[0] - le * (f[0] - feq) - ge * w[0] * 3.0 * uF - w[0]);
+    put<kTail>(b, b.dst + b.store_at[0], f[0] - le * (f[0] - feq) - ge * w[0] * 3.0 * uF - w[0]);
   }
 #pragma GCC unroll 9
   for (int q = 1; q < Q; q += 2) {
@@ -120,14 +145,14 @@ inline void collide(const Block<Real>& b, const double body[3], double le, doubl
     const Vec f_odd = 0.5 * (f[q] - f[p]);
     const Vec n_even = f_even - le * (f_even - feq_even) + ge * w[q] * (9.0 * cu * cF - 3.0 * uF);
     const Vec n_odd = f_odd - lo * (f_odd - feq_odd) + go * w[q] * 3.0 * cF;
-    store(b.dst + b.store_at[q], n_even + n_odd - w[q]);
-    store(b.dst + b.store_at[p], n_even - n_odd - w[q]);
+    put<kTail>(b, b.dst + b.store_at[q], n_even + n_odd - w[q]);
+    put<kTail>(b, b.dst + b.store_at[p], n_even - n_odd - w[q]);
   }
   if constexpr (kMoments) {
-    store(b.rho, rho);
-    store(b.u, ux);
-    store(b.u + b.stride, uy);
-    store(b.u + 2 * b.stride, uz);
+    put_moment<kTail>(b, b.rho, rho);
+    put_moment<kTail>(b, b.u, ux);
+    put_moment<kTail>(b, b.u + b.stride, uy);
+    put_moment<kTail>(b, b.u + 2 * b.stride, uz);
   }
 }
 
@@ -171,9 +196,14 @@ inline Offsets aa_offsets(std::int64_t N, std::int64_t sx, std::int64_t sxy, boo
   return o;
 }
 
-template <class Real, bool kForceField, bool kMoments>
+// kTail: the last block of an in-place row that does not fill whole blocks, overlapping the
+// block before and storing only its last `8 - from` lanes. Its lower lanes recompute cells that
+// are already updated, from slots that hold their new values: in either AA step every slot is
+// read and written by one cell only, so those lanes read nothing another cell still needs and
+// their results, finite, are dropped. The loads stay within the row, which one thread sweeps.
+template <class Real, bool kForceField, bool kMoments, bool kTail = false>
 inline void full_block(const SweepArrays<Real>& a, TrtRates r, std::int64_t first,
-                       const Offsets& o) {
+                       const Offsets& o, int from = 0) {
   const std::int64_t N = a.ncell;
 #pragma GCC unroll 19
   for (int q = 0; q < Q; ++q) {
@@ -194,8 +224,9 @@ inline void full_block(const SweepArrays<Real>& a, TrtRates r, std::int64_t firs
                       o.store_at,
                       kForceField ? a.force_density + first : nullptr,
                       kMoments ? a.rho_out + first : nullptr,
-                      kMoments ? a.u_out + first : nullptr};
-  collide<Real, kForceField, kMoments>(b, a.body_force, r.even, r.odd);
+                      kMoments ? a.u_out + first : nullptr,
+                      from};
+  collide<Real, kForceField, kMoments, kTail>(b, a.body_force, r.even, r.odd);
 }
 
 // A segment of `count` < 8 cells: gathered into lane buffers (the spare lanes repeat the
@@ -257,8 +288,9 @@ struct VectorTrt {
       for (; k + kLanes <= s.count; k += kLanes) full_block<Real, F, M>(a, r, s.first + k, o);
       if (k == s.count) return;
       if constexpr (kPattern >= 2) {
-        // in place, a cell must not be computed twice: the rest of the row as a partial block
-        partial_block<Real, F, M>(a, r, s.first + k, s.count - k, o);
+        // in place, a cell must not be stored twice: the last 8 cells, storing the new ones
+        full_block<Real, F, M, true>(a, r, s.first + s.count - kLanes, o,
+                                     kLanes - (s.count - k));
       } else {
         // the tail as a full block that ends at the segment's end: the cells it shares with the
         // block before are computed again from the same source, so written with the same values
