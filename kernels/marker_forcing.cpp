@@ -65,6 +65,11 @@ MarkerForcingResult solve_marker_forcing(const MarkerForcingProblem& p, const Ma
   double* const* img = w.image;
   double* F = w.cell_force;
   double* G = w.cell_scratch;
+  // 1 / (2 rho) once per solve: every iteration scales the spread field by it, and a product
+  // costs a fraction of a division
+  double* half_inverse = w.cell_factor;
+#pragma omp parallel for schedule(static) if (N > 4096)
+  for (std::int64_t k = 0; k < N; ++k) half_inverse[k] = 1.0 / (2.0 * p.rho[k]);
   // the velocity the collision would see without immersed-boundary force
 #pragma omp parallel for schedule(static) if (N > 4096)
   for (std::int64_t k = 0; k < N; ++k) {
@@ -90,7 +95,7 @@ MarkerForcingResult solve_marker_forcing(const MarkerForcingProblem& p, const Ma
   for (std::int64_t k = 0; k < N; ++k)
     for (int d = 0; d < 3; ++d) {
       const std::int64_t x = at(d, p.support[k]);
-      G[x] = F[x] / (2.0 * p.rho[k]);
+      G[x] = F[x] * half_inverse[k];
     }
   interpolate_cells(p, G, img);
 #pragma omp parallel for schedule(static) if (M > 4096)
@@ -124,7 +129,7 @@ MarkerForcingResult solve_marker_forcing(const MarkerForcingProblem& p, const Ma
     spread_cells(p, dir, G);
 #pragma omp parallel for schedule(static) if (N > 4096)
     for (std::int64_t k = 0; k < N; ++k)
-      for (int d = 0; d < 3; ++d) G[at(d, p.support[k])] /= 2.0 * p.rho[k];
+      for (int d = 0; d < 3; ++d) G[at(d, p.support[k])] *= half_inverse[k];
     interpolate_cells(p, G, img);
     if (p.compliance != 0)
 #pragma omp parallel for schedule(static) if (M > 4096)

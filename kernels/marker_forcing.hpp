@@ -61,6 +61,7 @@ struct MarkerForcingWork {
   double* cell_force;    // [3][ncell] (or [ncell][3], interleaved) out: F at the support cells
                          // (other cells untouched)
   double* cell_scratch;  // [3][ncell] (or [ncell][3]) scratch at the support cells
+  double* cell_factor;   // [N] 1 / (2 rho) at the support cells (set by the solve)
   double* sphere_sum;    // [S] per-sphere partial sums
 };
 

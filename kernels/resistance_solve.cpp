@@ -68,7 +68,8 @@ void apply_link(const ResistanceSystem& s, std::size_t l, const double* x, doubl
 }
 
 // The 6x6 diagonal blocks M + h sum R_kk, factorised (Cholesky, lower triangle row-major, 36 per
-// body). A body's own block of a link, with n_s its normal pointing away from it and (b_s, c_s) its
+// body; the diagonal holds the reciprocals of L's, so that the preconditioner, applied every
+// iteration, multiplies where the factorisation, once per solve, divides). A body's own block of a link, with n_s its normal pointing away from it and (b_s, c_s) its
 // coefficients (b_1, c_11 for a, b_2, c_22 for b): c_n n n + c_t (I - n n) for v-v, -b_s [n_s x]
 // for v-w, b_s [n_s x] for w-v, c_s (I - n n) for w-w.
 void block_jacobi(const ResistanceSystem& s, double* factor) {
@@ -104,17 +105,18 @@ void block_jacobi(const ResistanceSystem& s, double* factor) {
     for (int j = 0; j < U; ++j) {
       double djj = D[U * j + j];
       for (int q = 0; q < j; ++q) djj -= D[U * j + q] * D[U * j + q];
-      D[U * j + j] = std::sqrt(djj);
+      // only the division below reads L's diagonal: its reciprocal is stored at once
+      D[U * j + j] = 1.0 / std::sqrt(djj);
       for (int r = j + 1; r < U; ++r) {
         double v = D[U * r + j];
         for (int q = 0; q < j; ++q) v -= D[U * r + q] * D[U * j + q];
-        D[U * r + j] = v / D[U * j + j];
+        D[U * r + j] = v * D[U * j + j];
       }
     }
   }
 }
 
-// z = D^-1 r per body, with the factors L L^T = D.
+// z = D^-1 r per body, with the factors L L^T = D (L's diagonal inverted).
 void precondition(const double* factor, const double* r, double* z, std::size_t K) {
   for (std::size_t k = 0; k < K; ++k) {
     const double* L = factor + 36 * k;
@@ -123,12 +125,12 @@ void precondition(const double* factor, const double* r, double* z, std::size_t 
     for (int i = 0; i < U; ++i) {  // L y = r
       double v = rk[i];
       for (int q = 0; q < i; ++q) v -= L[U * i + q] * zk[q];
-      zk[i] = v / L[U * i + i];
+      zk[i] = v * L[U * i + i];
     }
     for (int i = U - 1; i >= 0; --i) {  // L^T z = y
       double v = zk[i];
       for (int q = i + 1; q < U; ++q) v -= L[U * q + i] * zk[q];
-      zk[i] = v / L[U * i + i];
+      zk[i] = v * L[U * i + i];
     }
   }
 }

@@ -77,8 +77,8 @@ MemoryUse ImmersedSpheres::memory_use(double radius, const IbmParams& params) {
   const double w = 0.5 * kernels::delta_support(params.kernel), r = shape.marker_radius;
   const double support =
       4.0 / 3.0 * M_PI * (std::pow(r + w, 3) - std::pow(std::max(r - w, 0.0), 3));
-  // (the grid index, its radix sort's scratch and the support index)
-  const double per_support = 3 * sizeof(std::int64_t) + 10 * sizeof(double);
+  // (the grid index, its radix sort's scratch and the support index, and the solve's 1/(2 rho))
+  const double per_support = 3 * sizeof(std::int64_t) + 11 * sizeof(double);
   const double per_sphere = sizeof(ImmersedSphere) + sizeof(SphereMarkers) + 2 * sizeof(Vec3) +
                             sizeof(std::size_t) + sizeof(double);
   m.per_particle = markers * per_marker + support * per_support + per_sphere;
@@ -97,7 +97,7 @@ double ImmersedSpheres::held_bytes() const {
              bytes_held(stencil_rows_) + bytes_held(support_) + bytes_held(sort_scratch_) +
              bytes_held(support_index_) +
              bytes_held(support_ids_) + bytes_held(rho_) + bytes_held(scratch_) +
-             bytes_held(support_force_) + bytes_held(sphere_sum_);
+             bytes_held(support_force_) + bytes_held(support_factor_) + bytes_held(sphere_sum_);
   for (const auto& s : shapes_) b += bytes_held(s.offsets);
   for (int d = 0; d < 3; ++d)
     b += bytes_held(pos_[d]) + bytes_held(u_[d]) + bytes_held(dF_[d]) + bytes_held(target_[d]) +
@@ -273,6 +273,7 @@ void ImmersedSpheres::collect_support_cells() {
   for (auto& j : j_) j.resize(n);
   scratch_.resize(3 * n);
   support_force_.resize(3 * n);
+  support_factor_.resize(n);
 }
 
 void ImmersedSpheres::forcing() {
@@ -349,6 +350,7 @@ void ImmersedSpheres::forcing() {
     }
     w.cell_force = Fs;
     w.cell_scratch = scratch_.data();
+    w.cell_factor = support_factor_.data();
     w.sphere_sum = sphere_sum_.data();
     last_solve_ = kernels::solve_marker_forcing(p, w, params_.slip_tolerance, params_.max_iterations);
     ++statistics_.solves;

@@ -155,6 +155,7 @@ class ImmersedSpheres {
   std::vector<double> rho_, j_[3];           // streamed moments at the support cells
   std::vector<double> scratch_;              // [3][N] velocity at the support cells
   std::vector<double> support_force_;        // [3][N] the forcing's force density there
+  std::vector<double> support_factor_;       // [N] the forcing solve's 1 / (2 rho) there
   bool stale_ = true;                  // markers or support must be gathered again
 };
 

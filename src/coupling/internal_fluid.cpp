@@ -78,6 +78,9 @@ InternalFluid internal_fluid(const lbm::Fluid& fluid, const Vec3& centre, double
   // whose squared distance is clearly beyond the reach is skipped before the exact test (the
   // margin is far above the rounding of either side, so the same cells pass)
   const double reach = radius + 0.8661, clearly_beyond = reach * reach * (1 + 1e-9);
+  // and a cell clearly inside the full cells needs no square root either
+  const double full_radius = radius - 0.8661;
+  const double clearly_full = full_radius > 0 ? full_radius * full_radius * (1 - 1e-9) : -1.0;
   NodeDistances nodes(lo, hi, centre, radius);
   for (int k = lo[2]; k <= hi[2]; ++k)
     for (int j = lo[1]; j <= hi[1]; ++j) {
@@ -90,10 +93,14 @@ InternalFluid internal_fluid(const lbm::Fluid& fluid, const Vec3& centre, double
       for (int i = first; i <= last; ++i) {
         const Vec3 x(i + 0.5, j + 0.5, k + 0.5);
         const Vec3 rel = x - centre;
-        if (rel.squaredNorm() > clearly_beyond) continue;
-        const double dist = rel.norm();
-        if (dist > reach) continue;
-        const double alpha = dist < radius - 0.8661 ? 1.0 : nodes.solid_fraction(i, j, k);
+        const double r2 = rel.squaredNorm();
+        if (r2 > clearly_beyond) continue;
+        double alpha = 1.0;
+        if (!(r2 < clearly_full)) {
+          const double dist = std::sqrt(r2);  // Eigen's norm(), the same bits
+          if (dist > reach) continue;
+          if (!(dist < full_radius)) alpha = nodes.solid_fraction(i, j, k);
+        }
         if (alpha == 0) continue;
         full += alpha;
         const std::int64_t idx = fluid_cell_at(fluid, i, j, k);

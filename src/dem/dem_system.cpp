@@ -422,11 +422,19 @@ void DemSystem::solve_linked(double h) {
       solve_v_[6 * k + d] = p.velocity[d][linked_[k]];
       solve_v_[6 * k + 3 + d] = p.omega[d][linked_[k]];
     }
+  const std::int64_t C = std::int64_t(component_body_start_.size()) - 1;
   int largest = 0;
-  for (std::size_t c = 0; c + 1 < component_body_start_.size(); ++c)
+  for (std::int64_t c = 0; c < C; ++c)
     largest = std::max(largest, component_body_start_[c + 1] - component_body_start_[c]);
-  solve_work_.resize(kernels::resistance_workspace(largest));
-  for (std::size_t c = 0; c + 1 < component_body_start_.size(); ++c) {
+  // the clusters are independent systems, each solved serially: in parallel, one workspace per
+  // thread, they give the same bits on any thread count
+  const bool parallel = C > 1 && K > 32;
+  const int threads = parallel ? omp_get_max_threads() : 1;
+  const std::size_t per_thread = kernels::resistance_workspace(largest);
+  solve_work_.resize(per_thread * std::size_t(threads));
+  solve_results_.resize(std::size_t(C));
+#pragma omp parallel for schedule(dynamic) num_threads(threads) if (parallel)
+  for (std::int64_t c = 0; c < C; ++c) {
     const int b0 = component_body_start_[c], bodies = component_body_start_[c + 1] - b0;
     const int l0 = component_link_start_[c];
     const std::size_t links = std::size_t(component_link_start_[c + 1] - l0);
@@ -440,15 +448,20 @@ void DemSystem::solve_linked(double h) {
         .normal = link_normal_.data() + 3 * l0,
         .coefficient = link_coefficient_.data() + kernels::kLinkCoefficients * l0,
         .h = h};
-    const kernels::SolveResult r =
-        kernels::solve_resistance(s, solve_b_.data() + 6 * b0, solve_v_.data() + 6 * b0,
-                                  solve_work_.data(), kResistanceTolerance, 100 + 10 * bodies);
+    double* work = solve_work_.data() + per_thread * std::size_t(omp_get_thread_num());
+    solve_results_[std::size_t(c)] =
+        kernels::solve_resistance(s, solve_b_.data() + 6 * b0, solve_v_.data() + 6 * b0, work,
+                                  kResistanceTolerance, 100 + 10 * bodies);
+  }
+  for (std::int64_t c = 0; c < C; ++c) {  // the first cluster that failed, as a serial loop would
+    const kernels::SolveResult& r = solve_results_[std::size_t(c)];
     last_solve_iterations_ = std::max(last_solve_iterations_, r.iterations);
     if (!r.converged)
       throw InstabilityError(
           "the implicit pair-resistance solve did not converge in " + std::to_string(r.iterations) +
           " iterations (relative residual " + std::to_string(r.residual) + ") for a cluster of " +
-          std::to_string(bodies) + " linked particles at step " + std::to_string(steps_));
+          std::to_string(component_body_start_[c + 1] - component_body_start_[c]) +
+          " linked particles at step " + std::to_string(steps_));
   }
   for (std::size_t k = 0; k < K; ++k) {
     const int i = linked_[k];

@@ -25,6 +25,7 @@
 #include "dem/pair_resistance.hpp"
 #include "dem/particles.hpp"
 #include "geometry/primitives.hpp"
+#include "kernels/resistance_solve.hpp"
 
 namespace cloglb::dem {
 
@@ -170,6 +171,7 @@ class DemSystem {
   // ends count from its component's first body
   std::vector<int> component_body_start_, component_link_start_;
   std::vector<double> solve_mass_, solve_b_, solve_v_, solve_work_;
+  std::vector<kernels::SolveResult> solve_results_;  // per cluster, of the last solve
   std::array<std::vector<double>, 6> resistance_force_;  // force, then torque
   bool links_current_ = false;
   int last_solve_iterations_ = 0;

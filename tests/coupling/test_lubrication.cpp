@@ -14,12 +14,16 @@
 //   DEM pair it is equal and opposite;
 // - integrated implicitly, no cap: a sphere pushed onto a wall by a constant force approaches at
 //   the quasi-static speed F / c(h) (the law) down to the floor, where c dt / m reaches 12 (an
-//   explicit step would need a cap there and would move at F dt / m instead).
+//   explicit step would need a cap there and would move at F dt / m instead);
+// - the linked clusters, solved in parallel, give the same bits on one thread and on two.
 #include <gtest/gtest.h>
+
+#include <omp.h>
 
 #include <Eigen/Eigenvalues>
 
 #include <cmath>
+#include <vector>
 #include <stdexcept>
 #include <string>
 
@@ -245,6 +249,42 @@ TEST(Lubrication, DemPairForceIsTheLawAndEqualAndOpposite) {
   EXPECT_NEAR((T1 - T1_law).norm(), 0.0, t_precision);
   EXPECT_GT(T0.norm(), 1e3 * t_precision);  // a torque there is
   EXPECT_GT(s.last_solve_iterations(), 0);
+}
+
+// Six chains of eight spheres, 0.2 um apart (within the cutoff), far from each other: 48 linked
+// bodies in six clusters, which the implicit kick solves in parallel. Every cluster is its own
+// serial solve, so the state after 30 steps must be the same bits on 1 and 2 threads.
+std::vector<double> chains_after_steps(int threads) {
+  const int saved = omp_get_max_threads();
+  omp_set_num_threads(threads);
+  auto c = testing::table1_config(1e-9);
+  c.resistance = coupling::pair_resistance(params(1e-6, 1e-9));
+  dem::DemSystem s(c);
+  for (int chain = 0; chain < 6; ++chain)
+    for (int k = 0; k < 8; ++k) {
+      const double x = -90e-6 + 35e-6 * chain, z = k * (2 * a + 2e-7);
+      const double u = 1e-4 * std::sin(1.0 + 7 * chain + 3 * k);
+      s.particles().add({x, 0, z}, {u, -0.5 * u, (k % 2 ? 1 : -1) * 2e-4}, a, 1000);
+    }
+  int iterations = 0;
+  for (int t = 0; t < 30; ++t) {
+    s.step();
+    iterations = std::max(iterations, s.last_solve_iterations());
+  }
+  omp_set_num_threads(saved);
+  EXPECT_GT(iterations, 0);
+  std::vector<double> state;
+  const auto& p = s.particles();
+  for (std::size_t i = 0; i < p.size(); ++i)
+    for (int d = 0; d < 3; ++d)
+      state.insert(state.end(), {p.position[d][i], p.velocity[d][i], p.omega[d][i]});
+  return state;
+}
+
+TEST(Lubrication, LinkedClustersGiveTheSameBitsOnAnyThreadCount) {
+  const std::vector<double> one = chains_after_steps(1), two = chains_after_steps(2);
+  ASSERT_EQ(one.size(), two.size());
+  for (std::size_t k = 0; k < one.size(); ++k) ASSERT_EQ(one[k], two[k]) << "value " << k;
 }
 
 TEST(Lubrication, ImplicitDrainageIsQuasiStaticDownToTheFloor) {

@@ -120,6 +120,8 @@ Solution solve(const Scene& s, double tolerance, const std::vector<double>* gues
   }
   w.cell_force = out.cell_force.data();
   w.cell_scratch = scratch.data();
+  std::vector<double> factor(s.ncell);  // room for any support
+  w.cell_factor = factor.data();
   w.sphere_sum = sums.data();
   out.result = solve_marker_forcing(s.problem(), w, tolerance, 1000);
   return out;
@@ -254,6 +256,8 @@ TEST(MarkerForcing, CompactInterleavedFieldsSolveBitIdenticallyToTheGridsFields)
   }
   w.cell_force = cell_force.data();
   w.cell_scratch = scratch.data();
+  std::vector<double> factor(ids.size());
+  w.cell_factor = factor.data();
   w.sphere_sum = sums.data();
   const MarkerForcingResult result = solve_marker_forcing(p, w, 1e-8, 1000);
   EXPECT_EQ(result.iterations, grid.result.iterations);
