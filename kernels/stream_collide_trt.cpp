@@ -88,15 +88,9 @@ struct Block {
   int from = 0;
 };
 
-template <bool kTail, class T>
-inline void put(const Block<T>& b, T* p, Vec v) {
-  if constexpr (kTail)
-    store_from(p, v, b.from);
-  else
-    store(p, v);
-}
-template <bool kTail, class T>
-inline void put_moment(const Block<T>& b, double* p, Vec v) {
+// A block's store of a population (P = Real) or a moment (P = double).
+template <bool kTail, class T, class P>
+inline void put(const Block<T>& b, P* p, Vec v) {
   if constexpr (kTail)
     store_from(p, v, b.from);
   else
@@ -149,10 +143,10 @@ inline void collide(const Block<Real>& b, const double body[3], double le, doubl
     put<kTail>(b, b.dst + b.store_at[p], n_even - n_odd - w[q]);
   }
   if constexpr (kMoments) {
-    put_moment<kTail>(b, b.rho, rho);
-    put_moment<kTail>(b, b.u, ux);
-    put_moment<kTail>(b, b.u + b.stride, uy);
-    put_moment<kTail>(b, b.u + 2 * b.stride, uz);
+    put<kTail>(b, b.rho, rho);
+    put<kTail>(b, b.u, ux);
+    put<kTail>(b, b.u + b.stride, uy);
+    put<kTail>(b, b.u + 2 * b.stride, uz);
   }
 }
 

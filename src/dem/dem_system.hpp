@@ -137,7 +137,7 @@ class DemSystem {
   // The bodies the pair resistance links at the current positions (pairs and walls within its
   // range), in pair order, then particle and solid order.
   void find_resistance_links();
-  // Groups the linked bodies and the links by connected component (solved one by one).
+  // Groups the linked bodies and the links by connected component (each solved on its own).
   void group_resistance_components();
   // After a neighbour-list rebuild, moves each pair's history to the pair's new slot.
   void carry_histories(const std::vector<std::pair<int, int>>& old_pairs);

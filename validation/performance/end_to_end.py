@@ -3,8 +3,9 @@
 same threads and the same physics over an ensemble of feed seeds. Writes
 validation/performance/end_to_end.md.
 
-    /usr/bin/python3 validation/performance/end_to_end.py --reference PATH [--cloglb PATH]
-        [--seeds N] [--end-time 5ms] [--threads 2] [--out FILE]
+    /usr/bin/python3 validation/performance/end_to_end.py --reference PATH
+        [--reference-label TEXT] [--cloglb PATH] [--seeds N] [--end-time 5ms] [--threads 2]
+        [--out FILE]
 
 Each seed runs `cloglb run cases/connected-demo.toml --set feed.seed=S --set run.end_time=T` with
 both binaries, one after the other and alternating which goes first, so that the shared machine's
@@ -75,6 +76,12 @@ def run_once(binary, seed, a, scratch):
     return r
 
 
+def commit_of_checkout():
+    p = subprocess.run(["git", "describe", "--always", "--dirty"], cwd=root,
+                       capture_output=True, text=True)
+    return p.stdout.strip() or "unknown"
+
+
 def mean_se(values):
     m = statistics.fmean(values)
     se = statistics.stdev(values) / math.sqrt(len(values)) if len(values) > 1 else float("nan")
@@ -92,8 +99,9 @@ def report(a, runs, started, wall):
            f"{wall / 60:.0f} min. Case `{CASE}` to {a.end_time} on {a.threads} threads, "
            f"{a.seeds} feed seeds (`feed.seed` = 1 .. {a.seeds}), each with both binaries in "
            "alternating order.", "",
-           f"- this build: `{os.path.relpath(a.cloglb, root)}`",
-           f"- reference build: `{a.reference}`", "",
+           f"- this build: `{os.path.relpath(a.cloglb, root)}` (checkout {commit_of_checkout()})",
+           f"- reference build: `{a.reference}`" +
+           (f" ({a.reference_label})" if a.reference_label else ""), "",
            "## Wall time", "",
            "| seed | this (s) | reference (s) | reference / this |", "|---|---|---|---|"]
     for s, (t, b, q) in enumerate(zip(t_this, t_ref, ratios), start=1):
@@ -140,6 +148,7 @@ def main():
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     p.add_argument("--cloglb", default=os.path.join(root, "build", "release", "cloglb"))
     p.add_argument("--reference", required=True, help="the reference build's cloglb")
+    p.add_argument("--reference-label", help="what the reference build is, e.g. its commit")
     p.add_argument("--seeds", type=int, default=8)
     p.add_argument("--end-time", default="5ms")
     p.add_argument("--threads", type=int, default=2)
