@@ -1,4 +1,4 @@
-// The TRT sweep on explicit SIMD vectors of 8 cells.
+// The TRT sweep on explicit SIMD vectors of kLanes cells (8 or 4, below).
 //
 // Why explicit vectors: the reference kernel (stream_collide.cpp) writes each statement as a loop
 // over 8 lanes and leaves the vectorisation to the compiler, which turns part of it into scalar
@@ -6,12 +6,12 @@
 // and the operations and their order are exactly the reference's, so the populations are the same
 // bit for bit (tests/coupling/test_sweep_kernels.cpp). Products with a lattice constant of 0 are
 // left out: x + 0 * y is x for finite y, and the sum keeps its order, so leaving them out changes
-// no bit but saves a third of the moment arithmetic. The tail of a row of 8 cells or more is one
-// more full block ending at the row's end (overlapping the one before: the sweep only reads the
+// no bit but saves a third of the moment arithmetic. The tail of a row of kLanes cells or more is
+// one more full block ending at the row's end (overlapping the one before: the sweep only reads the
 // source array, so a cell computed twice is written twice with the same value; in place, that
-// block stores only the cells the one before did not); rows shorter than
-// 8 cells run the same vector code on lanes gathered into a small buffer (the spare lanes repeat
-// a valid cell), which keeps the short runs between pillars vectorised.
+// block stores only the cells the one before did not); rows shorter than kLanes cells run the
+// same vector code on lanes gathered into a small buffer (the spare lanes repeat a valid cell),
+// which keeps the short runs between pillars vectorised.
 //
 // Software prefetch: a block reads 19 streams and writes 19 others, more than the hardware
 // prefetchers follow, so without help one core waits on memory latency at half the bandwidth
@@ -28,8 +28,16 @@ namespace {
 
 using namespace d3q19;
 
+// Cells per vector: as many as the registers hold for the whole collision. With AVX-512, 8 doubles
+// a register and 32 registers; with AVX2 (16 registers of 4 doubles) an 8-cell vector needs two
+// registers each and the 19 populations alone spill, which measured 2.6x slower for the AA sweep
+// (`cloglb bench lbm`, an AVX2 EPYC). The lanes are independent, so the bits do not change.
+#if defined(__AVX512F__)
 constexpr int kLanes = 8;
-constexpr int kPrefetchBytes = 256;  // four 8-double blocks ahead: best of 128, 256, 512 here
+#else
+constexpr int kLanes = 4;
+#endif
+constexpr int kPrefetchBytes = 256;  // 32 doubles ahead: best of 128, 256, 512 (AVX-512)
 typedef double Vec __attribute__((vector_size(kLanes * sizeof(double))));
 typedef float VecF __attribute__((vector_size(kLanes * sizeof(float))));
 
@@ -69,7 +77,7 @@ inline Vec dot(int q, Vec vx, Vec vy, Vec vz) {
   return s;
 }
 
-// Where one vector of 8 cells reads and writes: population q of lane l is read at
+// Where one vector of kLanes cells reads and writes: population q of lane l is read at
 // src[load_at[q] + l] and written at dst[store_at[q] + l]; the force density of axis d at
 // F[d * stride + l], the moments at rho[l] and u[d * stride + l]. A full block of the pull points
 // into the two arrays (load_at q ncell minus the lattice offset, store_at q ncell), one of the
@@ -223,7 +231,7 @@ inline void full_block(const SweepArrays<Real>& a, TrtRates r, std::int64_t firs
   collide<Real, kForceField, kMoments, kTail>(b, a.body_force, r.even, r.odd);
 }
 
-// A segment of `count` < 8 cells: gathered into lane buffers (the spare lanes repeat the
+// A segment of `count` < kLanes cells: gathered into lane buffers (the spare lanes repeat the
 // first cell, so they compute finite values that are thrown away), collided, scattered back.
 // In place (AA) too: every load of the block comes before its first store.
 template <class Real, bool kForceField, bool kMoments>
@@ -282,7 +290,7 @@ struct VectorTrt {
       for (; k + kLanes <= s.count; k += kLanes) full_block<Real, F, M>(a, r, s.first + k, o);
       if (k == s.count) return;
       if constexpr (kPattern >= 2) {
-        // in place, a cell must not be stored twice: the last 8 cells, storing the new ones
+        // in place, a cell must not be stored twice: the last kLanes cells, storing the new ones
         full_block<Real, F, M, true>(a, r, s.first + s.count - kLanes, o,
                                      kLanes - (s.count - k));
       } else {
