@@ -69,9 +69,10 @@ void apply_link(const ResistanceSystem& s, std::size_t l, const double* x, doubl
 
 // The 6x6 diagonal blocks M + h sum R_kk, factorised (Cholesky, lower triangle row-major, 36 per
 // body; the diagonal holds the reciprocals of L's, so that the preconditioner, applied every
-// iteration, multiplies where the factorisation, once per solve, divides). A body's own block of a link, with n_s its normal pointing away from it and (b_s, c_s) its
-// coefficients (b_1, c_11 for a, b_2, c_22 for b): c_n n n + c_t (I - n n) for v-v, -b_s [n_s x]
-// for v-w, b_s [n_s x] for w-v, c_s (I - n n) for w-w.
+// iteration, multiplies where the factorisation, once per solve, divides). A body's own block
+// of a link, with n_s its normal pointing away from it and (b_s, c_s) its coefficients (b_1, c_11
+// for a, b_2, c_22 for b): c_n n n + c_t (I - n n) for v-v, -b_s [n_s x] for v-w, b_s [n_s x]
+// for w-v, c_s (I - n n) for w-w.
 void block_jacobi(const ResistanceSystem& s, double* factor) {
   const std::size_t K = std::size_t(s.bodies);
   for (std::size_t k = 0; k < K; ++k) {

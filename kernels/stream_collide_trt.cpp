@@ -199,7 +199,7 @@ inline Offsets aa_offsets(std::int64_t N, std::int64_t sx, std::int64_t sxy, boo
 }
 
 // kTail: the last block of an in-place row that does not fill whole blocks, overlapping the
-// block before and storing only its last `8 - from` lanes. Its lower lanes recompute cells that
+// block before and storing only its last `kLanes - from` lanes. Its lower lanes recompute cells that
 // are already updated, from slots that hold their new values: in either AA step every slot is
 // read and written by one cell only, so those lanes read nothing another cell still needs and
 // their results, finite, are dropped. The loads stay within the row, which one thread sweeps.
