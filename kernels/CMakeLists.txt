@@ -13,7 +13,5 @@ target_link_libraries(cloglb_dem_kernels PUBLIC cloglb_dem_laws OpenMP::OpenMP_C
 # The vector TRT sweep reproduces its lane-by-lane reference bit for bit. That needs each
 # multiply and add rounded as written: with contraction the compiler fuses some products into FMAs
 # and not others, differently in the two codes (and between compilers and -march targets).
-# The immersed boundary's row-form interpolation and spreading reproduce its listed form the same
-# way (and the forcing solve calls both).
-set_source_files_properties(stream_collide.cpp stream_collide_trt.cpp ibm.cpp marker_forcing.cpp
+set_source_files_properties(stream_collide.cpp stream_collide_trt.cpp
                             PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")

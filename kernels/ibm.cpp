@@ -2,8 +2,10 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 
 namespace cloglb::kernels {
 
@@ -80,8 +82,7 @@ int stencil(const MarkerGrid& g, DeltaKernel k, double width, const double x[3],
 
 // A listed stencil's gather and scatter over a cell field whose component d of cell x is at
 // d * component + x * stride: planar grid fields (component = ncell, stride = 1) or compact
-// interleaved ones (component = 1, stride = 3). The scatter adds only to cells in [lo, hi): a
-// thread's range of a parallel spreading.
+// interleaved ones (component = 1, stride = 3).
 inline void gather(int count, const std::int64_t* cell, const double* w, std::int64_t component,
                    std::int64_t stride, const double* field, double u[3]) {
   u[0] = u[1] = u[2] = 0;
@@ -90,43 +91,39 @@ inline void gather(int count, const std::int64_t* cell, const double* w, std::in
 }
 
 inline void scatter(int count, const std::int64_t* cell, const double* w, std::int64_t component,
-                    std::int64_t stride, const double f[3], double volume, std::int64_t lo,
-                    std::int64_t hi, double* field) {
+                    std::int64_t stride, const double f[3], double volume, double* field) {
   for (int t = 0; t < count; ++t) {
-    if (cell[t] < lo || cell[t] >= hi) continue;
     const double wv = w[t] * volume;
     for (int d = 0; d < 3; ++d) field[d * component + stride * cell[t]] += wv * f[d];
   }
 }
 
-// The row form of the Roma kernel (3 taps), unrolled: the listed order is z, then y, then x.
-inline void gather_rows3(const std::int32_t* row, const double* axis, const double* field,
-                         double u[3]) {
-  u[0] = u[1] = u[2] = 0;
-  for (int c = 0; c < 3; ++c)
-    for (int b = 0; b < 3; ++b) {
-      const double* f = field + 3 * std::int64_t(row[b + 3 * c]);
-      for (int a = 0; a < 3; ++a) {
-        const double w = axis[a] * axis[3 + b] * axis[6 + c];
-        for (int d = 0; d < 3; ++d) u[d] += w * f[3 * a + d];
-      }
-    }
+typedef double Vec4 __attribute__((vector_size(4 * sizeof(double))));
+
+inline Vec4 load4(const double* p) {
+  Vec4 v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
 }
 
-inline void scatter_rows3(const std::int32_t* row, const double* axis, const double f[3],
-                          double volume, std::int64_t lo, std::int64_t hi, double* field) {
-  for (int c = 0; c < 3; ++c)
+// The row form of the Roma kernel (3 taps) as a tensor product: each row's three cells (nine
+// consecutive values) contracted with the x weights, the rows with the y weights, the planes with
+// the z weights, on vectors holding a cell's three components (and one value not used: the next
+// cell's, or the field's padding). 39 vector operations and 27 loads, where weighting each of
+// the 27 cells takes 54 products, 81 scalar multiply-adds and chains of 27 additions.
+inline void gather_rows3(const std::int32_t* row, const double* axis, const double* field,
+                         double u[3]) {
+  Vec4 plane_sum = {0, 0, 0, 0};
+  for (int c = 0; c < 3; ++c) {
+    Vec4 row_sum = {0, 0, 0, 0};
     for (int b = 0; b < 3; ++b) {
-      const std::int64_t first = row[b + 3 * c];
-      if (first + 2 < lo || first >= hi) continue;  // the whole row is another thread's
-      double* out = field + 3 * first;
-      const bool whole = first >= lo && first + 2 < hi;
-      for (int a = 0; a < 3; ++a) {
-        if (!whole && (first + a < lo || first + a >= hi)) continue;
-        const double wv = axis[a] * axis[3 + b] * axis[6 + c] * volume;
-        for (int d = 0; d < 3; ++d) out[3 * a + d] += wv * f[d];
-      }
+      const double* f = field + 3 * std::int64_t(row[b + 3 * c]);
+      const Vec4 x = axis[0] * load4(f) + axis[1] * load4(f + 3) + axis[2] * load4(f + 6);
+      row_sum += axis[3 + b] * x;
     }
+    plane_sum += axis[6 + c] * row_sum;
+  }
+  for (int d = 0; d < 3; ++d) u[d] = plane_sum[d];
 }
 
 }  // namespace
@@ -184,8 +181,8 @@ void spread(const Stencils& s, std::int64_t ncell, const double* const force[3],
   // serial: markers of neighbouring spheres share cells
   for (std::int64_t m = 0; m < markers; ++m) {
     const double f[3] = {force[0][m], force[1][m], force[2][m]};
-    scatter(s.count[m], s.cells + m * s.size, s.weights + m * s.size, ncell, 1, f, volume[m], 0,
-            ncell, cell_field);
+    scatter(s.count[m], s.cells + m * s.size, s.weights + m * s.size, ncell, 1, f, volume[m],
+            cell_field);
   }
 }
 
@@ -203,21 +200,63 @@ void interpolate_interleaved(const Stencils& s, const double* cell_field, std::i
   }
 }
 
-void spread_interleaved(const Stencils& s, std::int64_t cells, const double* const force[3],
-                        const double* volume, std::int64_t markers, double* cell_field) {
-  const int rows = s.rows ? row_taps(s) * row_taps(s) : 0, axis = s.rows ? 3 * row_taps(s) : 0;
-  // markers of neighbouring spheres share cells: the threads split the cells, not the markers
-#pragma omp parallel if (markers > 256)
+std::int64_t stencil_entries(const Stencils& s, std::int64_t markers) {
+  std::int64_t n = 0;
+  for (std::int64_t m = 0; m < markers; ++m) n += s.count[m];
+  return n;
+}
+
+void transpose_stencils(const Stencils& s, std::int64_t markers, const double* volume,
+                        std::int64_t cells, const CellStencils& out) {
+  std::int64_t* first = out.first;
+  for (std::int64_t k = 0; k <= cells; ++k) first[k] = 0;
+  for (std::int64_t m = 0; m < markers; ++m)
+    for (int t = 0; t < s.count[m]; ++t) ++first[s.cells[m * s.size + t] + 1];
+  for (std::int64_t k = 0; k < cells; ++k) first[k + 1] += first[k];
+  // first[k] serves as cell k's cursor: filled, it has moved on to where cell k + 1 starts.
+  // Markers are visited in order, so each cell lists them in order.
+  for (std::int64_t m = 0; m < markers; ++m)
+    for (int t = 0; t < s.count[m]; ++t) {
+      const std::int64_t e = first[s.cells[m * s.size + t]]++;
+      out.marker[e] = std::int32_t(m);
+      out.weight[e] = s.weights[m * s.size + t] * volume[m];
+    }
+  for (std::int64_t k = cells; k > 0; --k) first[k] = first[k - 1];
+  first[0] = 0;
+}
+
+void pack_markers(const double* const force[3], std::int64_t markers, double* packed) {
+#pragma omp parallel for schedule(static) if (markers > 4096)
+  for (std::int64_t m = 0; m < markers; ++m) {
+    for (int d = 0; d < 3; ++d) packed[4 * m + d] = force[d][m];
+    packed[4 * m + 3] = 0.0;
+  }
+}
+
+void spread_gathered(const CellStencils& t, std::int64_t cells, const double* packed,
+                     const double* scale, double* field) {
+#pragma omp parallel if (cells > 4096)
   {
-    const std::int64_t threads = omp_get_num_threads(), t = omp_get_thread_num();
-    const std::int64_t lo = cells * t / threads, hi = cells * (t + 1) / threads;
-    for (std::int64_t m = 0; m < markers; ++m) {
-      const double f[3] = {force[0][m], force[1][m], force[2][m]};
-      if (s.rows && s.rows[m * rows] >= 0)
-        scatter_rows3(s.rows + m * rows, s.axis + m * axis, f, volume[m], lo, hi, cell_field);
-      else
-        scatter(s.count[m], s.cells + m * s.size, s.weights + m * s.size, 1, 3, f, volume[m], lo,
-                hi, cell_field);
+    const std::int64_t threads = omp_get_num_threads(), thread = omp_get_thread_num();
+    const std::int64_t entries = t.first[cells];
+    auto cell_from = [&](std::int64_t th) {
+      return std::int64_t(std::lower_bound(t.first, t.first + cells, entries * th / threads) -
+                          t.first);
+    };
+    // (the first and last thread take the ends, so that cells without entries are written too)
+    const std::int64_t lo = thread == 0 ? 0 : cell_from(thread);
+    const std::int64_t hi = thread + 1 == threads ? cells : cell_from(thread + 1);
+    for (std::int64_t k = lo; k < hi; ++k) {
+      Vec4 even = {0, 0, 0, 0}, odd = {0, 0, 0, 0};
+      std::int64_t e = t.first[k];
+      const std::int64_t end = t.first[k + 1];
+      for (; e + 1 < end; e += 2) {
+        even += t.weight[e] * load4(packed + 4 * std::int64_t(t.marker[e]));
+        odd += t.weight[e + 1] * load4(packed + 4 * std::int64_t(t.marker[e + 1]));
+      }
+      if (e < end) even += t.weight[e] * load4(packed + 4 * std::int64_t(t.marker[e]));
+      const Vec4 sum = (scale ? scale[k] : 1.0) * (even + odd);
+      for (int d = 0; d < 3; ++d) field[3 * k + d] = sum[d];
     }
   }
 }

@@ -72,14 +72,40 @@ void interpolate(const Stencils& s, std::int64_t ncell, const double* cell_field
 // density).
 void spread(const Stencils& s, std::int64_t ncell, const double* const force[3],
             const double* volume, std::int64_t markers, double* cell_field);
-// The same over a compact field of interleaved components, field[3 x + d] for `cells` cells,
-// through the row form where a marker has it (find_rows) and the listed form otherwise.
-// Spreading runs in parallel by cells, not by markers: each thread owns a range of the field and
-// goes through every marker, adding only the contributions that land in its range, so each cell
-// receives them in marker order as in a serial loop: the same bits on any thread count.
+// The same over a compact field of interleaved components, field[3 x + d], through the row form
+// where a marker has it (find_rows) and the listed form otherwise. The row form contracts the
+// taps axis by axis (x, then y, then z) on vectors of four values, a cell's three components and
+// one unused: fewer operations and short dependency chains, and the same sums as the listed form
+// to round-off (a different order, with fused multiply-adds). The field holds 3 cells + 1 values:
+// the vector load of a row's last cell reads one value beyond it.
 void interpolate_interleaved(const Stencils& s, const double* cell_field, std::int64_t markers,
                              double* const out[3]);
-void spread_interleaved(const Stencils& s, std::int64_t cells, const double* const force[3],
-                        const double* volume, std::int64_t markers, double* cell_field);
+
+// The stencils transposed for spreading over a compact field of `cells` support cells: for each
+// cell, the markers whose stencil reaches it, in marker order, with their spreading weights w V
+// (kernel weight times marker volume). Spreading then gathers per cell: each cell's sum has one
+// writer and a fixed order, so it runs in parallel by cells, gives the same bits on any thread
+// count, and no thread visits markers that do not reach its cells. (Listing the cells by their
+// number of entries instead, so that consecutive cells loop equally often, made the spreading
+// slower: its writes then scatter over the field.)
+struct CellStencils {
+  std::int64_t* first = nullptr;   // [cells + 1] cell k's entries are [first[k], first[k + 1])
+  std::int32_t* marker = nullptr;  // [entries] marker indices (< 2^31)
+  double* weight = nullptr;        // [entries] w V
+};
+// The entries the transposed stencils need: the markers' stencil cells, sum of count[m].
+std::int64_t stencil_entries(const Stencils& s, std::int64_t markers);
+// Fills `out` from stencils whose cells index the support 0 .. cells - 1.
+void transpose_stencils(const Stencils& s, std::int64_t markers, const double* volume,
+                        std::int64_t cells, const CellStencils& out);
+// The marker forces packed for spread_gathered: packed[4 m + d] = force[d][m], d < 3 (a marker's
+// force is then one vector load; packed[4 m + 3] is unused).
+void pack_markers(const double* const force[3], std::int64_t markers, double* packed);
+// field[3 k + d] = scale[k] sum over k's entries of w V force_d of marker m (scale null: 1), from
+// the packed forces; every cell of the field is written. The entries alternate between two sums,
+// added at the end: half the chain of dependent additions, the same order on any thread count.
+// The threads split the cells where their entries split evenly.
+void spread_gathered(const CellStencils& t, std::int64_t cells, const double* packed,
+                     const double* scale, double* field);
 
 }  // namespace cloglb::kernels

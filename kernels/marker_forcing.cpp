@@ -46,11 +46,21 @@ void interpolate_cells(const MarkerForcingProblem& p, const double* field, doubl
     interpolate(p.stencils, p.ncell, field, p.markers, out);
 }
 
-void spread_cells(const MarkerForcingProblem& p, double* const force[3], double* field) {
-  if (p.interleaved)
-    spread_interleaved(p.stencils, p.ncell, force, p.volume, p.markers, field);
-  else
-    spread(p.stencils, p.ncell, force, p.volume, p.markers, field);
+// field = scale (spread force) at the support cells, scale null: 1
+void spread_cells(const MarkerForcingProblem& p, const MarkerForcingWork& w,
+                  double* const force[3], const double* scale, double* field) {
+  if (p.interleaved) {
+    pack_markers(force, p.markers, w.packed);
+    spread_gathered(p.transposed, p.support_cells, w.packed, scale, field);
+    return;
+  }
+  const std::int64_t N = p.support_cells;
+  for (std::int64_t k = 0; k < N; ++k)
+    for (int d = 0; d < 3; ++d) field[d * p.ncell + p.support[k]] = 0.0;
+  spread(p.stencils, p.ncell, force, p.volume, p.markers, field);
+  if (scale)
+    for (std::int64_t k = 0; k < N; ++k)
+      for (int d = 0; d < 3; ++d) field[d * p.ncell + p.support[k]] *= scale[k];
 }
 
 }  // namespace
@@ -74,10 +84,7 @@ MarkerForcingResult solve_marker_forcing(const MarkerForcingProblem& p, const Ma
 #pragma omp parallel for schedule(static) if (N > 4096)
   for (std::int64_t k = 0; k < N; ++k) {
     const std::int64_t x = p.support[k];
-    for (int d = 0; d < 3; ++d) {
-      F[at(d, x)] = 0.0;
-      G[at(d, x)] = (p.j[d][k] + 0.5 * p.body_force[d]) / p.rho[k];
-    }
+    for (int d = 0; d < 3; ++d) G[at(d, x)] = (p.j[d][k] + 0.5 * p.body_force[d]) / p.rho[k];
   }
   interpolate_cells(p, G, img);
   double volume_sum = 0;
@@ -89,14 +96,8 @@ MarkerForcingResult solve_marker_forcing(const MarkerForcingProblem& p, const Ma
       // a marker without any fluid cell in its stencil cannot be forced: no equation
       r[d][m] = p.stencils.count[m] > 0 ? p.target[d][m] - img[d][m] : 0.0;
   const double rr0 = volume_dot(p, w.sphere_sum, r, r);
-  // the starting guess: its force at the cells and the slip left with it
-  spread_cells(p, f, F);
-#pragma omp parallel for schedule(static) if (N > 4096)
-  for (std::int64_t k = 0; k < N; ++k)
-    for (int d = 0; d < 3; ++d) {
-      const std::int64_t x = at(d, p.support[k]);
-      G[x] = F[x] * half_inverse[k];
-    }
+  // the slip left with the starting guess
+  spread_cells(p, w, f, half_inverse, G);
   interpolate_cells(p, G, img);
 #pragma omp parallel for schedule(static) if (M > 4096)
   for (std::int64_t m = 0; m < M; ++m)
@@ -109,6 +110,7 @@ MarkerForcingResult solve_marker_forcing(const MarkerForcingProblem& p, const Ma
   }
   MarkerForcingResult out;
   if (M == 0 || volume_sum <= 0) {
+    spread_cells(p, w, f, nullptr, F);
     out.converged = true;
     return out;
   }
@@ -123,13 +125,7 @@ MarkerForcingResult solve_marker_forcing(const MarkerForcingProblem& p, const Ma
     }
     if (out.iterations >= max_iterations) break;
     // A dir: spread, divide by 2 rho, interpolate
-#pragma omp parallel for schedule(static) if (N > 4096)
-    for (std::int64_t k = 0; k < N; ++k)
-      for (int d = 0; d < 3; ++d) G[at(d, p.support[k])] = 0.0;
-    spread_cells(p, dir, G);
-#pragma omp parallel for schedule(static) if (N > 4096)
-    for (std::int64_t k = 0; k < N; ++k)
-      for (int d = 0; d < 3; ++d) G[at(d, p.support[k])] *= half_inverse[k];
+    spread_cells(p, w, dir, half_inverse, G);
     interpolate_cells(p, G, img);
     if (p.compliance != 0)
 #pragma omp parallel for schedule(static) if (M > 4096)
@@ -137,12 +133,6 @@ MarkerForcingResult solve_marker_forcing(const MarkerForcingProblem& p, const Ma
     const double curvature = volume_dot(p, w.sphere_sum, dir, img);
     if (!(curvature > 0)) break;  // A is singular along dir: nothing left that forcing can reach
     const double alpha = rr / curvature;
-#pragma omp parallel for schedule(static) if (N > 4096)
-    for (std::int64_t k = 0; k < N; ++k)
-      for (int d = 0; d < 3; ++d) {
-        const std::int64_t x = at(d, p.support[k]);
-        F[x] += alpha * 2.0 * p.rho[k] * G[x];
-      }
 #pragma omp parallel for schedule(static) if (M > 4096)
     for (std::int64_t m = 0; m < M; ++m)
       for (int d = 0; d < 3; ++d) {
@@ -158,6 +148,7 @@ MarkerForcingResult solve_marker_forcing(const MarkerForcingProblem& p, const Ma
     ++out.iterations;
   }
   out.slip = std::sqrt(rr / volume_sum);
+  spread_cells(p, w, f, nullptr, F);
   return out;
 }
 

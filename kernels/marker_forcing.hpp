@@ -34,9 +34,11 @@ struct MarkerForcingProblem {
   // the stencils' cells indices into it, as the immersed boundary does).
   std::int64_t ncell = 0;
   // Compact cell fields with interleaved components (component d of support cell k at 3 k + d,
-  // ncell = N), interpolated and spread through the stencils' row form where they have it; the
-  // immersed boundary's layout: a stencil row's three cells are then nine consecutive values.
+  // ncell = N), interpolated through the stencils' row form where they have it and spread
+  // through their transpose; the immersed boundary's layout: a stencil row's three cells are
+  // then nine consecutive values.
   bool interleaved = false;
+  CellStencils transposed;  // with interleaved fields: the stencils transposed (kernels/ibm.hpp)
   std::int64_t markers = 0;            // M
   const double* volume = nullptr;      // [M] marker volumes
   const double* target[3] = {};        // [3][M] rigid-body velocity at each marker
@@ -60,7 +62,9 @@ struct MarkerForcingWork {
   double* image[3];      // [3][M] A applied to the direction
   double* cell_force;    // [3][ncell] (or [ncell][3], interleaved) out: F at the support cells
                          // (other cells untouched)
-  double* cell_scratch;  // [3][ncell] (or [ncell][3]) scratch at the support cells
+  double* cell_scratch;  // [3][ncell] (or [ncell][3] + 1: the interpolation's padding) scratch at
+                         // the support cells
+  double* packed;        // [4 M] with interleaved fields: the marker field being spread
   double* cell_factor;   // [N] 1 / (2 rho) at the support cells (set by the solve)
   double* sphere_sum;    // [S] per-sphere partial sums
 };
@@ -76,7 +80,8 @@ struct MarkerForcingResult {
 // Solves A f = t - u* from the guess in w.force (the previous step's forces: the flow changes
 // little in a step, so few iterations remain) until the rms slip falls to tolerance times the
 // slip without forcing (or below 1e-15, round-off for lattice velocities), at most
-// max_iterations times. Sets the cell force at the support cells to the spread f.
+// max_iterations times. Sets the cell force at the support cells to the spread f (spread once,
+// from the final f, rather than summed over the iterations: it then matches f to round-off).
 MarkerForcingResult solve_marker_forcing(const MarkerForcingProblem& p, const MarkerForcingWork& w,
                                          double tolerance, int max_iterations);
 

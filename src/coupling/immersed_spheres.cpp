@@ -18,8 +18,8 @@ using Vec3 = Eigen::Vector3d;
 namespace {
 
 // Sorts non-negative keys in ascending order: least-significant-digit radix sort, 11 bits a pass,
-// as many passes as the largest key needs (3 for a grid of up to 8.6e9 cells). The support's few
-// thousand cells each step sort several times faster this way than by comparisons.
+// as many passes as the largest key needs. The support's thousands of cells each step sort several
+// times faster this way than by comparisons.
 void radix_sort(std::vector<std::int64_t>& keys, std::vector<std::int64_t>& scratch) {
   constexpr int kBits = 11, kBuckets = 1 << kBits;
   std::int64_t largest = 0;
@@ -66,10 +66,12 @@ MemoryUse ImmersedSpheres::memory_use(double radius, const IbmParams& params) {
   const double markers = double(shape.offsets.size());
   const int stencil = kernels::stencil_size(params.kernel);
   // positions, velocities, forces, the solve's targets, residuals and directions, volume,
-  // stencil count, cells and weights, offset
+  // stencil count, cells and weights, their transpose's markers and weights, the packed forces,
+  // offset
   const int taps = kernels::delta_support(params.kernel);
-  const double per_marker = 18 * sizeof(double) + sizeof(double) + sizeof(int) +
+  const double per_marker = 22 * sizeof(double) + sizeof(double) + sizeof(int) +
                             stencil * (sizeof(std::int64_t) + sizeof(double)) +
+                            stencil * (sizeof(std::int32_t) + sizeof(double)) +
                             3 * taps * sizeof(double) + taps * taps * sizeof(std::int32_t) +
                             sizeof(Eigen::Vector3d);
   // the cells of the shell the kernel reaches, with their index (in the grid and in the
@@ -77,8 +79,9 @@ MemoryUse ImmersedSpheres::memory_use(double radius, const IbmParams& params) {
   const double w = 0.5 * kernels::delta_support(params.kernel), r = shape.marker_radius;
   const double support =
       4.0 / 3.0 * M_PI * (std::pow(r + w, 3) - std::pow(std::max(r - w, 0.0), 3));
-  // (the grid index, its radix sort's scratch and the support index, and the solve's 1/(2 rho))
-  const double per_support = 3 * sizeof(std::int64_t) + 11 * sizeof(double);
+  // (the grid index, its radix sort's scratch, the support index and the transpose's start, and
+  // the solve's 1/(2 rho))
+  const double per_support = 4 * sizeof(std::int64_t) + 11 * sizeof(double);
   const double per_sphere = sizeof(ImmersedSphere) + sizeof(SphereMarkers) + 2 * sizeof(Vec3) +
                             sizeof(std::size_t) + sizeof(double);
   m.per_particle = markers * per_marker + support * per_support + per_sphere;
@@ -94,7 +97,8 @@ double ImmersedSpheres::held_bytes() const {
              bytes_held(volume_) + bytes_held(force_) + bytes_held(torque_) +
              bytes_held(stencil_count_) + bytes_held(stencil_cells_) +
              bytes_held(stencil_weights_) + bytes_held(stencil_axis_) +
-             bytes_held(stencil_rows_) + bytes_held(support_) + bytes_held(sort_scratch_) +
+             bytes_held(stencil_rows_) + bytes_held(cell_first_) + bytes_held(cell_marker_) +
+             bytes_held(cell_weight_) + bytes_held(packed_) + bytes_held(support_) + bytes_held(sort_scratch_) +
              bytes_held(support_index_) +
              bytes_held(support_ids_) + bytes_held(rho_) + bytes_held(scratch_) +
              bytes_held(support_force_) + bytes_held(support_factor_) + bytes_held(sphere_sum_);
@@ -256,7 +260,9 @@ void ImmersedSpheres::collect_support_cells() {
         support_.push_back(idx);
       }
     }
-  // memory order: the streamed-moment gathers run along the rows, which the row form needs
+  // memory order: the streamed-moment gathers run along the rows, which the row form needs (in
+  // the order of the spheres instead, with each sphere's cells in memory order, the forcing's
+  // interpolation and spreading ran 10% faster and the gathers 2.5 times slower)
   radix_sort(support_, sort_scratch_);
   const std::size_t n = support_.size();
   for (std::size_t k = 0; k < n; ++k) support_index_[support_[k]] = std::int32_t(k);
@@ -267,11 +273,21 @@ void ImmersedSpheres::collect_support_cells() {
     }
   kernels::find_rows(stencils(), m);
   for (std::int64_t c : support_) support_index_[c] = -1;
+  if (m > INT32_MAX || std::int64_t(n) > INT32_MAX)
+    throw std::runtime_error("immersed boundary: " + std::to_string(m) + " markers, " +
+                             std::to_string(n) +
+                             " support cells; at most 2^31 - 1 of each fit the spreading's indices");
+  const std::int64_t entries = kernels::stencil_entries(stencils(), m);
+  cell_first_.resize(n + 1);
+  cell_marker_.resize(std::size_t(entries));
+  cell_weight_.resize(std::size_t(entries));
+  kernels::transpose_stencils(stencils(), m, volume_.data(), std::int64_t(n), cell_stencils());
   support_ids_.resize(n);
   for (std::size_t k = 0; k < n; ++k) support_ids_[k] = std::int64_t(k);
   rho_.resize(n);
   for (auto& j : j_) j.resize(n);
-  scratch_.resize(3 * n);
+  scratch_.assign(3 * n + 1, 0.0);  // + 1: the interpolation's vector loads read one beyond
+  packed_.resize(4 * std::size_t(m));
   support_force_.resize(3 * n);
   support_factor_.resize(n);
 }
@@ -323,6 +339,7 @@ void ImmersedSpheres::forcing() {
     p.stencils = st;
     p.ncell = n;  // the cell fields are the compact arrays of the support
     p.interleaved = true;
+    p.transposed = cell_stencils();
     p.markers = m;
     p.volume = volume_.data();
     for (int d = 0; d < 3; ++d) {
@@ -350,6 +367,7 @@ void ImmersedSpheres::forcing() {
     }
     w.cell_force = Fs;
     w.cell_scratch = scratch_.data();
+    w.packed = packed_.data();
     w.cell_factor = support_factor_.data();
     w.sphere_sum = sphere_sum_.data();
     last_solve_ = kernels::solve_marker_forcing(p, w, params_.slip_tolerance, params_.max_iterations);
@@ -381,7 +399,8 @@ void ImmersedSpheres::sweep_forcing(const kernels::Stencils& st, double* const j
   double* up[3] = {u_[0].data(), u_[1].data(), u_[2].data()};
   // residual_ (sized with the markers) holds each sweep's increment, written whole before use
   for (int d = 0; d < 3; ++d) std::fill(dF_[d].begin(), dF_[d].end(), 0.0);
-  const double* fp[3] = {residual_[0].data(), residual_[1].data(), residual_[2].data()};
+  const double* fp[3] = {dF_[0].data(), dF_[1].data(), dF_[2].data()};
+  const kernels::CellStencils transposed = cell_stencils();
   for (int it = 0; it < params_.iterations; ++it) {
     // the velocity the collision would see with the force so far: u = (j + (F_body + F)/2) / rho
 #pragma omp parallel for schedule(static) if (n > 4096)
@@ -402,7 +421,9 @@ void ImmersedSpheres::sweep_forcing(const kernels::Stencils& st, double* const j
         }
       }
     }
-    kernels::spread_interleaved(st, n, fp, volume_.data(), m, F);
+    // the force so far, spread whole: the same as summing the sweeps' spread increments
+    kernels::pack_markers(fp, m, packed_.data());
+    kernels::spread_gathered(transposed, n, packed_.data(), nullptr, F);
   }
 }
 

@@ -124,6 +124,9 @@ class ImmersedSpheres {
     return {kernels::stencil_size(params_.kernel), stencil_count_.data(), stencil_cells_.data(),
             stencil_weights_.data(), stencil_axis_.data(), stencil_rows_.data()};
   }
+  kernels::CellStencils cell_stencils() {
+    return {cell_first_.data(), cell_marker_.data(), cell_weight_.data()};
+  }
   void place_markers();
   void sweep_forcing(const kernels::Stencils& st, double* const j[3], double* F);
 
@@ -148,12 +151,17 @@ class ImmersedSpheres {
   std::vector<double> stencil_weights_;
   std::vector<double> stencil_axis_;         // [M][3 taps] 1-D weights
   std::vector<std::int32_t> stencil_rows_;   // [M][taps^2] the row form (kernels::find_rows)
+  // the stencils transposed, by support cell, for spreading (kernels::transpose_stencils)
+  std::vector<std::int64_t> cell_first_;     // [N + 1]
+  std::vector<std::int32_t> cell_marker_;    // [entries]
+  std::vector<double> cell_weight_;          // [entries]
+  std::vector<double> packed_;               // [4 M] marker forces packed for spreading
   std::vector<std::int64_t> sort_scratch_;   // the support's radix sort
   std::vector<std::int64_t> support_;        // padded cells that any marker's kernel touches
   std::vector<std::int32_t> support_index_;  // [ncell] -1, used by collect_support_cells
   std::vector<std::int64_t> support_ids_;    // [N] 0 .. N - 1: the support in its own arrays
   std::vector<double> rho_, j_[3];           // streamed moments at the support cells
-  std::vector<double> scratch_;              // [3][N] velocity at the support cells
+  std::vector<double> scratch_;              // [N][3] + 1 velocity at the support cells
   std::vector<double> support_force_;        // [3][N] the forcing's force density there
   std::vector<double> support_factor_;       // [N] the forcing solve's 1 / (2 rho) there
   bool stale_ = true;                  // markers or support must be gathered again

@@ -197,11 +197,13 @@ TEST(Ibm, MarkersNextToSolidsKeepTheirForceOutOfTheSolid) {
 namespace cloglb::kernels {
 namespace {
 
-// The row form over a compact interleaved field against the listed form over the grid's planar
-// field: the same interpolated velocities and spread forces bit for bit (memcmp), for markers
-// anywhere in a periodic box (rows that wrap stay listed), next to a solid slab and beside a
-// non-periodic face (cut stencils stay listed), and most of them in row form.
-TEST(Ibm, RowFormOverACompactFieldIsBitIdenticalToTheListedForm) {
+// The row form's interpolation and the transposed stencils' spreading over a compact interleaved
+// field against the listed form over the grid's planar field, for markers anywhere in a periodic
+// box (rows that wrap stay listed), next to a solid slab and beside a non-periodic face (cut
+// stencils stay listed), and most of them in row form. Both sum in another order (the row form
+// axis by axis, the spreading per cell), so they agree to round-off: within 1e-14 of the largest
+// value, against O(1) data. The spreading gives the same bits on 1, 2 and 3 threads.
+TEST(Ibm, CompactFormsAgreeWithTheListedFormToRoundOff) {
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> u01(0, 1);
   for (bool periodic : {true, false}) {
@@ -247,7 +249,7 @@ TEST(Ibm, RowFormOverACompactFieldIsBitIdenticalToTheListedForm) {
     // interpolation of a random field
     for (auto& v : grid.data) v = u01(rng) - 0.5;
     const std::int64_t n = std::int64_t(support.size());
-    std::vector<double> field(3 * n);
+    std::vector<double> field(3 * n + 1, 0.0);  // + 1: the row form's padding
     for (std::int64_t k = 0; k < n; ++k)
       for (int d = 0; d < 3; ++d) field[3 * k + d] = grid.data[d * grid.ncell + support[k]];
     std::vector<double> a[3], b[3];
@@ -256,27 +258,110 @@ TEST(Ibm, RowFormOverACompactFieldIsBitIdenticalToTheListedForm) {
     double* pb[3] = {b[0].data(), b[1].data(), b[2].data()};
     interpolate(listed.view, grid.ncell, grid.data.data(), m, pa);
     interpolate_interleaved(compact, field.data(), m, pb);
+    double worst = 0;
     for (int d = 0; d < 3; ++d)
-      EXPECT_EQ(std::memcmp(a[d].data(), b[d].data(), m * sizeof(double)), 0) << "component " << d;
-    // spreading, serial over the grid against the compact one on 1, 2 and 3 threads (each
+      for (int i = 0; i < m; ++i) worst = std::max(worst, std::abs(a[d][i] - b[d][i]));
+    EXPECT_LT(worst, 1e-14) << "interpolation";
+    // spreading, serial over the grid against the transposed one on 1, 2 and 3 threads (each
     // thread its range of cells)
     std::vector<double> spread_grid(3 * grid.ncell, 0.0);
     spread(listed.view, grid.ncell, F, vol.data(), m, spread_grid.data());
+    std::vector<std::int64_t> first(n + 1);
+    const std::int64_t entries = stencil_entries(compact, m);
+    std::vector<std::int32_t> marker(entries);
+    std::vector<double> weight(entries);
+    const CellStencils transposed{first.data(), marker.data(), weight.data()};
+    transpose_stencils(compact, m, vol.data(), n, transposed);
+    std::vector<double> packed(4 * m);
+    pack_markers(F, m, packed.data());
     const int threads = omp_get_max_threads();
+    std::vector<double> one_thread;
     for (int t : {1, 2, 3}) {
       omp_set_num_threads(t);
-      std::vector<double> spread_compact(3 * n, 0.0);
-      spread_interleaved(compact, n, F, vol.data(), m, spread_compact.data());
-      bool same = true;
+      std::vector<double> spread_compact(3 * n, -1.0);  // every cell is written
+      spread_gathered(transposed, n, packed.data(), nullptr, spread_compact.data());
+      double largest = 0, off = 0;
       for (std::int64_t k = 0; k < n; ++k)
-        for (int d = 0; d < 3; ++d)
-          same = same && std::memcmp(&spread_compact[3 * k + d],
-                                     &spread_grid[d * grid.ncell + support[k]],
-                                     sizeof(double)) == 0;
-      EXPECT_TRUE(same) << t << " threads";
+        for (int d = 0; d < 3; ++d) {
+          const double g = spread_grid[d * grid.ncell + support[k]];
+          largest = std::max(largest, std::abs(g));
+          off = std::max(off, std::abs(spread_compact[3 * k + d] - g));
+        }
+      EXPECT_LT(off, 1e-14 * largest) << t << " threads";
+      if (t == 1)
+        one_thread = spread_compact;
+      else
+        EXPECT_TRUE(spread_compact == one_thread) << t << " threads";
     }
     omp_set_num_threads(threads);
+    // with a scale per cell: the same sums, scaled
+    std::vector<double> scale(n), scaled(3 * n), plain(3 * n);
+    for (auto& c : scale) c = 0.5 + u01(rng);
+    spread_gathered(transposed, n, packed.data(), nullptr, plain.data());
+    spread_gathered(transposed, n, packed.data(), scale.data(), scaled.data());
+    for (std::int64_t k = 0; k < n; ++k)
+      for (int d = 0; d < 3; ++d) EXPECT_EQ(scaled[3 * k + d], scale[k] * plain[3 * k + d]);
   }
+}
+
+// Spreading through the transposed stencils against the listed scatter, on a support big enough
+// for the parallel loop (more than 4096 cells): cells that many markers reach (more than a
+// hundred entries), cells that none reaches (written as zero), and thread counts that split the
+// entries unevenly. Reference: the listed scatter, summed in marker order; to round-off (1e-14 of
+// the largest value, with O(1) data), and the same bits on 1, 2 and 3 threads.
+TEST(Ibm, TransposedSpreadingMatchesTheListedScatterOnAnyThreadCount) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u01(0, 1);
+  const std::int64_t n = 6000, m = 3000, unreached = 50;
+  const int size = stencil_size(DeltaKernel::roma3);
+  std::vector<int> count(m);
+  std::vector<std::int64_t> cells(m * size);
+  std::vector<double> weights(m * size), vol(m), fx(m), fy(m), fz(m);
+  for (std::int64_t i = 0; i < m; ++i) {
+    count[i] = 1 + int(rng() % size);
+    for (int t = 0; t < count[i]; ++t) {
+      // every tenth marker reaches the crowded cell 17; the last `unreached` cells get nothing
+      cells[i * size + t] = t == 0 && i % 10 == 0 ? 17 : std::int64_t(rng() % (n - unreached));
+      weights[i * size + t] = u01(rng);
+    }
+    vol[i] = 0.5 + u01(rng);
+    fx[i] = u01(rng) - 0.5, fy[i] = u01(rng), fz[i] = -u01(rng);
+  }
+  const Stencils st{size, count.data(), cells.data(), weights.data()};
+  std::vector<double> reference(3 * n, 0.0);
+  const double* F[3] = {fx.data(), fy.data(), fz.data()};
+  for (std::int64_t i = 0; i < m; ++i)
+    for (int t = 0; t < count[i]; ++t)
+      for (int d = 0; d < 3; ++d)
+        reference[3 * cells[i * size + t] + d] += weights[i * size + t] * vol[i] * F[d][i];
+  const std::int64_t entries = stencil_entries(st, m);
+  std::vector<std::int64_t> first(n + 1);
+  std::vector<std::int32_t> marker(entries);
+  std::vector<double> weight(entries);
+  const CellStencils transposed{first.data(), marker.data(), weight.data()};
+  transpose_stencils(st, m, vol.data(), n, transposed);
+  EXPECT_GT(first[18] - first[17], 100);
+  std::vector<double> packed(4 * m);
+  pack_markers(F, m, packed.data());
+  double largest = 0;
+  for (double v : reference) largest = std::max(largest, std::abs(v));
+  const int threads = omp_get_max_threads();
+  std::vector<double> one_thread;
+  for (int t : {1, 2, 3}) {
+    omp_set_num_threads(t);
+    std::vector<double> field(3 * n, -1.0);
+    spread_gathered(transposed, n, packed.data(), nullptr, field.data());
+    double off = 0;
+    for (std::int64_t k = 0; k < 3 * n; ++k) off = std::max(off, std::abs(field[k] - reference[k]));
+    EXPECT_LT(off, 1e-14 * largest) << t << " threads";
+    for (std::int64_t k = n - unreached; k < n; ++k)
+      for (int d = 0; d < 3; ++d) EXPECT_EQ(field[3 * k + d], 0.0) << "cell " << k;
+    if (t == 1)
+      one_thread = field;
+    else
+      EXPECT_TRUE(field == one_thread) << t << " threads";
+  }
+  omp_set_num_threads(threads);
 }
 
 }  // namespace

@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <random>
 #include <vector>
 
@@ -215,9 +216,11 @@ TEST(MarkerForcing, ResultDoesNotDependOnTheStartingGuess) {
 }
 
 // The immersed boundary's layout: the cell fields compact over the support with interleaved
-// components, the stencils in row form where they have it. The same solve as over the grid's
-// planar fields, bit for bit: same iterations, marker forces and cell forces.
-TEST(MarkerForcing, CompactInterleavedFieldsSolveBitIdenticallyToTheGridsFields) {
+// components, the stencils in row form where they have it and transposed for spreading. The same
+// solve as over the grid's planar fields, to round-off: the two sum in different orders, and the
+// conjugate gradients carry the differences through their iterations, so the bound is 1e-13 of
+// the largest force (the solve itself stops at a relative slip of 1e-8).
+TEST(MarkerForcing, CompactInterleavedFieldsSolveLikeTheGridsFieldsToRoundOff) {
   Scene s(16, 3, 60, 7);
   s.compliance = 0.12;
   s.tangential = true;
@@ -246,8 +249,15 @@ TEST(MarkerForcing, CompactInterleavedFieldsSolveBitIdenticallyToTheGridsFields)
   p.ncell = std::int64_t(ids.size());
   p.support = ids.data();
   p.interleaved = true;
+  const std::int64_t n = std::int64_t(ids.size());
+  std::vector<std::int64_t> first(n + 1);
+  std::vector<std::int32_t> marker(stencil_entries(compact, M));
+  std::vector<double> weight(marker.size());
+  p.transposed = CellStencils{first.data(), marker.data(), weight.data()};
+  transpose_stencils(compact, M, s.volume.data(), n, p.transposed);
   std::vector<double> f[3], r[3], dir[3], img[3], sums(s.first.size());
-  std::vector<double> cell_force(3 * ids.size(), 0.0), scratch(3 * ids.size(), 0.0);
+  std::vector<double> cell_force(3 * ids.size(), 0.0), scratch(3 * ids.size() + 1, 0.0);
+  std::vector<double> packed(4 * M);
   MarkerForcingWork w;
   for (int d = 0; d < 3; ++d) {
     f[d].assign(M, 0.0), r[d].assign(M, 0.0), dir[d].assign(M, 0.0), img[d].assign(M, 0.0);
@@ -256,17 +266,29 @@ TEST(MarkerForcing, CompactInterleavedFieldsSolveBitIdenticallyToTheGridsFields)
   }
   w.cell_force = cell_force.data();
   w.cell_scratch = scratch.data();
+  w.packed = packed.data();
   std::vector<double> factor(ids.size());
   w.cell_factor = factor.data();
   w.sphere_sum = sums.data();
   const MarkerForcingResult result = solve_marker_forcing(p, w, 1e-8, 1000);
   EXPECT_EQ(result.iterations, grid.result.iterations);
-  for (int d = 0; d < 3; ++d) EXPECT_TRUE(f[d] == grid.f[d]) << "component " << d;
-  bool same = true;
+  double largest = 0, off = 0;
+  for (int d = 0; d < 3; ++d)
+    for (std::int64_t m = 0; m < M; ++m) {
+      largest = std::max(largest, std::abs(grid.f[d][m]));
+      off = std::max(off, std::abs(f[d][m] - grid.f[d][m]));
+    }
+  EXPECT_LT(off, 1e-13 * largest) << "marker forces";
+  double largest_cell = 0, off_cell = 0;
   for (std::size_t k = 0; k < ids.size(); ++k)
-    for (int d = 0; d < 3; ++d)
-      same = same && cell_force[3 * k + d] == grid.cell_force[d * s.ncell + s.support[k]];
-  EXPECT_TRUE(same);
+    for (int d = 0; d < 3; ++d) {
+      const double g = grid.cell_force[d * s.ncell + s.support[k]];
+      largest_cell = std::max(largest_cell, std::abs(g));
+      off_cell = std::max(off_cell, std::abs(cell_force[3 * k + d] - g));
+    }
+  EXPECT_LT(off_cell, 1e-13 * largest_cell) << "cell forces";
+  std::printf("compact against grid fields: marker forces %.2e, cell forces %.2e of the largest\n",
+              off / largest, off_cell / largest_cell);
   int in_rows = 0;
   for (std::int64_t m = 0; m < M; ++m) in_rows += rows[m * 9] >= 0;
   EXPECT_GT(in_rows, M / 2);
