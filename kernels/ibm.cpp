@@ -207,22 +207,39 @@ std::int64_t stencil_entries(const Stencils& s, std::int64_t markers) {
 }
 
 void transpose_stencils(const Stencils& s, std::int64_t markers, const double* volume,
-                        std::int64_t cells, const CellStencils& out) {
-  std::int64_t* first = out.first;
-  for (std::int64_t k = 0; k <= cells; ++k) first[k] = 0;
-  for (std::int64_t m = 0; m < markers; ++m)
-    for (int t = 0; t < s.count[m]; ++t) ++first[s.cells[m * s.size + t] + 1];
-  for (std::int64_t k = 0; k < cells; ++k) first[k + 1] += first[k];
-  // first[k] serves as cell k's cursor: filled, it has moved on to where cell k + 1 starts.
-  // Markers are visited in order, so each cell lists them in order.
-  for (std::int64_t m = 0; m < markers; ++m)
-    for (int t = 0; t < s.count[m]; ++t) {
-      const std::int64_t e = first[s.cells[m * s.size + t]]++;
-      out.marker[e] = std::int32_t(m);
-      out.weight[e] = s.weights[m * s.size + t] * volume[m];
+                        std::int64_t cells, int threads, std::int64_t* counts,
+                        const CellStencils& out) {
+#pragma omp parallel num_threads(threads) if (markers > 4096)
+  {
+    const std::int64_t T = omp_get_num_threads(), t = omp_get_thread_num();
+    const std::int64_t lo = markers * t / T, hi = markers * (t + 1) / T;
+    std::int64_t* mine = counts + t * cells;
+    for (std::int64_t k = 0; k < cells; ++k) mine[k] = 0;
+    for (std::int64_t m = lo; m < hi; ++m)
+      for (int e = 0; e < s.count[m]; ++e) ++mine[s.cells[m * s.size + e]];
+#pragma omp barrier
+#pragma omp single
+    {
+      // cell k's entries start at first[k]; thread t's part of them after those of the threads
+      // before it, whose markers come first: each count becomes its thread's cursor
+      std::int64_t at = 0;
+      for (std::int64_t k = 0; k < cells; ++k) {
+        out.first[k] = at;
+        for (std::int64_t u = 0; u < T; ++u) {
+          const std::int64_t n = counts[u * cells + k];
+          counts[u * cells + k] = at;
+          at += n;
+        }
+      }
+      out.first[cells] = at;
     }
-  for (std::int64_t k = cells; k > 0; --k) first[k] = first[k - 1];
-  first[0] = 0;
+    for (std::int64_t m = lo; m < hi; ++m)
+      for (int e = 0; e < s.count[m]; ++e) {
+        const std::int64_t at = mine[s.cells[m * s.size + e]]++;
+        out.marker[at] = std::int32_t(m);
+        out.weight[at] = s.weights[m * s.size + e] * volume[m];
+      }
+  }
 }
 
 void pack_markers(const double* const force[3], std::int64_t markers, double* packed) {

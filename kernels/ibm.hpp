@@ -95,9 +95,13 @@ struct CellStencils {
 };
 // The entries the transposed stencils need: the markers' stencil cells, sum of count[m].
 std::int64_t stencil_entries(const Stencils& s, std::int64_t markers);
-// Fills `out` from stencils whose cells index the support 0 .. cells - 1.
+// Fills `out` from stencils whose cells index the support 0 .. cells - 1, on up to `threads`
+// threads, each counting and then filling the entries of its own range of markers (so each cell
+// still lists its markers in order: the same result on any thread count). `counts` is scratch of
+// threads x cells values.
 void transpose_stencils(const Stencils& s, std::int64_t markers, const double* volume,
-                        std::int64_t cells, const CellStencils& out);
+                        std::int64_t cells, int threads, std::int64_t* counts,
+                        const CellStencils& out);
 // The marker forces packed for spread_gathered: packed[4 m + d] = force[d][m], d < 3 (a marker's
 // force is then one vector load; packed[4 m + 3] is unused).
 void pack_markers(const double* const force[3], std::int64_t markers, double* packed);

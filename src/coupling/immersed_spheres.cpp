@@ -1,5 +1,7 @@
 #include "coupling/immersed_spheres.hpp"
 
+#include <omp.h>
+
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
@@ -79,9 +81,10 @@ MemoryUse ImmersedSpheres::memory_use(double radius, const IbmParams& params) {
   const double w = 0.5 * kernels::delta_support(params.kernel), r = shape.marker_radius;
   const double support =
       4.0 / 3.0 * M_PI * (std::pow(r + w, 3) - std::pow(std::max(r - w, 0.0), 3));
-  // (the grid index, its radix sort's scratch, the support index and the transpose's start, and
-  // the solve's 1/(2 rho))
-  const double per_support = 4 * sizeof(std::int64_t) + 11 * sizeof(double);
+  // (the grid index, its radix sort's scratch, the support index and the transpose's start and
+  // per-thread counts, and the solve's 1/(2 rho))
+  const double per_support =
+      (4 + omp_get_max_threads()) * sizeof(std::int64_t) + 11 * sizeof(double);
   const double per_sphere = sizeof(ImmersedSphere) + sizeof(SphereMarkers) + 2 * sizeof(Vec3) +
                             sizeof(std::size_t) + sizeof(double);
   m.per_particle = markers * per_marker + support * per_support + per_sphere;
@@ -97,7 +100,7 @@ double ImmersedSpheres::held_bytes() const {
              bytes_held(volume_) + bytes_held(force_) + bytes_held(torque_) +
              bytes_held(stencil_count_) + bytes_held(stencil_cells_) +
              bytes_held(stencil_weights_) + bytes_held(stencil_axis_) +
-             bytes_held(stencil_rows_) + bytes_held(cell_first_) + bytes_held(cell_marker_) +
+             bytes_held(stencil_rows_) + bytes_held(cell_first_) + bytes_held(cell_marker_) + bytes_held(cell_counts_) +
              bytes_held(cell_weight_) + bytes_held(packed_) + bytes_held(support_) + bytes_held(sort_scratch_) +
              bytes_held(support_index_) +
              bytes_held(support_ids_) + bytes_held(rho_) + bytes_held(scratch_) +
@@ -281,7 +284,10 @@ void ImmersedSpheres::collect_support_cells() {
   cell_first_.resize(n + 1);
   cell_marker_.resize(std::size_t(entries));
   cell_weight_.resize(std::size_t(entries));
-  kernels::transpose_stencils(stencils(), m, volume_.data(), std::int64_t(n), cell_stencils());
+  const int threads = omp_get_max_threads();
+  cell_counts_.resize(std::size_t(threads) * n);
+  kernels::transpose_stencils(stencils(), m, volume_.data(), std::int64_t(n), threads,
+                              cell_counts_.data(), cell_stencils());
   support_ids_.resize(n);
   for (std::size_t k = 0; k < n; ++k) support_ids_[k] = std::int64_t(k);
   rho_.resize(n);

@@ -155,6 +155,7 @@ class ImmersedSpheres {
   std::vector<std::int64_t> cell_first_;     // [N + 1]
   std::vector<std::int32_t> cell_marker_;    // [entries]
   std::vector<double> cell_weight_;          // [entries]
+  std::vector<std::int64_t> cell_counts_;    // [threads][N] the transposition's scratch
   std::vector<double> packed_;               // [4 M] marker forces packed for spreading
   std::vector<std::int64_t> sort_scratch_;   // the support's radix sort
   std::vector<std::int64_t> support_;        // padded cells that any marker's kernel touches

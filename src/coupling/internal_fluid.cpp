@@ -1,6 +1,7 @@
 #include "coupling/internal_fluid.hpp"
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -20,6 +21,27 @@ std::int64_t fluid_cell_at(const lbm::Fluid& fluid, int i, int j, int k) {
   }
   const std::int64_t idx = g.interior(c[0], c[1], c[2]);
   return fluid.cell_type(idx) == lbm::CellType::fluid ? idx : -1;
+}
+
+BoxFluidCells::BoxFluidCells(const lbm::Fluid& fluid, const int lo[3], const int hi[3])
+    : fluid_(fluid) {
+  const auto& g = fluid.grid();
+  const std::int64_t stride[3] = {1, g.sx, g.sxy};
+  thread_local std::vector<std::int64_t> table[3];
+  for (int a = 0; a < 3; ++a) {
+    lo_[a] = lo[a];
+    table[a].resize(std::size_t(std::max(0, hi[a] - lo[a] + 1)));
+    const bool periodic = fluid.config().faces[2 * a] == lbm::FaceKind::periodic;
+    for (int c = lo[a]; c <= hi[a]; ++c) {
+      int w = c;
+      if (periodic)
+        w = ((c % g.n[a]) + g.n[a]) % g.n[a];
+      else if (c < 0 || c >= g.n[a])
+        w = -1;
+      table[a][c - lo[a]] = w < 0 ? -1 : (w + 1) * stride[a];
+    }
+    offset_[a] = table[a].data();
+  }
 }
 
 namespace {
@@ -82,6 +104,7 @@ InternalFluid internal_fluid(const lbm::Fluid& fluid, const Vec3& centre, double
   const double full_radius = radius - 0.8661;
   const double clearly_full = full_radius > 0 ? full_radius * full_radius * (1 - 1e-9) : -1.0;
   NodeDistances nodes(lo, hi, centre, radius);
+  const BoxFluidCells cells(fluid, lo, hi);
   for (int k = lo[2]; k <= hi[2]; ++k)
     for (int j = lo[1]; j <= hi[1]; ++j) {
       const double dy = j + 0.5 - centre[1], dz = k + 0.5 - centre[2];
@@ -103,7 +126,7 @@ InternalFluid internal_fluid(const lbm::Fluid& fluid, const Vec3& centre, double
         }
         if (alpha == 0) continue;
         full += alpha;
-        const std::int64_t idx = fluid_cell_at(fluid, i, j, k);
+        const std::int64_t idx = cells.at(i, j, k);
         if (idx < 0) continue;
         // post-collision momentum rho u + F/2 (Guo forcing): between two steps it changes by
         // exactly the force and the momentum that crosses the sphere's surface

@@ -31,6 +31,26 @@ struct InternalFluid {
 // -1 beyond a non-periodic face or where the cell is not fluid.
 std::int64_t fluid_cell_at(const lbm::Fluid& fluid, int i, int j, int k);
 
+// fluid_cell_at over the cells [lo, hi] of a sphere's box, with each coordinate's wrapping (or
+// leaving the domain) worked out once per box instead of once per cell: the same cells, without
+// the integer divisions per cell. Its tables are per thread, so one box at a time per thread.
+class BoxFluidCells {
+ public:
+  BoxFluidCells(const lbm::Fluid& fluid, const int lo[3], const int hi[3]);
+  std::int64_t at(int i, int j, int k) const {
+    const std::int64_t x = offset_[0][i - lo_[0]], y = offset_[1][j - lo_[1]],
+                       z = offset_[2][k - lo_[2]];
+    if (x < 0 || y < 0 || z < 0) return -1;
+    const std::int64_t idx = x + y + z;
+    return fluid_.cell_type(idx) == lbm::CellType::fluid ? idx : -1;
+  }
+
+ private:
+  const lbm::Fluid& fluid_;
+  int lo_[3];
+  const std::int64_t* offset_[3];  // [a][c - lo[a]] the padded offset along axis a, or -1
+};
+
 // The cells i of a grid row whose centres i + 1/2 may lie within h of x, with a cell to spare on
 // each side (so that rounding never drops one an exact test would keep), clipped to [lo, hi]:
 // a sphere's box visited row by row along its chord instead of whole.

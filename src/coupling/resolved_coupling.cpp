@@ -166,6 +166,7 @@ void ResolvedCoupling::spread_drag_reactions() {
     // (the margins are far above the rounding of either side, so the same cells pass)
     const double clearly_inside = inner * inner * (1 - 1e-9);
     const double clearly_outside = outer * outer * (1 + 1e-9);
+    const BoxFluidCells cells(fluid_, lo, hi);
     for (int k = lo[2]; k <= hi[2]; ++k)
       for (int j = lo[1]; j <= hi[1]; ++j) {
         const double dy = j + 0.5 - centre[1], dz = k + 0.5 - centre[2];
@@ -190,7 +191,7 @@ void ResolvedCoupling::spread_drag_reactions() {
           if (r2 < clearly_inside || r2 > clearly_outside) continue;
           const double r = rel.norm();
           if (r < inner || r >= outer) continue;
-          const std::int64_t idx = fluid_cell_at(fluid_, i, j, k);
+          const std::int64_t idx = cells.at(i, j, k);
           if (idx >= 0) shell.push_back(idx);
         }
       }

@@ -271,7 +271,8 @@ TEST(Ibm, CompactFormsAgreeWithTheListedFormToRoundOff) {
     std::vector<std::int32_t> marker(entries);
     std::vector<double> weight(entries);
     const CellStencils transposed{first.data(), marker.data(), weight.data()};
-    transpose_stencils(compact, m, vol.data(), n, transposed);
+    std::vector<std::int64_t> counts(3 * n);
+    transpose_stencils(compact, m, vol.data(), n, 3, counts.data(), transposed);
     std::vector<double> packed(4 * m);
     pack_markers(F, m, packed.data());
     const int threads = omp_get_max_threads();
@@ -305,14 +306,14 @@ TEST(Ibm, CompactFormsAgreeWithTheListedFormToRoundOff) {
 }
 
 // Spreading through the transposed stencils against the listed scatter, on a support big enough
-// for the parallel loop (more than 4096 cells): cells that many markers reach (more than a
-// hundred entries), cells that none reaches (written as zero), and thread counts that split the
-// entries unevenly. Reference: the listed scatter, summed in marker order; to round-off (1e-14 of
+// for the parallel loops (more than 4096 markers and cells): cells that many markers reach (more
+// than a hundred entries), cells that none reaches (written as zero), and thread counts that
+// split the entries unevenly; the transposition itself the same on 1, 2 and 3 threads. Reference: the listed scatter, summed in marker order; to round-off (1e-14 of
 // the largest value, with O(1) data), and the same bits on 1, 2 and 3 threads.
 TEST(Ibm, TransposedSpreadingMatchesTheListedScatterOnAnyThreadCount) {
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> u01(0, 1);
-  const std::int64_t n = 6000, m = 3000, unreached = 50;
+  const std::int64_t n = 8000, m = 5000, unreached = 50;  // both above the 4096 of the parallel loops
   const int size = stencil_size(DeltaKernel::roma3);
   std::vector<int> count(m);
   std::vector<std::int64_t> cells(m * size);
@@ -339,7 +340,18 @@ TEST(Ibm, TransposedSpreadingMatchesTheListedScatterOnAnyThreadCount) {
   std::vector<std::int32_t> marker(entries);
   std::vector<double> weight(entries);
   const CellStencils transposed{first.data(), marker.data(), weight.data()};
-  transpose_stencils(st, m, vol.data(), n, transposed);
+  // on 1, 2 and 3 threads: the same lists
+  std::vector<std::int64_t> counts(3 * n);
+  transpose_stencils(st, m, vol.data(), n, 1, counts.data(), transposed);
+  for (int threads : {2, 3}) {
+    std::vector<std::int64_t> first_again(n + 1);
+    std::vector<std::int32_t> marker_again(entries);
+    std::vector<double> weight_again(entries);
+    transpose_stencils(st, m, vol.data(), n, threads, counts.data(),
+                       {first_again.data(), marker_again.data(), weight_again.data()});
+    EXPECT_TRUE(first_again == first && marker_again == marker && weight_again == weight)
+        << threads << " threads";
+  }
   EXPECT_GT(first[18] - first[17], 100);
   std::vector<double> packed(4 * m);
   pack_markers(F, m, packed.data());

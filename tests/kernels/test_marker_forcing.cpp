@@ -254,7 +254,8 @@ TEST(MarkerForcing, CompactInterleavedFieldsSolveLikeTheGridsFieldsToRoundOff) {
   std::vector<std::int32_t> marker(stencil_entries(compact, M));
   std::vector<double> weight(marker.size());
   p.transposed = CellStencils{first.data(), marker.data(), weight.data()};
-  transpose_stencils(compact, M, s.volume.data(), n, p.transposed);
+  std::vector<std::int64_t> counts(2 * n);
+  transpose_stencils(compact, M, s.volume.data(), n, 2, counts.data(), p.transposed);
   std::vector<double> f[3], r[3], dir[3], img[3], sums(s.first.size());
   std::vector<double> cell_force(3 * ids.size(), 0.0), scratch(3 * ids.size() + 1, 0.0);
   std::vector<double> packed(4 * M);
