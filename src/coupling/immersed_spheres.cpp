@@ -268,7 +268,9 @@ void ImmersedSpheres::collect_support_cells() {
   // interpolation and spreading ran 10% faster and the gathers 2.5 times slower)
   radix_sort(support_, sort_scratch_);
   const std::size_t n = support_.size();
+#pragma omp parallel for schedule(static) if (n > 4096)
   for (std::size_t k = 0; k < n; ++k) support_index_[support_[k]] = std::int32_t(k);
+#pragma omp parallel for schedule(static) if (m > 4096)
   for (std::int64_t k = 0; k < m; ++k)
     for (int t = 0; t < stencil_count_[k]; ++t) {
       std::int64_t& cell = stencil_cells_[std::size_t(k) * size + t];
