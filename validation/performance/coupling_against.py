@@ -3,7 +3,8 @@
 run: `cloglb bench coupling` with each binary in turn, alternating which goes first, and the
 medians over the rounds (the shared machine's slow spells fall on both). Writes
 validation/performance/coupling_against.md, with the raw outputs in
-validation/performance/coupling_against.txt.
+validation/performance/coupling_against.txt, and the same table into validation/performance.md
+(between its coupling-against markers).
 
     /usr/bin/python3 validation/performance/coupling_against.py --reference PATH
         [--reference-label TEXT] [--cloglb PATH] [--rounds 5] [--steps 10]
@@ -32,9 +33,7 @@ ROW = re.compile(r"^\s+(\d+)\s+(\d+\^3)\s+(\d+)\s+([0-9.]+)\s+([0-9.]+)\s+([0-9.
                  r"(?:\s+([0-9.]+))?\s*$", re.M)
 
 
-def bench(binary, a):
-    cmd = [binary, "bench", "coupling", "--steps", str(a.steps)]
-    out = subprocess.run(cmd, cwd=root, capture_output=True, text=True, check=True).stdout
+def parse(out, where):
     rows = {}
     for m in ROW.finditer(out):
         rows[int(m.group(1))] = {"grid": m.group(2), "markers": int(m.group(3)),
@@ -42,8 +41,14 @@ def bench(binary, a):
                                  "us": float(m.group(6)), "share": int(m.group(7)),
                                  "iterations": float(m.group(8)) if m.group(8) else None}
     if not rows:
-        sys.exit(f"no benchmark rows in the output of {' '.join(cmd)}:\n{out}")
-    return rows, out
+        sys.exit(f"no benchmark rows in {where}:\n{out}")
+    return rows
+
+
+def bench(binary, a):
+    cmd = [binary, "bench", "coupling", "--steps", str(a.steps)]
+    out = subprocess.run(cmd, cwd=root, capture_output=True, text=True, check=True).stdout
+    return parse(out, "the output of " + " ".join(cmd)), out
 
 
 def commit_of_checkout():
@@ -62,32 +67,47 @@ def main():
     p.add_argument("--rounds", type=int, default=5)
     p.add_argument("--steps", type=int, default=10)
     p.add_argument("--out", default=os.path.join(here, "coupling_against.md"))
+    p.add_argument("--from-raw", action="store_true",
+                   help="rewrite the reports from coupling_against.txt; run nothing")
     a = p.parse_args()
     label = a.reference_label or a.reference
-    started = datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d %H:%M UTC")
-    t0 = time.time()
+    raw_path = os.path.join(here, "coupling_against.txt")
     runs = {"this": [], "reference": []}
-    raw = []
-    for r in range(a.rounds):
-        order = ["this", "reference"] if r % 2 == 0 else ["reference", "this"]
-        for who in order:
-            binary = a.cloglb if who == "this" else a.reference
-            rows, out = bench(binary, a)
-            runs[who].append(rows)
-            raw.append(f"## round {r + 1}, {who} ({binary})\n{out}")
-            print(f"round {r + 1} {who}: " +
-                  ", ".join(f"N={n} {v['us']:.1f} us" for n, v in sorted(rows.items())),
-                  flush=True)
-    wall = time.time() - t0
-    with open(os.path.join(here, "coupling_against.txt"), "w") as f:
-        f.write("\n".join(raw))
+    if a.from_raw:
+        with open(raw_path) as f:
+            text = f.read()
+        head = dict(re.findall(r"^# (\w+): (.*)$", text, re.M))
+        started, wall, machine_text, commit = (head["started"], float(head["wall_s"]),
+                                               head["machine"], head["commit"])
+        for who, out in re.findall(r"^## round \d+, (this|reference) \(.*?\)\n(.*?)(?=^## |\Z)",
+                                   text, re.M | re.S):
+            runs[who].append(parse(out, raw_path))
+    else:
+        started = datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d %H:%M UTC")
+        machine_text, commit = machine.describe(), commit_of_checkout()
+        t0 = time.time()
+        raw = []
+        for r in range(a.rounds):
+            order = ["this", "reference"] if r % 2 == 0 else ["reference", "this"]
+            for who in order:
+                binary = a.cloglb if who == "this" else a.reference
+                rows, out = bench(binary, a)
+                runs[who].append(rows)
+                raw.append(f"## round {r + 1}, {who} ({binary})\n{out}")
+                print(f"round {r + 1} {who}: " +
+                      ", ".join(f"N={n} {v['us']:.1f} us" for n, v in sorted(rows.items())),
+                      flush=True)
+        wall = time.time() - t0
+        with open(raw_path, "w") as f:
+            f.write(f"# started: {started}\n# wall_s: {wall:.1f}\n# machine: {machine_text}\n"
+                    f"# commit: {commit}\n" + "\n".join(raw))
     ns = sorted(runs["this"][0])
     rel_script = os.path.relpath(os.path.abspath(__file__), root)
     cmd = (f"/usr/bin/python3 {rel_script} --reference {a.reference} --reference-label "
            f"'{label}' --rounds {a.rounds} --steps {a.steps}")
     lines = ["# The resolved coupling against a reference build", "",
-             f"Written by `{cmd}`, run {started} on {machine.describe()}, {wall:.0f} s; this "
-             f"build: `{os.path.relpath(a.cloglb, root)}` at commit {commit_of_checkout()}; "
+             f"Written by `{cmd}`, run {started} on {machine_text}, {wall:.0f} s; this "
+             f"build: `{os.path.relpath(a.cloglb, root)}` at commit {commit}; "
              f"reference: {label} (`{a.reference}`). Each round runs `cloglb bench coupling "
              f"--steps {a.steps}` with both binaries, alternating which goes "
              "first; the table gives the medians over the rounds and each round's value. Raw "
@@ -116,6 +136,22 @@ def main():
     with open(a.out, "w") as f:
         f.write("\n".join(lines))
     print(f"wrote {os.path.relpath(a.out, root)}")
+    page = os.path.join(root, "validation", "performance.md")
+    with open(page) as f:
+        text = f.read()
+    body = "\n".join(lines[2:]).replace("# The resolved coupling against a reference build", "")
+    section = ("<!-- coupling-against:begin -->\n### The coupling against a reference build (written "
+               f"by `{rel_script}`)\n\n" + body + "\n<!-- coupling-against:end -->")
+    begin, end = "<!-- coupling-against:begin -->", "<!-- coupling-against:end -->"
+    if begin in text:
+        text = text[:text.index(begin)] + section + text[text.index(end) + len(end):]
+    else:
+        text = text.replace("<!-- terms:begin -->", section + "\n\n<!-- terms:begin -->")
+    tmp = page + ".tmp"
+    with open(tmp, "w") as f:
+        f.write(text)
+    os.replace(tmp, page)
+    print(f"wrote its table into {os.path.relpath(page, root)}")
 
 
 if __name__ == "__main__":
