@@ -50,6 +50,7 @@ RAW = {"lbm": "bench-lbm.txt", "dem": "bench-dem.txt", "coupling": "bench-coupli
 FIRST_HEADING = "# Performance of the fluid sweep"
 # the section after ours: bench_terms/run.py's markers, else its heading
 NEXT_SECTION = ("<!-- terms:begin -->", "# Cost of each physics term")
+AGAINST_MARKER = "<!-- coupling-against:begin -->"  # coupling_against.py's table
 NOT_RECORDED = "not recorded in the raw output"
 default_cloglb = os.path.join(root, "build", "release", "cloglb")
 
@@ -798,9 +799,11 @@ def coupling_section(d, meta, raw_rel, writer):
     out += ["", "What was done (docs/design.md, section 5): the stencils are built once per "
             "step and reused by the forcing's iterations; the support is one compact, sorted array "
             "with interleaved components, and whole stencils are stored in row form (nine row "
-            "starts and nine 1-D weights per marker), bit-identical to the listed form; "
-            "interpolation runs in parallel by markers and spreading by cells (each thread adds "
-            "what lands in its range of the support, in marker order); the control volumes' "
+            "starts and nine 1-D weights per marker); interpolation runs in parallel by markers, "
+            "contracting each stencil axis by axis on vectors of a cell's three components, and "
+            "spreading in parallel by cells, gathering through the stencils transposed once per "
+            "step (each cell's markers in marker order: the same bits on any thread count), both "
+            "equal to the listed form to round-off; the control volumes' "
             "integrals and the drag reactions' shells run per particle in parallel along each "
             "row's chord. What may remain: fewer iterations where the tolerance allows it (a "
             "preconditioner changes the forces within the tolerance, not to round-off), stencils "
@@ -818,17 +821,18 @@ def coupling_section(d, meta, raw_rel, writer):
 
 
 def replace_sections(path, body):
-    """Replaces the page from FIRST_HEADING up to the next section (bench_terms' markers or
-    heading; the end of the page if neither follows), or puts the sections first if the heading
-    is not there."""
+    """Replaces the page from FIRST_HEADING up to the next section (the markers of
+    coupling_against.py or bench_terms, or the latter's heading; the end of the page if none
+    follows), or puts the sections first if the heading is not there."""
     text = open(path).read() if os.path.exists(path) else ""
     m = re.search(r"^" + re.escape(FIRST_HEADING) + r"[ \t]*$", text, re.M)
     if m:
         start = m.start()
         ends = [len(text)]
-        marker = text.find(NEXT_SECTION[0], start)
-        if marker >= 0:
-            ends.append(marker)
+        for tag in (NEXT_SECTION[0], AGAINST_MARKER):
+            marker = text.find(tag, start)
+            if marker >= 0:
+                ends.append(marker)
         heading = re.search(r"^" + re.escape(NEXT_SECTION[1]), text[start:], re.M)
         if heading:
             ends.append(start + heading.start())
