@@ -59,9 +59,8 @@ inline void build_stencils(const MarkerGrid& g, DeltaKernel k, const double* con
 // was kept (every cell inside the domain, fluid and of nonzero weight, so its weights are the
 // unnormalised products of its 1-D weights) and whose x-rows are runs of consecutive indices
 // keeps the first index of each row, rows[m * taps^2 + b + taps c]; any other marker gets
-// rows[m * taps^2] = -1 and stays listed. The row-form kernels form each weight as the listed
-// form computed it, (w_x w_y) w_z, and sum in the listed order, so both give the same bits; they
-// read 9 indices and 9 weights per marker instead of 27 of each.
+// rows[m * taps^2] = -1 and stays listed. The row-form interpolation reads 9 indices and 9
+// weights per marker instead of 27 of each.
 int row_taps(const Stencils& s);
 void find_rows(const Stencils& s, std::int64_t markers);
 
