@@ -100,8 +100,9 @@ double ImmersedSpheres::held_bytes() const {
              bytes_held(volume_) + bytes_held(force_) + bytes_held(torque_) +
              bytes_held(stencil_count_) + bytes_held(stencil_cells_) +
              bytes_held(stencil_weights_) + bytes_held(stencil_axis_) +
-             bytes_held(stencil_rows_) + bytes_held(cell_first_) + bytes_held(cell_marker_) + bytes_held(cell_counts_) +
-             bytes_held(cell_weight_) + bytes_held(packed_) + bytes_held(support_) + bytes_held(sort_scratch_) +
+             bytes_held(stencil_rows_) + bytes_held(cell_first_) + bytes_held(cell_marker_) +
+             bytes_held(cell_weight_) + bytes_held(cell_counts_) + bytes_held(packed_) +
+             bytes_held(support_) + bytes_held(sort_scratch_) +
              bytes_held(support_index_) +
              bytes_held(support_ids_) + bytes_held(rho_) + bytes_held(scratch_) +
              bytes_held(support_force_) + bytes_held(support_factor_) + bytes_held(sphere_sum_);
@@ -280,8 +281,8 @@ void ImmersedSpheres::collect_support_cells() {
   for (std::int64_t c : support_) support_index_[c] = -1;
   if (m > INT32_MAX || std::int64_t(n) > INT32_MAX)
     throw std::runtime_error("immersed boundary: " + std::to_string(m) + " markers, " +
-                             std::to_string(n) +
-                             " support cells; at most 2^31 - 1 of each fit the spreading's indices");
+                             std::to_string(n) + " support cells; at most 2^31 - 1 of each fit " +
+                             "the spreading's indices");
   const std::int64_t entries = kernels::stencil_entries(stencils(), m);
   cell_first_.resize(n + 1);
   cell_marker_.resize(std::size_t(entries));

@@ -10,19 +10,6 @@ namespace cloglb::coupling {
 
 using Vec3 = Eigen::Vector3d;
 
-std::int64_t fluid_cell_at(const lbm::Fluid& fluid, int i, int j, int k) {
-  const auto& g = fluid.grid();
-  int c[3] = {i, j, k};
-  for (int a = 0; a < 3; ++a) {
-    if (fluid.config().faces[2 * a] == lbm::FaceKind::periodic)
-      c[a] = ((c[a] % g.n[a]) + g.n[a]) % g.n[a];
-    else if (c[a] < 0 || c[a] >= g.n[a])
-      return -1;
-  }
-  const std::int64_t idx = g.interior(c[0], c[1], c[2]);
-  return fluid.cell_type(idx) == lbm::CellType::fluid ? idx : -1;
-}
-
 BoxFluidCells::BoxFluidCells(const lbm::Fluid& fluid, const int lo[3], const int hi[3])
     : fluid_(fluid) {
   const auto& g = fluid.grid();

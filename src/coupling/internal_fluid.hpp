@@ -27,13 +27,11 @@ struct InternalFluid {
 };
 
 
-// The padded index of the fluid cell at interior coordinates (i, j, k), periodic axes wrapped;
-// -1 beyond a non-periodic face or where the cell is not fluid.
-std::int64_t fluid_cell_at(const lbm::Fluid& fluid, int i, int j, int k);
-
-// fluid_cell_at over the cells [lo, hi] of a sphere's box, with each coordinate's wrapping (or
-// leaving the domain) worked out once per box instead of once per cell: the same cells, without
-// the integer divisions per cell. Its tables are per thread, so one box at a time per thread.
+// The padded indices of the fluid cells in the box [lo, hi] (interior coordinates) around a
+// sphere: at(i, j, k) is the cell's index with periodic axes wrapped, or -1 beyond a non-periodic
+// face or where the cell is not fluid. Each coordinate's wrapping is worked out once per box, not
+// once per cell (no integer divisions in the cell loops). Its tables are per thread, so one box at
+// a time per thread.
 class BoxFluidCells {
  public:
   BoxFluidCells(const lbm::Fluid& fluid, const int lo[3], const int hi[3]);

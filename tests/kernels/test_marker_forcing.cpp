@@ -288,7 +288,8 @@ TEST(MarkerForcing, CompactInterleavedFieldsSolveLikeTheGridsFieldsToRoundOff) {
       off_cell = std::max(off_cell, std::abs(cell_force[3 * k + d] - g));
     }
   EXPECT_LT(off_cell, 1e-13 * largest_cell) << "cell forces";
-  std::printf("compact against grid fields: marker forces %.2e, cell forces %.2e of the largest\n",
+  std::printf("compact against grid fields: marker forces %.2e, cell forces %.2e of the "
+              "largest\n",
               off / largest, off_cell / largest_cell);
   int in_rows = 0;
   for (std::int64_t m = 0; m < M; ++m) in_rows += rows[m * 9] >= 0;
