@@ -22,6 +22,8 @@
 
 #include "d3q19.hpp"
 #include "segment_loop.hpp"
+#include "vector_width.hpp"
+#include "vector_width.hpp"
 
 namespace cloglb::kernels {
 namespace {
@@ -32,11 +34,7 @@ using namespace d3q19;
 // a register and 32 registers; with AVX2 (16 registers of 4 doubles) an 8-cell vector needs two
 // registers each and the 19 populations alone spill, which measured 2.6x slower for the AA sweep
 // (`cloglb bench lbm`, an AVX2 EPYC). The lanes are independent, so the bits do not change.
-#if defined(__AVX512F__)
-constexpr int kLanes = 8;
-#else
-constexpr int kLanes = 4;
-#endif
+constexpr int kLanes = kVectorDoubles;
 constexpr int kPrefetchBytes = 256;  // 32 doubles ahead: best of 128, 256, 512 (AVX-512)
 typedef double Vec __attribute__((vector_size(kLanes * sizeof(double))));
 typedef float VecF __attribute__((vector_size(kLanes * sizeof(float))));

@@ -45,20 +45,37 @@ void copy_nontemporal(double* __restrict a, const double* __restrict b, std::int
 namespace cloglb::kernels {
 
 double vector_arithmetic(std::int64_t iterations) {
-  typedef double Vec __attribute__((vector_size(8 * sizeof(double))));
-  Vec mul[8], add[8];
-  for (int i = 0; i < 8; ++i) mul[i] = add[i] = Vec{} + (1.0 + 1e-3 * i);
+  typedef double Vec __attribute__((vector_size(kVectorDoubles * sizeof(double))));
+  constexpr int chains = kVectorArithmeticChains;
+  Vec mul[chains], add[chains];
+  for (int i = 0; i < chains; ++i) mul[i] = add[i] = Vec{} + (1.0 + 1e-3 * i);
   const Vec m = Vec{} + 0.999999, c = Vec{} + 1e-7;
   for (std::int64_t k = 0; k < iterations; ++k) {
 #pragma GCC unroll 8
-    for (int i = 0; i < 8; ++i) {
+    for (int i = 0; i < chains; ++i) {
       mul[i] = mul[i] * m + c;
       add[i] = add[i] + c;
     }
   }
   double sum = 0;
-  for (int i = 0; i < 8; ++i)
-    for (int l = 0; l < 8; ++l) sum += mul[i][l] + add[i][l];
+  for (int i = 0; i < chains; ++i)
+    for (int l = 0; l < kVectorDoubles; ++l) sum += mul[i][l] + add[i][l];
+  return sum;
+}
+
+double vector_additions(std::int64_t iterations) {
+  typedef double Vec __attribute__((vector_size(kVectorDoubles * sizeof(double))));
+  constexpr int chains = kVectorAdditionChains;
+  Vec add[chains];
+  for (int i = 0; i < chains; ++i) add[i] = Vec{} + (1.0 + 1e-3 * i);
+  const Vec c = Vec{} + 1e-7;
+  for (std::int64_t k = 0; k < iterations; ++k) {
+#pragma GCC unroll 16
+    for (int i = 0; i < chains; ++i) add[i] = add[i] + c;
+  }
+  double sum = 0;
+  for (int i = 0; i < chains; ++i)
+    for (int l = 0; l < kVectorDoubles; ++l) sum += add[i][l];
   return sum;
 }
 

@@ -2,6 +2,8 @@
 // Bandwidth references for the LBM roofline.
 #include <cstdint>
 
+#include "vector_width.hpp"
+
 namespace cloglb::kernels {
 
 // STREAM triad a = b + s c (McCalpin 1995). Its store misses the cache, so the memory moves
@@ -19,10 +21,20 @@ bool copy_is_nontemporal();
 
 namespace cloglb::kernels {
 
-// Throughput probe of the vector arithmetic the sweep uses: `iterations` rounds of 8 independent
-// multiply-adds and 8 independent additions on vectors of 8 doubles (16 vector operations per
-// round, no memory traffic). Returns a value that depends on every result, so nothing is elided.
+// Throughput probe of the vector arithmetic the sweep uses: `iterations` rounds of independent
+// multiply-add and addition chains on the sweep's vectors (kVectorDoubles doubles; no memory
+// traffic). The chains and their two constants fit the registers: with more, the compiler spills
+// them to the stack and the probe measures loads and stores (8 + 8 chains of AVX-512 width on
+// AVX2 ran at a tenth of the sweep's own rate). Returns a value that depends on every result, so
+// nothing is elided.
+inline constexpr int kVectorArithmeticChains = kVectorRegisters == 32 ? 8 : 6;
+inline constexpr int kVectorArithmeticOpsPerRound = 2 * kVectorArithmeticChains;
 double vector_arithmetic(std::int64_t iterations);
-inline constexpr int kVectorArithmeticOpsPerRound = 16;
+
+// The same for additions alone (kVectorAdditionChains independent chains a round): some cores
+// (AMD Zen) add on two pipes and multiply on two others, so a kernel with twice as many additions
+// as products is bound by the adders, at half the mixed rate.
+inline constexpr int kVectorAdditionChains = kVectorRegisters == 32 ? 16 : 12;
+double vector_additions(std::int64_t iterations);
 
 }  // namespace cloglb::kernels

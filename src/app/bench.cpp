@@ -62,7 +62,8 @@ double best_seconds(int repeats, Fn&& fn) {
 struct MachineRates {
   double triad_bytes_per_s;  // counted as STREAM does, 24 B per element
   double copy_bytes_per_s;   // non-temporal copy, 16 B per element
-  double vector_ops_per_s;   // 8-double vector operations per second
+  double vector_ops_per_s;   // vector operations per second (kernels::kVectorDoubles each)
+  double vector_adds_per_s;  // vector additions alone per second
 
   // What the memory can move for a sweep: the triad's real traffic includes the write-allocate
   // of its destination (32 B per element), the non-temporal copy has none; the better of the two.
@@ -90,6 +91,12 @@ MachineRates machine_rates(int threads, std::int64_t n, int repeats) {
   volatile double keep = sum;  // the result is used, so the arithmetic is not elided
   (void)keep;
   r.vector_ops_per_s = double(threads) * double(rounds) * kernels::kVectorArithmeticOpsPerRound / t;
+  const double t_add = best_seconds(3, [&] {
+#pragma omp parallel reduction(+ : sum)
+    sum += kernels::vector_additions(rounds);
+  });
+  keep = sum;
+  r.vector_adds_per_s = double(threads) * double(rounds) * kernels::kVectorAdditionChains / t_add;
   return r;
 }
 
@@ -281,12 +288,14 @@ DeviceRate device_mlups(const std::string& path, const std::vector<std::string>&
   return {vector, aa, counts[0], counts[1], counts[2]};
 }
 
-// Vector operations of the TRT collision per 8 cells, counted from kernels/stream_collide_trt.cpp
-// as compiled (no contraction, products with the lattice constants 0 and 1 folded, -1 a
-// subtraction): populations from deviations 19, moments 19 + 3 x 10, velocity, u^2 and u.F 20,
-// rest population 10, constants shared by the pairs 6, the 9 opposite pairs 9 x 27 plus 12 for
-// their diagonal c.u and c.F. The division counts as one.
-constexpr int kCollisionOpsPer8Cells = 19 + 49 + 20 + 10 + 6 + 9 * 27 + 12;
+// Vector operations of the TRT collision per vector of kernels::kVectorDoubles cells in double, as
+// GCC 12 compiles kernels/stream_collide_trt.cpp for x86-64 without contraction (counted in the
+// disassembly of collide<double, false, false, false>): 221 additions and subtractions, 98
+// multiplications and one division (products with the lattice constants 0 and 1 folded, -1 a
+// subtraction, w_q rho and 1.5 u^2 shared). A count by hand from the source, without the shared
+// products, gave 359.
+constexpr int kCollisionAdditionsPerVector = 221;
+constexpr int kCollisionOpsPerVector = kCollisionAdditionsPerVector + 98 + 1;
 
 int lbm_bench(const LbmBenchOptions& o) {
   const int size = o.size, steps = o.steps;
@@ -320,17 +329,18 @@ int lbm_bench(const LbmBenchOptions& o) {
       std::printf(
           "  threads %2d: triad %.1f GB/s as STREAM counts it (24 B/element), %.1f GB/s with "
           "its write-allocate (32 B/element); non-temporal copy %.1f GB/s (16 B/element%s); "
-          "vector arithmetic %.3g ops/s (8 doubles each)\n",
+          "vector arithmetic %.3g ops/s (%d doubles each), additions alone %.3g ops/s\n",
           thread_counts[k], r.triad_bytes_per_s / 1e9, r.triad_bytes_per_s * 32 / 24 / 1e9,
           r.copy_bytes_per_s / 1e9,
           kernels::copy_is_nontemporal() ? "" : ", plain stores: no non-temporal store here",
-          r.vector_ops_per_s);
+          r.vector_ops_per_s, kernels::kVectorDoubles, r.vector_adds_per_s);
       if (rates.size() <= k)
         rates.push_back(r);
       else {  // the better of the two runs, so machine noise cannot inflate a fraction
         rates[k].triad_bytes_per_s = std::max(rates[k].triad_bytes_per_s, r.triad_bytes_per_s);
         rates[k].copy_bytes_per_s = std::max(rates[k].copy_bytes_per_s, r.copy_bytes_per_s);
         rates[k].vector_ops_per_s = std::max(rates[k].vector_ops_per_s, r.vector_ops_per_s);
+        rates[k].vector_adds_per_s = std::max(rates[k].vector_adds_per_s, r.vector_adds_per_s);
       }
     }
   };
@@ -437,12 +447,20 @@ int lbm_bench(const LbmBenchOptions& o) {
         "periodic cube's (double, same kernel, same threads); aa: the in-place AA sweep.\n");
   }
   std::printf(
-      "arithmetic: %d vector operations per 8 cells in double (counted from the kernel); at the "
-      "measured vector rate that caps one sweep at",
-      kCollisionOpsPer8Cells);
+      "arithmetic: %d vector operations per vector of %d cells in double, %d of them additions "
+      "(counted in the compiled kernel); at the measured vector rate that caps one sweep at",
+      kCollisionOpsPerVector, kernels::kVectorDoubles, kCollisionAdditionsPerVector);
+  const auto cap = [](double ops_per_s, int ops) {
+    return ops_per_s / ops * kernels::kVectorDoubles / 1e6;
+  };
+  for (std::size_t k = 0; k < thread_counts.size(); ++k)
+    std::printf(" %.0f MLUPS (%d thread%s)%s", cap(rates[k].vector_ops_per_s, kCollisionOpsPerVector),
+                thread_counts[k], thread_counts[k] > 1 ? "s" : "",
+                k + 1 < thread_counts.size() ? "," : "");
+  std::printf("; its additions alone, at the measured rate of additions, at");
   for (std::size_t k = 0; k < thread_counts.size(); ++k)
     std::printf(" %.0f MLUPS (%d thread%s)%s",
-                rates[k].vector_ops_per_s / kCollisionOpsPer8Cells * 8 / 1e6, thread_counts[k],
+                cap(rates[k].vector_adds_per_s, kCollisionAdditionsPerVector), thread_counts[k],
                 thread_counts[k] > 1 ? "s" : "", k + 1 < thread_counts.size() ? "," : ".\n");
   return 0;
 }

@@ -263,7 +263,9 @@ def parse_lbm(text, path):
             for m in re.findall(r"^  (\S.*?)\s+(double|single)\s+(\d+)\s+(\S+)\s+([0-9.]+)\s+"
                                 r"([0-9.]+)\s+([0-9.]+)\s+(\d+)%\s+(\d+)%\s*$", text, re.M)]
     need(rows, "sweep rows", path)
-    ops = re.search(r"^arithmetic: (\d+) vector operations per 8 cells", text, re.M)
+    # older outputs count per 8 cells (their vectors had 8 doubles), newer per vector
+    ops = re.search(r"^arithmetic: (\d+) vector operations per (?:8 cells|vector of (\d+) cells)",
+                    text, re.M)
     dev_head = re.search(r"^device fluids \((.*)\), best of", text, re.M)
     # the AA sweep's two columns are printed since it runs the devices; older outputs lack them
     devices = [{"case": m[0], "threads": int(m[1]), "cells": int(m[2]), "fluid": int(m[3]),
@@ -278,7 +280,8 @@ def parse_lbm(text, path):
             "before": rates(before), "after": rates(after),
             "lattice": s.group(1), "scheme": s.group(2), "size": int(s.group(3)),
             "repeats": int(s.group(4)), "steps": int(s.group(5)), "rows": rows,
-            "ops_per_8": int(ops.group(1)) if ops else None,
+            "ops_per_vector": int(ops.group(1)) if ops else None,
+            "lanes": int(ops.group(2) or 8) if ops else None,
             "devices": devices, "device_setup": dev_head.group(1) if dev_head else None}
 
 
@@ -401,11 +404,13 @@ def fluid_section(d, meta, raw_rel, writer):
                "are writes into ghost slots before the sweep, and fluid cells are visited as "
                "precomputed runs along x. \"of min\" and \"of real\" are the traffic at that "
                "count over the memory rate.")
-    out.append("- **Arithmetic reference**: 8 independent multiply-add and 8 independent addition "
-               "chains on vectors of 8 doubles (`kernels::vector_arithmetic`), vector operations "
-               "per second per run." + (
-                   f" The collision needs {d['ops_per_8']} vector operations per 8 cells "
-                   "(counted in src/app/bench.cpp from the kernel)." if d["ops_per_8"] else ""))
+    out.append("- **Arithmetic reference**: independent multiply-add and addition chains, as many "
+               "as the registers hold, on the sweep's vectors (`kernels::vector_arithmetic`"
+               + (f", {d['lanes']} doubles per vector here" if d["lanes"] else "")
+               + "), vector operations per second per run." + (
+                   f" The collision needs {d['ops_per_vector']} vector operations per vector of "
+                   f"{d['lanes']} cells (counted in src/app/bench.cpp from the kernel)."
+                   if d["ops_per_vector"] else ""))
     out.append(f"- **Kernels**: `reference` is the lane-by-lane TRT of kernels/stream_collide.cpp "
                "(the code before this kernel; built, like the new one, without floating-point "
                "contraction, so that the two agree bit for bit, which "
@@ -515,9 +520,10 @@ def fluid_reading(d, by, domains, threads, mem, ops):
                                                                   "collide-only"))
     ref, vc = by.get((cube, "double", t1, "reference")), by.get((cube, "double", t1, "vector"))
     if so and co and ref and vc:
-        cap = ops[t1] / d["ops_per_8"] * 8 / 1e6 if d["ops_per_8"] else None
+        cap = (ops[t1] / d["ops_per_vector"] * d["lanes"] / 1e6 if d["ops_per_vector"]
+               else None)
         cap_text = (f"; the arithmetic alone would allow {cap:.0f} MLUPS at the measured vector "
-                    f"rate ({d['ops_per_8']} operations per 8 cells), so the collision uses "
+                    f"rate ({d['ops_per_vector']} operations per {d['lanes']} cells), so the collision uses "
                     f"{pct(co['mlups'] / cap)} of it" if cap else "")
         verdict = ("memory-bound: the arithmetic costs little on top of the data movement"
                    if vc["mlups"] >= 0.8 * so["mlups"] else
