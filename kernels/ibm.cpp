@@ -200,6 +200,47 @@ void interpolate_interleaved(const Stencils& s, const double* cell_field, std::i
   }
 }
 
+void mark_stencil_cells(const Stencils& s, std::int64_t markers, std::int32_t* mark) {
+#pragma omp parallel for schedule(static) if (markers > 256)
+  for (std::int64_t m = 0; m < markers; ++m)
+    for (int e = 0; e < s.count[m]; ++e)
+      __atomic_store_n(mark + s.cells[m * s.size + e], std::int32_t(0), __ATOMIC_RELAXED);
+}
+
+std::int64_t count_marked(const std::int32_t* mark, std::int64_t ncell, std::int64_t* chunk_counts) {
+  const std::int64_t chunks = support_chunks(ncell);
+#pragma omp parallel for schedule(static) if (chunks > 4)
+  for (std::int64_t c = 0; c < chunks; ++c) {
+    const std::int64_t end = std::min(ncell, (c + 1) * kSupportChunk);
+    std::int64_t n = 0;
+    for (std::int64_t k = c * kSupportChunk; k < end; ++k) n += mark[k] >= 0;
+    chunk_counts[c] = n;
+  }
+  std::int64_t at = 0;
+  for (std::int64_t c = 0; c < chunks; ++c) {
+    const std::int64_t n = chunk_counts[c];
+    chunk_counts[c] = at;
+    at += n;
+  }
+  chunk_counts[chunks] = at;
+  return at;
+}
+
+void list_marked(std::int32_t* mark, std::int64_t ncell, const std::int64_t* chunk_counts,
+                 std::int64_t* support) {
+  const std::int64_t chunks = support_chunks(ncell);
+#pragma omp parallel for schedule(static) if (chunks > 4)
+  for (std::int64_t c = 0; c < chunks; ++c) {
+    const std::int64_t end = std::min(ncell, (c + 1) * kSupportChunk);
+    std::int64_t at = chunk_counts[c];
+    for (std::int64_t k = c * kSupportChunk; k < end; ++k)
+      if (mark[k] >= 0) {
+        support[at] = k;
+        mark[k] = std::int32_t(at++);
+      }
+  }
+}
+
 std::int64_t stencil_entries(const Stencils& s, std::int64_t markers) {
   std::int64_t n = 0;
   for (std::int64_t m = 0; m < markers; ++m) n += s.count[m];
@@ -209,7 +250,10 @@ std::int64_t stencil_entries(const Stencils& s, std::int64_t markers) {
 void transpose_stencils(const Stencils& s, std::int64_t markers, const double* volume,
                         std::int64_t cells, int threads, std::int64_t* counts,
                         const CellStencils& out) {
-#pragma omp parallel num_threads(threads) if (markers > 4096)
+  // each thread's share of the entries, for the parallel prefix sum
+  constexpr int kMaxTeam = 1024;
+  std::int64_t team_total[kMaxTeam];
+#pragma omp parallel num_threads(std::min(threads, kMaxTeam)) if (markers > 256)
   {
     const std::int64_t T = omp_get_num_threads(), t = omp_get_thread_num();
     const std::int64_t lo = markers * t / T, hi = markers * (t + 1) / T;
@@ -218,21 +262,27 @@ void transpose_stencils(const Stencils& s, std::int64_t markers, const double* v
     for (std::int64_t m = lo; m < hi; ++m)
       for (int e = 0; e < s.count[m]; ++e) ++mine[s.cells[m * s.size + e]];
 #pragma omp barrier
-#pragma omp single
-    {
-      // cell k's entries start at first[k]; thread t's part of them after those of the threads
-      // before it, whose markers come first: each count becomes its thread's cursor
-      std::int64_t at = 0;
-      for (std::int64_t k = 0; k < cells; ++k) {
-        out.first[k] = at;
-        for (std::int64_t u = 0; u < T; ++u) {
-          const std::int64_t n = counts[u * cells + k];
-          counts[u * cells + k] = at;
-          at += n;
-        }
+    // cell k's entries start at first[k]; thread u's part of them after those of the threads
+    // before it, whose markers come first: each count becomes its thread's cursor. The prefix
+    // sum runs over the cells split among the threads, each range offset by the totals before it.
+    const std::int64_t c0 = cells * t / T, c1 = cells * (t + 1) / T;
+    std::int64_t total = 0;
+    for (std::int64_t k = c0; k < c1; ++k)
+      for (std::int64_t u = 0; u < T; ++u) total += counts[u * cells + k];
+    team_total[t] = total;
+#pragma omp barrier
+    std::int64_t at = 0;
+    for (std::int64_t u = 0; u < t; ++u) at += team_total[u];
+    for (std::int64_t k = c0; k < c1; ++k) {
+      out.first[k] = at;
+      for (std::int64_t u = 0; u < T; ++u) {
+        const std::int64_t n = counts[u * cells + k];
+        counts[u * cells + k] = at;
+        at += n;
       }
-      out.first[cells] = at;
     }
+    if (t + 1 == T) out.first[cells] = at;
+#pragma omp barrier
     for (std::int64_t m = lo; m < hi; ++m)
       for (int e = 0; e < s.count[m]; ++e) {
         const std::int64_t at = mine[s.cells[m * s.size + e]]++;

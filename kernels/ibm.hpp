@@ -80,6 +80,23 @@ void spread(const Stencils& s, std::int64_t ncell, const double* const force[3],
 void interpolate_interleaved(const Stencils& s, const double* cell_field, std::int64_t markers,
                              double* const out[3]);
 
+// The support: the cells any stencil reaches, in ascending order, found without sorting. First
+// mark_stencil_cells sets mark[c] = 0 at every stencil cell (mark: [ncell], -1 elsewhere on
+// entry; parallel by markers, equal stores). Then the grid is scanned in chunks of
+// kSupportChunk cells: count_marked writes each chunk's marked cells to chunk_counts[chunk]
+// ([support_chunks(ncell) + 1]) and returns their total n after turning the counts into each
+// chunk's first position; list_marked writes the marked cells in order to support[0 .. n) and
+// sets mark[support[k]] = k. The chunks, not the threads, fix the layout: the same result on any
+// thread count.
+inline constexpr std::int64_t kSupportChunk = 8192;
+inline std::int64_t support_chunks(std::int64_t ncell) {
+  return (ncell + kSupportChunk - 1) / kSupportChunk;
+}
+void mark_stencil_cells(const Stencils& s, std::int64_t markers, std::int32_t* mark);
+std::int64_t count_marked(const std::int32_t* mark, std::int64_t ncell, std::int64_t* chunk_counts);
+void list_marked(std::int32_t* mark, std::int64_t ncell, const std::int64_t* chunk_counts,
+                 std::int64_t* support);
+
 // The stencils transposed for spreading over a compact field of `cells` support cells: for each
 // cell, the markers whose stencil reaches it, in marker order, with their spreading weights w V
 // (kernel weight times marker volume). Spreading then gathers per cell: each cell's sum has one
@@ -95,7 +112,7 @@ struct CellStencils {
 // The entries the transposed stencils need: the markers' stencil cells, sum of count[m].
 std::int64_t stencil_entries(const Stencils& s, std::int64_t markers);
 // Fills `out` from stencils whose cells index the support 0 .. cells - 1, on up to `threads`
-// threads, each counting and then filling the entries of its own range of markers (so each cell
+// threads (at most 1024), each counting and then filling the entries of its own range of markers (so each cell
 // still lists its markers in order: the same result on any thread count). `counts` is scratch of
 // threads x cells values.
 void transpose_stencils(const Stencils& s, std::int64_t markers, const double* volume,

@@ -17,33 +17,6 @@ namespace cloglb::coupling {
 
 using Vec3 = Eigen::Vector3d;
 
-namespace {
-
-// Sorts non-negative keys in ascending order: least-significant-digit radix sort, 11 bits a pass,
-// as many passes as the largest key needs. The support's thousands of cells each step sort several
-// times faster this way than by comparisons.
-void radix_sort(std::vector<std::int64_t>& keys, std::vector<std::int64_t>& scratch) {
-  constexpr int kBits = 11, kBuckets = 1 << kBits;
-  std::int64_t largest = 0;
-  for (std::int64_t k : keys) largest = std::max(largest, k);
-  scratch.resize(keys.size());
-  std::size_t count[kBuckets];
-  for (int shift = 0; shift < 63 && (largest >> shift) > 0; shift += kBits) {
-    std::fill(std::begin(count), std::end(count), std::size_t(0));
-    for (std::int64_t k : keys) ++count[(k >> shift) & (kBuckets - 1)];
-    std::size_t at = 0;
-    for (auto& c : count) {
-      const std::size_t n = c;
-      c = at;
-      at += n;
-    }
-    for (std::int64_t k : keys) scratch[count[(k >> shift) & (kBuckets - 1)]++] = k;
-    keys.swap(scratch);
-  }
-}
-
-}  // namespace
-
 ImmersedSpheres::ImmersedSpheres(lbm::Fluid& fluid, const IbmParams& params)
     : fluid_(fluid), params_(params) {
   // a negative compliance would make the forcing system indefinite
@@ -81,10 +54,10 @@ MemoryUse ImmersedSpheres::memory_use(double radius, const IbmParams& params) {
   const double w = 0.5 * kernels::delta_support(params.kernel), r = shape.marker_radius;
   const double support =
       4.0 / 3.0 * M_PI * (std::pow(r + w, 3) - std::pow(std::max(r - w, 0.0), 3));
-  // (the grid index, its radix sort's scratch, the support index and the transpose's start and
-  // per-thread counts, and the solve's 1/(2 rho))
+  // (the grid index, the support index and the transpose's start and per-thread counts, and
+  // the solve's 1/(2 rho))
   const double per_support =
-      (4 + omp_get_max_threads()) * sizeof(std::int64_t) + 11 * sizeof(double);
+      (3 + omp_get_max_threads()) * sizeof(std::int64_t) + 11 * sizeof(double);
   const double per_sphere = sizeof(ImmersedSphere) + sizeof(SphereMarkers) + 2 * sizeof(Vec3) +
                             sizeof(std::size_t) + sizeof(double);
   m.per_particle = markers * per_marker + support * per_support + per_sphere;
@@ -102,7 +75,7 @@ double ImmersedSpheres::held_bytes() const {
              bytes_held(stencil_weights_) + bytes_held(stencil_axis_) +
              bytes_held(stencil_rows_) + bytes_held(cell_first_) + bytes_held(cell_marker_) +
              bytes_held(cell_weight_) + bytes_held(cell_counts_) + bytes_held(packed_) +
-             bytes_held(support_) + bytes_held(sort_scratch_) +
+             bytes_held(support_) + bytes_held(support_chunk_counts_) +
              bytes_held(support_index_) +
              bytes_held(support_ids_) + bytes_held(rho_) + bytes_held(scratch_) +
              bytes_held(support_force_) + bytes_held(support_factor_) + bytes_held(sphere_sum_);
@@ -253,24 +226,24 @@ void ImmersedSpheres::collect_support_cells() {
   kernels::build_stencils(marker_grid(), params_.kernel, xp, m, stencils());
   // the force of the previous support goes: the spheres may have left those cells
   double* F = fluid_.force_density();
-  for (std::int64_t c : support_)
-    for (int d = 0; d < 3; ++d) F[d * g.ncell + c] = 0.0;
-  support_.clear();
-  for (std::int64_t k = 0; k < m; ++k)
-    for (int t = 0; t < stencil_count_[k]; ++t) {
-      const std::int64_t idx = stencil_cells_[std::size_t(k) * size + t];
-      if (support_index_[idx] < 0) {
-        support_index_[idx] = 0;
-        support_.push_back(idx);
-      }
-    }
+  const std::int64_t old_n = std::int64_t(support_.size());
+#pragma omp parallel for schedule(static) if (old_n > 4096)
+  for (std::int64_t k = 0; k < old_n; ++k)
+    for (int d = 0; d < 3; ++d) F[d * g.ncell + support_[k]] = 0.0;
   // memory order: the streamed-moment gathers run along the rows, which the row form needs (in
   // the order of the spheres instead, with each sphere's cells in memory order, the forcing's
   // interpolation and spreading ran 10% faster and the gathers 2.5 times slower)
-  radix_sort(support_, sort_scratch_);
-  const std::size_t n = support_.size();
-#pragma omp parallel for schedule(static) if (n > 4096)
-  for (std::size_t k = 0; k < n; ++k) support_index_[support_[k]] = std::int32_t(k);
+  kernels::mark_stencil_cells(stencils(), m, support_index_.data());
+  support_chunk_counts_.resize(std::size_t(kernels::support_chunks(g.ncell)) + 1);
+  const std::size_t n = std::size_t(
+      kernels::count_marked(support_index_.data(), g.ncell, support_chunk_counts_.data()));
+  if (m > INT32_MAX || std::int64_t(n) > INT32_MAX)
+    throw std::runtime_error("immersed boundary: " + std::to_string(m) + " markers, " +
+                             std::to_string(n) + " support cells; at most 2^31 - 1 of each fit " +
+                             "the spreading's indices");
+  support_.resize(n);
+  kernels::list_marked(support_index_.data(), g.ncell, support_chunk_counts_.data(),
+                       support_.data());
 #pragma omp parallel for schedule(static) if (m > 4096)
   for (std::int64_t k = 0; k < m; ++k)
     for (int t = 0; t < stencil_count_[k]; ++t) {
@@ -278,11 +251,8 @@ void ImmersedSpheres::collect_support_cells() {
       cell = support_index_[cell];
     }
   kernels::find_rows(stencils(), m);
-  for (std::int64_t c : support_) support_index_[c] = -1;
-  if (m > INT32_MAX || std::int64_t(n) > INT32_MAX)
-    throw std::runtime_error("immersed boundary: " + std::to_string(m) + " markers, " +
-                             std::to_string(n) + " support cells; at most 2^31 - 1 of each fit " +
-                             "the spreading's indices");
+#pragma omp parallel for schedule(static) if (n > 4096)
+  for (std::size_t k = 0; k < n; ++k) support_index_[support_[k]] = -1;
   const std::int64_t entries = kernels::stencil_entries(stencils(), m);
   cell_first_.resize(n + 1);
   cell_marker_.resize(std::size_t(entries));

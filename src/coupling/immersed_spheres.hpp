@@ -157,7 +157,7 @@ class ImmersedSpheres {
   std::vector<double> cell_weight_;          // [entries]
   std::vector<std::int64_t> cell_counts_;    // [threads][N] the transposition's scratch
   std::vector<double> packed_;               // [4 M] marker forces packed for spreading
-  std::vector<std::int64_t> sort_scratch_;   // the support's radix sort
+  std::vector<std::int64_t> support_chunk_counts_;  // kernels::count_marked's chunk positions
   std::vector<std::int64_t> support_;        // padded cells that any marker's kernel touches
   std::vector<std::int32_t> support_index_;  // [ncell] -1, used by collect_support_cells
   std::vector<std::int64_t> support_ids_;    // [N] 0 .. N - 1: the support in its own arrays

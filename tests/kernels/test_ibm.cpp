@@ -378,5 +378,52 @@ TEST(Ibm, TransposedSpreadingMatchesTheListedScatterOnAnyThreadCount) {
   omp_set_num_threads(threads);
 }
 
+// The support found by marking and scanning against the sorted, deduplicated list of every
+// stencil cell (std::sort and std::unique), on a grid of several scan chunks with stencils
+// crowding some cells and never reaching others; the index it leaves in the marks, and the same
+// result on 1, 2 and 3 threads. Exact: integers.
+TEST(Ibm, SupportListsTheStencilCellsSortedOnAnyThreadCount) {
+  std::mt19937 rng(9);
+  const std::int64_t ncell = 5 * kSupportChunk + 123, m = 3000;
+  const int size = 27;
+  std::vector<int> count(m);
+  std::vector<std::int64_t> cells(m * size);
+  std::vector<double> weights(m * size, 1.0);
+  for (std::int64_t i = 0; i < m; ++i) {
+    count[i] = 1 + int(rng() % size);
+    // the second chunk is never reached; every seventh marker touches cell 0 and the last cell
+    for (int t = 0; t < count[i]; ++t) {
+      std::int64_t c = std::int64_t(rng() % (ncell - kSupportChunk));
+      if (c >= kSupportChunk) c += kSupportChunk;
+      cells[i * size + t] = i % 7 == 0 && t == 0 ? 0 : i % 7 == 0 && t == 1 ? ncell - 1 : c;
+    }
+  }
+  const Stencils st{size, count.data(), cells.data(), weights.data()};
+  std::vector<std::int64_t> expected;
+  for (std::int64_t i = 0; i < m; ++i)
+    for (int t = 0; t < count[i]; ++t) expected.push_back(cells[i * size + t]);
+  std::sort(expected.begin(), expected.end());
+  expected.erase(std::unique(expected.begin(), expected.end()), expected.end());
+  const int threads = omp_get_max_threads();
+  for (int t : {1, 2, 3}) {
+    omp_set_num_threads(t);
+    std::vector<std::int32_t> mark(ncell, -1);
+    std::vector<std::int64_t> chunk_counts(support_chunks(ncell) + 1);
+    mark_stencil_cells(st, m, mark.data());
+    const std::int64_t n = count_marked(mark.data(), ncell, chunk_counts.data());
+    ASSERT_EQ(n, std::int64_t(expected.size())) << t << " threads";
+    std::vector<std::int64_t> support(n);
+    list_marked(mark.data(), ncell, chunk_counts.data(), support.data());
+    EXPECT_TRUE(support == expected) << t << " threads";
+    std::int64_t wrong = 0;
+    for (std::int64_t k = 0; k < n; ++k) wrong += mark[support[k]] != k;
+    EXPECT_EQ(wrong, 0) << t << " threads";
+    EXPECT_EQ(std::count(mark.begin(), mark.end(), -1), ncell - n) << t << " threads";
+  }
+  omp_set_num_threads(threads);
+  EXPECT_EQ(expected.front(), 0);
+  EXPECT_EQ(expected.back(), ncell - 1);
+}
+
 }  // namespace
 }  // namespace cloglb::kernels
