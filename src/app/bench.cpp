@@ -1,14 +1,17 @@
 #include "app/bench.hpp"
 
 #include <omp.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <fstream>
 #include <new>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "core/error.hpp"
@@ -17,6 +20,7 @@
 #include "dem/dem_system.hpp"
 #include "geometry/devices.hpp"
 #include "io/case.hpp"
+#include "kernels/stream_collide.hpp"
 #include "kernels/triad.hpp"
 #include "lbm/fluid.hpp"
 #include "sim/scene.hpp"
@@ -120,6 +124,63 @@ LbmResult lbm_mlups(int threads, int size, int steps, bool walls, lbm::Precision
     for (int s = 0; s < steps; ++s) fluid.step();
   });
   return {double(fluid.fluid_cells()) * steps / best / 1e6, fluid.sweep_bytes_per_cell()};
+}
+
+// The AA kernel alone (no boundaries, no ghost-layer copies) in double over an n^3 block whose
+// populations fit in half the last-level cache, after it has run once there: the core's own rate
+// for this collision with no memory traffic to wait for, the question the collide-only probe
+// (whose two arrays can alias in the caches) answers only from above. Rows of whole blocks.
+struct InCacheRate {
+  int cells_per_side;
+  double mib;  // of populations
+  double mlups;
+};
+
+// The last-level cache one core sees: the kernel's list (/sys/devices/system/cpu/cpu0/cache,
+// the highest level), which reports the cache of the core's own complex, where glibc's sysconf
+// can report the whole package's on a virtual machine (256 MiB against 32 here); else sysconf;
+// else 8 MiB.
+double last_level_cache_bytes() {
+  double best = 0;
+  int best_level = 0;
+  for (int index = 0; index < 8; ++index) {
+    const std::string dir = "/sys/devices/system/cpu/cpu0/cache/index" + std::to_string(index);
+    std::ifstream level_file(dir + "/level"), size_file(dir + "/size");
+    int level = 0;
+    std::string size;
+    if (!(level_file >> level) || !(size_file >> size) || size.empty()) continue;
+    double bytes = std::atof(size.c_str());
+    if (size.back() == 'K') bytes *= 1024;
+    if (size.back() == 'M') bytes *= 1024 * 1024;
+    if (level > best_level && bytes > 0) best_level = level, best = bytes;
+  }
+  if (best > 0) return best;
+  const long conf = sysconf(_SC_LEVEL3_CACHE_SIZE);
+  return conf > 0 ? double(conf) : double(8 << 20);
+}
+
+InCacheRate aa_in_cache(int threads, int steps) {
+  omp_set_num_threads(threads);
+  const double cache = last_level_cache_bytes();
+  // the largest multiple of 8 cells whose padded block holds under half the cache
+  int n = 8;
+  while (19.0 * 8 * std::pow(n + 10, 3) < 0.5 * double(cache)) n += 8;
+  const std::int64_t sx = n + 2, sxy = sx * sx, N = sxy * sx;
+  AlignedDoubles f(std::size_t(19 * N), 0.0);
+  for (std::int64_t i = 0; i < 19 * N; ++i) f.data[i] = 1e-3 * double(i % 13 - 6) / 6.0;
+  std::vector<kernels::Segment> segments;
+  for (int z = 1; z <= n; ++z)
+    for (int y = 1; y <= n; ++y) segments.push_back({1 + y * sx + z * sxy, n});
+  kernels::SweepArrays<double> a{f.data, f.data, N, sx, sxy, segments.data(),
+                                 std::int64_t(segments.size()), {0, 0, 0}, nullptr, nullptr,
+                                 nullptr};
+  const kernels::TrtRates rates{1 / 0.8, 1 / (0.5 + 0.1875 / 0.3)};
+  const int even_steps = std::max(2, steps - steps % 2);
+  for (int s = 0; s < 2; ++s) kernels::stream_collide_trt_aa(a, rates, s % 2 == 1);
+  const double best = best_seconds(9, [&] {
+    for (int s = 0; s < even_steps; ++s) kernels::stream_collide_trt_aa(a, rates, s % 2 == 1);
+  });
+  return {n, 19.0 * 8 * double(N) / (1 << 20), std::pow(double(n), 3) * even_steps / best / 1e6};
 }
 
 // A periodic elastic gas at solid fraction 0.3 of 5 um spheres (Table 1, dt = 10 ns), on a
@@ -413,6 +474,16 @@ int lbm_bench(const LbmBenchOptions& o) {
                 100.0 * row.result.mlups * 1e6 * min_bytes / memory,
                 100.0 * row.result.mlups * 1e6 * real_bytes / memory);
   }
+  for (std::size_t k = 0; k < thread_counts.size(); ++k) {
+    const InCacheRate c = aa_in_cache(thread_counts[k], 8 * steps);
+    if (k == 0)
+      std::printf("in cache: the AA kernel alone (no boundaries) in double over %d^3 cells (%.1f "
+                  "MiB of populations, within half the %.0f MiB last-level cache):",
+                  c.cells_per_side, c.mib, last_level_cache_bytes() / (1 << 20));
+    std::printf("%s %.1f MLUPS (%d thread%s)", k ? ";" : "", c.mlups, thread_counts[k],
+                thread_counts[k] > 1 ? "s" : "");
+  }
+  std::printf(".\n");
   std::printf(
       "\nmin B: populations read + written per cell update (19 + 19); real B: plus the "
       "write-allocate of the destination (the stores are ordinary; none for aa, in-place and "

@@ -250,11 +250,13 @@ def parse_lbm(text, path):
 
     def rates(part):
         return {int(m[0]): {"triad": float(m[1]), "triad_wa": float(m[2]), "copy": float(m[3]),
-                            "plain_copy": bool(m[4]), "vector_ops": float(m[5])}
+                            "plain_copy": bool(m[4]), "vector_ops": float(m[5]),
+                            "vector_adds": float(m[6]) if m[6] else None}
                 for m in re.findall(
                     r"^\s+threads\s+(\d+): triad ([0-9.]+) GB/s as STREAM.*?, ([0-9.]+) GB/s with "
                     r"its write-allocate.*?; non-temporal copy ([0-9.]+) GB/s \(16 B/element"
-                    r"(, plain stores[^)]*)?\); vector arithmetic ([0-9.e+]+) ops/s", part, re.M)}
+                    r"(, plain stores[^)]*)?\); vector arithmetic ([0-9.e+]+) ops/s"
+                    r"(?: \(\d+ doubles each\), additions alone ([0-9.e+]+) ops/s)?", part, re.M)}
     s = need(re.search(r"^(D3Q\d+) (.*?), (\d+)\^3 cells, best of (\d+) x (\d+) steps", text,
                        re.M), "sweep header", path)
     rows = [{"domain": m[0], "storage": m[1], "threads": int(m[2]), "kernel": m[3],
@@ -264,8 +266,13 @@ def parse_lbm(text, path):
                                 r"([0-9.]+)\s+([0-9.]+)\s+(\d+)%\s+(\d+)%\s*$", text, re.M)]
     need(rows, "sweep rows", path)
     # older outputs count per 8 cells (their vectors had 8 doubles), newer per vector
-    ops = re.search(r"^arithmetic: (\d+) vector operations per (?:8 cells|vector of (\d+) cells)",
-                    text, re.M)
+    ops = re.search(r"^arithmetic: (\d+) vector operations per (?:8 cells|vector of (\d+) cells"
+                    r"(?: in double, (\d+) of them additions)?)", text, re.M)
+    in_cache_line = re.search(r"^in cache: .*? over (\d+)\^3 cells .*$", text, re.M)
+    in_cache = ({int(t): float(v) for v, t in
+                 re.findall(r"([0-9.]+) MLUPS \((\d+) threads?\)", in_cache_line.group(0))}
+                if in_cache_line else {})
+    in_cache_side = int(in_cache_line.group(1)) if in_cache_line else None
     dev_head = re.search(r"^device fluids \((.*)\), best of", text, re.M)
     # the AA sweep's two columns are printed since it runs the devices; older outputs lack them
     devices = [{"case": m[0], "threads": int(m[1]), "cells": int(m[2]), "fluid": int(m[3]),
@@ -282,6 +289,8 @@ def parse_lbm(text, path):
             "repeats": int(s.group(4)), "steps": int(s.group(5)), "rows": rows,
             "ops_per_vector": int(ops.group(1)) if ops else None,
             "lanes": int(ops.group(2) or 8) if ops else None,
+            "adds_per_vector": int(ops.group(3)) if ops and ops.group(3) else None,
+            "in_cache": in_cache, "in_cache_side": in_cache_side,
             "devices": devices, "device_setup": dev_head.group(1) if dev_head else None}
 
 
@@ -375,6 +384,8 @@ def fluid_section(d, meta, raw_rel, writer):
                   if t in d[w]) for t in threads}
     ops = {t: max(d[w][t]["vector_ops"] for w in ("before", "after") if t in d[w])
            for t in threads}
+    adds = {t: max((d[w][t]["vector_adds"] or 0) for w in ("before", "after") if t in d[w])
+            for t in threads}
     dbl = next(r for r in rows if r["storage"] == "double")
     out = [FIRST_HEADING, ""]
     out += [l.format(bytes=f"{dbl['min_bytes']:.0f}", real=f"{dbl['real_bytes']:.0f}")
@@ -420,7 +431,11 @@ def fluid_section(d, meta, raw_rel, writer):
                "`stream-only` moves the populations along the pull pattern with the same "
                "prefetch and no arithmetic; `collide-only` does all the arithmetic with each "
                "cell reading its own populations (kernels/sweep_probes.hpp). The probes run in "
-               "the periodic cube.")
+               "the periodic cube." + (
+                   f" **In cache**: the AA kernel alone (no boundaries) on {d['in_cache_side']}^3 "
+                   "cells whose populations fit in half the last-level cache (its size from "
+                   "/sys/devices/system/cpu), best of 9: the collision's rate with no memory "
+                   "traffic to wait for." if d.get("in_cache_side") else ""))
     out += ["", f"## Results ({meta.get('started', 'date ' + NOT_RECORDED)})", "",
             "| domain | storage | threads | reference MLUPS | vector MLUPS | speed-up | "
             "stream-only | collide-only | vector: of real | vector: of min |",
@@ -482,11 +497,11 @@ def fluid_section(d, meta, raw_rel, writer):
                        f"{v['runs']:,} | {v['mean_run']:.1f} | {v['mlups']:.1f} | "
                        f"{pct(v['of_cube'])} | {aa_cells} |")
     out += ["", "## Reading the numbers", ""]
-    out += fluid_reading(d, by, domains, threads, mem, ops)
+    out += fluid_reading(d, by, domains, threads, mem, ops, adds)
     return out
 
 
-def fluid_reading(d, by, domains, threads, mem, ops):
+def fluid_reading(d, by, domains, threads, mem, ops, adds):
     out = []
     speed = {(dm, t): by[(dm, "double", t, "vector")]["mlups"] /
              by[(dm, "double", t, "reference")]["mlups"]
@@ -500,6 +515,20 @@ def fluid_reading(d, by, domains, threads, mem, ops):
                    "in the same run (" + listing(
                        f"{times(x)} in the {show(dm)} on {t} thread{'s' if t > 1 else ''}"
                        for (dm, t), x in speed.items()) +
+                   f"; target {times(TARGET_SPEEDUP)}: {met}).")
+    # the AA sweep is what cases run by default: its speed-up is the one the target asks about
+    speed_aa = {(dm, t): by[(dm, "double", t, "aa")]["mlups"] /
+                by[(dm, "double", t, "reference")]["mlups"]
+                for dm in domains for t in threads
+                if (dm, "double", t, "aa") in by and (dm, "double", t, "reference") in by}
+    if speed_aa:
+        g = list(speed_aa.values())
+        met = "met" if min(g) >= TARGET_SPEEDUP else (
+            "not met" if max(g) < TARGET_SPEEDUP else "met by some rows")
+        out.append(f"- **The AA sweep (the default) in double: {span(g, times)}** the reference's "
+                   "MLUPS in the same run (" + listing(
+                       f"{times(x)} in the {show(dm)} on {t} thread{'s' if t > 1 else ''}"
+                       for (dm, t), x in speed_aa.items()) +
                    f"; target {times(TARGET_SPEEDUP)}: {met}).")
     vec = [by[(dm, "double", t, "vector")] for dm in domains for t in threads
            if (dm, "double", t, "vector") in by]
@@ -523,8 +552,13 @@ def fluid_reading(d, by, domains, threads, mem, ops):
         cap = (ops[t1] / d["ops_per_vector"] * d["lanes"] / 1e6 if d["ops_per_vector"]
                else None)
         cap_text = (f"; the arithmetic alone would allow {cap:.0f} MLUPS at the measured vector "
-                    f"rate ({d['ops_per_vector']} operations per {d['lanes']} cells), so the collision uses "
-                    f"{pct(co['mlups'] / cap)} of it" if cap else "")
+                    f"rate ({d['ops_per_vector']} operations per {d['lanes']} cells), so the "
+                    f"collision uses {pct(co['mlups'] / cap)} of it" if cap else "")
+        add_cap = (adds[t1] / d["adds_per_vector"] * d["lanes"] / 1e6
+                   if d.get("adds_per_vector") and adds.get(t1) else None)
+        if add_cap:
+            cap_text += (f"; its {d['adds_per_vector']} additions alone, at the measured rate of "
+                         f"additions, would allow {add_cap:.0f} MLUPS")
         verdict = ("memory-bound: the arithmetic costs little on top of the data movement"
                    if vc["mlups"] >= 0.8 * so["mlups"] else
                    "still limited by more than memory: the full sweep runs well below streaming "
@@ -588,7 +622,32 @@ def fluid_reading(d, by, domains, threads, mem, ops):
     aa = [(t, by[(dm, "double", t, "aa")], by.get((dm, "double", t, "vector")),
            by.get((dm, "double", t, "in-place")), by.get((dm, "double", t, "stream-NT")),
            by.get((dm, "double", t, "stream-only")))
-          for dm in domains for t in threads if (dm, "double", t, "aa") in by]
+          for dm in domains for t in threads if dm == cube and (dm, "double", t, "aa") in by]
+    if aa and d.get("in_cache") and aa[0][0] in d["in_cache"]:
+        # one thread: over memory, and the same kernel with no memory traffic to wait for
+        t, r = aa[0][0], aa[0][1]
+        memory = mem[t] * 1e3 / r["min_bytes"]  # GB/s over bytes per update: MLUPS
+        alone = d["in_cache"][t]
+        goal = TARGET_OF_MIN * memory
+        out.append(f"- **The AA sweep against its bounds** ({show(cube)}, double, {t} thread): "
+                   f"over memory it runs at {r['mlups']:.1f} MLUPS; its kernel alone, on "
+                   f"{d['in_cache_side']}^3 cells whose populations stay in the cache, at "
+                   f"{alone:.1f}: the core's own rate for this collision, with no memory traffic "
+                   f"to wait for. The memory rate allows {memory:.0f} MLUPS at "
+                   f"{r['min_bytes']:.0f} B, and the target's {pct(TARGET_OF_MIN)} of it is "
+                   f"{goal:.0f}. " + (
+                       f"The collision alone reaches {pct(alone / goal)} of that, so on this "
+                       "machine the arithmetic, whose every operation the bit-identity with the "
+                       "reference fixes, keeps the sweep below the target whatever the memory "
+                       "does; " + (
+                           f"over memory it runs as fast as in the cache ({pct(r['mlups'] / alone)}"
+                           " of that rate; the machine's noise is larger than the difference): "
+                           "memory is not what holds it back."
+                           if r["mlups"] >= 0.9 * alone else
+                           f"over memory it runs at {pct(r['mlups'] / alone)} of that rate.")
+                       if alone < goal else
+                       f"The collision alone runs at {times(alone / goal)} that: the arithmetic "
+                       "leaves room, and the gap is in how the memory traffic overlaps it."))
     if aa:
         parts = [f"{r['mlups']:.1f} MLUPS on {t} thread{'s' if t > 1 else ''} "
                  f"({times(r['mlups'] / v['mlups'])} the vector sweep, {pct(r['of_min'])} of the "
