@@ -294,10 +294,7 @@ void transpose_stencils(const Stencils& s, std::int64_t markers, const double* v
 
 void pack_markers(const double* const force[3], std::int64_t markers, double* packed) {
 #pragma omp parallel for schedule(static) if (markers > 4096)
-  for (std::int64_t m = 0; m < markers; ++m) {
-    for (int d = 0; d < 3; ++d) packed[4 * m + d] = force[d][m];
-    packed[4 * m + 3] = 0.0;
-  }
+  for (std::int64_t m = 0; m < markers; ++m) pack_marker(force, m, packed);
 }
 
 void spread_gathered(const CellStencils& t, std::int64_t cells, const double* packed,

@@ -121,6 +121,11 @@ void transpose_stencils(const Stencils& s, std::int64_t markers, const double* v
 // The marker forces packed for spread_gathered: packed[4 m + d] = force[d][m], d < 3 (a marker's
 // force is then one vector load; packed[4 m + 3] is unused).
 void pack_markers(const double* const force[3], std::int64_t markers, double* packed);
+// One marker's entry of it.
+inline void pack_marker(const double* const force[3], std::int64_t m, double* packed) {
+  for (int d = 0; d < 3; ++d) packed[4 * m + d] = force[d][m];
+  packed[4 * m + 3] = 0.0;
+}
 // field[3 k + d] = scale[k] sum over k's entries of w V force_d of marker m (scale null: 1), from
 // the packed forces; every cell of the field is written. The entries alternate between two sums,
 // added at the end: half the chain of dependent additions, the same order on any thread count.

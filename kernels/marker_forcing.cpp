@@ -6,19 +6,32 @@ namespace cloglb::kernels {
 
 namespace {
 
-// sum_m V_m a_m . b_m, per sphere in marker order, then over spheres in order
-double volume_dot(const MarkerForcingProblem& p, double* sphere_sum, double* const a[3],
-                  double* const b[3]) {
+// sum over the markers of term(m), per sphere in marker order, then over spheres in order (the
+// same sum on any thread count). term may also update marker m's own values first: the solve's
+// passes over the markers ride along with the sums that follow them.
+template <class Term>
+double sphere_sums(const MarkerForcingProblem& p, double* sphere_sum, Term&& term) {
 #pragma omp parallel for schedule(static) if (p.markers > 4096)
   for (std::int64_t s = 0; s < p.spheres; ++s) {
     double sum = 0;
-    for (std::size_t m = p.first[s]; m < p.first[s + 1]; ++m)
-      sum += p.volume[m] * (a[0][m] * b[0][m] + a[1][m] * b[1][m] + a[2][m] * b[2][m]);
+    for (std::size_t m = p.first[s]; m < p.first[s + 1]; ++m) sum += term(std::int64_t(m));
     sphere_sum[s] = sum;
   }
   double total = 0;
   for (std::int64_t s = 0; s < p.spheres; ++s) total += sphere_sum[s];
   return total;
+}
+
+// V_m a_m . b_m
+inline double volume_product(const MarkerForcingProblem& p, double* const a[3],
+                             double* const b[3], std::int64_t m) {
+  return p.volume[m] * (a[0][m] * b[0][m] + a[1][m] * b[1][m] + a[2][m] * b[2][m]);
+}
+
+// sum_m V_m a_m . b_m
+double volume_dot(const MarkerForcingProblem& p, double* sphere_sum, double* const a[3],
+                  double* const b[3]) {
+  return sphere_sums(p, sphere_sum, [&](std::int64_t m) { return volume_product(p, a, b, m); });
 }
 
 // out += sign c f at marker m, or sign c (I - n n) f with normals (the tangential part)
@@ -46,11 +59,13 @@ void interpolate_cells(const MarkerForcingProblem& p, const double* field, doubl
     interpolate(p.stencils, p.ncell, field, p.markers, out);
 }
 
-// field = scale (spread force) at the support cells, scale null: 1
+// field = scale (spread force) at the support cells, scale null: 1. With interleaved fields
+// `packed` says that w.packed already holds the force (the direction's update packs it).
 void spread_cells(const MarkerForcingProblem& p, const MarkerForcingWork& w,
-                  double* const force[3], const double* scale, double* field) {
+                  double* const force[3], const double* scale, double* field,
+                  bool packed = false) {
   if (p.interleaved) {
-    pack_markers(force, p.markers, w.packed);
+    if (!packed) pack_markers(force, p.markers, w.packed);
     spread_gathered(p.transposed, p.support_cells, w.packed, scale, field);
     return;
   }
@@ -107,6 +122,7 @@ MarkerForcingResult solve_marker_forcing(const MarkerForcingProblem& p, const Ma
       add_compliance(p, f, m, -1.0, r);
     }
     for (int d = 0; d < 3; ++d) dir[d][m] = r[d][m];
+    if (p.interleaved) pack_marker(dir, m, w.packed);
   }
   MarkerForcingResult out;
   if (M == 0 || volume_sum <= 0) {
@@ -124,27 +140,30 @@ MarkerForcingResult solve_marker_forcing(const MarkerForcingProblem& p, const Ma
       break;
     }
     if (out.iterations >= max_iterations) break;
-    // A dir: spread, divide by 2 rho, interpolate
-    spread_cells(p, w, dir, half_inverse, G);
+    // A dir: spread (dir is packed), divide by 2 rho, interpolate; the compliance's part with
+    // the curvature's sum
+    spread_cells(p, w, dir, half_inverse, G, true);
     interpolate_cells(p, G, img);
-    if (p.compliance != 0)
-#pragma omp parallel for schedule(static) if (M > 4096)
-      for (std::int64_t m = 0; m < M; ++m) add_compliance(p, dir, m, 1.0, img);
-    const double curvature = volume_dot(p, w.sphere_sum, dir, img);
+    const double curvature = sphere_sums(p, w.sphere_sum, [&](std::int64_t m) {
+      if (p.compliance != 0) add_compliance(p, dir, m, 1.0, img);
+      return volume_product(p, dir, img, m);
+    });
     if (!(curvature > 0)) break;  // A is singular along dir: nothing left that forcing can reach
     const double alpha = rr / curvature;
-#pragma omp parallel for schedule(static) if (M > 4096)
-    for (std::int64_t m = 0; m < M; ++m)
+    const double rr_next = sphere_sums(p, w.sphere_sum, [&](std::int64_t m) {
       for (int d = 0; d < 3; ++d) {
         f[d][m] += alpha * dir[d][m];
         r[d][m] -= alpha * img[d][m];
       }
-    const double rr_next = volume_dot(p, w.sphere_sum, r, r);
+      return volume_product(p, r, r, m);
+    });
     const double beta = rr_next / rr;
     rr = rr_next;
 #pragma omp parallel for schedule(static) if (M > 4096)
-    for (std::int64_t m = 0; m < M; ++m)
+    for (std::int64_t m = 0; m < M; ++m) {
       for (int d = 0; d < 3; ++d) dir[d][m] = r[d][m] + beta * dir[d][m];
+      if (p.interleaved) pack_marker(dir, m, w.packed);
+    }
     ++out.iterations;
   }
   out.slip = std::sqrt(rr / volume_sum);

@@ -6,8 +6,8 @@
 // and DEM sub-step (the DEM benchmark), per particle and smoothing-stencil cell.
 namespace cloglb::sim {
 
-constexpr double kPerCell = 4.803e-08, kPerMarkerIteration = 6.578e-07,
-                 kPerSubstep = 1.697e-07, kPerStencilCell = 1.006e-07;
+constexpr double kPerCell = 3.208e-08, kPerMarkerIteration = 6.968e-07,
+                 kPerSubstep = 1.697e-07, kPerStencilCell = 2.809e-07;
 
 // The solved forcing's mean conjugate-gradient iterations per fluid step on the base rung's
 // demo (6 cells per diameter, 5 ms); its set-up costs another 1.5 sweeps.

@@ -66,9 +66,10 @@ def errors(entry):
     return out
 
 
-def check_numbers(sets):
-    """Cells, steps per ms, DEM sub-steps and markers per particle from `cloglb check`."""
-    cmd = [CLOGLB, "check", "cases/connected-demo.toml"]
+def check_numbers(sets, case="cases/connected-demo.toml"):
+    """Cells, steps per ms, DEM sub-steps, markers per particle, the particles in the domain on
+    average and the simulated time, from `cloglb check`."""
+    cmd = [CLOGLB, "check", case]
     for s in sets:
         cmd += ["--set", s]
     out = subprocess.run(cmd, capture_output=True, text=True, cwd=root).stdout
@@ -77,9 +78,13 @@ def check_numbers(sets):
     sub = re.search(r"DEM substeps\s+([0-9]+)", out)
     markers = re.search(r"([0-9]+) markers x", out)
     stencil = re.search(r"smoothing stencil of ([0-9]+) cells", out)
+    mean = re.search(r"in the domain ([0-9.e+]+) on average", out)
+    simulated = re.search(r"^\s+steps\s+[0-9]+ \(([0-9.e+-]+) s simulated\)", out, re.M)
     return dict(cells=cells, steps_per_ms=1e-3 / dt, substeps=int(sub.group(1)) if sub else 1,
                 markers=int(markers.group(1)) if markers else 0,
-                stencil=int(stencil.group(1)) if stencil else 0)
+                stencil=int(stencil.group(1)) if stencil else 0,
+                mean_particles=float(mean.group(1)) if mean else None,
+                simulated_s=float(simulated.group(1)) if simulated else None)
 
 
 # The retraction the runs before the solved forcing used (3 multi-direct sweeps): their marker
@@ -283,6 +288,22 @@ def estimated_demo_cost(fit, cpd):
     return per_step * n["steps_per_ms"] / N, n
 
 
+FULL_CASE = "cases/connected.toml"
+
+
+def full_case_estimate(fit):
+    """The study's full case at its own resolution by this fit: core-seconds per simulated ms for
+    the grid, per particle, and in all for the particles `check` counts in the device on average
+    (each fed particle about one transit), with the default forcing's sweeps of the base rung."""
+    n = check_numbers([], FULL_CASE)
+    N = n["mean_particles"] or 0.0
+    sweeps = fit.get("base_sweeps", 3)
+    fluid = fit["a"] * n["cells"] * n["steps_per_ms"]
+    particle = (fit["b"] * n["markers"] * sweeps + fit["c"] * n["substeps"]) * n["steps_per_ms"]
+    return dict(n=n, particles=N, sweeps=sweeps, fluid=fluid, particle=particle,
+                total=fluid + N * particle)
+
+
 RUNGS = [(4, "r4"), (6, "r6"), (8, "r8"), (12, "r12"), (16, "r16")]
 
 
@@ -451,6 +472,21 @@ windows enter (below); their reference errors are measured.
     md.append("\n| run | measured s per step | model | error |\n|---|---|---|---|")
     for name, y, p in fit["runs"]:
         md.append("| %s | %.4g | %.4g | %+.1f%% |" % (name, y, p, 100 * (p / y - 1)))
+    full = full_case_estimate(fit)
+    fn = full["n"]
+    md.append("\nThe study's full case, `%s`, by this fit (its grid, steps and markers as `cloglb "
+              "check` counts them: %.3g cells, %.3g fluid steps per simulated ms, %d DEM sub-steps, "
+              "%d markers per particle, %.3g forcing sweeps per step as on the base rung): the grid "
+              "%.4g core-seconds per simulated ms, each particle %.4g, and with the %.0f particles "
+              "in the device on average over its run (each fed particle about one transit) %.4g "
+              "core-seconds per simulated ms%s. `cloglb check %s` prints the same model with the "
+              "constants above compiled in." % (
+                  FULL_CASE, fn["cells"], fn["steps_per_ms"], fn["substeps"], fn["markers"],
+                  full["sweeps"], full["fluid"], full["particle"], full["particles"],
+                  full["total"],
+                  (", %.3g core-hours for its %.3g s" % (full["total"] * fn["simulated_s"] * 1e3
+                                                         / 3600, fn["simulated_s"])
+                   if fn["simulated_s"] else ""), FULL_CASE))
 
 
     # plot
