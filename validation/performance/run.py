@@ -501,35 +501,26 @@ def fluid_section(d, meta, raw_rel, writer):
     return out
 
 
-def fluid_reading(d, by, domains, threads, mem, ops, adds):
-    out = []
-    speed = {(dm, t): by[(dm, "double", t, "vector")]["mlups"] /
+def speed_up_bullet(by, domains, threads, kernel, title):
+    """A bullet of the kernel's MLUPS over the reference's, row by row, against the target."""
+    speed = {(dm, t): by[(dm, "double", t, kernel)]["mlups"] /
              by[(dm, "double", t, "reference")]["mlups"]
              for dm in domains for t in threads
-             if (dm, "double", t, "vector") in by and (dm, "double", t, "reference") in by}
-    if speed:
-        g = list(speed.values())
-        met = "met" if min(g) >= TARGET_SPEEDUP else (
-            "not met" if max(g) < TARGET_SPEEDUP else "met by some rows")
-        out.append(f"- **Speed-up in double precision: {span(g, times)}** the reference's MLUPS "
-                   "in the same run (" + listing(
-                       f"{times(x)} in the {show(dm)} on {t} thread{'s' if t > 1 else ''}"
-                       for (dm, t), x in speed.items()) +
-                   f"; target {times(TARGET_SPEEDUP)}: {met}).")
+             if (dm, "double", t, kernel) in by and (dm, "double", t, "reference") in by}
+    if not speed:
+        return []
+    g = list(speed.values())
+    met = "met" if min(g) >= TARGET_SPEEDUP else (
+        "not met" if max(g) < TARGET_SPEEDUP else "met by some rows")
+    return [f"- **{title}: {span(g, times)}** the reference's MLUPS in the same run (" + listing(
+        f"{times(x)} in the {show(dm)} on {t} thread{'s' if t > 1 else ''}"
+        for (dm, t), x in speed.items()) + f"; target {times(TARGET_SPEEDUP)}: {met})."]
+
+
+def fluid_reading(d, by, domains, threads, mem, ops, adds):
+    out = speed_up_bullet(by, domains, threads, "vector", "Speed-up in double precision")
     # the AA sweep is what cases run by default: its speed-up is the one the target asks about
-    speed_aa = {(dm, t): by[(dm, "double", t, "aa")]["mlups"] /
-                by[(dm, "double", t, "reference")]["mlups"]
-                for dm in domains for t in threads
-                if (dm, "double", t, "aa") in by and (dm, "double", t, "reference") in by}
-    if speed_aa:
-        g = list(speed_aa.values())
-        met = "met" if min(g) >= TARGET_SPEEDUP else (
-            "not met" if max(g) < TARGET_SPEEDUP else "met by some rows")
-        out.append(f"- **The AA sweep (the default) in double: {span(g, times)}** the reference's "
-                   "MLUPS in the same run (" + listing(
-                       f"{times(x)} in the {show(dm)} on {t} thread{'s' if t > 1 else ''}"
-                       for (dm, t), x in speed_aa.items()) +
-                   f"; target {times(TARGET_SPEEDUP)}: {met}).")
+    out += speed_up_bullet(by, domains, threads, "aa", "The AA sweep (the default) in double")
     vec = [by[(dm, "double", t, "vector")] for dm in domains for t in threads
            if (dm, "double", t, "vector") in by]
     if vec:
