@@ -34,6 +34,8 @@ PARTS = [
     ("interpolation (fluid to markers)", r"interpolat"),
     ("spreading (markers to fluid)", r"spread"),
     ("marker forcing solve", r"marker_forcing|solve_forcing|forcing"),
+    ("support (the stencils' cells, listed)", r"mark_stencil_cells|count_marked|list_marked|"
+                                               r"collect_support"),
     ("kernel stencils", r"stencil|roma|kernel_weight"),
     ("internal fluid / control volume", r"internal_fluid|control|InternalFluid"),
     ("moments", r"moments|pull_moments"),
