@@ -7,6 +7,8 @@
 #include <cstdint>
 #include <cstring>
 
+#include "parallel.hpp"
+
 namespace cloglb::kernels {
 
 double delta_weight(DeltaKernel k, double r) {
@@ -293,13 +295,13 @@ void transpose_stencils(const Stencils& s, std::int64_t markers, const double* v
 }
 
 void pack_markers(const double* const force[3], std::int64_t markers, double* packed) {
-#pragma omp parallel for schedule(static) if (markers > 4096)
+#pragma omp parallel for schedule(static) if (markers > kParallelMinimum)
   for (std::int64_t m = 0; m < markers; ++m) pack_marker(force, m, packed);
 }
 
 void spread_gathered(const CellStencils& t, std::int64_t cells, const double* packed,
                      const double* scale, double* field) {
-#pragma omp parallel if (cells > 4096)
+#pragma omp parallel if (cells > kParallelMinimum)
   {
     const std::int64_t threads = omp_get_num_threads(), thread = omp_get_thread_num();
     const std::int64_t entries = t.first[cells];

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "kernels/parallel.hpp"
+
 namespace cloglb::kernels {
 
 namespace {
@@ -11,7 +13,7 @@ namespace {
 // passes over the markers ride along with the sums that follow them.
 template <class Term>
 double sphere_sums(const MarkerForcingProblem& p, double* sphere_sum, Term&& term) {
-#pragma omp parallel for schedule(static) if (p.markers > 4096)
+#pragma omp parallel for schedule(static) if (p.markers > kParallelMinimum)
   for (std::int64_t s = 0; s < p.spheres; ++s) {
     double sum = 0;
     for (std::size_t m = p.first[s]; m < p.first[s + 1]; ++m) sum += term(std::int64_t(m));
@@ -93,10 +95,10 @@ MarkerForcingResult solve_marker_forcing(const MarkerForcingProblem& p, const Ma
   // 1 / (2 rho) once per solve: every iteration scales the spread field by it, and a product
   // costs a fraction of a division
   double* half_inverse = w.cell_factor;
-#pragma omp parallel for schedule(static) if (N > 4096)
+#pragma omp parallel for schedule(static) if (N > kParallelMinimum)
   for (std::int64_t k = 0; k < N; ++k) half_inverse[k] = 1.0 / (2.0 * p.rho[k]);
   // the velocity the collision would see without immersed-boundary force
-#pragma omp parallel for schedule(static) if (N > 4096)
+#pragma omp parallel for schedule(static) if (N > kParallelMinimum)
   for (std::int64_t k = 0; k < N; ++k) {
     const std::int64_t x = p.support[k];
     for (int d = 0; d < 3; ++d) G[at(d, x)] = (p.j[d][k] + 0.5 * p.body_force[d]) / p.rho[k];
@@ -105,7 +107,7 @@ MarkerForcingResult solve_marker_forcing(const MarkerForcingProblem& p, const Ma
   double volume_sum = 0;
   for (std::int64_t m = 0; m < M; ++m) volume_sum += p.volume[m];
   // the slip without forcing, the scale of the stopping test
-#pragma omp parallel for schedule(static) if (M > 4096)
+#pragma omp parallel for schedule(static) if (M > kParallelMinimum)
   for (std::int64_t m = 0; m < M; ++m)
     for (int d = 0; d < 3; ++d)
       // a marker without any fluid cell in its stencil cannot be forced: no equation
@@ -114,7 +116,7 @@ MarkerForcingResult solve_marker_forcing(const MarkerForcingProblem& p, const Ma
   // the slip left with the starting guess
   spread_cells(p, w, f, half_inverse, G);
   interpolate_cells(p, G, img);
-#pragma omp parallel for schedule(static) if (M > 4096)
+#pragma omp parallel for schedule(static) if (M > kParallelMinimum)
   for (std::int64_t m = 0; m < M; ++m)
   {
     if (p.stencils.count[m] > 0) {
@@ -159,7 +161,7 @@ MarkerForcingResult solve_marker_forcing(const MarkerForcingProblem& p, const Ma
     });
     const double beta = rr_next / rr;
     rr = rr_next;
-#pragma omp parallel for schedule(static) if (M > 4096)
+#pragma omp parallel for schedule(static) if (M > kParallelMinimum)
     for (std::int64_t m = 0; m < M; ++m) {
       for (int d = 0; d < 3; ++d) dir[d][m] = r[d][m] + beta * dir[d][m];
       if (p.interleaved) pack_marker(dir, m, w.packed);

@@ -12,6 +12,7 @@
 #include "coupling/calibrated_retraction_table.hpp"
 #include "coupling/calibrated_sweep_retraction_table.hpp"
 #include "kernels/marker_forcing.hpp"
+#include "kernels/parallel.hpp"
 
 namespace cloglb::coupling {
 
@@ -227,7 +228,7 @@ void ImmersedSpheres::collect_support_cells() {
   // the force of the previous support goes: the spheres may have left those cells
   double* F = fluid_.force_density();
   const std::int64_t old_n = std::int64_t(support_.size());
-#pragma omp parallel for schedule(static) if (old_n > 4096)
+#pragma omp parallel for schedule(static) if (old_n > kernels::kParallelMinimum)
   for (std::int64_t k = 0; k < old_n; ++k)
     for (int d = 0; d < 3; ++d) F[d * g.ncell + support_[k]] = 0.0;
   // memory order: the streamed-moment gathers run along the rows, which the row form needs (in
@@ -244,14 +245,14 @@ void ImmersedSpheres::collect_support_cells() {
   support_.resize(n);
   kernels::list_marked(support_index_.data(), g.ncell, support_chunk_counts_.data(),
                        support_.data());
-#pragma omp parallel for schedule(static) if (m > 4096)
+#pragma omp parallel for schedule(static) if (m > kernels::kParallelMinimum)
   for (std::int64_t k = 0; k < m; ++k)
     for (int t = 0; t < stencil_count_[k]; ++t) {
       std::int64_t& cell = stencil_cells_[std::size_t(k) * size + t];
       cell = support_index_[cell];
     }
   kernels::find_rows(stencils(), m);
-#pragma omp parallel for schedule(static) if (n > 4096)
+#pragma omp parallel for schedule(static) if (n > kernels::kParallelMinimum)
   for (std::size_t k = 0; k < n; ++k) support_index_[support_[k]] = -1;
   const std::int64_t entries = kernels::stencil_entries(stencils(), m);
   cell_first_.resize(n + 1);
@@ -298,7 +299,7 @@ void ImmersedSpheres::forcing() {
     sweep_forcing(st, j, Fs);
   } else {
     // the rigid-body velocity at each marker
-#pragma omp parallel for schedule(static) if (m > 4096)
+#pragma omp parallel for schedule(static) if (m > kernels::kParallelMinimum)
     for (std::int64_t s = 0; s < ns; ++s) {
       const auto& sp = spheres_[s];
       for (std::size_t i = first_marker_[s]; i < first_marker_[s + 1]; ++i) {
@@ -355,11 +356,11 @@ void ImmersedSpheres::forcing() {
     statistics_.unconverged += !last_solve_.converged;
     statistics_.most_iterations = std::max(statistics_.most_iterations, last_solve_.iterations);
   }
-#pragma omp parallel for schedule(static) if (n > 4096)
+#pragma omp parallel for schedule(static) if (n > kernels::kParallelMinimum)
   for (std::int64_t k = 0; k < n; ++k)
     for (int d = 0; d < 3; ++d) F[d * g.ncell + support_[k]] = Fs[3 * k + d];
   // F_p = -sum_m f_m V_m, about the centre for the torque
-#pragma omp parallel for schedule(static) if (m > 4096)
+#pragma omp parallel for schedule(static) if (m > kernels::kParallelMinimum)
   for (std::int64_t s = 0; s < ns; ++s)
     for (std::size_t i = first_marker_[s]; i < first_marker_[s + 1]; ++i) {
       const Vec3& r = shapes_[s].offsets[i - first_marker_[s]];
@@ -382,13 +383,13 @@ void ImmersedSpheres::sweep_forcing(const kernels::Stencils& st, double* const j
   const kernels::CellStencils transposed = cell_stencils();
   for (int it = 0; it < params_.iterations; ++it) {
     // the velocity the collision would see with the force so far: u = (j + (F_body + F)/2) / rho
-#pragma omp parallel for schedule(static) if (n > 4096)
+#pragma omp parallel for schedule(static) if (n > kernels::kParallelMinimum)
     for (std::int64_t k = 0; k < n; ++k)
       for (int d = 0; d < 3; ++d)
         scratch_[3 * k + d] = (j[d][k] + 0.5 * (body[d] + F[3 * k + d])) / rho_[k];
     kernels::interpolate_interleaved(st, scratch_.data(), m, up);
     const std::int64_t ns = std::int64_t(spheres_.size());
-#pragma omp parallel for schedule(static) if (m > 4096)
+#pragma omp parallel for schedule(static) if (m > kernels::kParallelMinimum)
     for (std::int64_t s = 0; s < ns; ++s) {
       const auto& sp = spheres_[s];
       for (std::size_t i = first_marker_[s]; i < first_marker_[s + 1]; ++i) {

@@ -306,15 +306,15 @@ TEST(Ibm, CompactFormsAgreeWithTheListedFormToRoundOff) {
 }
 
 // Spreading through the transposed stencils against the listed scatter, on a support big enough
-// for the parallel loops (more than 4096 markers and cells): cells that many markers reach (more
-// than a hundred entries), cells that none reaches (written as zero), and thread counts that
+// for the parallel loops (more markers and cells than kParallelMinimum): cells that many markers
+// reach (more than a hundred entries), cells that none reaches (written as zero), and thread counts that
 // split the entries unevenly; the transposition itself the same on 1, 2 and 3 threads.
 // Reference: the listed scatter, summed in marker order; to round-off (1e-14 of the largest
 // value, with O(1) data), and the same bits on 1, 2 and 3 threads.
 TEST(Ibm, TransposedSpreadingMatchesTheListedScatterOnAnyThreadCount) {
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> u01(0, 1);
-  // cells and markers both above the 4096 of the parallel loops
+  // cells and markers both above the parallel loops' minimum
   const std::int64_t n = 8000, m = 5000, unreached = 50;
   const int size = stencil_size(DeltaKernel::roma3);
   std::vector<int> count(m);

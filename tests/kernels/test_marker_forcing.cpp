@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "kernels/marker_forcing.hpp"
+#include "kernels/parallel.hpp"
 
 namespace cloglb::kernels {
 namespace {
@@ -299,7 +300,7 @@ TEST(MarkerForcing, CompactInterleavedFieldsSolveLikeTheGridsFieldsToRoundOff) {
 TEST(MarkerForcing, BitwiseTheSameOnOneAndTwoThreads) {
   // enough markers for the parallel loops to run in parallel
   const Scene s(40, 30, 200, 5);
-  ASSERT_GT(s.markers(), 4096);
+  ASSERT_GT(s.markers(), kParallelMinimum);
   const int threads = omp_get_max_threads();
   omp_set_num_threads(1);
   const Solution one = solve(s, 1e-6);
