@@ -25,7 +25,7 @@ namespace cloglb::kernels {
 // multiply-add and addition chains on the sweep's vectors (kVectorDoubles doubles; no memory
 // traffic). The chains and their two constants fit the registers: with more, the compiler spills
 // them to the stack and the probe measures loads and stores (8 + 8 chains of AVX-512 width on
-// AVX2 ran at a tenth of the sweep's own rate). Returns a value that depends on every result, so
+// AVX2 ran at an eighth of the sweep's own rate). Returns a value that depends on every result, so
 // nothing is elided.
 inline constexpr int kVectorArithmeticChains = kVectorRegisters == 32 ? 8 : 6;
 inline constexpr int kVectorArithmeticOpsPerRound = 2 * kVectorArithmeticChains;
