@@ -209,7 +209,8 @@ void mark_stencil_cells(const Stencils& s, std::int64_t markers, std::int32_t* m
       __atomic_store_n(mark + s.cells[m * s.size + e], std::int32_t(0), __ATOMIC_RELAXED);
 }
 
-std::int64_t count_marked(const std::int32_t* mark, std::int64_t ncell, std::int64_t* chunk_counts) {
+std::int64_t count_marked(const std::int32_t* mark, std::int64_t ncell,
+                          std::int64_t* chunk_counts) {
   const std::int64_t chunks = support_chunks(ncell);
 #pragma omp parallel for schedule(static) if (chunks > 4)
   for (std::int64_t c = 0; c < chunks; ++c) {

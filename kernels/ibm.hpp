@@ -93,7 +93,8 @@ inline std::int64_t support_chunks(std::int64_t ncell) {
   return (ncell + kSupportChunk - 1) / kSupportChunk;
 }
 void mark_stencil_cells(const Stencils& s, std::int64_t markers, std::int32_t* mark);
-std::int64_t count_marked(const std::int32_t* mark, std::int64_t ncell, std::int64_t* chunk_counts);
+std::int64_t count_marked(const std::int32_t* mark, std::int64_t ncell,
+                          std::int64_t* chunk_counts);
 void list_marked(std::int32_t* mark, std::int64_t ncell, const std::int64_t* chunk_counts,
                  std::int64_t* support);
 
@@ -112,9 +113,9 @@ struct CellStencils {
 // The entries the transposed stencils need: the markers' stencil cells, sum of count[m].
 std::int64_t stencil_entries(const Stencils& s, std::int64_t markers);
 // Fills `out` from stencils whose cells index the support 0 .. cells - 1, on up to `threads`
-// threads (at most 1024), each counting and then filling the entries of its own range of markers (so each cell
-// still lists its markers in order: the same result on any thread count). `counts` is scratch of
-// threads x cells values.
+// threads (at most 1024), each counting and then filling the entries of its own range of markers
+// (so each cell still lists its markers in order: the same result on any thread count). `counts`
+// is scratch of threads x cells values.
 void transpose_stencils(const Stencils& s, std::int64_t markers, const double* volume,
                         std::int64_t cells, int threads, std::int64_t* counts,
                         const CellStencils& out);

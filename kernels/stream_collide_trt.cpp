@@ -23,7 +23,6 @@
 #include "d3q19.hpp"
 #include "segment_loop.hpp"
 #include "vector_width.hpp"
-#include "vector_width.hpp"
 
 namespace cloglb::kernels {
 namespace {

@@ -525,7 +525,8 @@ int lbm_bench(const LbmBenchOptions& o) {
     return ops_per_s / ops * kernels::kVectorDoubles / 1e6;
   };
   for (std::size_t k = 0; k < thread_counts.size(); ++k)
-    std::printf(" %.0f MLUPS (%d thread%s)%s", cap(rates[k].vector_ops_per_s, kCollisionOpsPerVector),
+    std::printf(" %.0f MLUPS (%d thread%s)%s",
+                cap(rates[k].vector_ops_per_s, kCollisionOpsPerVector),
                 thread_counts[k], thread_counts[k] > 1 ? "s" : "",
                 k + 1 < thread_counts.size() ? "," : "");
   std::printf("; its additions alone, at the measured rate of additions, at");

@@ -307,8 +307,8 @@ TEST(Ibm, CompactFormsAgreeWithTheListedFormToRoundOff) {
 
 // Spreading through the transposed stencils against the listed scatter, on a support big enough
 // for the parallel loops (more markers and cells than kParallelMinimum): cells that many markers
-// reach (more than a hundred entries), cells that none reaches (written as zero), and thread counts that
-// split the entries unevenly; the transposition itself the same on 1, 2 and 3 threads.
+// reach (more than a hundred entries), cells that none reaches (written as zero), and thread
+// counts that split the entries unevenly; the transposition itself the same on 1, 2 and 3 threads.
 // Reference: the listed scatter, summed in marker order; to round-off (1e-14 of the largest
 // value, with O(1) data), and the same bits on 1, 2 and 3 threads.
 TEST(Ibm, TransposedSpreadingMatchesTheListedScatterOnAnyThreadCount) {
