@@ -611,14 +611,28 @@ MemoryUse DemSystem::memory_use(int threads, bool external_loads, bool springs) 
   // wall contacts, Verlet reference position, candidate walls (about two each)
   const double lists = sizeof(std::vector<std::pair<std::size_t, ContactHistory>>) +
                        3 * sizeof(double) + 3 * sizeof(std::uint32_t);
-  const double loads = external_loads ? 6.0 * sizeof(double) : 0.0;
+  // coupled: the fluid's loads (external and applied force and torque, 9), the sub-steps' drag
+  // (c, c_r, reference velocities, impulse, kick start: 14) and added inertia (2), and the pair
+  // resistance's implicit solve: its force (6), each body's mass, right-hand side and velocities
+  // (14), indices (4 ints), and a workspace per thread for the largest cluster, at most every
+  // particle (kernels::resistance_workspace)
+  const double loads =
+      external_loads
+          ? (9.0 + 16.0 + 6.0 + 14.0) * sizeof(double) + 4.0 * sizeof(int) +
+                double(kernels::resistance_workspace(1)) * sizeof(double) * threads
+          : 0.0;
   m.per_particle = columns + buffers + lists + loads;
-  // the list, the previous list (to carry the histories), the contact flag, the springs
+  // the list, the previous list (to carry the histories), the contact flag, the springs; coupled,
+  // a resistance link at most per pair (its two ends, normal and coefficients)
   m.per_pair =
-      2 * sizeof(std::pair<int, int>) + sizeof(char) + (springs ? sizeof(ContactSprings) : 0.0);
+      2 * sizeof(std::pair<int, int>) + sizeof(char) + (springs ? sizeof(ContactSprings) : 0.0) +
+      (external_loads ? 2.0 * sizeof(int) + (3.0 + kernels::kLinkCoefficients) * sizeof(double)
+                      : 0.0);
   m.detail = "particle columns " + std::to_string(int(columns)) + ", force buffers " +
              std::to_string(int(buffers)) + ", lists " + std::to_string(int(lists)) +
-             (external_loads ? ", fluid loads " + std::to_string(int(loads)) : std::string()) +
+             (external_loads
+                  ? ", fluid loads, drag and resistance solve " + std::to_string(int(loads))
+                  : std::string()) +
              "; " + std::to_string(int(m.per_pair)) + " B per neighbour pair";
   return m;
 }
@@ -633,6 +647,16 @@ double DemSystem::held_bytes() const {
   for (const auto& q : p.orientation) b += bytes_held(q);
   b += bytes_held(p.radius) + bytes_held(p.mass) + bytes_held(p.inertia) + bytes_held(p.id) +
        bytes_held(p.type);
+  for (int d = 0; d < 3; ++d)
+    b += bytes_held(drag_v_[d]) + bytes_held(drag_w_[d]) + bytes_held(drag_impulse_[d]) +
+         bytes_held(kick_start_[d]);
+  for (const auto& r : resistance_force_) b += bytes_held(r);
+  b += bytes_held(added_mass_) + bytes_held(added_moment_) + bytes_held(drag_c_) +
+       bytes_held(drag_cr_) + bytes_held(link_first_) + bytes_held(link_second_) +
+       bytes_held(linked_) + bytes_held(local_of_) + bytes_held(link_normal_) +
+       bytes_held(link_coefficient_) + bytes_held(component_body_start_) +
+       bytes_held(component_link_start_) + bytes_held(solve_mass_) + bytes_held(solve_b_) +
+       bytes_held(solve_v_) + bytes_held(solve_work_) + bytes_held(solve_results_);
   b += bytes_held(thread_forces_) + bytes_held(wall_history_) + bytes_held(pair_active_) +
        bytes_held(pair_springs_) + bytes_held(wall_candidates_) + bytes_held(wall_candidate_start_);
   for (const auto& list : wall_history_) b += bytes_held(list);

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "coupling/immersed_spheres.hpp"
+#include "coupling/lubrication.hpp"
 #include "dem/dem_system.hpp"
 #include "lbm/fluid.hpp"
 
@@ -51,6 +52,38 @@ TEST(Memory, DemHoldsWhatItEstimates) {
   const double estimate = 256 * m.per_particle + pairs * m.per_pair;
   EXPECT_NEAR(s.held_bytes() / estimate, 1.0, 0.2)
       << "held " << s.held_bytes() << " B, estimated " << estimate << " B";
+}
+
+// Coupled, the DEM also holds the fluid's loads, the sub-steps' drag and added inertia and the
+// pair resistance's implicit solve. The estimate's workspace is its bound (every particle in one
+// cluster), which this lattice of spheres 50 nm apart, all linked by lubrication, reaches.
+TEST(Memory, CoupledDemHoldsWhatItEstimates) {
+  dem::DemConfig c;
+  c.dt = 1e-9;
+  c.box.lo = {0, 0, 0};
+  c.box.hi = {1e-4, 1e-4, 1e-4};
+  const double r = 2.5e-6;
+  c.resistance = coupling::pair_resistance(coupling::lubrication_params(true, 1e-3, 0.625e-6, r));
+  dem::DemSystem s(c);
+  for (int i = 0; i < 256; ++i)
+    s.particles().add({(i % 8 + 1) * 2.02 * r, (i / 8 % 8 + 1) * 2.02 * r, (i / 64 + 1) * 2.02 * r},
+                      {0, 0, 0}, r, 1050);
+  for (std::size_t i = 0; i < 256; ++i) {
+    s.set_external_force(i, {1e-12, 0, 0});
+    s.set_external_torque(i, {0, 0, 1e-18});
+    s.set_applied_force(i, {0, 1e-13, 0});
+    s.set_relative_drag(i, 1e-9, 1e-21, {0, 0, 0}, {0, 0, 0});
+    s.set_added_inertia(i, 1e-14, 1e-26);
+  }
+  s.compute_forces();
+  for (int k = 0; k < 3; ++k) s.step();
+  const MemoryUse m = dem::DemSystem::memory_use(1, true, /*springs=*/true);
+  const double pairs = 8 * 8 * 4 * 3 - 3 * 8 * 4 - 2 * 8 * 8;  // the lattice's edges, as above
+  const double estimate = 256 * m.per_particle + pairs * m.per_pair;
+  EXPECT_NEAR(s.held_bytes() / estimate, 1.0, 0.2)
+      << "held " << s.held_bytes() << " B, estimated " << estimate << " B";
+  // the resistance was solved (its arrays, the workspace among them, were filled)
+  EXPECT_GT(s.last_solve_iterations(), 0);
 }
 
 // With tangential and rolling friction off a contact carries no springs: the pairs hold their
