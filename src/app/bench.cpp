@@ -134,6 +134,7 @@ struct InCacheRate {
   int cells_per_side;
   double mib;  // of populations
   double mlups;
+  double cache_bytes;  // the last-level cache it was sized for
 };
 
 // The last-level cache one core sees: the kernel's list (/sys/devices/system/cpu/cpu0/cache,
@@ -180,7 +181,8 @@ InCacheRate aa_in_cache(int threads, int steps) {
   const double best = best_seconds(9, [&] {
     for (int s = 0; s < even_steps; ++s) kernels::stream_collide_trt_aa(a, rates, s % 2 == 1);
   });
-  return {n, 19.0 * 8 * double(N) / (1 << 20), std::pow(double(n), 3) * even_steps / best / 1e6};
+  return {n, 19.0 * 8 * double(N) / (1 << 20), std::pow(double(n), 3) * even_steps / best / 1e6,
+          cache};
 }
 
 // A periodic elastic gas at solid fraction 0.3 of 5 um spheres (Table 1, dt = 10 ns), on a
@@ -479,7 +481,7 @@ int lbm_bench(const LbmBenchOptions& o) {
     if (k == 0)
       std::printf("in cache: the AA kernel alone (no boundaries) in double over %d^3 cells (%.1f "
                   "MiB of populations, within half the %.0f MiB last-level cache):",
-                  c.cells_per_side, c.mib, last_level_cache_bytes() / (1 << 20));
+                  c.cells_per_side, c.mib, c.cache_bytes / (1 << 20));
     std::printf("%s %.1f MLUPS (%d thread%s)", k ? ";" : "", c.mlups, thread_counts[k],
                 thread_counts[k] > 1 ? "s" : "");
   }
