@@ -77,58 +77,6 @@ std::vector<BounceLink> aa_bounce_links(const std::vector<BounceLink>& pull, std
   return out;
 }
 
-namespace {
-
-// Copies, for every population q with a component c != 0 along `axis`, the face layer
-// layers(c).first onto the layer layers(c).second over the whole padded face (ghost rows
-// included, so that calling it for x, then y, then z also reaches edges and corners).
-template <class Real, class Layers>
-void copy_face_layers(Real* g, const std::int64_t n[3], int axis, Layers layers) {
-  const std::int64_t p[3] = {n[0] + 2, n[1] + 2, n[2] + 2};
-  const std::int64_t stride[3] = {1, p[0], p[0] * p[1]};
-  const std::int64_t ncell = p[0] * p[1] * p[2];
-  const int a1 = (axis + 1) % 3, a2 = (axis + 2) % 3;
-  for (int q = 1; q < Q; ++q) {
-    const int c = axis == 0 ? cx[q] : (axis == 1 ? cy[q] : cz[q]);
-    if (c == 0) continue;
-    const auto [from, to] = layers(c);
-    Real* gq = g + q * ncell;
-#pragma omp parallel for collapse(2) schedule(static) if (p[a1] * p[a2] > 4096)
-    for (std::int64_t j = 0; j < p[a2]; ++j) {
-      for (std::int64_t i = 0; i < p[a1]; ++i) {
-        const std::int64_t base = i * stride[a1] + j * stride[a2];
-        gq[base + to * stride[axis]] = gq[base + from * stride[axis]];
-      }
-    }
-  }
-}
-
-}  // namespace
-
-template <class Real>
-void wrap_periodic(Real* g, const std::int64_t n[3], int axis) {
-  const std::int64_t last = n[axis];
-  // c > 0: pulled from the low ghost (index 0), an image of the last interior layer n.
-  // c < 0: pulled from the high ghost (index n+1), an image of the first interior layer 1.
-  copy_face_layers(g, n, axis, [last](int c) {
-    return c > 0 ? std::pair<std::int64_t, std::int64_t>{last, 0}
-                 : std::pair<std::int64_t, std::int64_t>{1, last + 1};
-  });
-}
-
-template <class Real>
-void wrap_periodic_aa(Real* g, const std::int64_t n[3], int axis, bool before_odd) {
-  const std::int64_t last = n[axis];
-  // before odd: slot q (c < 0) is read from the low ghost 0, an image of layer n; (c > 0) from
-  // the high ghost n + 1, an image of layer 1. Before even: slot q (c > 0) was written into the
-  // high ghost n + 1 and belongs to layer 1; (c < 0) into the low ghost 0, layer n's.
-  using Layers = std::pair<std::int64_t, std::int64_t>;
-  copy_face_layers(g, n, axis, [last, before_odd](int c) {
-    if (before_odd) return c < 0 ? Layers{last, 0} : Layers{1, last + 1};
-    return c > 0 ? Layers{last + 1, 1} : Layers{0, last};
-  });
-}
-
 template void apply_bounce_links<double>(double*, const BounceLink*, std::int64_t);
 template void apply_bounce_links<float>(float*, const BounceLink*, std::int64_t);
 template void apply_pressure_links<double>(double*, std::int64_t, const PressureLink*,
@@ -138,9 +86,5 @@ template void apply_pressure_links_aa<double>(double*, std::int64_t, std::int64_
                                               const PressureLink*, std::int64_t, bool);
 template void apply_pressure_links_aa<float>(float*, std::int64_t, std::int64_t, std::int64_t,
                                              const PressureLink*, std::int64_t, bool);
-template void wrap_periodic<double>(double*, const std::int64_t*, int);
-template void wrap_periodic<float>(float*, const std::int64_t*, int);
-template void wrap_periodic_aa<double>(double*, const std::int64_t*, int, bool);
-template void wrap_periodic_aa<float>(float*, const std::int64_t*, int, bool);
 
 }  // namespace cloglb::kernels

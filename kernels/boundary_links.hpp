@@ -35,12 +35,6 @@ void apply_bounce_links(Real* g, const BounceLink* links, std::int64_t n);
 template <class Real>
 void apply_pressure_links(Real* g, std::int64_t ncell, const PressureLink* links, std::int64_t n);
 
-// Periodic wrap of the ghost layer along one axis (0 = x, 1 = y, 2 = z) of a padded grid with
-// interior size n[3] (padded size n + 2). Only the populations that the interior pulls from the
-// ghost are copied. Calling it for x, then y, then z fills edges and corners as well.
-template <class Real>
-void wrap_periodic(Real* g, const std::int64_t n[3], int axis);
-
 // The bounce links of the in-place AA sweep, from the pull's (dst = q ncell + s, src = qbar ncell +
 // x): before an odd step x reads its incoming q from slot qbar of s, where the even step left x's
 // outgoing qbar in x's slot q, so the link is (dst = qbar ncell + s, src = q ncell + x); before an
@@ -56,13 +50,5 @@ std::vector<BounceLink> aa_bounce_links(const std::vector<BounceLink>& pull, std
 template <class Real>
 void apply_pressure_links_aa(Real* g, std::int64_t ncell, std::int64_t sx, std::int64_t sxy,
                              const PressureLink* links, std::int64_t n, bool before_odd);
-
-// The periodic wrap of the in-place AA sweep (stream_collide_trt_aa), along one axis. Before an
-// odd step (before_odd true) the ghosts receive the images of the slots the odd step reads there
-// (slot opposite(q) of x - c_q: the even step's results); before an even step the populations
-// the odd step wrote into the ghosts (slot q of x + c_q) are moved to the interior cells they
-// belong to. Calling it for x, then y, then z handles edges and corners as well.
-template <class Real>
-void wrap_periodic_aa(Real* g, const std::int64_t n[3], int axis, bool before_odd);
 
 }  // namespace cloglb::kernels

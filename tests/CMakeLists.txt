@@ -10,6 +10,7 @@ function(cloglb_test name label)
 endfunction()
 
 add_subdirectory(core)
+add_subdirectory(parallel)
 add_subdirectory(geometry)
 add_subdirectory(dem)
 add_subdirectory(analysis)

@@ -7,7 +7,7 @@
 set -euo pipefail
 packages=(build-essential cmake libeigen3-dev libhdf5-dev libtomlplusplus-dev libgtest-dev
           libbenchmark-dev libcli11-dev paraview paraview-dev python3-numpy python3-matplotlib python3-h5py
-          xvfb xauth liggghts)
+          xvfb xauth liggghts libopenmpi-dev openmpi-bin)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -1,5 +1,6 @@
 #include "lbm/fluid.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <type_traits>
@@ -63,7 +64,44 @@ void validate(const FluidConfig& c) {
   }
 }
 
-Fluid::Fluid(const FluidConfig& config) : config_(config), grid_(config.cells) {
+namespace {
+
+// The block a fluid holds: the one it was given, checked against the grid and its faces, or the
+// whole grid (its periodic faces its own neighbours) on one rank.
+parallel::Block block_of(const FluidConfig& c, const parallel::Comm& comm) {
+  std::array<bool, 3> periodic{};
+  for (int a = 0; a < 3; ++a) periodic[a] = c.faces[2 * a] == FaceKind::periodic;
+  if (c.block.whole()) {
+    if (comm.size() > 1)
+      throw std::invalid_argument("a fluid on " + std::to_string(comm.size()) +
+                                  " ranks needs its block of the grid");
+    return parallel::Decomposition{c.cells, {1, 1, 1}, periodic}.block(0);
+  }
+  const parallel::Block& b = c.block;
+  for (int a = 0; a < 3; ++a) {
+    if (b.offset[a] < 0 || b.cells[a] < 1 || b.offset[a] + b.cells[a] > c.cells[a])
+      throw std::invalid_argument("a block of " + parallel::to_string(b.cells) + " cells at " +
+                                  parallel::to_string(b.offset) +
+                                  " does not lie in the grid of " + parallel::to_string(c.cells));
+    for (int side = 0; side < 2; ++side) {
+      const int f = 2 * a + side;
+      const bool at_face = side == 0 ? b.offset[a] == 0 : b.offset[a] + b.cells[a] == c.cells[a];
+      const bool needs_neighbour = !at_face || periodic[a];
+      if (needs_neighbour != (b.neighbour[f] >= 0) || b.neighbour[f] >= comm.size())
+        throw std::invalid_argument("the block at " + parallel::to_string(b.offset) +
+                                    " has neighbour " + std::to_string(b.neighbour[f]) +
+                                    " across face " + to_string(Face(f)) + " of " +
+                                    std::to_string(comm.size()) + " ranks");
+    }
+  }
+  return b;
+}
+
+}  // namespace
+
+Fluid::Fluid(const FluidConfig& config, parallel::Comm comm)
+    : config_(config), comm_(comm), block_(block_of(config, comm)), grid_(block_.cells),
+      halo_(comm, block_, grid_) {
   validate(config_);
   flags_.assign(grid_.ncell, std::uint8_t(CellType::fluid));
   if (config_.collision.model == CollisionModel::mrt) mrt_ = mrt_matrices(config_.collision);
@@ -79,6 +117,8 @@ Fluid::Fluid(const FluidConfig& config) : config_(config), grid_(config.cells) {
 }
 
 void Fluid::set_solid(int i, int j, int k, bool solid) {
+  i -= block_.offset[0], j -= block_.offset[1], k -= block_.offset[2];
+  if (i < 0 || j < 0 || k < 0 || i >= grid_.n[0] || j >= grid_.n[1] || k >= grid_.n[2]) return;
   flags_[grid_.interior(i, j, k)] = std::uint8_t(solid ? CellType::solid : CellType::fluid);
   prepared_ = false;
 }
@@ -91,8 +131,15 @@ std::int64_t Fluid::fluid_cells() const {
   return n;
 }
 
-// Ghost-layer cell types from the face kinds: open faces first, then walls (a wall wins at an
-// edge), then periodic images copied axis by axis so that edges and corners are images too.
+std::array<int, 3> Fluid::global_padded(std::int64_t idx) const {
+  std::array<int, 3> p = grid_.coords(idx);
+  for (int a = 0; a < 3; ++a) p[a] += block_.offset[a];
+  return p;
+}
+
+// Ghost-layer cell types from the kinds of the domain faces this block lies on: open faces
+// first, then walls (a wall wins at an edge); then the images of the cells across the block's
+// other faces (and periodic ones), axis by axis so that edges and corners are images too.
 void Fluid::build_flags() {
   const auto& n = grid_.n;
   auto for_face = [&](Face f, auto&& fn) {
@@ -104,6 +151,7 @@ void Fluid::build_flags() {
   };
   for (int f = 0; f < 6; ++f) {
     const FaceKind k = config_.faces[f];
+    if (!block_.at_domain_face(f)) continue;
     if (k == FaceKind::velocity_inlet || k == FaceKind::pressure_outlet) {
       const auto t =
           std::uint8_t(k == FaceKind::velocity_inlet ? CellType::inlet : CellType::outlet);
@@ -111,24 +159,9 @@ void Fluid::build_flags() {
     }
   }
   for (int f = 0; f < 6; ++f)
-    if (config_.faces[f] == FaceKind::wall)
+    if (config_.faces[f] == FaceKind::wall && block_.at_domain_face(f))
       for_face(Face(f), [&](std::int64_t idx) { flags_[idx] = std::uint8_t(CellType::solid); });
-  for (int a = 0; a < 3; ++a) {
-    if (config_.faces[2 * a] != FaceKind::periodic) continue;
-    const int a1 = (a + 1) % 3, a2 = (a + 2) % 3;
-    std::array<int, 3> p{}, lo{}, hi{};
-    for (p[a2] = 0; p[a2] <= n[a2] + 1; ++p[a2])
-      for (p[a1] = 0; p[a1] <= n[a1] + 1; ++p[a1]) {
-        lo = p, hi = p;
-        lo[a] = 0, hi[a] = n[a] + 1;
-        std::array<int, 3> img_lo = p, img_hi = p;
-        img_lo[a] = n[a], img_hi[a] = 1;
-        flags_[grid_.padded(lo[0], lo[1], lo[2])] =
-            flags_[grid_.padded(img_lo[0], img_lo[1], img_lo[2])];
-        flags_[grid_.padded(hi[0], hi[1], hi[2])] =
-            flags_[grid_.padded(img_hi[0], img_hi[1], img_hi[2])];
-      }
-  }
+  halo_.exchange_flags(flags_.data());
 }
 
 // Inlet term of the link from ghost cell s along q: the profile shape at the ghost's transverse
@@ -136,7 +169,7 @@ void Fluid::build_flags() {
 double Fluid::inlet_velocity_at(std::int64_t s, int q) const {
   const int inlet = find_face(config_.faces, FaceKind::velocity_inlet);
   const int a = axis_of(Face(inlet));
-  const auto& n = grid_.n;
+  const auto& n = config_.cells;
   auto shape = [&](const std::array<int, 3>& p) {
     double v = 1.0;
     if (config_.inlet_profile == InletProfile::plug) return v;
@@ -148,7 +181,7 @@ double Fluid::inlet_velocity_at(std::int64_t s, int q) const {
     }
     return v;
   };
-  std::array<int, 3> ps = grid_.coords(s);
+  std::array<int, 3> ps = global_padded(s);
   for (int t = 0; t < 3; ++t) {
     if (t == a || config_.faces[2 * t] != FaceKind::periodic) continue;
     if (ps[t] == 0) ps[t] = n[t];
@@ -164,9 +197,9 @@ double Fluid::inlet_velocity_at(std::int64_t s, int q) const {
 // Moving-wall term 6 w_q (c_q . u_w) of the link from ghost cell s (Ladd 1994): the velocity of
 // the wall face the ghost belongs to; interior solids and ghosts of resting walls give zero.
 double Fluid::wall_term_at(std::int64_t s, int q) const {
-  const std::array<int, 3> p = grid_.coords(s);
+  const std::array<int, 3> p = global_padded(s);
   for (int a = 0; a < 3; ++a) {
-    const int f = p[a] == 0 ? 2 * a : (p[a] == grid_.n[a] + 1 ? 2 * a + 1 : -1);
+    const int f = p[a] == 0 ? 2 * a : (p[a] == config_.cells[a] + 1 ? 2 * a + 1 : -1);
     if (f < 0 || config_.faces[f] != FaceKind::wall) continue;
     const auto& u = config_.wall_velocity[f];
     return 6.0 * w[q] * (cx[q] * u[0] + cy[q] * u[1] + cz[q] * u[2]);
@@ -219,19 +252,42 @@ void Fluid::prepare() {
 // inflow is the sum of the adds. Links of edge cells whose diagonal source is a wall corner carry
 // none, which would lose up to 1/6 of an edge cell's flux; rescaling the adds makes the delivered
 // flux equal to U_mean * A exactly, whatever the profile and the corners.
+// The sums run over the whole inlet, whatever the blocks: the links' terms are gathered from every
+// rank and added in the order one block lists them (by cell, x fastest, then by direction), so
+// the scale is the same to the last bit on any rank count.
 void Fluid::normalise_inlet_flux(const std::vector<std::size_t>& inlet_links) {
-  if (inlet_links.empty() || config_.inlet_mean_velocity == 0) return;
   const int inlet = find_face(config_.faces, FaceKind::velocity_inlet);
+  if (inlet < 0 || config_.inlet_mean_velocity == 0) return;
   const int a = axis_of(Face(inlet)), a1 = (a + 1) % 3, a2 = (a + 2) % 3;
-  std::array<int, 3> p{};
-  p[a] = is_high(Face(inlet)) ? grid_.n[a] : 1;
-  double area = 0;
-  for (p[a2] = 1; p[a2] <= grid_.n[a2]; ++p[a2])
-    for (p[a1] = 1; p[a1] <= grid_.n[a1]; ++p[a1])
-      area += flags_[grid_.padded(p[0], p[1], p[2])] == 0;
+  std::int64_t area = 0;
+  if (block_.at_domain_face(inlet)) {
+    std::array<int, 3> p{};
+    p[a] = is_high(Face(inlet)) ? grid_.n[a] : 1;
+    for (p[a2] = 1; p[a2] <= grid_.n[a2]; ++p[a2])
+      for (p[a1] = 1; p[a1] <= grid_.n[a1]; ++p[a1])
+        area += flags_[grid_.padded(p[0], p[1], p[2])] == 0;
+  }
+  area = comm_.sum(area);
+  struct Term {
+    std::int64_t order;
+    double add;
+  };
+  const std::int64_t N = grid_.ncell;
+  const auto& n = config_.cells;
+  std::vector<Term> mine;
+  mine.reserve(inlet_links.size());
+  for (std::size_t i : inlet_links) {
+    const std::array<int, 3> x = global_padded(bounce_[i].src % N);
+    const std::int64_t cell = (x[0] - 1) + std::int64_t(n[0]) * ((x[1] - 1) + std::int64_t(n[1]) * (x[2] - 1));
+    mine.push_back({cell * Q + bounce_[i].dst / N, bounce_[i].add});
+  }
+  std::vector<Term> all;
+  for (const auto& part : comm_.all_gather(mine)) all.insert(all.end(), part.begin(), part.end());
+  if (all.empty()) return;
+  std::sort(all.begin(), all.end(), [](const Term& l, const Term& r) { return l.order < r.order; });
   double delivered = 0;
-  for (std::size_t i : inlet_links) delivered += bounce_[i].add;
-  const double scale = config_.inlet_mean_velocity * area / delivered;
+  for (const Term& t : all) delivered += t.add;
+  const double scale = config_.inlet_mean_velocity * double(area) / delivered;
   for (std::size_t i : inlet_links) bounce_[i].add *= scale;
 }
 
@@ -246,7 +302,7 @@ void Fluid::fill_equilibrium(std::vector<Real>& f, const InitialState& state) {
         const std::int64_t x = grid_.interior(i, j, k);
         if (flags_[x] != 0) continue;
         double rho = 1.0, u[3] = {0, 0, 0};
-        state(i, j, k, rho, u);
+        state(i + block_.offset[0], j + block_.offset[1], k + block_.offset[2], rho, u);
         const double usq = u[0] * u[0] + u[1] * u[1] + u[2] * u[2];
         for (int q = 0; q < Q; ++q) {
           const double cu = cx[q] * u[0] + cy[q] * u[1] + cz[q] * u[2];
@@ -292,9 +348,7 @@ double* Fluid::force_density() {
 // post-collision populations (periodic images, bounce-back and pressure links).
 template <class Real>
 void Fluid::pull_boundaries(Real* g) const {
-  const std::int64_t n[3] = {grid_.n[0], grid_.n[1], grid_.n[2]};
-  for (int a = 0; a < 3; ++a)
-    if (config_.faces[2 * a] == FaceKind::periodic) kernels::wrap_periodic(g, n, a);
+  halo_.exchange(g, kPullHalo);
   kernels::apply_bounce_links(g, bounce_.data(), std::int64_t(bounce_.size()));
   kernels::apply_pressure_links(g, grid_.ncell, pressure_.data(), std::int64_t(pressure_.size()));
 }
@@ -322,11 +376,9 @@ kernels::SweepArrays<Real> Fluid::sweep_arrays(const Real* src, Real* dst, bool 
 // cells it belongs to.
 template <class Real>
 void Fluid::step_aa(std::vector<Real>* f, bool want_moments, const BeforeSweep& before_sweep) {
-  const std::int64_t n[3] = {grid_.n[0], grid_.n[1], grid_.n[2]};
   const std::int64_t N = grid_.ncell;
   auto boundaries = [&](Real* g, bool before_odd) {
-    for (int a = 0; a < 3; ++a)
-      if (config_.faces[2 * a] == FaceKind::periodic) kernels::wrap_periodic_aa(g, n, a, before_odd);
+    halo_.exchange(g, before_odd ? kAaBeforeOdd : kAaBeforeEven);
     const auto& links = before_odd ? aa_bounce_odd_ : aa_bounce_even_;
     kernels::apply_bounce_links(g, links.data(), std::int64_t(links.size()));
     kernels::apply_pressure_links_aa(g, N, grid_.sx, grid_.sxy, pressure_.data(),

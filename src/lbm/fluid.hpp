@@ -14,6 +14,9 @@
 #include "kernels/stream_collide.hpp"
 #include "lbm/collision.hpp"
 #include "lbm/grid.hpp"
+#include "lbm/halo.hpp"
+#include "parallel/comm.hpp"
+#include "parallel/decomposition.hpp"
 
 namespace cloglb::lbm {
 
@@ -83,7 +86,7 @@ inline bool walled_axis(const Faces& faces, int axis) {
 double bytes_per_cell(Precision p, bool moments, bool force_field, bool in_place = false);
 
 struct FluidConfig {
-  std::array<int, 3> cells{1, 1, 1};
+  std::array<int, 3> cells{1, 1, 1};  // the whole grid, over every rank
   CollisionParams collision;
   Precision precision = kDefaultPrecision;
   Faces faces{FaceKind::periodic, FaceKind::periodic, FaceKind::periodic,
@@ -96,6 +99,8 @@ struct FluidConfig {
   // wall, e.g. the two plates of a simple shear flow.
   std::array<std::array<double, 3>, 6> wall_velocity{};
   SweepKernel kernel = SweepKernel::aa;
+  // This rank's block of the grid (parallel::Decomposition::block); the default is all of it.
+  parallel::Block block;
 };
 
 // Checks a configuration and throws std::invalid_argument naming what is inconsistent (unpaired
@@ -106,12 +111,17 @@ bool streams_in_place(const FluidConfig& c);
 
 class Fluid {
  public:
-  explicit Fluid(const FluidConfig& config);
+  // A block of a distributed grid exchanges its halo over `comm`; the whole grid needs none.
+  explicit Fluid(const FluidConfig& config, parallel::Comm comm = parallel::Comm::self());
 
   const FluidConfig& config() const { return config_; }
+  // This block's cells (config().cells is the whole grid) and where they sit in it.
   const PaddedGrid& grid() const { return grid_; }
+  const parallel::Block& block() const { return block_; }
+  const parallel::Comm& comm() const { return comm_; }
 
-  // Geometry (interior coordinates 0..n-1). Changing it after a step rebuilds the boundary lists.
+  // Geometry (global interior coordinates 0..cells-1; cells outside this block are ignored).
+  // Changing it after a step rebuilds the boundary lists.
   void set_solid(int i, int j, int k, bool solid = true);
   CellType cell_type(std::int64_t padded_index) const { return CellType(flags_[padded_index]); }
   // Cell types of the padded grid (0 = fluid), e.g. as the immersed boundary's solid mask. The
@@ -120,9 +130,10 @@ class Fluid {
   void prepare_boundaries() {
     if (!prepared_) prepare();
   }
-  std::int64_t fluid_cells() const;
+  std::int64_t fluid_cells() const;  // of this block
 
-  // Sets every fluid cell to the equilibrium of the given density and velocity.
+  // Sets every fluid cell to the equilibrium of the given density and velocity (the callback gets
+  // global interior coordinates).
   using InitialState = std::function<void(int i, int j, int k, double& rho, double u[3])>;
   void initialize(const InitialState& state);
 
@@ -163,7 +174,7 @@ class Fluid {
   void restore(const std::vector<double>& populations, std::int64_t steps_done);
   void restore(const std::vector<float>& populations, std::int64_t steps_done);
 
-  // Total mass in the fluid cells, from the stored populations (exact up to round-off).
+  // Total mass in this block's fluid cells, from the stored populations (exact up to round-off).
   double total_mass() const;
   // Population q of a padded cell (deviation from w_q added back).
   double population(int q, std::int64_t padded_index) const;
@@ -181,6 +192,7 @@ class Fluid {
   std::size_t segment_count() const { return segments_.size(); }
 
  private:
+  std::array<int, 3> global_padded(std::int64_t padded_index) const;
   void build_flags();
   void prepare();  // segments and boundary links from the flags
   double inlet_velocity_at(std::int64_t ghost_index, int q) const;
@@ -204,7 +216,10 @@ class Fluid {
   void fill_equilibrium(std::vector<Real>& f, const InitialState& state);
 
   FluidConfig config_;
+  parallel::Comm comm_;
+  parallel::Block block_;
   PaddedGrid grid_;
+  FluidHalo halo_;
   std::vector<std::uint8_t> flags_;
   std::vector<double> f64_[2];
   std::vector<float> f32_[2];

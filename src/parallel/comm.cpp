@@ -1,0 +1,176 @@
+#include "parallel/comm.hpp"
+
+#include <algorithm>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+#if defined(CLOGLB_HAVE_MPI) && CLOGLB_HAVE_MPI
+#include <mpi.h>
+#define CLOGLB_MPI 1
+#else
+#define CLOGLB_MPI 0
+#endif
+
+namespace cloglb::parallel {
+
+bool built_with_mpi() { return CLOGLB_MPI; }
+
+namespace {
+
+#if CLOGLB_MPI
+bool mpi_running() {
+  int initialised = 0, finalised = 0;
+  MPI_Initialized(&initialised);
+  MPI_Finalized(&finalised);
+  return initialised && !finalised;
+}
+
+void check(int code, const char* what) {
+  if (code == MPI_SUCCESS) return;
+  char text[MPI_MAX_ERROR_STRING];
+  int length = 0;
+  MPI_Error_string(code, text, &length);
+  throw std::runtime_error(std::string("MPI ") + what + " failed: " + std::string(text, length));
+}
+#endif
+
+// Transfers to this rank itself: each receive takes the send of the same tag.
+void copy_to_self(int self, std::span<const Comm::Send> sends, const Comm::Receive& r) {
+  for (const Comm::Send& s : sends)
+    if (s.rank == self && s.tag == r.tag) {
+      if (s.bytes != r.bytes)
+        throw std::logic_error("a transfer to the same rank has " + std::to_string(s.bytes) +
+                               " bytes where " + std::to_string(r.bytes) + " are expected");
+      if (r.bytes > 0) std::memcpy(r.data, s.data, r.bytes);
+      return;
+    }
+  throw std::logic_error("a receive from the same rank has no send of tag " +
+                         std::to_string(r.tag));
+}
+
+}  // namespace
+
+Session::Session(int& argc, char**& argv) {
+#if CLOGLB_MPI
+  int provided = 0;
+  check(MPI_Init_thread(&argc, &argv, MPI_THREAD_FUNNELED, &provided), "initialisation");
+#else
+  (void)argc, (void)argv;
+#endif
+}
+
+Session::~Session() {
+#if CLOGLB_MPI
+  if (mpi_running()) MPI_Finalize();
+#endif
+}
+
+Comm Comm::world() {
+#if CLOGLB_MPI
+  if (mpi_running()) {
+    int rank = 0, size = 1;
+    MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+    MPI_Comm_size(MPI_COMM_WORLD, &size);
+    return Comm(rank, size);
+  }
+#endif
+  return Comm();
+}
+
+void Comm::exchange(std::span<const Send> sends, std::span<const Receive> receives) const {
+  for (const Receive& r : receives)
+    if (r.rank == rank_) copy_to_self(rank_, sends, r);
+#if CLOGLB_MPI
+  if (!world_) return;
+  std::vector<MPI_Request> requests;
+  requests.reserve(sends.size() + receives.size());
+  for (const Receive& r : receives) {
+    if (r.rank == rank_) continue;
+    requests.emplace_back();
+    check(MPI_Irecv(r.data, int(r.bytes), MPI_BYTE, r.rank, r.tag, MPI_COMM_WORLD,
+                    &requests.back()),
+          "receive");
+  }
+  for (const Send& s : sends) {
+    if (s.rank == rank_) continue;
+    requests.emplace_back();
+    check(MPI_Isend(s.data, int(s.bytes), MPI_BYTE, s.rank, s.tag, MPI_COMM_WORLD,
+                    &requests.back()),
+          "send");
+  }
+  check(MPI_Waitall(int(requests.size()), requests.data(), MPI_STATUSES_IGNORE), "wait");
+#endif
+}
+
+std::vector<std::vector<std::byte>> Comm::all_gather(const void* data, std::size_t bytes) const {
+  std::vector<std::vector<std::byte>> out(static_cast<std::size_t>(size_));
+  const auto* first = static_cast<const std::byte*>(data);
+  if (!world_ || size_ == 1) {
+    out[std::size_t(rank_)].assign(first, first + bytes);
+    return out;
+  }
+#if CLOGLB_MPI
+  const int mine = int(bytes);
+  std::vector<int> counts(static_cast<std::size_t>(size_)), offsets(static_cast<std::size_t>(size_));
+  check(MPI_Allgather(&mine, 1, MPI_INT, counts.data(), 1, MPI_INT, MPI_COMM_WORLD), "gather");
+  long total = 0;
+  for (int r = 0; r < size_; ++r) {
+    offsets[std::size_t(r)] = int(total);
+    total += counts[std::size_t(r)];
+  }
+  if (total > long(std::numeric_limits<int>::max()))
+    throw std::runtime_error("a gather of " + std::to_string(total) +
+                             " bytes exceeds MPI's count limit");
+  std::vector<std::byte> all(std::size_t(std::max(total, 1L)));
+  check(MPI_Allgatherv(data, mine, MPI_BYTE, all.data(), counts.data(), offsets.data(), MPI_BYTE,
+                       MPI_COMM_WORLD),
+        "gather");
+  for (int r = 0; r < size_; ++r) {
+    const std::byte* at = all.data() + offsets[std::size_t(r)];
+    out[std::size_t(r)].assign(at, at + counts[std::size_t(r)]);
+  }
+#endif
+  return out;
+}
+
+std::int64_t Comm::sum(std::int64_t value) const {
+#if CLOGLB_MPI
+  if (world_ && size_ > 1) {
+    std::int64_t total = 0;
+    check(MPI_Allreduce(&value, &total, 1, MPI_INT64_T, MPI_SUM, MPI_COMM_WORLD), "sum");
+    return total;
+  }
+#endif
+  return value;
+}
+
+std::int64_t Comm::max(std::int64_t value) const {
+#if CLOGLB_MPI
+  if (world_ && size_ > 1) {
+    std::int64_t out = 0;
+    check(MPI_Allreduce(&value, &out, 1, MPI_INT64_T, MPI_MAX, MPI_COMM_WORLD), "maximum");
+    return out;
+  }
+#endif
+  return value;
+}
+
+double Comm::max(double value) const {
+#if CLOGLB_MPI
+  if (world_ && size_ > 1) {
+    double out = 0;
+    check(MPI_Allreduce(&value, &out, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD), "maximum");
+    return out;
+  }
+#endif
+  return value;
+}
+
+void Comm::barrier() const {
+#if CLOGLB_MPI
+  if (world_ && size_ > 1) check(MPI_Barrier(MPI_COMM_WORLD), "barrier");
+#endif
+}
+
+}  // namespace cloglb::parallel

@@ -1,0 +1,79 @@
+#pragma once
+// The ranks of a distributed run and the few ways they talk: point-to-point exchanges of byte
+// buffers (the halos), gathers to every rank, and reductions whose order does not depend on the
+// rank count. Built on MPI when the build found it (CLOGLB_HAVE_MPI in comm.cpp only); otherwise,
+// and for Comm::self(), one rank that exchanges with itself, so the same code runs either way.
+#include <cstddef>
+#include <cstdint>
+#include <cstring>
+#include <span>
+#include <vector>
+
+namespace cloglb::parallel {
+
+// Whether this build can run on several ranks.
+bool built_with_mpi();
+
+// Initialises MPI for the life of the object when the build has it (threads: funnelled, the
+// OpenMP regions make no MPI calls) and finalises it after; a no-op otherwise.
+class Session {
+ public:
+  Session(int& argc, char**& argv);
+  ~Session();
+  Session(const Session&) = delete;
+  Session& operator=(const Session&) = delete;
+};
+
+class Comm {
+ public:
+  // All ranks of the run (MPI_COMM_WORLD), or one rank when MPI is absent or not initialised.
+  static Comm world();
+  // This rank alone, even in a distributed run (a serial reference, a one-rank tool).
+  static Comm self() { return Comm(); }
+
+  int rank() const { return rank_; }
+  int size() const { return size_; }
+  bool is_root() const { return rank_ == 0; }
+
+  struct Send {
+    int rank, tag;
+    const void* data;
+    std::size_t bytes;
+  };
+  struct Receive {
+    int rank, tag;
+    void* data;
+    std::size_t bytes;
+  };
+  // Posts every receive, then every send, and waits for all: no order of the calls across ranks
+  // can deadlock. A transfer to this rank itself is a copy from the send with the same tag.
+  void exchange(std::span<const Send> sends, std::span<const Receive> receives) const;
+
+  // Every rank's bytes, in rank order, on every rank.
+  std::vector<std::vector<std::byte>> all_gather(const void* data, std::size_t bytes) const;
+  template <class T>
+  std::vector<std::vector<T>> all_gather(const std::vector<T>& mine) const {
+    const auto raw = all_gather(mine.data(), mine.size() * sizeof(T));
+    std::vector<std::vector<T>> out(raw.size());
+    for (std::size_t r = 0; r < raw.size(); ++r) {
+      out[r].resize(raw[r].size() / sizeof(T));
+      if (!raw[r].empty()) std::memcpy(out[r].data(), raw[r].data(), raw[r].size());
+    }
+    return out;
+  }
+  // Integer sum and maximum (exact, so their order is immaterial).
+  std::int64_t sum(std::int64_t value) const;
+  std::int64_t max(std::int64_t value) const;
+  // Logical or: whether any rank says so (a rank that fails tells the others to stop together).
+  bool any(bool value) const { return max(std::int64_t(value ? 1 : 0)) != 0; }
+  double max(double value) const;
+  void barrier() const;
+
+ private:
+  Comm() = default;
+  Comm(int rank, int size) : rank_(rank), size_(size), world_(true) {}
+  int rank_ = 0, size_ = 1;
+  bool world_ = false;
+};
+
+}  // namespace cloglb::parallel
