@@ -1,6 +1,8 @@
 #pragma once
 // Reductions over the fluid fields (lattice units). They read the moments of the last step that
-// asked for them (Fluid::step(true)).
+// asked for them (Fluid::step(true)). Coordinates are global interior cells; on a distributed grid
+// every rank calls each of them (they reduce over the fluid's ranks) and gets the same result,
+// to the last bit on any rank count: the sums are exact until their final rounding (ExactSum).
 #include <array>
 #include <cstdint>
 #include <string>

@@ -556,8 +556,8 @@ double Fluid::population(int q, std::int64_t idx) const {
 }
 
 double Fluid::total_mass() const {
-  // Kahan summation of the deviations: the O(1) part is the exact cell count.
-  double sum = 0, comp = 0;
+  // the deviations summed exactly (the O(1) part is the exact cell count), over every block
+  ExactSum sum;
   std::int64_t cells = 0;
   for (int k = 1; k <= grid_.n[2]; ++k)
     for (int j = 1; j <= grid_.n[1]; ++j)
@@ -565,14 +565,9 @@ double Fluid::total_mass() const {
         const std::int64_t x = grid_.padded(i, j, k);
         if (flags_[x] != 0) continue;
         ++cells;
-        for (int q = 0; q < Q; ++q) {
-          const double y = (population(q, x) - w[q]) - comp;
-          const double t = sum + y;
-          comp = (t - sum) - y;
-          sum = t;
-        }
+        for (int q = 0; q < Q; ++q) sum.add(population(q, x) - w[q]);
       }
-  return double(cells) + sum;
+  return double(comm_.sum(cells)) + comm_.sum(sum);
 }
 
 double Fluid::sweep_bytes_per_cell() const {

@@ -167,6 +167,35 @@ double Comm::max(double value) const {
   return value;
 }
 
+std::vector<double> Comm::sum(std::span<const ExactSum> local) const {
+  constexpr int D = ExactSum::kDigits;
+  std::vector<std::int64_t> digits(local.size() * D);
+  std::vector<double> special(local.size());
+  for (std::size_t i = 0; i < local.size(); ++i) {
+    const ExactSum carried = ExactSum::from(local[i].digits(), local[i].special());
+    std::copy(carried.digits().begin(), carried.digits().end(), digits.begin() + long(i * D));
+    special[i] = carried.special();
+  }
+#if CLOGLB_MPI
+  if (world_ && size_ > 1) {
+    // integer sums of digits below 2^32 each: exact for up to 2^31 ranks
+    check(MPI_Allreduce(MPI_IN_PLACE, digits.data(), int(digits.size()), MPI_INT64_T, MPI_SUM,
+                        MPI_COMM_WORLD),
+          "sum");
+    check(MPI_Allreduce(MPI_IN_PLACE, special.data(), int(special.size()), MPI_DOUBLE, MPI_SUM,
+                        MPI_COMM_WORLD),
+          "sum");
+  }
+#endif
+  std::vector<double> out(local.size());
+  for (std::size_t i = 0; i < local.size(); ++i) {
+    std::array<std::int64_t, D> d;
+    std::copy(digits.begin() + long(i * D), digits.begin() + long((i + 1) * D), d.begin());
+    out[i] = ExactSum::from(d, special[i]).value();
+  }
+  return out;
+}
+
 void Comm::barrier() const {
 #if CLOGLB_MPI
   if (world_ && size_ > 1) check(MPI_Barrier(MPI_COMM_WORLD), "barrier");

@@ -9,6 +9,8 @@
 #include <span>
 #include <vector>
 
+#include "core/exact_sum.hpp"
+
 namespace cloglb::parallel {
 
 // Whether this build can run on several ranks.
@@ -66,7 +68,11 @@ class Comm {
   std::int64_t max(std::int64_t value) const;
   // Logical or: whether any rank says so (a rank that fails tells the others to stop together).
   bool any(bool value) const { return max(std::int64_t(value ? 1 : 0)) != 0; }
+  std::int64_t min(std::int64_t value) const { return -max(-value); }
   double max(double value) const;
+  // Sums over the ranks, each exact until its final rounding: the same bits on any rank count.
+  std::vector<double> sum(std::span<const ExactSum> local) const;
+  double sum(const ExactSum& local) const { return sum({&local, 1})[0]; }
   void barrier() const;
 
  private:

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "lbm/diagnostics.hpp"
 #include "lbm/fluid.hpp"
 #include "parallel/comm.hpp"
 #include "parallel/decomposition.hpp"
@@ -154,4 +155,37 @@ TEST(MpiFluid, PlugInletWithPeriodicSidesAndMovingWalls) {
   c.inlet_mean_velocity = 0.01;
   c.wall_velocity[int(lbm::Face::z_max)] = {0.02, 0.01, 0};
   expect_identical_on_every_split(c, pillar, 250);
+}
+
+// The reductions of lbm/diagnostics.hpp and the total mass, on blocks against one block.
+TEST(MpiFluid, DiagnosticsAreTheSameBitsOnEveryRank) {
+  const parallel::Comm world = parallel::Comm::world();
+  lbm::FluidConfig c = channel();
+  for (const auto& blocks : all_splits(world.size(), c.cells)) {
+    c.block = parallel::Decomposition{c.cells, blocks, {false, false, false}}.block(world.rank());
+    lbm::Fluid part(c, world);
+    build(part, pillar);
+    lbm::Fluid ref(channel());
+    build(ref, pillar);
+    for (int s = 0; s < 120; ++s) {
+      ref.step(s + 1 == 120);
+      part.step(s + 1 == 120);
+    }
+    auto same = [](double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; };
+    const auto f1 = lbm::plane_flux(ref, 0, 13), fp = lbm::plane_flux(part, 0, 13);
+    EXPECT_TRUE(same(f1.mass, fp.mass) && same(f1.volume, fp.volume) && f1.cells == fp.cells)
+        << parallel::to_string(blocks);
+    const auto w1 = lbm::window_flux(ref, 1, {3, 2, 1}, {17, 3, 7});
+    const auto wp = lbm::window_flux(part, 1, {3, 2, 1}, {17, 3, 7});
+    EXPECT_TRUE(same(w1.mass, wp.mass) && w1.cells == wp.cells) << parallel::to_string(blocks);
+    EXPECT_TRUE(same(lbm::plane_mean_density(ref, 0, 0), lbm::plane_mean_density(part, 0, 0)));
+    EXPECT_TRUE(same(lbm::window_mean_density(ref, {2, 1, 1}, {18, 8, 7}),
+                     lbm::window_mean_density(part, {2, 1, 1}, {18, 8, 7})));
+    const auto h1 = lbm::check_health(ref), hp = lbm::check_health(part);
+    EXPECT_TRUE(same(h1.max_speed, hp.max_speed) && h1.where == hp.where && hp.finite)
+        << parallel::to_string(blocks);
+    const auto m1 = lbm::mean_velocity(ref), mp = lbm::mean_velocity(part);
+    for (int d = 0; d < 3; ++d) EXPECT_TRUE(same(m1[d], mp[d]));
+    EXPECT_TRUE(same(ref.total_mass(), part.total_mass())) << parallel::to_string(blocks);
+  }
 }
