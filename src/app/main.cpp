@@ -6,6 +6,7 @@
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <iostream>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -17,6 +18,7 @@
 #include "io/case.hpp"
 #include "io/output_files.hpp"
 #include "io/output_lock.hpp"
+#include "parallel/comm.hpp"
 #include "sim/checks.hpp"
 #include "sim/memory_report.hpp"
 #include "sim/progress.hpp"
@@ -66,24 +68,52 @@ std::string closing_files(const std::string& dir, const std::vector<std::string>
   return "data in " + dir + " (" + list + ")";
 }
 
+// What rank 0 alone does before a distributed run (the output folder and its lock): its error
+// is every rank's, so that none waits for a rank that gave up.
+template <class Fn>
+void on_root_for_all(const parallel::Comm& comm, Fn&& fn) {
+  ExitCode code = ExitCode::ok;
+  if (comm.is_root()) try {
+      fn();
+    } catch (const Error& e) {
+      if (comm.size() == 1) throw;
+      code = e.code();
+      std::cerr << "cloglb: error: " << e.what() << "\n";
+    }
+  code = ExitCode(comm.max(std::int64_t(code)));
+  if (code != ExitCode::ok)
+    throw Error(code, "rank 0 could not prepare the output folder (its message is above)");
+}
+
 int run_command(const CaseArgs& a) {
+  const parallel::Comm comm = parallel::Comm::world();
+  const bool root = comm.is_root();
   io::Case c = io::load_case(a.path, a.sets);
   if (!a.out.empty()) c.output.directory = a.out;
   if (a.threads > 0) omp_set_num_threads(a.threads);
   const sim::Setup s = sim::make_setup(c);
   const sim::Findings f = sim::check_case(c, s);
-  print_report(std::cerr, c, s, f);
+  if (root) print_report(std::cerr, c, s, f);
   if (f.has_error()) throw UnsafeError(f.first_error());
   if (!c.fluid_enabled && !a.restart.empty())
     throw UsageError("--restart: pure-DEM runs have no checkpoints yet");
-  io::prepare_output_directory(c.output.directory);
-  const io::OutputLock lock(c.output.directory);  // held until the run ends
+  std::optional<io::OutputLock> lock;  // held until the run ends
+  on_root_for_all(comm, [&] {
+    io::prepare_output_directory(c.output.directory);
+    lock.emplace(c.output.directory);
+  });
   install_stop_handlers();
-  std::fprintf(stderr, "running on %d thread(s), output in %s\n", omp_get_max_threads(),
-               c.output.directory.c_str());
-  sim::Simulation sim(c, s);
-  if (c.fluid_enabled) {
-    // what the parts switched on hold, the fluid counted from its arrays
+  if (root) {
+    if (comm.size() > 1)
+      std::fprintf(stderr, "running on %d ranks x %d thread(s), output in %s\n", comm.size(),
+                   omp_get_max_threads(), c.output.directory.c_str());
+    else
+      std::fprintf(stderr, "running on %d thread(s), output in %s\n", omp_get_max_threads(),
+                   c.output.directory.c_str());
+  }
+  sim::Simulation sim(c, s, comm);
+  if (c.fluid_enabled && root) {
+    // what the parts switched on hold, the fluid counted from its arrays (rank 0's block)
     const auto& g = sim.fluid().grid();
     sim::print_memory(
         std::cerr, sim::case_memory(c, sim.fluid().memory_use(), c.domain.dx, omp_get_max_threads()),
@@ -91,10 +121,13 @@ int run_command(const CaseArgs& a) {
   }
   if (!a.restart.empty()) {
     sim.restore(a.restart);
-    std::fprintf(stderr, "restarted from %s at step %lld\n", a.restart.c_str(),
-                 (long long)sim.fluid().steps_done());
+    if (root)
+      std::fprintf(stderr, "restarted from %s at step %lld\n", a.restart.c_str(),
+                   (long long)sim.fluid().steps_done());
   }
-  const sim::RunSummary r = sim.run(stop_signal);
+  // the ranks stop together: at the first step at which any of them has seen a signal
+  const sim::RunSummary r = sim.run([&comm] { return int(comm.max(std::int64_t(stop_signal()))); });
+  if (!root) return r.stop_signal ? int(ExitCode::stopped) : 0;
   const std::string files = closing_files(c.output.directory, r.files);
   if (c.fluid_enabled)
     std::fprintf(stderr, "%s: %lld steps in %s, %.1f MLUPS; %s\n",
@@ -217,15 +250,26 @@ int cli(int argc, char** argv) {
 }  // namespace
 }  // namespace cloglb::app
 
+// In a distributed run the errors of the input, of the numbers and of an unstable state are met
+// by every rank at once (each reads the case; the health check is reduced), and rank 0 reports
+// them. A failed write or an internal error may be one rank's: it reports it and ends every rank
+// (MPI_Abort with the exit code), since the others may be waiting for it.
 int main(int argc, char** argv) {
   using namespace cloglb;
+  parallel::Session session(argc, argv);
+  const parallel::Comm comm = parallel::Comm::world();
+  const std::string who =
+      comm.size() > 1 ? " (rank " + std::to_string(comm.rank()) + ")" : std::string();
   try {
     return app::cli(argc, argv);
   } catch (const Error& e) {
-    std::cerr << "cloglb: error: " << e.what() << "\n";
+    const bool everyone = e.code() != ExitCode::io && e.code() != ExitCode::internal;
+    if (comm.is_root() || !everyone) std::cerr << "cloglb" << who << ": error: " << e.what() << "\n";
+    if (!everyone) comm.abort(int(e.code()));
     return int(e.code());
   } catch (const std::exception& e) {
-    std::cerr << "cloglb: internal error: " << e.what() << " (please report this)\n";
+    std::cerr << "cloglb" << who << ": internal error: " << e.what() << " (please report this)\n";
+    comm.abort(int(ExitCode::internal));
     return int(ExitCode::internal);
   }
 }

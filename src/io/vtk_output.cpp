@@ -63,8 +63,10 @@ void write_fluid_vti(const std::string& path, const lbm::Fluid& fluid, const Uni
                      const FluidFields& fields, double time_s) {
   const auto& g = fluid.grid();
   const auto& n = g.n;
+  const auto& o = fluid.block().offset;
   vtkNew<vtkImageData> image;
-  image->SetDimensions(n[0] + 1, n[1] + 1, n[2] + 1);  // points; the lattice cells are VTK cells
+  // points; the lattice cells are VTK cells; a block's piece sits at its place in the grid
+  image->SetExtent(o[0], o[0] + n[0], o[1], o[1] + n[1], o[2], o[2] + n[2]);
   image->SetSpacing(units.dx(), units.dx(), units.dx());
   image->SetOrigin(0, 0, 0);
   const vtkIdType cells = vtkIdType(g.interior_cells());
@@ -110,6 +112,29 @@ void write_fluid_vti(const std::string& path, const lbm::Fluid& fluid, const Uni
   vtkNew<vtkXMLImageDataWriter> w;
   w->SetInputData(image);
   write_then_rename(w.GetPointer(), path);
+}
+
+void write_fluid_pvti(const std::string& path, const std::vector<FluidPiece>& pieces,
+                      const std::array<int, 3>& cells, const Units& units,
+                      const FluidFields& fields) {
+  write_atomically(path, [&](std::ostream& os) {
+    os << std::setprecision(17);
+    os << "<?xml version=\"1.0\"?>\n<VTKFile type=\"PImageData\" version=\"1.0\" "
+          "byte_order=\"LittleEndian\" header_type=\"UInt64\">\n"
+       << "  <PImageData WholeExtent=\"0 " << cells[0] << " 0 " << cells[1] << " 0 " << cells[2]
+       << "\" GhostLevel=\"0\" Origin=\"0 0 0\" Spacing=\"" << units.dx() << ' ' << units.dx()
+       << ' ' << units.dx() << "\">\n    <PCellData>\n";
+    if (fields.velocity)
+      os << "      <PDataArray type=\"Float64\" Name=\"velocity_m_s\" NumberOfComponents=\"3\"/>\n";
+    if (fields.pressure) os << "      <PDataArray type=\"Float64\" Name=\"pressure_Pa\"/>\n";
+    if (fields.flags) os << "      <PDataArray type=\"UInt8\" Name=\"flags\"/>\n";
+    os << "    </PCellData>\n";
+    for (const FluidPiece& p : pieces)
+      os << "    <Piece Extent=\"" << p.first[0] << ' ' << p.first[0] + p.cells[0] << ' '
+         << p.first[1] << ' ' << p.first[1] + p.cells[1] << ' ' << p.first[2] << ' '
+         << p.first[2] + p.cells[2] << "\" Source=\"" << p.file << "\"/>\n";
+    os << "  </PImageData>\n</VTKFile>\n";
+  });
 }
 
 void write_boxes_vtp(const std::string& path, const std::vector<geometry::Box>& boxes) {

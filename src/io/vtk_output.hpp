@@ -3,6 +3,7 @@
 // (.vti, cell data), the geometry as polydata once, particles as polydata (.vtp), and one .pvd
 // collection per series so ParaView opens a whole run in one click. Every file is written under a
 // temporary name and renamed when complete. Array names carry their SI units.
+#include <array>
 #include <string>
 #include <utility>
 #include <vector>
@@ -20,9 +21,18 @@ struct FluidFields {
   bool flags = true;     // "flags": 0 fluid, 1 solid
 };
 
-// Writes the fluid's last moments (Fluid::step(true)) as cell data on the interior grid.
+// Writes the fluid's last moments (Fluid::step(true)) as cell data on the interior grid (of a
+// distributed grid: this block's piece, at its extent in the whole).
 void write_fluid_vti(const std::string& path, const lbm::Fluid& fluid, const Units& units,
                      const FluidFields& fields, double time_s);
+// The index of a distributed grid's pieces (.pvti): ParaView reads the pieces as one image.
+struct FluidPiece {
+  std::string file;  // relative to the index
+  std::array<int, 3> first, cells;
+};
+void write_fluid_pvti(const std::string& path, const std::vector<FluidPiece>& pieces,
+                      const std::array<int, 3>& cells, const Units& units,
+                      const FluidFields& fields);
 
 // Closed surfaces of boxes (the pillars), one polydata.
 void write_boxes_vtp(const std::string& path, const std::vector<geometry::Box>& boxes);

@@ -1,6 +1,7 @@
 #include "parallel/comm.hpp"
 
 #include <algorithm>
+#include <cstdlib>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -51,8 +52,19 @@ void copy_to_self(int self, std::span<const Comm::Send> sends, const Comm::Recei
 
 }  // namespace
 
+// Whether an MPI launcher (mpirun, mpiexec, srun with PMI or PMIx) started this process: only then
+// is MPI initialised. A plain `cloglb run` stays a plain process: MPI's start-up as a singleton
+// costs time and fails where it cannot write its session files (a file-size limit, say).
+static bool launched_by_mpi() {
+  for (const char* v : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "PMIX_RANK", "MV2_COMM_WORLD_SIZE"})
+    if (std::getenv(v)) return true;
+  const char* forced = std::getenv("CLOGLB_MPI");
+  return forced && std::string(forced) == "1";
+}
+
 Session::Session(int& argc, char**& argv) {
 #if CLOGLB_MPI
+  if (!launched_by_mpi()) return;
   int provided = 0;
   check(MPI_Init_thread(&argc, &argv, MPI_THREAD_FUNNELED, &provided), "initialisation");
 #else
@@ -132,6 +144,63 @@ std::vector<std::vector<std::byte>> Comm::all_gather(const void* data, std::size
   }
 #endif
   return out;
+}
+
+std::vector<std::vector<std::byte>> Comm::gather(const void* data, std::size_t bytes) const {
+  std::vector<std::vector<std::byte>> out;
+  const auto* first = static_cast<const std::byte*>(data);
+  if (!world_ || size_ == 1) {
+    out.emplace_back(first, first + bytes);
+    return out;
+  }
+#if CLOGLB_MPI
+  const int mine = int(bytes);
+  if (bytes > std::size_t(std::numeric_limits<int>::max()))
+    throw std::runtime_error("a gather of " + std::to_string(bytes) +
+                             " bytes from one rank exceeds MPI's count limit");
+  std::vector<int> counts(static_cast<std::size_t>(size_)), offsets(static_cast<std::size_t>(size_));
+  check(MPI_Gather(&mine, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, MPI_COMM_WORLD), "gather");
+  long total = 0;
+  if (is_root())
+    for (int r = 0; r < size_; ++r) {
+      offsets[std::size_t(r)] = int(total);
+      total += counts[std::size_t(r)];
+    }
+  if (total > long(std::numeric_limits<int>::max()))
+    throw std::runtime_error("a gather of " + std::to_string(total) +
+                             " bytes exceeds MPI's count limit");
+  std::vector<std::byte> all(std::size_t(std::max(total, 1L)));
+  check(MPI_Gatherv(data, mine, MPI_BYTE, all.data(), counts.data(), offsets.data(), MPI_BYTE, 0,
+                    MPI_COMM_WORLD),
+        "gather");
+  if (is_root())
+    for (int r = 0; r < size_; ++r) {
+      const std::byte* at = all.data() + offsets[std::size_t(r)];
+      out.emplace_back(at, at + counts[std::size_t(r)]);
+    }
+#endif
+  return out;
+}
+
+std::vector<std::byte> Comm::broadcast(const void* data, std::size_t bytes) const {
+  const auto* first = static_cast<const std::byte*>(data);
+  std::vector<std::byte> out(first, first + (is_root() ? bytes : 0));
+#if CLOGLB_MPI
+  if (world_ && size_ > 1) {
+    std::int64_t n = std::int64_t(out.size());
+    check(MPI_Bcast(&n, 1, MPI_INT64_T, 0, MPI_COMM_WORLD), "broadcast");
+    out.resize(std::size_t(n));
+    check(MPI_Bcast(out.data(), int(n), MPI_BYTE, 0, MPI_COMM_WORLD), "broadcast");
+  }
+#endif
+  return out;
+}
+
+void Comm::abort(int exit_code) const {
+#if CLOGLB_MPI
+  if (world_ && size_ > 1) MPI_Abort(MPI_COMM_WORLD, exit_code);
+#endif
+  (void)exit_code;
 }
 
 std::int64_t Comm::sum(std::int64_t value) const {

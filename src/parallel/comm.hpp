@@ -16,8 +16,9 @@ namespace cloglb::parallel {
 // Whether this build can run on several ranks.
 bool built_with_mpi();
 
-// Initialises MPI for the life of the object when the build has it (threads: funnelled, the
-// OpenMP regions make no MPI calls) and finalises it after; a no-op otherwise.
+// Initialises MPI for the life of the object when the build has it and an MPI launcher started
+// the process (its environment says so, or CLOGLB_MPI=1), and finalises it after; a no-op
+// otherwise. Threads: funnelled (the OpenMP regions make no MPI calls).
 class Session {
  public:
   Session(int& argc, char**& argv);
@@ -63,6 +64,13 @@ class Comm {
     }
     return out;
   }
+  // Every rank's bytes, in rank order, on the root only (empty elsewhere).
+  std::vector<std::vector<std::byte>> gather(const void* data, std::size_t bytes) const;
+  // The root's bytes on every rank.
+  std::vector<std::byte> broadcast(const void* data, std::size_t bytes) const;
+  // Ends every rank of the run with this exit code (MPI_Abort): for an error one rank meets
+  // while the others may be waiting for it. On one rank it only returns.
+  void abort(int exit_code) const;
   // Integer sum and maximum (exact, so their order is immaterial).
   std::int64_t sum(std::int64_t value) const;
   std::int64_t max(std::int64_t value) const;

@@ -4,10 +4,12 @@
 #include <cmath>
 #include <filesystem>
 #include <cstdio>
+#include <cstring>
 #include <sstream>
 
 #include "core/error.hpp"
 #include "io/hdf5_output.hpp"
+#include "lbm/block_state.hpp"
 #include "lbm/diagnostics.hpp"
 #include "sim/fouling_diagnostics.hpp"
 #include "sim/simulation.hpp"
@@ -130,10 +132,17 @@ bool WallClockInterval::elapsed() const {
 void WallClockInterval::reset() { last_ = steady_seconds(); }
 
 namespace {
-std::string frame_name(const char* kind, std::int64_t step) {
+// "fluid_0000000100.vti"; a distributed grid's frame is the index of its pieces (.pvti), each
+// piece the frame's name with the rank ("fluid_0000000100_3.vti").
+std::string frame_name(const char* kind, std::int64_t step, bool pieces = false) {
   char name[64];
   std::snprintf(name, sizeof name, "%s_%010lld.%s", kind, (long long)step,
-                std::string(kind) == "fluid" ? "vti" : "vtp");
+                std::string(kind) != "fluid" ? "vtp" : pieces ? "pvti" : "vti");
+  return name;
+}
+std::string piece_name(std::int64_t step, int rank) {
+  char name[64];
+  std::snprintf(name, sizeof name, "fluid_%010lld_%d.vti", (long long)step, rank);
   return name;
 }
 }  // namespace
@@ -149,15 +158,18 @@ void VtkWriter::open_series() {
   auto earlier = [&](const char* kind) {
     std::vector<std::pair<double, std::string>> entries;
     for (const std::int64_t n : frame_steps_)
-      if (std::filesystem::exists(sim_.output_path(frame_name(kind, n))))
-        entries.emplace_back(double(n) * dt, frame_name(kind, n));
+      for (const bool pieces : {false, true})  // written on one rank or on several
+        if (std::filesystem::exists(sim_.output_path(frame_name(kind, n, pieces)))) {
+          entries.emplace_back(double(n) * dt, frame_name(kind, n, pieces));
+          break;
+        }
     return entries;
   };
   if (sim_.has_fluid())
     fluid_series_ = std::make_unique<io::PvdSeries>(c.output.directory, "fluid", earlier("fluid"));
   particle_series_ =
       std::make_unique<io::PvdSeries>(c.output.directory, "particles", earlier("particles"));
-  if (sim_.device())
+  if (sim_.device() && sim_.comm().is_root())
     io::write_boxes_vtp(sim_.output_path("geometry.vtp"), sim_.device()->pillars);
 }
 
@@ -166,12 +178,33 @@ void VtkWriter::observe(std::int64_t) {
   const double t = sim_.time();
   if (!particle_series_) open_series();
   const std::int64_t n = sim_.steps_done();
+  const parallel::Comm& comm = sim_.comm();
   if (fluid_series_) {
-    const std::string name = frame_name("fluid", n);
-    io::write_fluid_vti(sim_.output_path(name), sim_.fluid(), sim_.setup().units,
-                        {c.output.vtk_velocity, c.output.vtk_pressure, c.output.vtk_flags}, t);
-    fluid_series_->add(t, name);
+    const io::FluidFields fields{c.output.vtk_velocity, c.output.vtk_pressure, c.output.vtk_flags};
+    const Units& u = sim_.setup().units;
+    if (comm.size() == 1) {
+      const std::string name = frame_name("fluid", n);
+      io::write_fluid_vti(sim_.output_path(name), sim_.fluid(), u, fields, t);
+      fluid_series_->add(t, name);
+    } else {
+      io::write_fluid_vti(sim_.output_path(piece_name(n, comm.rank())), sim_.fluid(), u, fields, t);
+      const parallel::Block b = sim_.fluid().block();
+      const auto blocks = comm.gather(&b, sizeof b);
+      if (comm.is_root()) {
+        std::vector<io::FluidPiece> pieces;
+        for (std::size_t r = 0; r < blocks.size(); ++r) {
+          parallel::Block rb;
+          std::memcpy(&rb, blocks[r].data(), sizeof rb);
+          pieces.push_back({piece_name(n, int(r)), rb.offset, rb.cells});
+        }
+        const std::string name = frame_name("fluid", n, true);
+        io::write_fluid_pvti(sim_.output_path(name), pieces, c.domain.cells, u, fields);
+        fluid_series_->add(t, name);
+      }
+    }
   }
+  frame_steps_.push_back(n);
+  if (!comm.is_root()) return;
   const std::string name = frame_name("particles", n);
   io::ParticleNotes notes;
   std::vector<int> state;
@@ -183,7 +216,6 @@ void VtkWriter::observe(std::int64_t) {
   io::write_particles_vtp(sim_.output_path(name), t,
                           sim_.dem() ? &sim_.dem()->particles() : nullptr, notes);
   particle_series_->add(t, name);
-  frame_steps_.push_back(n);
 }
 
 void VtkWriter::save_state(StateMap& s) const { s.integer["vtk/frame_steps"] = frame_steps_; }
@@ -192,6 +224,7 @@ void VtkWriter::restore_state(const StateMap& s) {
   frame_steps_ = s.get_integer("vtk/frame_steps");
   if (every_ > 0 && !frame_steps_.empty()) {
     open_series();
+    if (!sim_.comm().is_root()) return;
     if (fluid_series_) fluid_series_->write();
     particle_series_->write();
   }
@@ -244,13 +277,15 @@ void CheckpointWriter::observe(std::int64_t) {
   cp.cells = c.domain.cells;
   cp.single_precision = c.lbm.precision == lbm::Precision::float32;
   if (cp.single_precision)
-    cp.populations32 = sim_.fluid().post_collision_state32();
+    cp.populations32 = lbm::gather_state<float>(sim_.fluid());
   else
-    cp.populations64 = sim_.fluid().post_collision_state64();
-  cp.diagnostics = sim_.diagnostics();
-  sim_.save_state(cp.state);
+    cp.populations64 = lbm::gather_state<double>(sim_.fluid());
   const std::string path = sim_.output_path("checkpoint.h5");
-  io::write_checkpoint(path, cp);
+  if (sim_.comm().is_root()) {
+    cp.diagnostics = sim_.diagnostics();
+    sim_.save_state(cp.state);
+    io::write_checkpoint(path, cp);
+  }
   sim_.set_last_checkpoint(cp.step, path);
   written_ = true;
 }
@@ -261,6 +296,7 @@ void CheckpointWriter::add_files_written(std::vector<std::string>& files) const 
 
 void DataFiles::write() {
   flush_.reset();
+  if (!sim_.comm().is_root()) return;  // every rank holds the same rows
   const io::Case& c = sim_.case_config();
   const Units& u = sim_.setup().units;
   io::TimeSeries events;
@@ -288,6 +324,10 @@ void DataFiles::write() {
 
 void DataFiles::add_files_written(std::vector<std::string>& files) const {
   files.insert(files.end(), written_.begin(), written_.end());
+}
+
+void ProgressLine::observe(std::int64_t n) {
+  if (sim_.comm().is_root()) progress_->update(n - first_);
 }
 
 void ProgressLine::start(std::int64_t first) {

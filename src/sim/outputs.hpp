@@ -147,7 +147,7 @@ class ProgressLine : public Observer {
       : sim_(sim), work_(work_per_step), unit_(rate_unit) {}
   void start(std::int64_t first) override;
   bool due(std::int64_t, bool) const override { return true; }
-  void observe(std::int64_t n) override { progress_->update(n - first_); }
+  void observe(std::int64_t n) override;
   double wall_seconds() const { return progress_ ? progress_->wall_seconds() : 0.0; }
 
  private:

@@ -64,16 +64,20 @@ std::unique_ptr<dem::DemSystem> build_dem(const io::Case& c, const Setup& s,
   return system;
 }
 
-std::vector<Gate> find_gates(const lbm::Fluid& fluid, const geometry::Device& device, double dx) {
+// From the device's solids along each gate's row of cells (k = 0), not from the fluid's flags:
+// a distributed grid holds only its block, and the same voxelisation made the flags.
+std::vector<Gate> find_gates(const std::array<int, 3>& cells, const geometry::Device& device,
+                             double dx) {
   std::vector<Gate> gates;
-  const auto& g = fluid.grid();
+  const int nx = cells[0];
   for (std::size_t r = 0; r < device.gate_y.size(); ++r) {
     const int y = int(std::floor(device.gate_y[r] / dx));
+    const auto solid = geometry::voxelize(device.solids, {nx, 1, 1}, dx, {0, y, 0});
     int gap = 0;
-    for (int i = 0; i < g.n[0];) {
-      while (i < g.n[0] && fluid.cell_type(g.interior(i, y, 0)) != lbm::CellType::fluid) ++i;
+    for (int i = 0; i < nx;) {
+      while (i < nx && solid[std::size_t(i)]) ++i;
       const int start = i;
-      while (i < g.n[0] && fluid.cell_type(g.interior(i, y, 0)) == lbm::CellType::fluid) ++i;
+      while (i < nx && !solid[std::size_t(i)]) ++i;
       if (i > start)
         gates.push_back({"flux_row" + std::to_string(r) + "_gap" + std::to_string(gap), int(r),
                          gap++, y, start, i});
@@ -84,11 +88,12 @@ std::vector<Gate> find_gates(const lbm::Fluid& fluid, const geometry::Device& de
 
 void add_device_solids(lbm::Fluid& fluid, const geometry::Device& device, double dx) {
   const auto& n = fluid.grid().n;
-  const auto mask = geometry::voxelize(device.solids, n, dx);
+  const auto& o = fluid.block().offset;
+  const auto mask = geometry::voxelize(device.solids, n, dx, o);
   for (int k = 0; k < n[2]; ++k)
     for (int j = 0; j < n[1]; ++j)
       for (int i = 0; i < n[0]; ++i)
-        if (mask[(std::size_t(k) * n[1] + j) * n[0] + i]) fluid.set_solid(i, j, k);
+        if (mask[(std::size_t(k) * n[1] + j) * n[0] + i]) fluid.set_solid(o[0] + i, o[1] + j, o[2] + k);
 }
 
 }  // namespace cloglb::sim

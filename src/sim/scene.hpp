@@ -22,7 +22,8 @@ dem::Box case_box(const io::Case& c);
 
 // Lattice configuration of the fluid of a case.
 lbm::FluidConfig fluid_config(const io::Case& c, const Setup& s);
-// Marks the cells of the device's solids (voxelised at the cell centres) solid in the fluid.
+// Marks the cells of the device's solids (voxelised at the cell centres) solid in the fluid's
+// block.
 void add_device_solids(lbm::Fluid& fluid, const geometry::Device& device, double dx);
 
 // The case's particle system, placed and ready to step, with the Setup's DEM step (the sub-step
@@ -38,7 +39,9 @@ struct Gate {
   int x0 = 0, x1 = 0;  // cells x0 <= i < x1
 };
 
-// The gaps of every pillar row, found as runs of fluid cells along x in each gate plane.
-std::vector<Gate> find_gates(const lbm::Fluid& fluid, const geometry::Device& device, double dx);
+// The gaps of every pillar row, found as runs of fluid cells along x in each gate plane of a grid
+// of `cells`.
+std::vector<Gate> find_gates(const std::array<int, 3>& cells, const geometry::Device& device,
+                             double dx);
 
 }  // namespace cloglb::sim

@@ -7,6 +7,7 @@
 #include "coupling/resolved_coupling.hpp"
 #include "coupling/unresolved_coupling.hpp"
 #include "io/hdf5_output.hpp"
+#include "lbm/block_state.hpp"
 #include "lbm/diagnostics.hpp"
 #include "sim/fouling_diagnostics.hpp"
 #include "sim/outputs.hpp"
@@ -14,7 +15,13 @@
 
 namespace cloglb::sim {
 
-Simulation::Simulation(const io::Case& c, const Setup& s) : case_(c), setup_(s) {
+Simulation::Simulation(const io::Case& c, const Setup& s, parallel::Comm comm)
+    : case_(c), setup_(s), comm_(comm) {
+  if (comm_.size() > 1 && c.particles)
+    throw UsageError("a case with particles runs on one rank so far (this run has " +
+                     std::to_string(comm_.size()) +
+                     "); distributed runs take the fluid alone: run it without mpirun, or with "
+                     "-np 1");
   if (c.fluid_enabled) build_fluid();
   if (c.particles) build_particles();
   auto diagnostics = std::make_unique<Diagnostics>(c.run.diagnostics_every);
@@ -40,11 +47,19 @@ Simulation::~Simulation() = default;
 
 void Simulation::build_fluid() {
   const Units& u = setup_.units;
-  fluid_ = std::make_unique<lbm::Fluid>(fluid_config(case_, setup_));
+  lbm::FluidConfig config = fluid_config(case_, setup_);
+  if (comm_.size() > 1) {
+    std::array<bool, 3> periodic{};
+    for (int a = 0; a < 3; ++a) periodic[a] = config.faces[2 * a] == lbm::FaceKind::periodic;
+    const parallel::Decomposition d{config.cells, parallel::choose_blocks(comm_.size(), config.cells),
+                                    periodic};
+    config.block = d.block(comm_.rank());
+  }
+  fluid_ = std::make_unique<lbm::Fluid>(config, comm_);
   if (case_.device) {
     device_ = geometry::build_device(*case_.device);
     add_device_solids(*fluid_, *device_, u.dx());
-    gates_ = find_gates(*fluid_, *device_, u.dx());
+    gates_ = find_gates(case_.domain.cells, *device_, u.dx());
   }
   double u0[3];
   for (int i = 0; i < 3; ++i) u0[i] = u.velocity_to_lattice(case_.initial.velocity[i]);
@@ -195,7 +210,7 @@ void Simulation::add_observers() {
   observers_.push_back(
       std::make_unique<DataFiles>(*this, checkpoint_view, fouling_, o.flush_every_s));
   auto progress =
-      fluid_ ? std::make_unique<ProgressLine>(*this, double(fluid_->fluid_cells()), "MLUPS")
+      fluid_ ? std::make_unique<ProgressLine>(*this, double(comm_.sum(fluid_->fluid_cells())), "MLUPS")
              : std::make_unique<ProgressLine>(*this, double(dem_->particles().size()),
                                               "M particle-steps/s");
   progress_ = progress.get();
@@ -251,9 +266,9 @@ void Simulation::restore(const std::string& path) {
   if (cp.step > setup_.steps)
     mismatch("it is at step " + std::to_string(cp.step) + ", past the end of the run");
   if (cp.single_precision)
-    fluid_->restore(cp.populations32, cp.step);
+    fluid_->restore(lbm::block_part(*fluid_, cp.populations32), cp.step);
   else
-    fluid_->restore(cp.populations64, cp.step);
+    fluid_->restore(lbm::block_part(*fluid_, cp.populations64), cp.step);
   diagnostics_->replace_rows(cp.diagnostics);
   if (dem_ && cp.state.real.empty()) mismatch("it has no particle state (a fluid-only run's)");
   if (!dem_ && !cp.state.real.empty()) mismatch("it holds particles, this case has none");
@@ -326,7 +341,7 @@ RunSummary Simulation::run(const std::function<int()>& stop_signal) {
   s.wall_seconds = progress_->wall_seconds();
   if (fluid_)
     s.mlups = s.wall_seconds > 0
-                  ? double(fluid_->fluid_cells()) * double(s.steps) / s.wall_seconds / 1e6
+                  ? double(comm_.sum(fluid_->fluid_cells())) * double(s.steps) / s.wall_seconds / 1e6
                   : 0;
   if (fouling_) s.fouling_summary = fouling_->summary();
   if (coupling_) s.coupling_summary = coupling_->summary();

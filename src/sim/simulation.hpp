@@ -45,7 +45,9 @@ struct RunSummary {
 
 class Simulation {
  public:
-  Simulation(const io::Case& c, const Setup& s);
+  // A distributed run passes the world's ranks: the grid splits into one block per rank (the
+  // fluid alone so far), every rank runs this loop in step, and rank 0 writes the files.
+  Simulation(const io::Case& c, const Setup& s, parallel::Comm comm = parallel::Comm::self());
   ~Simulation();
   // Continues from a checkpoint written by a run of the same case (same grid, dx, dt, precision).
   void restore(const std::string& checkpoint_path);
@@ -56,6 +58,7 @@ class Simulation {
   RunSummary run(const std::function<int()>& stop_signal = {});
 
   const io::Case& case_config() const { return case_; }
+  const parallel::Comm& comm() const { return comm_; }
   const Setup& setup() const { return setup_; }
   bool has_fluid() const { return fluid_ != nullptr; }
   lbm::Fluid& fluid() { return *fluid_; }
@@ -100,6 +103,7 @@ class Simulation {
 
   io::Case case_;
   Setup setup_;
+  parallel::Comm comm_;
   std::optional<geometry::Device> device_;
   std::unique_ptr<lbm::Fluid> fluid_;
   geometry::Geometry walls_;  // the particles' walls

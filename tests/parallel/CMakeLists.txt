@@ -21,3 +21,35 @@ if(CLOGLB_HAVE_MPI)
   set(CLOGLB_TEST_LIBS cloglb_lbm)
   cloglb_mpi_test(fluid unit test_mpi_fluid.cpp)
 endif()
+
+# `cloglb run` on ranks against one rank (run_on_ranks.py): run.h5, checkpoint.h5 and the last
+# VTK frame through ParaView's reader, bit for bit; and a restart on another rank count.
+if(CLOGLB_HAVE_MPI)
+  string(REPLACE ";" " " mpi_flags "${CLOGLB_MPIEXEC_FLAGS}")
+  set(channel_sets --set run.end_time=20us --set output.vtk_interval=10us
+                   --set output.checkpoint_interval=10us --set run.diagnostics_every=20)
+  # 150 steps, frames and checkpoints every 80, diagnostics every 20
+  set(device_sets --set run.end_time=40us --set output.vtk_interval=21.3us
+                  --set output.checkpoint_interval=21.3us --set run.diagnostics_every=20)
+  function(cloglb_run_on_ranks name np case)
+    add_test(NAME mpi.run.${name}
+             COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/run_on_ranks.py
+                     $<TARGET_FILE:cloglb> ${MPIEXEC_EXECUTABLE} "${mpi_flags}"
+                     ${CMAKE_CURRENT_BINARY_DIR}/run-${name} ${np} ${PROJECT_SOURCE_DIR}/cases/${case}
+                     ${ARGN})
+    set_tests_properties(mpi.run.${name} PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "all passed"
+                         ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1"
+                         PROCESSORS 2 TIMEOUT 300)
+  endfunction()
+  foreach(np 1 2 3 4)
+    cloglb_run_on_ranks(channel.np${np} ${np} channel-demo.toml ${channel_sets})
+  endforeach()
+  foreach(np 2 3 4)
+    cloglb_run_on_ranks(device.np${np} ${np} connected-flow.toml ${device_sets})
+  endforeach()
+  cloglb_run_on_ranks(channel.restart_2_on_3 2 channel-demo.toml --restart-on 3 --half 10us
+                      ${channel_sets})
+  # half-way at step 80, a frame and diagnostics step, so the two parts hold the one run's rows
+  cloglb_run_on_ranks(device.restart_3_on_2 3 connected-flow.toml --restart-on 2 --half 21.3us
+                      ${device_sets})
+endif()
