@@ -1,7 +1,7 @@
 #pragma once
 // The fluid grid: nx*ny*nz interior cells padded by one ghost layer on each side (the ghost layer
-// is where periodic images, walls of the box and inlet/outlet states live; it is also the halo an
-// MPI block would exchange, docs/design.md section 9). Linear index is x-fastest.
+// is where periodic images, walls of the box and inlet/outlet states live; it is also the halo a
+// block of a distributed grid exchanges, lbm/halo.hpp). Linear index is x-fastest.
 #include <array>
 #include <cstdint>
 
