@@ -143,6 +143,9 @@ int run_command(const CaseArgs& a) {
     for (std::size_t i = 0; i < last.size(); ++i)
       std::printf("%-24s %.6g %s\n", d.columns[i].c_str(), last[i], d.units[i].c_str());
   }
+  if (comm.size() > 1)
+    std::fprintf(stderr, "halo exchange: %.3g s of the run's %.3g s on the slowest rank, %.3g MB sent per step\n",
+                 r.halo_seconds, r.wall_seconds, r.halo_bytes_per_step / 1e6);
   std::printf("%s", r.fouling_summary.c_str());
   std::fprintf(stderr, "%s", r.coupling_summary.c_str());
   if (r.stop_signal) {

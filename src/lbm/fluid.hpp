@@ -119,6 +119,7 @@ class Fluid {
   const PaddedGrid& grid() const { return grid_; }
   const parallel::Block& block() const { return block_; }
   const parallel::Comm& comm() const { return comm_; }
+  const FluidHalo& halo() const { return halo_; }
 
   // Geometry (global interior coordinates 0..cells-1; cells outside this block are ignored).
   // Changing it after a step rebuilds the boundary lists.

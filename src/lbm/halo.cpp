@@ -1,5 +1,7 @@
 #include "lbm/halo.hpp"
 
+#include <chrono>
+
 #include "kernels/d3q19.hpp"
 #include "kernels/halo.hpp"
 
@@ -66,6 +68,7 @@ void FluidHalo::exchange_axis(T* g, int axis, const HaloPattern& pattern,
       kernels::pack_face_layer(g, n_, axis, layer_index(transfers[t]->from, axis), qs[t]->data(),
                                int(qs[t]->size()), buf);
       sends[nsend++] = {to, tag, buf, bytes};
+      if (to != comm_.rank()) bytes_sent_ += std::int64_t(bytes);
     }
     if (from >= 0) {
       receive_[t].resize(bytes);
@@ -80,14 +83,24 @@ void FluidHalo::exchange_axis(T* g, int axis, const HaloPattern& pattern,
   }
 }
 
+namespace {
+double now_seconds() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+}  // namespace
+
 void FluidHalo::exchange(double* g, const HaloPattern& pattern) const {
+  const double start = now_seconds();
   for (int a = 0; a < 3; ++a)
     if (exchanges(a)) exchange_axis(g, a, pattern, false);
+  seconds_ += now_seconds() - start;
 }
 
 void FluidHalo::exchange(float* g, const HaloPattern& pattern) const {
+  const double start = now_seconds();
   for (int a = 0; a < 3; ++a)
     if (exchanges(a)) exchange_axis(g, a, pattern, false);
+  seconds_ += now_seconds() - start;
 }
 
 void FluidHalo::exchange_flags(std::uint8_t* flags) const {

@@ -55,6 +55,11 @@ class FluidHalo {
   // The cell types, every ghost an image of the cell it stands for.
   void exchange_flags(std::uint8_t* flags) const;
 
+  // What the population exchanges cost so far on this rank: wall seconds (packing, the messages
+  // and unpacking) and bytes sent to other ranks (a periodic block's copies to itself excluded).
+  double seconds() const { return seconds_; }
+  std::int64_t bytes_sent() const { return bytes_sent_; }
+
  private:
   template <class T>
   void exchange_axis(T* g, int axis, const HaloPattern& pattern, bool one_component) const;
@@ -65,6 +70,8 @@ class FluidHalo {
   std::int64_t n_[3] = {0, 0, 0};
   std::vector<int> crossing_[3][2];  // per axis, the populations with c = -1 and c = +1
   mutable std::vector<unsigned char> send_[2], receive_[2];
+  mutable double seconds_ = 0;
+  mutable std::int64_t bytes_sent_ = 0;
 };
 
 }  // namespace cloglb::lbm

@@ -307,6 +307,10 @@ RunSummary Simulation::run(const std::function<int()>& stop_signal) {
   const std::int64_t total = setup_.steps, first = steps_done();
   std::vector<Observer*> due;
   int signal = 0;
+  if (fluid_) {
+    halo_seconds_at_start_ = fluid_->halo().seconds();
+    halo_bytes_at_start_ = fluid_->halo().bytes_sent();
+  }
   try {
     for (const auto& o : observers_) o->start(first);
     for (std::int64_t n = first + 1; n <= total; ++n) {
@@ -343,6 +347,11 @@ RunSummary Simulation::run(const std::function<int()>& stop_signal) {
     s.mlups = s.wall_seconds > 0
                   ? double(comm_.sum(fluid_->fluid_cells())) * double(s.steps) / s.wall_seconds / 1e6
                   : 0;
+  if (fluid_ && comm_.size() > 1) {
+    s.halo_seconds = comm_.max(fluid_->halo().seconds() - halo_seconds_at_start_);
+    const std::int64_t sent = comm_.sum(fluid_->halo().bytes_sent() - halo_bytes_at_start_);
+    s.halo_bytes_per_step = s.steps > 0 ? double(sent) / double(s.steps) : 0.0;
+  }
   if (fouling_) s.fouling_summary = fouling_->summary();
   if (coupling_) s.coupling_summary = coupling_->summary();
   for (const auto& o : observers_) o->add_files_written(s.files);

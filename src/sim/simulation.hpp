@@ -41,6 +41,10 @@ struct RunSummary {
   std::string coupling_summary;  // the coupling's numerics (the forcing solve's iterations)
   int stop_signal = 0;           // the signal that stopped the run early (0: it ran to its end)
   std::vector<std::string> files;  // the files written in the output folder
+  // A distributed run's halo exchange: the most seconds any rank spent in it and the bytes all
+  // ranks sent per step.
+  double halo_seconds = 0;
+  double halo_bytes_per_step = 0;
 };
 
 class Simulation {
@@ -122,6 +126,8 @@ class Simulation {
   FoulingDiagnostics* fouling_ = nullptr;             // owned by observers_ ([analysis])
   ProgressLine* progress_ = nullptr;                  // owned by observers_
   Observer* health_ = nullptr;                        // owned by observers_
+  double halo_seconds_at_start_ = 0;  // the halo's counts before run(): the setup's excluded
+  std::int64_t halo_bytes_at_start_ = 0;
   std::int64_t last_checkpoint_step_ = -1;
   std::string last_checkpoint_path_;
 };

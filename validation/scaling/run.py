@@ -1,0 +1,297 @@
+#!/usr/bin/python3
+"""Strong scaling of distributed fluid runs on this machine, and a model that projects the study's
+scene onto cluster nodes. Writes validation/scaling/report.md and scaling.png.
+
+Measured here, each configuration in alternating rounds (median reported):
+  ranks x threads = 1 x 1, 1 x 2, 2 x 1 on the fluid of the connected device
+  (cases/connected-flow.toml) at two grids: its own (2 um cells) and the study's resolution
+  (0.625 um, the grid of cases/connected.toml). Each run prints its MLUPS and, on several ranks,
+  the halo exchange's seconds on the slowest rank and the bytes all ranks sent per step.
+
+The model (all terms per fluid step, on P ranks of one core each):
+  T(P) = W / P + t_halo(P),   W = cells * a + particles * c_p (core-seconds per step),
+  t_halo(P) = m(P) * L + s(P) / B + s(P) * k,
+where a is fitted here (one core), c_p is cloglb check's calibrated cost per particle-step
+(validation/speed_accuracy), m and s are the messages and bytes the rank with the largest faces
+sends per step (from the decomposition cloglb chooses, replicated here), k is the packing cost
+per byte fitted here from the measured halo time, and L, B are the network's latency and
+bandwidth: stated assumptions with their sources, not measured (this machine has no network).
+
+usage: validation/scaling/run.py [--rounds R] [--steps S] [--binary PATH]
+"""
+import argparse
+import datetime
+import os
+import re
+import statistics
+import subprocess
+import sys
+import time
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(os.path.dirname(HERE))
+sys.path.insert(0, os.path.join(ROOT, "validation", "common"))
+import machine  # noqa: E402
+
+# The network a cluster run crosses: assumptions, not measurements (stated in the report).
+LATENCY_S = 1.93e-6  # half-round-trip MPI latency, Open MPI over 40 Gb/s Ethernet (usNIC)
+BANDWIDTH_B_S = 37.23e9 / 8  # the same NetPIPE run's bandwidth, 37.23 Gb/s
+NETWORK_SOURCE = ("J. Squyres, 'MPI over 40Gb Ethernet', Cisco blog (2014): NetPIPE 3.7.1, Open MPI "
+                  "1.8.1, half-round-trip latency 1.93 us, bandwidth 37.23 Gb/s; "
+                  "http://blogs.cisco.com/performance/mpi-over-40gb-ethernet/ . An InfiniBand "
+                  "fabric is faster on both: these are the conservative end")
+CORES_PER_NODE = 32  # an assumed cluster node: one rank per core, as the model's P counts
+SIMULATED_S = 0.9  # the study's run
+
+
+def run(cmd, env):
+    p = subprocess.run(cmd, capture_output=True, text=True, env=env)
+    if p.returncode != 0:
+        sys.exit(f"failed ({p.returncode}): {' '.join(cmd)}\n{p.stderr[-3000:]}")
+    return p.stderr
+
+
+def measure(binary, ranks, threads, sets, out):
+    env = dict(os.environ, OMP_NUM_THREADS=str(threads), OMPI_ALLOW_RUN_AS_ROOT="1",
+               OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
+    cmd = [binary, "run", os.path.join(ROOT, "cases", "connected-flow.toml"), *sets,
+           "--set", "output.vtk_interval=0", "--set", "output.checkpoint_interval=0",
+           "--set", "output.data_files=[]", "--out", out]
+    if ranks > 1:
+        cmd = ["mpirun", "--oversubscribe", "--bind-to", "none", "-x", "OMP_NUM_THREADS",
+               "-np", str(ranks)] + cmd
+    else:
+        cmd += ["--threads", str(threads)]
+    err = run(cmd, env)
+    done = re.search(r"done: (\d+) steps in .*?, ([\d.]+) MLUPS", err)
+    halo = re.search(r"halo exchange: ([\d.e+-]+) s of the run's ([\d.e+-]+) s on the slowest rank, "
+                     r"([\d.e+-]+) MB sent per step", err)
+    return {"steps": int(done.group(1)), "mlups": float(done.group(2)),
+            "halo_s": float(halo.group(1)) if halo else 0.0,
+            "wall_s": float(halo.group(2)) if halo else 0.0,
+            "halo_mb_per_step": float(halo.group(3)) if halo else 0.0}
+
+
+def check_numbers(binary, case):
+    out = subprocess.run([binary, "check", os.path.join(ROOT, "cases", case)], capture_output=True,
+                         text=True).stdout
+    cells = [int(x) for x in re.search(r"grid\s+(\d+) x (\d+) x (\d+)", out).groups()]
+    dt = float(re.search(r"\bdt\s+([\d.e+-]+) s", out).group(1))
+    row = re.search(r">\s+resolved, 8 cells/D\s+\S+\s+\S+\s+\d+\s+\d+\s+(\S+)\s+(\S+)\s+(\S+)", out)
+    particles = int(re.search(r"for (\d+) particles", out).group(1))
+    return {"cells": cells, "dt": dt, "fluid_core_s_per_ms": float(row.group(1)),
+            "particle_core_s_per_ms": float(row.group(2)), "particles": particles,
+            "total_core_s_per_ms": float(row.group(3))}
+
+
+# cloglb's choice of blocks (src/parallel/decomposition.cpp, choose_blocks), replicated
+def choose_blocks(ranks, n):
+    best, best_cut = None, float("inf")
+    for bx in range(ranks, 0, -1):
+        if ranks % bx or bx > n[0]:
+            continue
+        for by in range(ranks // bx, 0, -1):
+            if (ranks // bx) % by or by > n[1]:
+                continue
+            bz = ranks // bx // by
+            if bz > n[2]:
+                continue
+            cut = (bx - 1) * n[1] * n[2] + (by - 1) * n[0] * n[2] + (bz - 1) * n[0] * n[1]
+            if cut < best_cut:
+                best, best_cut = (bx, by, bz), cut
+    return best
+
+
+def halo_per_step(ranks, n, real_bytes=8):
+    """Messages and bytes the rank with the largest block sends per fluid step. The AA sweep
+    exchanges twice every second step (before and after its odd step): on average one exchange
+    per step, in which each cut axis sends to both neighbours the 5 populations that cross, over
+    the padded face."""
+    blocks = choose_blocks(ranks, n)
+    side = [-(-n[a] // blocks[a]) for a in range(3)]  # the largest block (ceil)
+    messages, nbytes = 0, 0
+    for a in range(3):
+        if blocks[a] == 1:
+            continue
+        face = (side[(a + 1) % 3] + 2) * (side[(a + 2) % 3] + 2)
+        messages += 2
+        nbytes += 2 * 5 * face * real_bytes
+    return blocks, messages, nbytes
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--rounds", type=int, default=3)
+    ap.add_argument("--steps", type=int, default=200, help="fluid steps per run at the study grid")
+    ap.add_argument("--binary", default=os.path.join(ROOT, "build", "release", "cloglb"))
+    a = ap.parse_args()
+    started = time.time()
+    study = check_numbers(a.binary, "connected.toml")
+    flow = check_numbers(a.binary, "connected-flow.toml")
+    grids = {
+        "device grid, 2 um cells": {"sets": ["--set", f"run.end_time={10 * a.steps * flow['dt']}s"],
+                                    "cells": flow["cells"]},
+        "study grid, 0.625 um cells": {
+            "sets": ["--set", "domain.dx=0.625um", "--set", f"run.end_time={a.steps * study['dt']}s"],
+            "cells": study["cells"]},
+    }
+    configs = [(1, 1), (1, 2), (2, 1)]
+    results = {g: {c: [] for c in configs} for g in grids}
+    out = os.path.join("/tmp", f"cloglb-scaling-{os.getpid()}")
+    for r in range(a.rounds):
+        for g, spec in grids.items():
+            for c in (configs if r % 2 == 0 else configs[::-1]):
+                results[g][c].append(measure(a.binary, c[0], c[1], spec["sets"], out))
+    med = {g: {c: {k: statistics.median(x[k] for x in runs) for k in runs[0]}
+               for c, runs in rs.items()} for g, rs in results.items()}
+
+    # fits: a (s per cell update, one core) from the study grid on 1 x 1; the packing cost per
+    # byte k from the 2-rank halo time beyond its messages at shared-memory latency (taken as
+    # negligible: the fit charges all of it to the bytes, an upper bound on k)
+    g_study = "study grid, 0.625 um cells"
+    cells_study = study["cells"][0] * study["cells"][1] * study["cells"][2]
+    a_fit = 1.0 / (med[g_study][(1, 1)]["mlups"] * 1e6)
+    halo_fits = {}
+    for g, spec in grids.items():
+        m2 = med[g][(2, 1)]
+        steps = m2["steps"]
+        bytes_rank = m2["halo_mb_per_step"] * 1e6 / 2
+        halo_fits[g] = (m2["halo_s"] / steps) / bytes_rank if bytes_rank > 0 else 0.0
+    k_fit = halo_fits[g_study]
+
+    # the study's scene: core-seconds per fluid step with the fluid from the fit and the
+    # particles from check's calibrated model
+    steps_per_ms = 1e-3 / study["dt"]
+    w_fluid = cells_study * a_fit
+    w_particles = study["particle_core_s_per_ms"] * study["particles"] / steps_per_ms
+    w_step = w_fluid + w_particles
+    steps_total = SIMULATED_S / study["dt"]
+    projection = []
+    for nodes in (1, 2, 4, 8, 16, 32, 64, 128):
+        p = nodes * CORES_PER_NODE
+        blocks, messages, nbytes = halo_per_step(p, study["cells"])
+        t_comp = w_step / p
+        t_halo = messages * LATENCY_S + nbytes / BANDWIDTH_B_S + nbytes * k_fit
+        t = t_comp + t_halo
+        projection.append({"nodes": nodes, "ranks": p, "blocks": blocks, "messages": messages,
+                           "bytes": nbytes, "t_comp": t_comp, "t_halo": t_halo, "t": t,
+                           "efficiency": t_comp / t, "wall_h": t * steps_total / 3600,
+                           "core_h": t * steps_total * p / 3600})
+
+    # plot
+    fig, ax = plt.subplots(1, 2, figsize=(10, 4))
+    for g in grids:
+        base = med[g][(1, 1)]["mlups"]
+        ax[0].bar([f"{g.split(',')[0]}\n{c[0]}x{c[1]}" for c in configs],
+                  [med[g][c]["mlups"] / base for c in configs], alpha=0.7, label=g)
+    ax[0].axhline(2, color="grey", ls=":")
+    ax[0].set_ylabel("speed-up over 1 rank x 1 thread")
+    ax[0].set_title("measured here (ranks x threads)")
+    ax[0].tick_params(axis="x", labelsize=7)
+    ax[0].legend(fontsize=7)
+    ax[1].loglog([x["nodes"] for x in projection], [x["wall_h"] for x in projection], "o-",
+                 label="wall time")
+    ax[1].loglog([x["nodes"] for x in projection],
+                 [projection[0]["wall_h"] / x["nodes"] for x in projection], ":", label="ideal")
+    ax[1].set_xlabel(f"nodes ({CORES_PER_NODE} cores each)")
+    ax[1].set_ylabel(f"hours for {SIMULATED_S} s simulated")
+    ax[1].set_title("projected: the study's scene")
+    ax[1].legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(os.path.join(HERE, "scaling.png"), dpi=120)
+
+    # report
+    when = datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d %H:%M UTC")
+    lines = ["# Distributed runs: strong scaling here, and the study's scene on a cluster", "",
+             f"Written by `/usr/bin/python3 validation/scaling/run.py --rounds {a.rounds} --steps "
+             f"{a.steps}`, run {when} on {machine.describe('1 or 2 (per row)')}, "
+             f"{(time.time() - started) / 60:.0f} min. Binary: `{os.path.relpath(a.binary, ROOT)}`.",
+             "", "## Measured on this machine", "",
+             "The fluid of the connected device (`cases/connected-flow.toml`: inlet, outlet, walls,"
+             " pillars), medians of "
+             f"{a.rounds} rounds alternating the configurations. The grid splits as cloglb "
+             "chooses (one block per rank); the halo seconds are the slowest rank's.", "",
+             "| grid | cells | ranks x threads | MLUPS | speed-up | halo s per step | halo share "
+             "| MB sent per step |", "|---|---|---|---|---|---|---|---|"]
+    for g, spec in grids.items():
+        n = spec["cells"]
+        base = med[g][(1, 1)]["mlups"]
+        for c in configs:
+            m = med[g][c]
+            share = m["halo_s"] / m["wall_s"] if m["wall_s"] > 0 else 0
+            per_step = m["halo_s"] / m["steps"] if m["steps"] else 0
+            lines.append(f"| {g} | {n[0]} x {n[1]} x {n[2]} | {c[0]} x {c[1]} | {m['mlups']:.1f} | "
+                         f"{m['mlups'] / base:.2f} | {per_step:.2e} | {100 * share:.1f}% | "
+                         f"{m['halo_mb_per_step']:.3f} |")
+    lines += ["", "Raw rounds (MLUPS):", ""]
+    for g in grids:
+        for c in configs:
+            lines.append(f"- {g}, {c[0]} x {c[1]}: " +
+                         " ".join(f"{x['mlups']:.1f}" for x in results[g][c]))
+    g_dev = "device grid, 2 um cells"
+    lines += ["", "Reading:",
+              f"- Two ranks against two threads on the study grid: "
+              f"{med[g_study][(2, 1)]['mlups'] / med[g_study][(1, 2)]['mlups']:.2f}x; on the device "
+              f"grid {med[g_dev][(2, 1)]['mlups'] / med[g_dev][(1, 2)]['mlups']:.2f}x. Both use the "
+              "same two cores; the ranks pay the halo, the threads their shared memory bandwidth.",
+              f"- The halo's share of a 2-rank step: "
+              f"{100 * med[g_study][(2, 1)]['halo_s'] / med[g_study][(2, 1)]['wall_s']:.1f}% on the study grid "
+              f"({study['cells'][0]} x {study['cells'][1]} x {study['cells'][2]} cells), "
+              f"{100 * med[g_dev][(2, 1)]['halo_s'] / med[g_dev][(2, 1)]['wall_s']:.1f}% on the device grid, "
+              "whose blocks have more face per cell. It is not yet overlapped with the sweep.",
+              "", "## The model", "",
+              "Per fluid step on P ranks of one core: T(P) = W / P + m(P) L + s(P) (1 / B + k).",
+              "", "| term | value | from |", "|---|---|---|",
+              f"| a, core-seconds per cell update | {a_fit:.3e} | fitted here: 1 x 1 on the study grid |",
+              f"| k, seconds per halo byte (packing and copying) | {k_fit:.3e} | fitted here: the 2-rank "
+              "halo time per byte sent on the study grid (shared memory; all of it charged to the bytes) |",
+              f"| k on the device grid, for comparison | {halo_fits[g_dev]:.3e} | the same fit there |",
+              f"| particle work, core-seconds per particle-step | "
+              f"{study['particle_core_s_per_ms'] / steps_per_ms:.3e} | `cloglb check cases/connected.toml`'s "
+              "calibrated cost (validation/speed_accuracy), for its mean "
+              f"{study['particles']} particles in the device |",
+              f"| L, network latency | {LATENCY_S * 1e6:.2f} us | assumed: {NETWORK_SOURCE} |",
+              f"| B, network bandwidth | {BANDWIDTH_B_S / 1e9:.2f} GB/s | assumed: the same source |",
+              f"| cores per node | {CORES_PER_NODE} | assumed; one rank per core |", "",
+              "m(P) and s(P) are the messages and bytes of the rank with the largest block, from the "
+              "blocks cloglb chooses (replicated in this script): on average one exchange per step "
+              "(the AA sweep exchanges before and after each odd step), 5 populations of 8 bytes per "
+              "padded face cell, to both neighbours of each cut axis.", "",
+              f"## The study's scene on a cluster ({SIMULATED_S} s simulated)", "",
+              f"`cases/connected.toml`: {study['cells'][0]} x {study['cells'][1]} x {study['cells'][2]} "
+              f"= {cells_study:.3g} cells, dt = {study['dt']:.4g} s, so {steps_total:.3g} fluid steps. "
+              f"W = {w_step:.3f} core-seconds per step ({w_fluid:.3f} fluid, {w_particles:.3f} particles).",
+              "", "| nodes | ranks | blocks | compute s/step | halo s/step | efficiency | wall time "
+              "| core-hours |", "|---|---|---|---|---|---|---|---|"]
+    for x in projection:
+        b = x["blocks"]
+        lines.append(f"| {x['nodes']} | {x['ranks']} | {b[0]} x {b[1]} x {b[2]} | {x['t_comp']:.2e} | "
+                     f"{x['t_halo']:.2e} | {100 * x['efficiency']:.0f}% | "
+                     f"{x['wall_h']:.0f} h ({x['wall_h'] / 24:.1f} d) | {x['core_h']:.3g} |")
+    best = max((x for x in projection if x["efficiency"] >= 0.7), key=lambda x: x["nodes"],
+               default=projection[0])
+    lines += ["", "Reading:",
+              f"- The scene costs {projection[0]['core_h']:.3g} core-hours on one node; the halo keeps "
+              f"the efficiency at or above 70% up to {best['nodes']} nodes "
+              f"({best['ranks']} ranks, blocks of about "
+              f"{cells_study / best['ranks']:.0f} cells), where {SIMULATED_S} s take "
+              f"{best['wall_h']:.0f} h.",
+              "- What the model leaves out: the particles are not yet distributed (a case with "
+              "particles runs on one rank so far); their work is divided by P here as if they were, "
+              "with no messages of their own (the immersed boundary's halo and the DEM's ghosts will "
+              "add some); the node's memory bandwidth is taken as P times one core's, which a node's "
+              "shared memory bandwidth does not give (the 1 x 2 row above shows what two threads "
+              "get here); the halo is not overlapped with the sweep.",
+              "", "![scaling](scaling.png)", ""]
+    with open(os.path.join(HERE, "report.md"), "w") as f:
+        f.write("\n".join(lines))
+    print("\n".join(lines))
+
+
+if __name__ == "__main__":
+    main()
