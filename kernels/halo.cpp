@@ -4,12 +4,14 @@ namespace cloglb::kernels {
 
 namespace {
 
-// Calls fn(i, cell) for the face's cells in the order (a1 fastest, then a2).
+// Calls fn(i, cell) for the face's cells, the transverse axis of the smaller stride fastest (x
+// for the y and z faces: a face of a plane's stride apart would miss the cache at every cell).
 template <class Fn>
 void for_face_layer(const std::int64_t n[3], int axis, std::int64_t layer, Fn&& fn) {
   const std::int64_t p[3] = {n[0] + 2, n[1] + 2, n[2] + 2};
   const std::int64_t stride[3] = {1, p[0], p[0] * p[1]};
-  const int a1 = (axis + 1) % 3, a2 = (axis + 2) % 3;
+  const int t1 = (axis + 1) % 3, t2 = (axis + 2) % 3;
+  const int a1 = t1 < t2 ? t1 : t2, a2 = t1 < t2 ? t2 : t1;
   const std::int64_t base = layer * stride[axis];
 #pragma omp parallel for schedule(static) if (p[a1] * p[a2] > 4096)
   for (std::int64_t j = 0; j < p[a2]; ++j)

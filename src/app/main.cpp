@@ -144,8 +144,13 @@ int run_command(const CaseArgs& a) {
       std::printf("%-24s %.6g %s\n", d.columns[i].c_str(), last[i], d.units[i].c_str());
   }
   if (comm.size() > 1)
-    std::fprintf(stderr, "halo exchange: %.3g s of the run's %.3g s on the slowest rank, %.3g MB sent per step\n",
-                 r.halo_seconds, r.wall_seconds, r.halo_bytes_per_step / 1e6);
+    std::fprintf(stderr,
+                 "halo exchange: %.3g s of the run's %.3g s on the slowest rank (packing %.3g s), "
+                 "%.3g MB sent per step\n",
+                 r.halo_seconds, r.wall_seconds, r.halo_copy_seconds, r.halo_bytes_per_step / 1e6);
+  if (r.checkpoints > 0)
+    std::fprintf(stderr, "checkpoints: %d written in %.3g s (gathering the populations %.3g s)\n",
+                 r.checkpoints, r.checkpoint_seconds, r.checkpoint_gather_seconds);
   std::printf("%s", r.fouling_summary.c_str());
   std::fprintf(stderr, "%s", r.coupling_summary.c_str());
   if (r.stop_signal) {
@@ -242,6 +247,9 @@ int cli(int argc, char** argv) {
     throw UsageError(std::string(e.what()) + " (see cloglb " +
                      (first[0] == '-' ? std::string() : first + " ") + "--help)");
   }
+  if (!*run && parallel::Comm::world().size() > 1)
+    throw UsageError("only `cloglb run` runs on several ranks; run `cloglb " + first +
+                     "` without mpirun");
   if (*run) return run_command(run_args);
   if (*check) return check_command(check_args);
   if (*dlvo) return dlvo_command(dlvo_args.path, dlvo_args.sets, dlvo_args.out);

@@ -33,35 +33,44 @@ void for_block_cells(const Fluid& f, Fn&& fn) {
 template <class Real>
 std::vector<Real> gather_state(const Fluid& f) {
   constexpr int Q = d3q19::Q;
-  const std::vector<Real> mine = post_collision<Real>(f);
+  std::vector<Real> mine = post_collision<Real>(f);
   const PaddedGrid& g = f.grid();
+  if (f.comm().size() == 1) {  // the grid is this block: only the non-fluid slots to clear
+    for (std::int64_t x = 0; x < g.ncell; ++x)
+      if (f.cell_type(x) != CellType::fluid)
+        for (int q = 0; q < Q; ++q) mine[q * g.ncell + x] = Real(0);
+    return mine;
+  }
   // a header with the block's place, then its interior cells' populations, q-major
-  std::vector<Real> packed;
-  packed.reserve(std::size_t(Q * g.interior_cells()));
+  const parallel::Block& b = f.block();
+  std::vector<std::byte> message(sizeof b + std::size_t(Q * g.interior_cells()) * sizeof(Real));
+  std::memcpy(message.data(), &b, sizeof b);
+  Real* packed = reinterpret_cast<Real*>(message.data() + sizeof b);
   for (int q = 0; q < Q; ++q)
     for_block_cells(f, [&](std::int64_t x, std::int64_t) {
-      packed.push_back(f.cell_type(x) == CellType::fluid ? mine[q * g.ncell + x] : Real(0));
+      *packed++ = f.cell_type(x) == CellType::fluid ? mine[q * g.ncell + x] : Real(0);
     });
-  std::vector<std::byte> message(sizeof(parallel::Block) + packed.size() * sizeof(Real));
-  const parallel::Block& b = f.block();
-  std::memcpy(message.data(), &b, sizeof b);
-  std::memcpy(message.data() + sizeof b, packed.data(), packed.size() * sizeof(Real));
-  const auto parts = f.comm().gather(message.data(), message.size());
+  mine = {};
+  const parallel::Comm::Gathered parts = f.comm().gather(message.data(), message.size());
+  message = {};
   if (!f.comm().is_root()) return {};
   const PaddedGrid whole(f.config().cells);
   std::vector<Real> out(std::size_t(Q * whole.ncell), Real(0));
-  for (const auto& part : parts) {
+  for (int r = 0; r < f.comm().size(); ++r) {
     parallel::Block pb;
-    std::memcpy(&pb, part.data(), sizeof pb);
-    const Real* v = reinterpret_cast<const Real*>(part.data() + sizeof pb);
+    std::memcpy(&pb, parts.at(r), sizeof pb);
     const std::int64_t cells = std::int64_t(pb.cells[0]) * pb.cells[1] * pb.cells[2];
-    if (part.size() != sizeof pb + std::size_t(Q * cells) * sizeof(Real))
+    if (parts.size(r) != sizeof pb + std::size_t(Q * cells) * sizeof(Real))
       throw std::logic_error("a block's populations do not match its size");
+    // row by row: a block's x-rows are runs of the whole grid's
+    const std::byte* v = parts.at(r) + sizeof pb;
+    const std::size_t row = std::size_t(pb.cells[0]) * sizeof(Real);
     for (int q = 0; q < Q; ++q)
       for (int k = 0; k < pb.cells[2]; ++k)
-        for (int j = 0; j < pb.cells[1]; ++j)
-          for (int i = 0; i < pb.cells[0]; ++i)
-            out[q * whole.ncell + whole.interior(i + pb.offset[0], j + pb.offset[1], k + pb.offset[2])] = *v++;
+        for (int j = 0; j < pb.cells[1]; ++j, v += row)
+          std::memcpy(&out[q * whole.ncell +
+                           whole.interior(pb.offset[0], j + pb.offset[1], k + pb.offset[2])],
+                      v, row);
   }
   return out;
 }

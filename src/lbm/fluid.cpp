@@ -556,7 +556,8 @@ double Fluid::population(int q, std::int64_t idx) const {
 }
 
 double Fluid::total_mass() const {
-  // the deviations summed exactly (the O(1) part is the exact cell count), over every block
+  // each cell's deviations added in q order (a cell is on one rank), then the cells' sums summed
+  // exactly over every block; the O(1) part is the exact cell count
   ExactSum sum;
   std::int64_t cells = 0;
   for (int k = 1; k <= grid_.n[2]; ++k)
@@ -565,7 +566,9 @@ double Fluid::total_mass() const {
         const std::int64_t x = grid_.padded(i, j, k);
         if (flags_[x] != 0) continue;
         ++cells;
-        for (int q = 0; q < Q; ++q) sum.add(population(q, x) - w[q]);
+        double cell = 0;
+        for (int q = 0; q < Q; ++q) cell += population(q, x) - w[q];
+        sum.add(cell);
       }
   return double(comm_.sum(cells)) + comm_.sum(sum);
 }

@@ -175,8 +175,9 @@ class Fluid {
   void restore(const std::vector<double>& populations, std::int64_t steps_done);
   void restore(const std::vector<float>& populations, std::int64_t steps_done);
 
-  // Total mass in the fluid cells of every block, from the stored populations: the deviations
-  // summed exactly, then rounded once (the same bits on any rank count).
+  // Total mass in the fluid cells of every block, from the stored populations: each cell's
+  // deviations added, the cells' sums summed exactly and rounded once (the same bits on any rank
+  // count).
   double total_mass() const;
   // Population q of a padded cell (deviation from w_q added back).
   double population(int q, std::int64_t padded_index) const;

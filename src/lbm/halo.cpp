@@ -9,6 +9,10 @@ namespace cloglb::lbm {
 
 namespace {
 
+double now_seconds() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
 // The populations with c_axis == sign, in ascending q.
 std::vector<int> populations_crossing(int axis, int sign) {
   std::vector<int> qs;
@@ -49,6 +53,7 @@ std::int64_t FluidHalo::layer_index(Layer l, int axis) const {
 template <class T>
 void FluidHalo::exchange_axis(T* g, int axis, const HaloPattern& pattern,
                               bool one_component) const {
+  const double started = now_seconds();
   const std::int64_t face = kernels::face_layer_cells(n_, axis);
   const HaloPattern::Transfer* transfers[2] = {&pattern.toward_high, &pattern.toward_low};
   parallel::Comm::Send sends[2];
@@ -75,19 +80,16 @@ void FluidHalo::exchange_axis(T* g, int axis, const HaloPattern& pattern,
       receives[nreceive++] = {from, tag, receive_[t].data(), bytes};
     }
   }
+  const double packed = now_seconds();
   comm_.exchange({sends, std::size_t(nsend)}, {receives, std::size_t(nreceive)});
+  const double arrived = now_seconds();
   for (int t = 0; t < 2; ++t) {
     if (block_.neighbour[2 * axis + (t == 0 ? 0 : 1)] < 0) continue;
     kernels::unpack_face_layer(g, n_, axis, layer_index(transfers[t]->to, axis), qs[t]->data(),
                                int(qs[t]->size()), reinterpret_cast<const T*>(receive_[t].data()));
   }
+  copy_seconds_ += (packed - started) + (now_seconds() - arrived);
 }
-
-namespace {
-double now_seconds() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
-}  // namespace
 
 void FluidHalo::exchange(double* g, const HaloPattern& pattern) const {
   const double start = now_seconds();

@@ -56,8 +56,11 @@ class FluidHalo {
   void exchange_flags(std::uint8_t* flags) const;
 
   // What the population exchanges cost so far on this rank: wall seconds (packing, the messages
-  // and unpacking) and bytes sent to other ranks (a periodic block's copies to itself excluded).
+  // and unpacking; the messages' part includes waiting for a neighbour still sweeping), of which
+  // packing and unpacking, and bytes sent to other ranks (a periodic block's copies to itself
+  // excluded).
   double seconds() const { return seconds_; }
+  double copy_seconds() const { return copy_seconds_; }
   std::int64_t bytes_sent() const { return bytes_sent_; }
 
  private:
@@ -70,7 +73,7 @@ class FluidHalo {
   std::int64_t n_[3] = {0, 0, 0};
   std::vector<int> crossing_[3][2];  // per axis, the populations with c = -1 and c = +1
   mutable std::vector<unsigned char> send_[2], receive_[2];
-  mutable double seconds_ = 0;
+  mutable double seconds_ = 0, copy_seconds_ = 0;
   mutable std::int64_t bytes_sent_ = 0;
 };
 

@@ -146,11 +146,12 @@ std::vector<std::vector<std::byte>> Comm::all_gather(const void* data, std::size
   return out;
 }
 
-std::vector<std::vector<std::byte>> Comm::gather(const void* data, std::size_t bytes) const {
-  std::vector<std::vector<std::byte>> out;
+Comm::Gathered Comm::gather(const void* data, std::size_t bytes) const {
+  Gathered out;
   const auto* first = static_cast<const std::byte*>(data);
   if (!world_ || size_ == 1) {
-    out.emplace_back(first, first + bytes);
+    out.bytes.assign(first, first + bytes);
+    out.offsets = {0, bytes};
     return out;
   }
 #if CLOGLB_MPI
@@ -161,23 +162,21 @@ std::vector<std::vector<std::byte>> Comm::gather(const void* data, std::size_t b
   std::vector<int> counts(static_cast<std::size_t>(size_)), offsets(static_cast<std::size_t>(size_));
   check(MPI_Gather(&mine, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, MPI_COMM_WORLD), "gather");
   long total = 0;
-  if (is_root())
+  if (is_root()) {
+    out.offsets.push_back(0);
     for (int r = 0; r < size_; ++r) {
       offsets[std::size_t(r)] = int(total);
       total += counts[std::size_t(r)];
+      out.offsets.push_back(std::size_t(total));
     }
+  }
   if (total > long(std::numeric_limits<int>::max()))
     throw std::runtime_error("a gather of " + std::to_string(total) +
                              " bytes exceeds MPI's count limit");
-  std::vector<std::byte> all(std::size_t(std::max(total, 1L)));
-  check(MPI_Gatherv(data, mine, MPI_BYTE, all.data(), counts.data(), offsets.data(), MPI_BYTE, 0,
-                    MPI_COMM_WORLD),
+  out.bytes.resize(std::size_t(total));
+  check(MPI_Gatherv(data, mine, MPI_BYTE, out.bytes.data(), counts.data(), offsets.data(),
+                    MPI_BYTE, 0, MPI_COMM_WORLD),
         "gather");
-  if (is_root())
-    for (int r = 0; r < size_; ++r) {
-      const std::byte* at = all.data() + offsets[std::size_t(r)];
-      out.emplace_back(at, at + counts[std::size_t(r)]);
-    }
 #endif
   return out;
 }

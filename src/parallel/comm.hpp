@@ -64,8 +64,15 @@ class Comm {
     }
     return out;
   }
-  // Every rank's bytes, in rank order, on the root only (empty elsewhere).
-  std::vector<std::vector<std::byte>> gather(const void* data, std::size_t bytes) const;
+  // Every rank's bytes, in rank order, on the root only (empty elsewhere): rank r's are
+  // bytes[offsets[r] .. offsets[r + 1]), in one buffer (a grid's worth is not copied again).
+  struct Gathered {
+    std::vector<std::byte> bytes;
+    std::vector<std::size_t> offsets;
+    std::size_t size(int rank) const { return offsets[rank + 1] - offsets[rank]; }
+    const std::byte* at(int rank) const { return bytes.data() + offsets[rank]; }
+  };
+  Gathered gather(const void* data, std::size_t bytes) const;
   // The root's bytes on every rank.
   std::vector<std::byte> broadcast(const void* data, std::size_t bytes) const;
   // Ends every rank of the run with this exit code (MPI_Abort): for an error one rank meets

@@ -192,10 +192,10 @@ void VtkWriter::observe(std::int64_t) {
       const auto blocks = comm.gather(&b, sizeof b);
       if (comm.is_root()) {
         std::vector<io::FluidPiece> pieces;
-        for (std::size_t r = 0; r < blocks.size(); ++r) {
+        for (int r = 0; r < comm.size(); ++r) {
           parallel::Block rb;
-          std::memcpy(&rb, blocks[r].data(), sizeof rb);
-          pieces.push_back({piece_name(n, int(r)), rb.offset, rb.cells});
+          std::memcpy(&rb, blocks.at(r), sizeof rb);
+          pieces.push_back({piece_name(n, r), rb.offset, rb.cells});
         }
         const std::string name = frame_name("fluid", n, true);
         io::write_fluid_pvti(sim_.output_path(name), pieces, c.domain.cells, u, fields);
@@ -269,6 +269,7 @@ void TrajectoryRecorder::add_files_written(std::vector<std::string>& files) cons
 }
 
 void CheckpointWriter::observe(std::int64_t) {
+  const double started = steady_seconds();
   const io::Case& c = sim_.case_config();
   const Units& u = sim_.setup().units;
   io::CheckpointData cp;
@@ -280,6 +281,7 @@ void CheckpointWriter::observe(std::int64_t) {
     cp.populations32 = lbm::gather_state<float>(sim_.fluid());
   else
     cp.populations64 = lbm::gather_state<double>(sim_.fluid());
+  gather_seconds_ += steady_seconds() - started;
   const std::string path = sim_.output_path("checkpoint.h5");
   if (sim_.comm().is_root()) {
     cp.diagnostics = sim_.diagnostics();
@@ -288,6 +290,8 @@ void CheckpointWriter::observe(std::int64_t) {
   }
   sim_.set_last_checkpoint(cp.step, path);
   written_ = true;
+  ++count_;
+  seconds_ += steady_seconds() - started;
 }
 
 void CheckpointWriter::add_files_written(std::vector<std::string>& files) const {

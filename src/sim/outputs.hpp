@@ -109,11 +109,17 @@ class CheckpointWriter : public Observer {
   bool reads_moments() const override { return true; }
   void observe(std::int64_t n) override;
   void add_files_written(std::vector<std::string>& files) const override;
+  // Checkpoints written and their wall seconds, of which gathering the blocks' populations.
+  int written() const { return count_; }
+  double seconds() const { return seconds_; }
+  double gather_seconds() const { return gather_seconds_; }
 
  private:
   Simulation& sim_;
   std::int64_t every_;
   bool written_ = false;
+  int count_ = 0;
+  double seconds_ = 0, gather_seconds_ = 0;
 };
 
 // run.h5, diagnostics.csv and events.csv: with every checkpoint, every `flush_every_s` of wall

@@ -193,6 +193,7 @@ void Simulation::add_observers() {
   std::unique_ptr<CheckpointWriter> checkpoints;
   if (fluid_) {
     checkpoints = std::make_unique<CheckpointWriter>(*this, steps_for(o.checkpoint_interval));
+    checkpoints_ = checkpoints.get();
     guarded.push_back(checkpoints.get());
   }
   std::unique_ptr<TrajectoryRecorder> trajectories;
@@ -309,6 +310,7 @@ RunSummary Simulation::run(const std::function<int()>& stop_signal) {
   int signal = 0;
   if (fluid_) {
     halo_seconds_at_start_ = fluid_->halo().seconds();
+    halo_copy_seconds_at_start_ = fluid_->halo().copy_seconds();
     halo_bytes_at_start_ = fluid_->halo().bytes_sent();
   }
   try {
@@ -349,8 +351,14 @@ RunSummary Simulation::run(const std::function<int()>& stop_signal) {
                   : 0;
   if (fluid_ && comm_.size() > 1) {
     s.halo_seconds = comm_.max(fluid_->halo().seconds() - halo_seconds_at_start_);
+    s.halo_copy_seconds = comm_.max(fluid_->halo().copy_seconds() - halo_copy_seconds_at_start_);
     const std::int64_t sent = comm_.sum(fluid_->halo().bytes_sent() - halo_bytes_at_start_);
     s.halo_bytes_per_step = s.steps > 0 ? double(sent) / double(s.steps) : 0.0;
+  }
+  if (checkpoints_) {
+    s.checkpoints = checkpoints_->written();
+    s.checkpoint_seconds = checkpoints_->seconds();
+    s.checkpoint_gather_seconds = checkpoints_->gather_seconds();
   }
   if (fouling_) s.fouling_summary = fouling_->summary();
   if (coupling_) s.coupling_summary = coupling_->summary();

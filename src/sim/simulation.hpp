@@ -32,6 +32,7 @@ namespace cloglb::sim {
 class ParticleFlow;
 class FoulingDiagnostics;
 class ProgressLine;
+class CheckpointWriter;
 
 struct RunSummary {
   std::int64_t steps = 0;  // steps taken by this run (after a restart: since the checkpoint)
@@ -44,7 +45,11 @@ struct RunSummary {
   // A distributed run's halo exchange: the most seconds any rank spent in it and the bytes all
   // ranks sent per step.
   double halo_seconds = 0;
+  double halo_copy_seconds = 0;  // of which packing and unpacking (the slowest rank's)
   double halo_bytes_per_step = 0;
+  // Checkpoints written, their wall seconds and the part that gathered the blocks (rank 0's).
+  int checkpoints = 0;
+  double checkpoint_seconds = 0, checkpoint_gather_seconds = 0;
 };
 
 class Simulation {
@@ -126,7 +131,9 @@ class Simulation {
   FoulingDiagnostics* fouling_ = nullptr;             // owned by observers_ ([analysis])
   ProgressLine* progress_ = nullptr;                  // owned by observers_
   Observer* health_ = nullptr;                        // owned by observers_
+  const CheckpointWriter* checkpoints_ = nullptr;     // owned by observers_ (fluid cases)
   double halo_seconds_at_start_ = 0;  // the halo's counts before run(): the setup's excluded
+  double halo_copy_seconds_at_start_ = 0;
   std::int64_t halo_bytes_at_start_ = 0;
   std::int64_t last_checkpoint_step_ = -1;
   std::string last_checkpoint_path_;

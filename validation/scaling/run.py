@@ -69,12 +69,29 @@ def measure(binary, ranks, threads, sets, out):
         cmd += ["--threads", str(threads)]
     err = run(cmd, env)
     done = re.search(r"done: (\d+) steps in .*?, ([\d.]+) MLUPS", err)
-    halo = re.search(r"halo exchange: ([\d.e+-]+) s of the run's ([\d.e+-]+) s on the slowest rank, "
-                     r"([\d.e+-]+) MB sent per step", err)
+    halo = re.search(r"halo exchange: ([\d.e+-]+) s of the run's ([\d.e+-]+) s on the slowest rank "
+                     r"\(packing ([\d.e+-]+) s\), ([\d.e+-]+) MB sent per step", err)
     return {"steps": int(done.group(1)), "mlups": float(done.group(2)),
             "halo_s": float(halo.group(1)) if halo else 0.0,
             "wall_s": float(halo.group(2)) if halo else 0.0,
-            "halo_mb_per_step": float(halo.group(3)) if halo else 0.0}
+            "copy_s": float(halo.group(3)) if halo else 0.0,
+            "halo_mb_per_step": float(halo.group(4)) if halo else 0.0}
+
+
+def measure_checkpoint(binary, ranks, sets, out):
+    """One checkpoint of the study grid on `ranks` ranks: its seconds and the gathering's."""
+    env = dict(os.environ, OMP_NUM_THREADS="1", OMPI_ALLOW_RUN_AS_ROOT="1",
+               OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
+    cmd = [binary, "run", os.path.join(ROOT, "cases", "connected-flow.toml"), *sets,
+           "--set", "output.vtk_interval=0", "--set", "output.data_files=[]", "--out", out]
+    if ranks > 1:
+        cmd = ["mpirun", "--oversubscribe", "--bind-to", "none", "-x", "OMP_NUM_THREADS",
+               "-np", str(ranks)] + cmd
+    err = run(cmd, env)
+    m = re.search(r"checkpoints: \d+ written in ([\d.e+-]+) s \(gathering the populations ([\d.e+-]+) s\)",
+                  err)
+    count = int(re.search(r"checkpoints: (\d+) written", err).group(1))
+    return float(m.group(1)) / count, float(m.group(2)) / count
 
 
 def check_numbers(binary, case):
@@ -82,11 +99,14 @@ def check_numbers(binary, case):
                          text=True).stdout
     cells = [int(x) for x in re.search(r"grid\s+(\d+) x (\d+) x (\d+)", out).groups()]
     dt = float(re.search(r"\bdt\s+([\d.e+-]+) s", out).group(1))
+    out_numbers = {"cells": cells, "dt": dt}
     row = re.search(r">\s+resolved, 8 cells/D\s+\S+\s+\S+\s+\d+\s+\d+\s+(\S+)\s+(\S+)\s+(\S+)", out)
-    particles = int(re.search(r"for (\d+) particles", out).group(1))
-    return {"cells": cells, "dt": dt, "fluid_core_s_per_ms": float(row.group(1)),
-            "particle_core_s_per_ms": float(row.group(2)), "particles": particles,
-            "total_core_s_per_ms": float(row.group(3))}
+    if row:  # a case with particles: its cost row and the particles it charges
+        out_numbers.update({"fluid_core_s_per_ms": float(row.group(1)),
+                            "particle_core_s_per_ms": float(row.group(2)),
+                            "particles": int(re.search(r"for (\d+) particles", out).group(1)),
+                            "total_core_s_per_ms": float(row.group(3))})
+    return out_numbers
 
 
 # cloglb's choice of blocks (src/parallel/decomposition.cpp, choose_blocks), replicated
@@ -147,13 +167,23 @@ def main():
         for g, spec in grids.items():
             for c in (configs if r % 2 == 0 else configs[::-1]):
                 results[g][c].append(measure(a.binary, c[0], c[1], spec["sets"], out))
+    # one checkpoint of the study grid (two steps, then the checkpoint), on 1 and 2 ranks; the
+    # step time on 2 ranks and the study case's checkpoint interval in steps put it in proportion
+    checkpoint_steps = 1e-3 / study["dt"]  # cases/connected.toml: output.checkpoint_interval 1 ms
+    two_steps = ["--set", "domain.dx=0.625um", "--set", f"run.end_time={2 * study['dt']}s",
+                 "--set", f"output.checkpoint_interval={2 * study['dt']}s"]
+    checkpoint = {r: [measure_checkpoint(a.binary, r, two_steps, out) for _ in range(a.rounds)]
+                  for r in (1, 2)}
+    checkpoint = {r: (statistics.median(x[0] for x in v), statistics.median(x[1] for x in v))
+                  for r, v in checkpoint.items()}
     med = {g: {c: {k: statistics.median(x[k] for x in runs) for k in runs[0]}
                for c, runs in rs.items()} for g, rs in results.items()}
 
     # fits: a (s per cell update, one core) from the study grid on 1 x 1; the packing cost per
-    # byte k from the 2-rank halo time beyond its messages at shared-memory latency (taken as
-    # negligible: the fit charges all of it to the bytes, an upper bound on k)
+    # byte k from the 2-rank packing and unpacking time per byte sent
     g_study = "study grid, 0.625 um cells"
+    step_2rank = study["cells"][0] * study["cells"][1] * study["cells"][2] / (
+        med[g_study][(2, 1)]["mlups"] * 1e6)
     cells_study = study["cells"][0] * study["cells"][1] * study["cells"][2]
     a_fit = 1.0 / (med[g_study][(1, 1)]["mlups"] * 1e6)
     halo_fits = {}
@@ -161,8 +191,12 @@ def main():
         m2 = med[g][(2, 1)]
         steps = m2["steps"]
         bytes_rank = m2["halo_mb_per_step"] * 1e6 / 2
-        halo_fits[g] = (m2["halo_s"] / steps) / bytes_rank if bytes_rank > 0 else 0.0
+        halo_fits[g] = (m2["copy_s"] / steps) / bytes_rank if bytes_rank > 0 else 0.0
     k_fit = halo_fits[g_study]
+    # the 2-rank wait beyond packing (the messages through shared memory take a few percent of it
+    # at these sizes) is the blocks' imbalance, charged to the compute as a fraction of it
+    m2 = med[g_study][(2, 1)]
+    imbalance = (m2["halo_s"] - m2["copy_s"]) / (m2["wall_s"] - m2["halo_s"])
 
     # the study's scene: core-seconds per fluid step with the fluid from the fit and the
     # particles from check's calibrated model
@@ -175,12 +209,12 @@ def main():
     for nodes in (1, 2, 4, 8, 16, 32, 64, 128):
         p = nodes * CORES_PER_NODE
         blocks, messages, nbytes = halo_per_step(p, study["cells"])
-        t_comp = w_step / p
+        t_comp = w_step / p * (1 + imbalance)
         t_halo = messages * LATENCY_S + nbytes / BANDWIDTH_B_S + nbytes * k_fit
         t = t_comp + t_halo
         projection.append({"nodes": nodes, "ranks": p, "blocks": blocks, "messages": messages,
                            "bytes": nbytes, "t_comp": t_comp, "t_halo": t_halo, "t": t,
-                           "efficiency": t_comp / t, "wall_h": t * steps_total / 3600,
+                           "efficiency": w_step / p / t, "wall_h": t * steps_total / 3600,
                            "core_h": t * steps_total * p / 3600})
 
     # plot
@@ -216,8 +250,8 @@ def main():
              " pillars), medians of "
              f"{a.rounds} rounds alternating the configurations. The grid splits as cloglb "
              "chooses (one block per rank); the halo seconds are the slowest rank's.", "",
-             "| grid | cells | ranks x threads | MLUPS | speed-up | halo s per step | halo share "
-             "| MB sent per step |", "|---|---|---|---|---|---|---|---|"]
+             "| grid | cells | ranks x threads | MLUPS | speed-up | halo s per step | of which packing "
+             "| halo share | MB sent per step |", "|---|---|---|---|---|---|---|---|---|"]
     for g, spec in grids.items():
         n = spec["cells"]
         base = med[g][(1, 1)]["mlups"]
@@ -225,8 +259,9 @@ def main():
             m = med[g][c]
             share = m["halo_s"] / m["wall_s"] if m["wall_s"] > 0 else 0
             per_step = m["halo_s"] / m["steps"] if m["steps"] else 0
+            copy = m["copy_s"] / m["steps"] if m["steps"] else 0
             lines.append(f"| {g} | {n[0]} x {n[1]} x {n[2]} | {c[0]} x {c[1]} | {m['mlups']:.1f} | "
-                         f"{m['mlups'] / base:.2f} | {per_step:.2e} | {100 * share:.1f}% | "
+                         f"{m['mlups'] / base:.2f} | {per_step:.2e} | {copy:.2e} | {100 * share:.1f}% | "
                          f"{m['halo_mb_per_step']:.3f} |")
     lines += ["", "Raw rounds (MLUPS):", ""]
     for g in grids:
@@ -243,13 +278,28 @@ def main():
               f"{100 * med[g_study][(2, 1)]['halo_s'] / med[g_study][(2, 1)]['wall_s']:.1f}% on the study grid "
               f"({study['cells'][0]} x {study['cells'][1]} x {study['cells'][2]} cells), "
               f"{100 * med[g_dev][(2, 1)]['halo_s'] / med[g_dev][(2, 1)]['wall_s']:.1f}% on the device grid, "
-              "whose blocks have more face per cell. It is not yet overlapped with the sweep.",
+              "whose blocks have more face per cell. It is not yet overlapped with the sweep. Beyond "
+              "the packing, the halo time is the messages through shared memory and the wait for "
+              "the neighbour's sweep to finish (the two blocks' imbalance and this machine's noise).",
+              "", "A checkpoint of the study grid (rank 0 gathers the blocks' populations into one grid "
+              "and writes it; medians of the rounds):", "",
+              "| ranks | checkpoint s | of which gathering |", "|---|---|---|"] + [
+              f"| {r} | {checkpoint[r][0]:.3g} | {checkpoint[r][1]:.3g} |" for r in (1, 2)] + [
+              "", f"- Gathering is {100 * checkpoint[2][1] / checkpoint[2][0]:.0f}% of a 2-rank "
+              f"checkpoint of {cells_study * 19 * 8 / 1e6:.0f} MB of populations (on one rank it only "
+              "copies the state and clears the solid cells' slots). At the 2-rank rate measured above "
+              f"one checkpoint costs {checkpoint[2][0] / step_2rank:.0f} fluid steps; "
+              f"`cases/connected.toml` writes one every {checkpoint_steps:.0f} steps, so checkpoints "
+              f"take {100 * checkpoint[2][0] / step_2rank / checkpoint_steps:.2f}% of its run. Cheap "
+              "enough at this size; what gathering costs is rank 0's memory (the whole grid once more), "
+              "which collective parallel HDF5 would spare when a case outgrows one node.",
               "", "## The model", "",
-              "Per fluid step on P ranks of one core: T(P) = W / P + m(P) L + s(P) (1 / B + k).",
+              "Per fluid step on P ranks of one core: T(P) = (W / P)(1 + i) + m(P) L + s(P) (1 / B + k), "
+              "with i the ranks' imbalance; the efficiency is (W / P) / T(P).",
               "", "| term | value | from |", "|---|---|---|",
               f"| a, core-seconds per cell update | {a_fit:.3e} | fitted here: 1 x 1 on the study grid |",
-              f"| k, seconds per halo byte (packing and copying) | {k_fit:.3e} | fitted here: the 2-rank "
-              "halo time per byte sent on the study grid (shared memory; all of it charged to the bytes) |",
+              f"| k, seconds per halo byte (packing and unpacking) | {k_fit:.3e} | fitted here: the "
+              "2-rank packing and unpacking time per byte sent on the study grid |",
               f"| k on the device grid, for comparison | {halo_fits[g_dev]:.3e} | the same fit there |",
               f"| particle work, core-seconds per particle-step | "
               f"{study['particle_core_s_per_ms'] / steps_per_ms:.3e} | `cloglb check cases/connected.toml`'s "
@@ -257,6 +307,9 @@ def main():
               f"{study['particles']} particles in the device |",
               f"| L, network latency | {LATENCY_S * 1e6:.2f} us | assumed: {NETWORK_SOURCE} |",
               f"| B, network bandwidth | {BANDWIDTH_B_S / 1e9:.2f} GB/s | assumed: the same source |",
+              f"| imbalance, fraction of the compute spent waiting | {imbalance:.3f} | fitted here: the "
+              "2-rank halo time beyond packing over the rest of the step, on the study grid (kept "
+              "the same at every rank count) |",
               f"| cores per node | {CORES_PER_NODE} | assumed; one rank per core |", "",
               "m(P) and s(P) are the messages and bytes of the rank with the largest block, from the "
               "blocks cloglb chooses (replicated in this script): on average one exchange per step "
@@ -272,19 +325,22 @@ def main():
         b = x["blocks"]
         lines.append(f"| {x['nodes']} | {x['ranks']} | {b[0]} x {b[1]} x {b[2]} | {x['t_comp']:.2e} | "
                      f"{x['t_halo']:.2e} | {100 * x['efficiency']:.0f}% | "
-                     f"{x['wall_h']:.0f} h ({x['wall_h'] / 24:.1f} d) | {x['core_h']:.3g} |")
+                     f"{x['wall_h']:.3g} h | {x['core_h']:.3g} |")
     best = max((x for x in projection if x["efficiency"] >= 0.7), key=lambda x: x["nodes"],
                default=projection[0])
     lines += ["", "Reading:",
-              f"- The scene costs {projection[0]['core_h']:.3g} core-hours on one node; the halo keeps "
+              f"- The scene costs {projection[0]['core_h']:.3g} core-hours on one node; the halo and the imbalance keep "
               f"the efficiency at or above 70% up to {best['nodes']} nodes "
               f"({best['ranks']} ranks, blocks of about "
-              f"{cells_study / best['ranks']:.0f} cells), where {SIMULATED_S} s take "
-              f"{best['wall_h']:.0f} h.",
+              f"{cells_study / best['ranks']:.0f} cells, an edge of "
+              f"{(cells_study / best['ranks']) ** (1 / 3) / 8:.1f} particle diameters at 8 cells "
+              f"each), where {SIMULATED_S} s take {best['wall_h']:.3g} h. At blocks that small a "
+              "sphere's immersed-boundary support spans several blocks, so the particles' halo, "
+              "which the model does not have yet, would lower the efficiency well before.",
               "- What the model leaves out: the particles are not yet distributed (a case with "
               "particles runs on one rank so far); their work is divided by P here as if they were, "
               "with no messages of their own (the immersed boundary's halo and the DEM's ghosts will "
-              "add some); the node's memory bandwidth is taken as P times one core's, which a node's "
+              "add some); the ranks' imbalance (equal blocks around unequal pillars); the node's memory bandwidth is taken as P times one core's, which a node's "
               "shared memory bandwidth does not give (the 1 x 2 row above shows what two threads "
               "get here); the halo is not overlapped with the sweep.",
               "", "![scaling](scaling.png)", ""]
