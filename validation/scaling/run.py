@@ -340,7 +340,8 @@ def main():
               "- What the model leaves out: the particles are not yet distributed (a case with "
               "particles runs on one rank so far); their work is divided by P here as if they were, "
               "with no messages of their own (the immersed boundary's halo and the DEM's ghosts will "
-              "add some); the ranks' imbalance (equal blocks around unequal pillars); the node's memory bandwidth is taken as P times one core's, which a node's "
+              "add some); an imbalance that grows with the rank count (equal blocks around unequal "
+              "pillars: the model keeps the 2-rank one); the node's memory bandwidth is taken as P times one core's, which a node's "
               "shared memory bandwidth does not give (the 1 x 2 row above shows what two threads "
               "get here); the halo is not overlapped with the sweep.",
               "", "![scaling](scaling.png)", ""]
