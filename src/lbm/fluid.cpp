@@ -400,6 +400,7 @@ void Fluid::step_aa(std::vector<Real>* f, bool want_moments, const BeforeSweep& 
     aa_bounce_even_ = kernels::aa_bounce_links(bounce_, N, false);
     aa_streamed_ = true;
     aa_steps_ = 0;
+    if (halo_.distributed()) split_for_overlap();
   }
   if (want_moments && rho_.empty()) {
     rho_.assign(N, 1.0);
@@ -407,6 +408,13 @@ void Fluid::step_aa(std::vector<Real>* f, bool want_moments, const BeforeSweep& 
   }
   Real* g = f[current_].data();
   const bool odd = aa_steps_ % 2 == 1;
+  if (odd && !before_sweep && halo_.distributed()) {  // no hook reads the streamed state
+    odd_step_overlapped(g, want_moments);
+    boundaries(g, false);
+    ++aa_steps_;
+    ++steps_;
+    return;
+  }
   if (odd) boundaries(g, true);
   // the hook (the immersed boundary) sees the streamed state as with the pull: after the
   // boundaries, before the sweep
@@ -416,6 +424,75 @@ void Fluid::step_aa(std::vector<Real>* f, bool want_moments, const BeforeSweep& 
   if (odd) boundaries(g, false);
   ++aa_steps_;
   ++steps_;
+}
+
+void Fluid::split_for_overlap() {
+  const std::int64_t N = grid_.ncell;
+  auto outer_cell = [&](std::int64_t x) {  // reads a ghost of an exchanging face
+    const std::array<int, 3> p = grid_.coords(x);
+    for (int a = 0; a < 3; ++a)
+      for (int d = -1; d <= 1; d += 2) {
+        std::array<int, 3> s = p;
+        s[a] += d;
+        if (halo_.in_exchanged_ghost(s)) return true;
+      }
+    return false;
+  };
+  inner_segments_.clear(), outer_segments_.clear();
+  for (const auto& seg : segments_) {
+    std::int64_t x = seg.first;
+    const std::int64_t end = seg.first + seg.count;
+    while (x < end) {  // runs of inner and of outer cells
+      const bool outer = outer_cell(x);
+      std::int64_t y = x + 1;
+      while (y < end && outer_cell(y) == outer) ++y;
+      (outer ? outer_segments_ : inner_segments_).push_back({x, int(y - x)});
+      x = y;
+    }
+  }
+  // the slots the odd step's links write in the ghosts of exchanging faces, which the exchange
+  // writes as well (the links' values must win, as when the exchange comes first)
+  overlap_slots_.clear();
+  for (const auto& l : aa_bounce_odd_)
+    if (halo_.in_exchanged_ghost(grid_.coords(l.dst % N))) overlap_slots_.push_back(l.dst);
+  for (const auto& l : pressure_)
+    if (halo_.in_exchanged_ghost(grid_.coords(l.ghost)))
+      overlap_slots_.push_back(std::int64_t(opposite(l.q)) * N + l.ghost);
+  overlap_saved_.resize(overlap_slots_.size());
+}
+
+// The odd step's boundaries and sweep with the exchange in flight: the inner cells swept in
+// chunks, letting the messages move on between them. Every link runs first, as without the
+// overlap: its source, a cell's post-collision population, is overwritten once a neighbour is
+// swept. The exchange then lands on the ghost slots the links wrote, which are put back. A cell
+// reads and writes the same slots in either parity, so the cells may be swept in any order, and
+// the other axes' packing after the inner sweep reads slots only ghosts write (outer cells'
+// populations crossing the face, or solid cells', which the receiver's links overwrite).
+template <class Real>
+void Fluid::odd_step_overlapped(Real* g, bool want_moments) {
+  const std::int64_t N = grid_.ncell;
+  const kernels::TrtRates rates = trt_rates(config_.collision);
+  halo_.begin(g, kAaBeforeOdd);
+  kernels::apply_bounce_links(g, aa_bounce_odd_.data(), std::int64_t(aa_bounce_odd_.size()));
+  kernels::apply_pressure_links_aa(g, N, grid_.sx, grid_.sxy, pressure_.data(),
+                                   std::int64_t(pressure_.size()), true);
+  for (std::size_t i = 0; i < overlap_slots_.size(); ++i) overlap_saved_[i] = g[overlap_slots_[i]];
+  kernels::SweepArrays<Real> a = sweep_arrays(g, g, want_moments);
+  constexpr std::int64_t kChunks = 8;
+  const std::int64_t n = std::int64_t(inner_segments_.size());
+  for (std::int64_t c = 0; c < kChunks; ++c) {
+    const std::int64_t lo = n * c / kChunks, hi = n * (c + 1) / kChunks;
+    a.segments = inner_segments_.data() + lo;
+    a.nsegments = hi - lo;
+    if (hi > lo) kernels::stream_collide_trt_aa(a, rates, true);
+    halo_.progress();
+  }
+  halo_.finish(g, kAaBeforeOdd);
+  for (std::size_t i = 0; i < overlap_slots_.size(); ++i)
+    g[overlap_slots_[i]] = Real(overlap_saved_[i]);
+  a.segments = outer_segments_.data();
+  a.nsegments = std::int64_t(outer_segments_.size());
+  kernels::stream_collide_trt_aa(a, rates, true);
 }
 
 template <class Real>

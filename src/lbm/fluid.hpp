@@ -232,6 +232,14 @@ class Fluid {
   std::vector<kernels::BounceLink> bounce_;
   std::vector<kernels::PressureLink> pressure_;
   std::vector<kernels::BounceLink> aa_bounce_odd_, aa_bounce_even_;  // the AA sweep's, per parity
+  // A distributed block's odd AA step overlaps its halo exchange with the sweep of the cells
+  // that read no ghost of an exchanging face (inner); the rest (outer) wait for it.
+  void split_for_overlap();
+  template <class Real>
+  void odd_step_overlapped(Real* g, bool want_moments);
+  std::vector<kernels::Segment> inner_segments_, outer_segments_;
+  std::vector<std::int64_t> overlap_slots_;  // what the odd links write in exchanged ghosts
+  std::vector<double> overlap_saved_;
   MrtMatrices mrt_;
   bool prepared_ = false;
   bool aa_streamed_ = false;  // the AA state: the initial populations streamed once

@@ -52,6 +52,28 @@ class FluidHalo {
   // The populations (19 components of ncell values) by a pattern.
   void exchange(double* g, const HaloPattern& pattern) const;
   void exchange(float* g, const HaloPattern& pattern) const;
+  // The same in two halves around work that touches no ghost of an exchanging face: begin()
+  // packs and posts the first exchanging axis, progress() moves its messages on, finish()
+  // completes it and runs the other axes (which carry its ghosts on to the edges and corners).
+  void begin(double* g, const HaloPattern& pattern) const;
+  void begin(float* g, const HaloPattern& pattern) const;
+  void progress() const;
+  void finish(double* g, const HaloPattern& pattern) const;
+  void finish(float* g, const HaloPattern& pattern) const;
+  // Whether a face exchanges with another rank (not only a periodic block with itself).
+  bool distributed() const {
+    for (int f = 0; f < 6; ++f)
+      if (block_.neighbour[f] >= 0 && block_.neighbour[f] != comm_.rank()) return true;
+    return false;
+  }
+  // Whether the cell at padded coordinates p lies in the ghost layer of an exchanging face.
+  bool in_exchanged_ghost(const std::array<int, 3>& p) const {
+    for (int a = 0; a < 3; ++a)
+      if ((p[a] == 0 && block_.neighbour[2 * a] >= 0) ||
+          (p[a] == n_[a] + 1 && block_.neighbour[2 * a + 1] >= 0))
+        return true;
+    return false;
+  }
   // The cell types, every ghost an image of the cell it stands for.
   void exchange_flags(std::uint8_t* flags) const;
 
@@ -65,7 +87,17 @@ class FluidHalo {
 
  private:
   template <class T>
+  void post_axis(T* g, int axis, const HaloPattern& pattern, bool one_component) const;
+  template <class T>
+  void complete_axis(T* g) const;
+  template <class T>
   void exchange_axis(T* g, int axis, const HaloPattern& pattern, bool one_component) const;
+  template <class T>
+  void exchange_all(T* g, const HaloPattern& pattern) const;
+  template <class T>
+  void begin_all(T* g, const HaloPattern& pattern) const;
+  template <class T>
+  void finish_all(T* g, const HaloPattern& pattern) const;
   std::int64_t layer_index(Layer l, int axis) const;
 
   parallel::Comm comm_ = parallel::Comm::self();
@@ -74,6 +106,11 @@ class FluidHalo {
   std::vector<int> crossing_[3][2];  // per axis, the populations with c = -1 and c = +1
   mutable std::vector<unsigned char> send_[2], receive_[2];
   mutable double seconds_ = 0, copy_seconds_ = 0;
+  // the axis posted and not yet completed (-1: none), its populations and receiving layers
+  mutable int posted_axis_ = -1;
+  mutable const std::vector<int>* posted_qs_[2] = {nullptr, nullptr};
+  mutable Layer posted_layers_[2] = {Layer::ghost_low, Layer::ghost_low};
+  mutable parallel::Comm::Pending pending_;
   mutable std::int64_t bytes_sent_ = 0;
 };
 

@@ -90,12 +90,24 @@ Comm Comm::world() {
   return Comm();
 }
 
-void Comm::exchange(std::span<const Send> sends, std::span<const Receive> receives) const {
+struct Comm::Pending::Requests {
+#if CLOGLB_MPI
+  std::vector<MPI_Request> requests;
+#endif
+};
+
+Comm::Pending::Pending() : requests_(std::make_unique<Requests>()) {}
+Comm::Pending::~Pending() = default;
+Comm::Pending::Pending(Pending&&) noexcept = default;
+Comm::Pending& Comm::Pending::operator=(Pending&&) noexcept = default;
+
+Comm::Pending Comm::start(std::span<const Send> sends, std::span<const Receive> receives) const {
+  Pending p;
   for (const Receive& r : receives)
     if (r.rank == rank_) copy_to_self(rank_, sends, r);
 #if CLOGLB_MPI
-  if (!world_) return;
-  std::vector<MPI_Request> requests;
+  if (!world_) return p;
+  auto& requests = p.requests_->requests;
   requests.reserve(sends.size() + receives.size());
   for (const Receive& r : receives) {
     if (r.rank == rank_) continue;
@@ -111,8 +123,36 @@ void Comm::exchange(std::span<const Send> sends, std::span<const Receive> receiv
                     &requests.back()),
           "send");
   }
-  check(MPI_Waitall(int(requests.size()), requests.data(), MPI_STATUSES_IGNORE), "wait");
 #endif
+  return p;
+}
+
+void Comm::progress(Pending& p) const {
+#if CLOGLB_MPI
+  auto& requests = p.requests_->requests;
+  if (requests.empty()) return;
+  int done = 0;
+  check(MPI_Testall(int(requests.size()), requests.data(), &done, MPI_STATUSES_IGNORE), "test");
+  if (done) requests.clear();
+#else
+  (void)p;
+#endif
+}
+
+void Comm::finish(Pending& p) const {
+#if CLOGLB_MPI
+  auto& requests = p.requests_->requests;
+  if (requests.empty()) return;
+  check(MPI_Waitall(int(requests.size()), requests.data(), MPI_STATUSES_IGNORE), "wait");
+  requests.clear();
+#else
+  (void)p;
+#endif
+}
+
+void Comm::exchange(std::span<const Send> sends, std::span<const Receive> receives) const {
+  Pending p = start(sends, receives);
+  finish(p);
 }
 
 std::vector<std::vector<std::byte>> Comm::all_gather(const void* data, std::size_t bytes) const {

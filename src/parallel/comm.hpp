@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
+#include <memory>
 #include <span>
 #include <vector>
 
@@ -51,6 +52,25 @@ class Comm {
   // Posts every receive, then every send, and waits for all: no order of the calls across ranks
   // can deadlock. A transfer to this rank itself is a copy from the send with the same tag.
   void exchange(std::span<const Send> sends, std::span<const Receive> receives) const;
+  // The same in two halves, so that work can run while the messages travel: start() posts them
+  // (and copies the transfers to this rank at once), progress() lets MPI move them on (without
+  // an asynchronous progress thread it moves large messages only inside MPI calls), finish()
+  // waits for all. The buffers must stay untouched until finish().
+  class Pending {
+   public:
+    Pending();
+    ~Pending();
+    Pending(Pending&&) noexcept;
+    Pending& operator=(Pending&&) noexcept;
+
+   private:
+    friend class Comm;
+    struct Requests;
+    std::unique_ptr<Requests> requests_;
+  };
+  Pending start(std::span<const Send> sends, std::span<const Receive> receives) const;
+  void progress(Pending& p) const;
+  void finish(Pending& p) const;
 
   // Every rank's bytes, in rank order, on every rank.
   std::vector<std::vector<std::byte>> all_gather(const void* data, std::size_t bytes) const;

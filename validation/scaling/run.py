@@ -278,7 +278,9 @@ def main():
               f"{100 * med[g_study][(2, 1)]['halo_s'] / med[g_study][(2, 1)]['wall_s']:.1f}% on the study grid "
               f"({study['cells'][0]} x {study['cells'][1]} x {study['cells'][2]} cells), "
               f"{100 * med[g_dev][(2, 1)]['halo_s'] / med[g_dev][(2, 1)]['wall_s']:.1f}% on the device grid, "
-              "whose blocks have more face per cell. It is not yet overlapped with the sweep. Beyond "
+              "whose blocks have more face per cell. The exchange before the AA sweep's odd step "
+              "runs while the cells that read no ghost are swept (the inner cells, in chunks that "
+              "let MPI move the messages on); the one after it does not overlap yet. Beyond "
               "the packing, the halo time is the messages through shared memory and the wait for "
               "the neighbour's sweep to finish (the two blocks' imbalance and this machine's noise).",
               "", "A checkpoint of the study grid (rank 0 gathers the blocks' populations into one grid "
@@ -343,7 +345,8 @@ def main():
               "add some); an imbalance that grows with the rank count (equal blocks around unequal "
               "pillars: the model keeps the 2-rank one); the node's memory bandwidth is taken as P times one core's, which a node's "
               "shared memory bandwidth does not give (the 1 x 2 row above shows what two threads "
-              "get here); the halo is not overlapped with the sweep.",
+              "get here). It charges the whole halo, although half of the exchanges overlap with the "
+              "sweep: on a network that moves the messages during the sweep, the halo costs less.",
               "", "![scaling](scaling.png)", ""]
     with open(os.path.join(HERE, "report.md"), "w") as f:
         f.write("\n".join(lines))
