@@ -5,6 +5,7 @@
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 
 #if defined(CLOGLB_HAVE_MPI) && CLOGLB_HAVE_MPI
 #include <mpi.h>
@@ -242,38 +243,34 @@ void Comm::abort(int exit_code) const {
   (void)exit_code;
 }
 
+namespace {
+enum class Reduction { sum, max };
+// One value reduced over every rank (of a distributed communicator; otherwise the value).
+template <class T>
+T reduced(bool distributed, T value, Reduction r) {
+#if CLOGLB_MPI
+  if (distributed) {
+    T out{};
+    const MPI_Datatype type = std::is_same_v<T, double> ? MPI_DOUBLE : MPI_INT64_T;
+    check(MPI_Allreduce(&value, &out, 1, type, r == Reduction::sum ? MPI_SUM : MPI_MAX,
+                        MPI_COMM_WORLD),
+          "reduction");
+    return out;
+  }
+#else
+  (void)distributed, (void)r;
+#endif
+  return value;
+}
+}  // namespace
+
 std::int64_t Comm::sum(std::int64_t value) const {
-#if CLOGLB_MPI
-  if (world_ && size_ > 1) {
-    std::int64_t total = 0;
-    check(MPI_Allreduce(&value, &total, 1, MPI_INT64_T, MPI_SUM, MPI_COMM_WORLD), "sum");
-    return total;
-  }
-#endif
-  return value;
+  return reduced(world_ && size_ > 1, value, Reduction::sum);
 }
-
 std::int64_t Comm::max(std::int64_t value) const {
-#if CLOGLB_MPI
-  if (world_ && size_ > 1) {
-    std::int64_t out = 0;
-    check(MPI_Allreduce(&value, &out, 1, MPI_INT64_T, MPI_MAX, MPI_COMM_WORLD), "maximum");
-    return out;
-  }
-#endif
-  return value;
+  return reduced(world_ && size_ > 1, value, Reduction::max);
 }
-
-double Comm::max(double value) const {
-#if CLOGLB_MPI
-  if (world_ && size_ > 1) {
-    double out = 0;
-    check(MPI_Allreduce(&value, &out, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD), "maximum");
-    return out;
-  }
-#endif
-  return value;
-}
+double Comm::max(double value) const { return reduced(world_ && size_ > 1, value, Reduction::max); }
 
 std::vector<double> Comm::sum(std::span<const ExactSum> local) const {
   constexpr int D = ExactSum::kDigits;
