@@ -34,8 +34,8 @@ void pack_face_layer(const T* g, const std::int64_t n[3], int axis, std::int64_t
 }
 
 template <class T>
-void unpack_face_layer(T* g, const std::int64_t n[3], int axis, std::int64_t layer,
-                       const int* qs, int nq, const T* buf) {
+void unpack_face_layer(T* g, const std::int64_t n[3], int axis, std::int64_t layer, const int* qs,
+                       int nq, const T* buf) {
   const std::int64_t ncell = (n[0] + 2) * (n[1] + 2) * (n[2] + 2);
   const std::int64_t face = face_layer_cells(n, axis);
   for (int s = 0; s < nq; ++s) {
@@ -51,11 +51,11 @@ template void pack_face_layer<float>(const float*, const std::int64_t*, int, std
                                      const int*, int, float*);
 template void pack_face_layer<std::uint8_t>(const std::uint8_t*, const std::int64_t*, int,
                                             std::int64_t, const int*, int, std::uint8_t*);
-template void unpack_face_layer<double>(double*, const std::int64_t*, int, std::int64_t,
-                                        const int*, int, const double*);
+template void unpack_face_layer<double>(double*, const std::int64_t*, int, std::int64_t, const int*,
+                                        int, const double*);
 template void unpack_face_layer<float>(float*, const std::int64_t*, int, std::int64_t, const int*,
                                        int, const float*);
-template void unpack_face_layer<std::uint8_t>(std::uint8_t*, const std::int64_t*, int,
-                                              std::int64_t, const int*, int, const std::uint8_t*);
+template void unpack_face_layer<std::uint8_t>(std::uint8_t*, const std::int64_t*, int, std::int64_t,
+                                              const int*, int, const std::uint8_t*);
 
 }  // namespace cloglb::kernels

@@ -20,7 +20,7 @@ void pack_face_layer(const T* g, const std::int64_t n[3], int axis, std::int64_t
                      const int* qs, int nq, T* buf);
 // The reverse: the layer's slots of the populations qs from buf.
 template <class T>
-void unpack_face_layer(T* g, const std::int64_t n[3], int axis, std::int64_t layer,
-                       const int* qs, int nq, const T* buf);
+void unpack_face_layer(T* g, const std::int64_t n[3], int axis, std::int64_t layer, const int* qs,
+                       int nq, const T* buf);
 
 }  // namespace cloglb::kernels

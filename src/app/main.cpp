@@ -275,7 +275,8 @@ int main(int argc, char** argv) {
     return app::cli(argc, argv);
   } catch (const Error& e) {
     const bool everyone = e.code() != ExitCode::io && e.code() != ExitCode::internal;
-    if (comm.is_root() || !everyone) std::cerr << "cloglb" << who << ": error: " << e.what() << "\n";
+    if (comm.is_root() || !everyone)
+      std::cerr << "cloglb" << who << ": error: " << e.what() << "\n";
     if (!everyone) comm.abort(int(e.code()));
     return int(e.code());
   } catch (const std::exception& e) {

@@ -25,7 +25,8 @@ void for_block_cells(const Fluid& f, Fn&& fn) {
   const auto& o = f.block().offset;
   for (int k = 0; k < g.n[2]; ++k)
     for (int j = 0; j < g.n[1]; ++j)
-      for (int i = 0; i < g.n[0]; ++i) fn(g.interior(i, j, k), whole.interior(i + o[0], j + o[1], k + o[2]));
+      for (int i = 0; i < g.n[0]; ++i)
+        fn(g.interior(i, j, k), whole.interior(i + o[0], j + o[1], k + o[2]));
 }
 
 }  // namespace

@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
-#include <type_traits>
 #include <stdexcept>
+#include <type_traits>
 
 #include "kernels/d3q19.hpp"
 #include "kernels/moments.hpp"
@@ -81,8 +81,8 @@ parallel::Block block_of(const FluidConfig& c, const parallel::Comm& comm) {
   for (int a = 0; a < 3; ++a) {
     if (b.offset[a] < 0 || b.cells[a] < 1 || b.offset[a] + b.cells[a] > c.cells[a])
       throw std::invalid_argument("a block of " + parallel::to_string(b.cells) + " cells at " +
-                                  parallel::to_string(b.offset) +
-                                  " does not lie in the grid of " + parallel::to_string(c.cells));
+                                  parallel::to_string(b.offset) + " does not lie in the grid of " +
+                                  parallel::to_string(c.cells));
     for (int side = 0; side < 2; ++side) {
       const int f = 2 * a + side;
       const bool at_face = side == 0 ? b.offset[a] == 0 : b.offset[a] + b.cells[a] == c.cells[a];
@@ -100,7 +100,10 @@ parallel::Block block_of(const FluidConfig& c, const parallel::Comm& comm) {
 }  // namespace
 
 Fluid::Fluid(const FluidConfig& config, parallel::Comm comm)
-    : config_(config), comm_(comm), block_(block_of(config, comm)), grid_(block_.cells),
+    : config_(config),
+      comm_(comm),
+      block_(block_of(config, comm)),
+      grid_(block_.cells),
       halo_(comm, block_, grid_) {
   validate(config_);
   flags_.assign(grid_.ncell, std::uint8_t(CellType::fluid));
@@ -278,7 +281,8 @@ void Fluid::normalise_inlet_flux(const std::vector<std::size_t>& inlet_links) {
   mine.reserve(inlet_links.size());
   for (std::size_t i : inlet_links) {
     const std::array<int, 3> x = global_padded(bounce_[i].src % N);
-    const std::int64_t cell = (x[0] - 1) + std::int64_t(n[0]) * ((x[1] - 1) + std::int64_t(n[1]) * (x[2] - 1));
+    const std::int64_t cell =
+        (x[0] - 1) + std::int64_t(n[0]) * ((x[1] - 1) + std::int64_t(n[1]) * (x[2] - 1));
     mine.push_back({cell * Q + bounce_[i].dst / N, bounce_[i].add});
   }
   std::vector<Term> all;

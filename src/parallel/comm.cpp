@@ -113,16 +113,16 @@ Comm::Pending Comm::start(std::span<const Send> sends, std::span<const Receive> 
   for (const Receive& r : receives) {
     if (r.rank == rank_) continue;
     requests.emplace_back();
-    check(MPI_Irecv(r.data, int(r.bytes), MPI_BYTE, r.rank, r.tag, MPI_COMM_WORLD,
-                    &requests.back()),
-          "receive");
+    check(
+        MPI_Irecv(r.data, int(r.bytes), MPI_BYTE, r.rank, r.tag, MPI_COMM_WORLD, &requests.back()),
+        "receive");
   }
   for (const Send& s : sends) {
     if (s.rank == rank_) continue;
     requests.emplace_back();
-    check(MPI_Isend(s.data, int(s.bytes), MPI_BYTE, s.rank, s.tag, MPI_COMM_WORLD,
-                    &requests.back()),
-          "send");
+    check(
+        MPI_Isend(s.data, int(s.bytes), MPI_BYTE, s.rank, s.tag, MPI_COMM_WORLD, &requests.back()),
+        "send");
   }
 #endif
   return p;
@@ -165,7 +165,8 @@ std::vector<std::vector<std::byte>> Comm::all_gather(const void* data, std::size
   }
 #if CLOGLB_MPI
   const int mine = int(bytes);
-  std::vector<int> counts(static_cast<std::size_t>(size_)), offsets(static_cast<std::size_t>(size_));
+  std::vector<int> counts(static_cast<std::size_t>(size_)),
+      offsets(static_cast<std::size_t>(size_));
   check(MPI_Allgather(&mine, 1, MPI_INT, counts.data(), 1, MPI_INT, MPI_COMM_WORLD), "gather");
   long total = 0;
   for (int r = 0; r < size_; ++r) {
@@ -200,7 +201,8 @@ Comm::Gathered Comm::gather(const void* data, std::size_t bytes) const {
   if (bytes > std::size_t(std::numeric_limits<int>::max()))
     throw std::runtime_error("a gather of " + std::to_string(bytes) +
                              " bytes from one rank exceeds MPI's count limit");
-  std::vector<int> counts(static_cast<std::size_t>(size_)), offsets(static_cast<std::size_t>(size_));
+  std::vector<int> counts(static_cast<std::size_t>(size_)),
+      offsets(static_cast<std::size_t>(size_));
   check(MPI_Gather(&mine, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, MPI_COMM_WORLD), "gather");
   long total = 0;
   if (is_root()) {
@@ -215,8 +217,8 @@ Comm::Gathered Comm::gather(const void* data, std::size_t bytes) const {
     throw std::runtime_error("a gather of " + std::to_string(total) +
                              " bytes exceeds MPI's count limit");
   out.bytes.resize(std::size_t(total));
-  check(MPI_Gatherv(data, mine, MPI_BYTE, out.bytes.data(), counts.data(), offsets.data(),
-                    MPI_BYTE, 0, MPI_COMM_WORLD),
+  check(MPI_Gatherv(data, mine, MPI_BYTE, out.bytes.data(), counts.data(), offsets.data(), MPI_BYTE,
+                    0, MPI_COMM_WORLD),
         "gather");
 #endif
   return out;

@@ -43,8 +43,8 @@ void check_blocks(std::array<int, 3> blocks, int ranks, std::array<int, 3> cells
                                   std::to_string(cells[a]) + " cells of the grid");
   if (blocks[0] * blocks[1] * blocks[2] != ranks)
     throw std::invalid_argument("blocks " + to_string(blocks) + " make " +
-                                std::to_string(blocks[0] * blocks[1] * blocks[2]) +
-                                " blocks for " + std::to_string(ranks) +
+                                std::to_string(blocks[0] * blocks[1] * blocks[2]) + " blocks for " +
+                                std::to_string(ranks) +
                                 " ranks; their product must equal the rank count");
 }
 

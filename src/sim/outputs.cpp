@@ -2,9 +2,9 @@
 
 #include <chrono>
 #include <cmath>
-#include <filesystem>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <sstream>
 
 #include "core/error.hpp"
@@ -137,7 +137,9 @@ namespace {
 std::string frame_name(const char* kind, std::int64_t step, bool pieces = false) {
   char name[64];
   std::snprintf(name, sizeof name, "%s_%010lld.%s", kind, (long long)step,
-                std::string(kind) != "fluid" ? "vtp" : pieces ? "pvti" : "vti");
+                std::string(kind) != "fluid" ? "vtp"
+                : pieces                     ? "pvti"
+                                             : "vti");
   return name;
 }
 std::string piece_name(std::int64_t step, int rank) {

@@ -93,7 +93,8 @@ void add_device_solids(lbm::Fluid& fluid, const geometry::Device& device, double
   for (int k = 0; k < n[2]; ++k)
     for (int j = 0; j < n[1]; ++j)
       for (int i = 0; i < n[0]; ++i)
-        if (mask[(std::size_t(k) * n[1] + j) * n[0] + i]) fluid.set_solid(o[0] + i, o[1] + j, o[2] + k);
+        if (mask[(std::size_t(k) * n[1] + j) * n[0] + i])
+          fluid.set_solid(o[0] + i, o[1] + j, o[2] + k);
 }
 
 }  // namespace cloglb::sim

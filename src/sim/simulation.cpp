@@ -51,8 +51,8 @@ void Simulation::build_fluid() {
   if (comm_.size() > 1) {
     std::array<bool, 3> periodic{};
     for (int a = 0; a < 3; ++a) periodic[a] = config.faces[2 * a] == lbm::FaceKind::periodic;
-    const parallel::Decomposition d{config.cells, parallel::choose_blocks(comm_.size(), config.cells),
-                                    periodic};
+    const parallel::Decomposition d{config.cells,
+                                    parallel::choose_blocks(comm_.size(), config.cells), periodic};
     config.block = d.block(comm_.rank());
   }
   fluid_ = std::make_unique<lbm::Fluid>(config, comm_);
@@ -210,10 +210,10 @@ void Simulation::add_observers() {
   if (checkpoints) observers_.push_back(std::move(checkpoints));
   observers_.push_back(
       std::make_unique<DataFiles>(*this, checkpoint_view, fouling_, o.flush_every_s));
-  auto progress =
-      fluid_ ? std::make_unique<ProgressLine>(*this, double(comm_.sum(fluid_->fluid_cells())), "MLUPS")
-             : std::make_unique<ProgressLine>(*this, double(dem_->particles().size()),
-                                              "M particle-steps/s");
+  auto progress = fluid_ ? std::make_unique<ProgressLine>(
+                               *this, double(comm_.sum(fluid_->fluid_cells())), "MLUPS")
+                         : std::make_unique<ProgressLine>(*this, double(dem_->particles().size()),
+                                                          "M particle-steps/s");
   progress_ = progress.get();
   observers_.push_back(std::move(progress));
 }
@@ -346,9 +346,9 @@ RunSummary Simulation::run(const std::function<int()>& stop_signal) {
   s.stop_signal = signal;
   s.wall_seconds = progress_->wall_seconds();
   if (fluid_)
-    s.mlups = s.wall_seconds > 0
-                  ? double(comm_.sum(fluid_->fluid_cells())) * double(s.steps) / s.wall_seconds / 1e6
-                  : 0;
+    s.mlups = s.wall_seconds > 0 ? double(comm_.sum(fluid_->fluid_cells())) * double(s.steps) /
+                                       s.wall_seconds / 1e6
+                                 : 0;
   if (fluid_ && comm_.size() > 1) {
     s.halo_seconds = comm_.max(fluid_->halo().seconds() - halo_seconds_at_start_);
     s.halo_copy_seconds = comm_.max(fluid_->halo().copy_seconds() - halo_copy_seconds_at_start_);

@@ -57,10 +57,10 @@ TEST(ExactSum, CancelsWithoutLoss) {
 
 TEST(ExactSum, RoundsTiesToEvenAndBreaksThemWithTheRest) {
   const double big = 0x1p53;
-  EXPECT_EQ(sum_of({big, 1.0}), big);                   // a tie: to the even neighbour
-  EXPECT_EQ(sum_of({big, 1.0, 0x1p-60}), big + 2.0);    // just above the tie: up
-  EXPECT_EQ(sum_of({big, 1.0, -0x1p-60}), big);         // just below: down
-  EXPECT_EQ(sum_of({big + 2.0, 1.0}), big + 4.0);       // a tie above an odd mantissa: up
+  EXPECT_EQ(sum_of({big, 1.0}), big);                 // a tie: to the even neighbour
+  EXPECT_EQ(sum_of({big, 1.0, 0x1p-60}), big + 2.0);  // just above the tie: up
+  EXPECT_EQ(sum_of({big, 1.0, -0x1p-60}), big);       // just below: down
+  EXPECT_EQ(sum_of({big + 2.0, 1.0}), big + 4.0);     // a tie above an odd mantissa: up
 }
 
 TEST(ExactSum, CarriesNonFiniteTerms) {

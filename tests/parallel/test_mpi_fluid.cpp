@@ -101,8 +101,9 @@ lbm::FluidConfig channel() {
   lbm::FluidConfig c;
   c.cells = {20, 9, 8};
   c.collision.tau = 0.8;
-  c.faces = {FaceKind::velocity_inlet, FaceKind::pressure_outlet, FaceKind::wall,
-             FaceKind::wall,           FaceKind::wall,            FaceKind::wall};
+  c.faces = {FaceKind::velocity_inlet, FaceKind::pressure_outlet,
+             FaceKind::wall,           FaceKind::wall,
+             FaceKind::wall,           FaceKind::wall};
   c.inlet_mean_velocity = 0.02;
   return c;
 }
@@ -149,8 +150,9 @@ TEST(MpiFluid, PlugInletWithPeriodicSidesAndMovingWalls) {
   lbm::FluidConfig c;
   c.cells = {16, 8, 9};
   c.collision.tau = 0.9;
-  c.faces = {FaceKind::velocity_inlet, FaceKind::pressure_outlet, FaceKind::periodic,
-             FaceKind::periodic,       FaceKind::wall,            FaceKind::wall};
+  c.faces = {FaceKind::velocity_inlet, FaceKind::pressure_outlet,
+             FaceKind::periodic,       FaceKind::periodic,
+             FaceKind::wall,           FaceKind::wall};
   c.inlet_profile = lbm::InletProfile::plug;
   c.inlet_mean_velocity = 0.01;
   c.wall_velocity[int(lbm::Face::z_max)] = {0.02, 0.01, 0};
