@@ -3,7 +3,7 @@ cloglb_test(test_decomposition unit test_decomposition.cpp)
 
 # Tests of distributed runs: each binary runs under mpirun on 1 to 4 ranks and compares with the
 # one-rank run itself. Open MPI's flags and variables let CI (root, 2 cores) start more ranks than
-# cores.
+# cores, and keep its shared-memory transport off the cross-process copy a container may forbid.
 if(CLOGLB_HAVE_MPI)
   set(CLOGLB_MPIEXEC_FLAGS "--oversubscribe;--bind-to;none" CACHE STRING "mpirun flags of the tests")
   function(cloglb_mpi_test name label)
@@ -14,7 +14,7 @@ if(CLOGLB_HAVE_MPI)
                COMMAND ${MPIEXEC_EXECUTABLE} ${CLOGLB_MPIEXEC_FLAGS} ${MPIEXEC_NUMPROC_FLAG} ${np}
                        $<TARGET_FILE:test_mpi_${name}>)
       set_tests_properties(mpi.${name}.np${np} PROPERTIES LABELS ${label}
-                           ENVIRONMENT "OMP_NUM_THREADS=1;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1"
+                           ENVIRONMENT "OMP_NUM_THREADS=1;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_btl_vader_single_copy_mechanism=none"
                            PROCESSORS 2 TIMEOUT 300)
     endforeach()
   endfunction()
@@ -38,7 +38,7 @@ if(CLOGLB_HAVE_MPI)
                      ${CMAKE_CURRENT_BINARY_DIR}/run-${name} ${np} ${PROJECT_SOURCE_DIR}/cases/${case}
                      ${ARGN})
     set_tests_properties(mpi.run.${name} PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "all passed"
-                         ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1"
+                         ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_btl_vader_single_copy_mechanism=none"
                          PROCESSORS 2 TIMEOUT 300)
   endfunction()
   foreach(np 1 2 3 4)
