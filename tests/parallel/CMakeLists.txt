@@ -53,3 +53,20 @@ if(CLOGLB_HAVE_MPI)
   cloglb_run_on_ranks(device.restart_3_on_2 3 connected-flow.toml --restart-on 2 --half 21.3us
                       ${device_sets})
 endif()
+
+# What runs on one rank only says so, with its exit code (core/error.hpp: 2, a usage error).
+if(CLOGLB_HAVE_MPI)
+  function(cloglb_mpi_expect name code regex)
+    add_test(NAME mpi.app.${name}
+             COMMAND ${CMAKE_COMMAND}
+                     "-DCMD=${MPIEXEC_EXECUTABLE};${CLOGLB_MPIEXEC_FLAGS};${MPIEXEC_NUMPROC_FLAG};2;$<TARGET_FILE:cloglb>;${ARGN}"
+                     -DCODE=${code} "-DMATCH=${regex}" -P ${PROJECT_SOURCE_DIR}/tests/app/expect_exit.cmake)
+    set_tests_properties(mpi.app.${name} PROPERTIES LABELS unit
+                         ENVIRONMENT "OMP_NUM_THREADS=1;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_btl_vader_single_copy_mechanism=none"
+                         PROCESSORS 2)
+  endfunction()
+  cloglb_mpi_expect(particles_on_two_ranks 2 "a case with particles runs on one rank so far \\(this run has 2\\)"
+                    run ${PROJECT_SOURCE_DIR}/cases/connected-demo.toml --out ${CMAKE_CURRENT_BINARY_DIR}/out-particles)
+  cloglb_mpi_expect(check_on_two_ranks 2 "only `cloglb run` runs on several ranks"
+                    check ${PROJECT_SOURCE_DIR}/cases/connected-flow.toml)
+endif()
