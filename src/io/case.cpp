@@ -89,6 +89,7 @@ void read_device(CaseReader& r, Case& c) {
 void read_domain(CaseReader& r, Case& c) {
   r.require_section("domain", "dx, and cells unless a [device] sets them");
   c.domain.dx = r.quantity("domain.dx", dim::length, {0, 1, true, false});
+  if (r.has("domain.blocks")) c.domain.blocks = r.integer3("domain.blocks", 1, 1 << 20);
   if (r.has("device")) {
     if (r.has("domain.cells"))
       r.fail("domain.cells", "the [device] sets the grid from its dimensions",

@@ -48,6 +48,9 @@ struct Case {
     std::array<int, 3> cells{};
     double dx = 0;  // m
     lbm::Faces faces{};
+    // The blocks along x, y, z of a distributed run, one per rank (their product must be the
+    // rank count); 0 0 0: chosen to cut the fewest cells (parallel::choose_blocks).
+    std::array<int, 3> blocks{0, 0, 0};
   } domain;
 
   struct Inlet {

@@ -48,12 +48,21 @@ Simulation::~Simulation() = default;
 void Simulation::build_fluid() {
   const Units& u = setup_.units;
   lbm::FluidConfig config = fluid_config(case_, setup_);
+  std::array<int, 3> blocks = case_.domain.blocks;
+  if (blocks[0] > 0) {
+    try {
+      parallel::check_blocks(blocks, comm_.size(), config.cells);
+    } catch (const std::invalid_argument& e) {
+      throw CaseError(io::origin(case_, "domain.blocks") + ": domain.blocks: " + e.what() +
+                      " (without domain.blocks they are chosen for the rank count)");
+    }
+  } else {
+    blocks = parallel::choose_blocks(comm_.size(), config.cells);
+  }
   if (comm_.size() > 1) {
     std::array<bool, 3> periodic{};
     for (int a = 0; a < 3; ++a) periodic[a] = config.faces[2 * a] == lbm::FaceKind::periodic;
-    const parallel::Decomposition d{config.cells,
-                                    parallel::choose_blocks(comm_.size(), config.cells), periodic};
-    config.block = d.block(comm_.rank());
+    config.block = parallel::Decomposition{config.cells, blocks, periodic}.block(comm_.rank());
   }
   fluid_ = std::make_unique<lbm::Fluid>(config, comm_);
   if (case_.device) {

@@ -47,6 +47,9 @@ if(CLOGLB_HAVE_MPI)
   foreach(np 2 3 4)
     cloglb_run_on_ranks(device.np${np} ${np} connected-flow.toml ${device_sets})
   endforeach()
+  # blocks the case names: across the channel's width and depth, not along its flow
+  cloglb_run_on_ranks(channel.blocks_2x1x2 4 channel-demo.toml --ranks-set domain.blocks=[2,1,2]
+                      ${channel_sets})
   cloglb_run_on_ranks(channel.restart_2_on_3 2 channel-demo.toml --restart-on 3 --half 10us
                       ${channel_sets})
   # half-way at step 80, a frame and diagnostics step, so the two parts hold the one run's rows
@@ -67,6 +70,9 @@ if(CLOGLB_HAVE_MPI)
   endfunction()
   cloglb_mpi_expect(particles_on_two_ranks 2 "a case with particles runs on one rank so far \\(this run has 2\\)"
                     run ${PROJECT_SOURCE_DIR}/cases/connected-demo.toml --out ${CMAKE_CURRENT_BINARY_DIR}/out-particles)
+  cloglb_mpi_expect(blocks_not_the_rank_count 3 "domain.blocks: blocks 3 x 1 x 1 make 3 blocks for 2 ranks; their product must equal the rank count"
+                    run ${PROJECT_SOURCE_DIR}/cases/channel-demo.toml --set domain.blocks=[3,1,1]
+                    --set run.end_time=1us --out ${CMAKE_CURRENT_BINARY_DIR}/out-blocks)
   cloglb_mpi_expect(check_on_two_ranks 2 "only `cloglb run` runs on several ranks"
                     check ${PROJECT_SOURCE_DIR}/cases/connected-flow.toml)
 endif()

@@ -103,9 +103,12 @@ def main():
     ap.add_argument("--restart-on", type=int, default=0)
     ap.add_argument("--half", default="")
     ap.add_argument("--set", action="append", default=[])
+    ap.add_argument("--ranks-set", action="append", default=[],
+                    help="a --set for the runs on several ranks only (domain.blocks)")
     a = ap.parse_args()
     env = dict(os.environ, OMP_NUM_THREADS="1")
     sets = [x for s in a.set for x in ("--set", s)]
+    ranks_sets = sets + [x for s in a.ranks_set for x in ("--set", s)]
     if os.path.exists(a.workdir):
         shutil.rmtree(a.workdir)
     one, many = os.path.join(a.workdir, "one"), os.path.join(a.workdir, "many")
@@ -114,13 +117,13 @@ def main():
     if a.restart_on:
         # to half-way on NP ranks, then on the other count from its checkpoint
         first = os.path.join(a.workdir, "first")
-        run(mpi + ["-np", str(a.np), a.cloglb, "run", a.case, *sets,
+        run(mpi + ["-np", str(a.np), a.cloglb, "run", a.case, *ranks_sets,
                    "--set", f"run.end_time={a.half}", "--out", first], env)
         run(mpi + ["-np", str(a.restart_on), a.cloglb, "run", a.case, *sets, "--out", many,
                    "--restart", os.path.join(first, "checkpoint.h5")], env)
         what = f"{a.np} ranks to {a.half}, then {a.restart_on} ranks from its checkpoint"
     else:
-        run(mpi + ["-np", str(a.np), a.cloglb, "run", a.case, *sets, "--out", many], env)
+        run(mpi + ["-np", str(a.np), a.cloglb, "run", a.case, *ranks_sets, "--out", many], env)
         what = f"{a.np} ranks"
     failures = []
     n = compare_h5(os.path.join(one, "run.h5"), os.path.join(many, "run.h5"), "run.h5", failures)
