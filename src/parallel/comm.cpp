@@ -53,6 +53,7 @@ void copy_to_self(int self, std::span<const Comm::Send> sends, const Comm::Recei
 
 }  // namespace
 
+#if CLOGLB_MPI
 // Whether an MPI launcher (mpirun, mpiexec, srun with PMI or PMIx) started this process: only then
 // is MPI initialised. A plain `cloglb run` stays a plain process: MPI's start-up as a singleton
 // costs time and fails where it cannot write its session files (a file-size limit, say).
@@ -62,6 +63,7 @@ static bool launched_by_mpi() {
   const char* forced = std::getenv("CLOGLB_MPI");
   return forced && std::string(forced) == "1";
 }
+#endif
 
 Session::Session(int& argc, char**& argv) {
 #if CLOGLB_MPI
