@@ -10,6 +10,7 @@
 #include "coupling/calibrated_roughness.hpp"
 #include "dem/dlvo.hpp"
 #include "sim/cost_model.hpp"
+#include "parallel/decomposition.hpp"
 #include "sim/memory_report.hpp"
 
 namespace cloglb::app {
@@ -133,6 +134,47 @@ void print_report(std::ostream& os, const io::Case& c, const sim::Setup& s,
                           : (f.severity == sim::Severity::warning ? "warning" : "info");
     os << "  [" << tag << "] " << f.message << "\n";
   }
+}
+
+void print_decomposition(std::ostream& os, const io::Case& c, int ranks) {
+  auto row = [&](const std::string& k, const std::string& v) {
+    os << "  " << std::left << std::setw(20) << k << v << "\n";
+  };
+  os << "distributed on " << ranks << " ranks (mpirun -np " << ranks << ")\n";
+  if (!c.fluid_enabled || c.particles) {
+    row("blocks", "none: a case with particles, or without a fluid, runs on one rank so far");
+    return;
+  }
+  const auto& n = c.domain.cells;
+  std::array<int, 3> blocks = c.domain.blocks;
+  std::string how = "(domain.blocks)";
+  try {
+    if (blocks[0] > 0)
+      parallel::check_blocks(blocks, ranks, n);
+    else
+      blocks = parallel::choose_blocks(ranks, n), how = "(chosen: the fewest cut cells)";
+  } catch (const std::invalid_argument& e) {
+    row("blocks", std::string("none: ") + e.what());
+    return;
+  }
+  row("blocks", parallel::to_string(blocks) + " " + how);
+  std::array<int, 3> side{};  // the largest block
+  for (int a = 0; a < 3; ++a) side[a] = (n[a] + blocks[a] - 1) / blocks[a];
+  const double padded = double(side[0] + 2) * (side[1] + 2) * (side[2] + 2);
+  row("largest block", parallel::to_string(side) + " = " +
+                           num(double(side[0]) * side[1] * side[2], 6) + " cells, " +
+                           num(padded * sim::estimated_fluid_memory(c).per_cell / 1e6) +
+                           " MB of fluid (estimated)");
+  // one exchange per step on average (the AA sweep exchanges twice every odd step; the pull once
+  // a step), 5 populations per padded face cell to each neighbour across a cut
+  const double real = c.lbm.precision == lbm::Precision::float64 ? 8.0 : 4.0;
+  double bytes = 0;
+  for (int a = 0; a < 3; ++a)
+    if (blocks[a] > 1)
+      bytes += 2 * 5 * real * double(side[(a + 1) % 3] + 2) * double(side[(a + 2) % 3] + 2);
+  row("halo per step", num(bytes / 1e6) + " MB sent by the largest block (" +
+                           num(bytes / (padded * 2 * 19 * real) * 100) +
+                           " % of its sweep's population traffic)");
 }
 
 }  // namespace cloglb::app

@@ -38,6 +38,7 @@ struct CaseArgs {
   std::string out;
   std::string restart;
   int threads = 0;
+  int ranks = 1;  // check: also show a distributed run on this many ranks
 };
 
 void add_case_options(CLI::App* cmd, CaseArgs& a) {
@@ -52,6 +53,7 @@ int check_command(const CaseArgs& a) {
   const sim::Setup s = sim::make_setup(c);
   const sim::Findings f = sim::check_case(c, s);
   print_report(std::cout, c, s, f);
+  if (a.ranks > 1) print_decomposition(std::cout, c, a.ranks);
   if (f.has_error()) {
     std::cout << "check: FAILED (errors above)\n";
     return int(ExitCode::unsafe);
@@ -184,6 +186,9 @@ int cli(int argc, char** argv) {
   CLI::App* check =
       app.add_subcommand("check", "print the derived numbers, memory and cost; judge safety");
   add_case_options(check, check_args);
+  check->add_option("--ranks", check_args.ranks,
+                    "also show a distributed run on N ranks: its blocks, memory and halo")
+      ->check(CLI::Range(1, 1 << 20));
 
   CLI::App* dlvo = app.add_subcommand("dlvo", "DLVO energy and force profiles: CSV, HDF5, PNG");
   add_case_options(dlvo, dlvo_args);

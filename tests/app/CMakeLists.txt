@@ -127,6 +127,10 @@ foreach(t lock_and_sigterm sigint_pure_dem disk_full corrupt_checkpoint restart_
                    ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR} ${t})
   set_tests_properties(app.safety_${t} PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "all passed")
 endforeach()
+# the decomposition a distributed run would take: 4 ranks over the 70 x 130 x 10 device, 2 x 2
+# (cutting 130 x 10 + 70 x 10 cell faces, against 3 x 70 x 10 for 1 x 4), blocks of 35 x 65 x 10;
+# the largest sends 5 populations of 8 B over its 67 x 12 and 37 x 12 padded faces: 0.09984 MB
+cloglb_expect(check_ranks 0 "blocks +2 x 2 x 1 \\(chosen: the fewest cut cells\\).*largest block +35 x 65 x 10 = 22750 cells.*halo per step +0.09984 MB" check ${PROJECT_SOURCE_DIR}/cases/connected-flow.toml --ranks 4)
 # what a run wrote, and only that, in its closing line
 cloglb_expect(closing_line_without_files 0 "done: 50 steps .*; no files written" run ${GOOD} --set "output.data_files=[]" --out ${CMAKE_CURRENT_BINARY_DIR}/out-nofiles)
 # an element of an array set from the command line is applied (here: a particle put outside)
