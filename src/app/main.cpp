@@ -252,6 +252,11 @@ int cli(int argc, char** argv) {
     throw UsageError(std::string(e.what()) + " (see cloglb " +
                      (first[0] == '-' ? std::string() : first + " ") + "--help)");
   }
+  if (!parallel::built_with_mpi() && parallel::launched_ranks() > 1)
+    throw UsageError("this cloglb was built without MPI, so " +
+                     std::to_string(parallel::launched_ranks()) +
+                     " launched copies would each run the whole case; rebuild with MPI installed "
+                     "(libopenmpi-dev) to run on several ranks, or run it without mpirun");
   if (!*run && parallel::Comm::world().size() > 1)
     throw UsageError("only `cloglb run` runs on several ranks; run `cloglb " + first +
                      "` without mpirun");

@@ -18,6 +18,12 @@ namespace cloglb::parallel {
 
 bool built_with_mpi() { return CLOGLB_MPI; }
 
+int launched_ranks() {
+  for (const char* v : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "MV2_COMM_WORLD_SIZE"})
+    if (const char* n = std::getenv(v)) return std::max(1, std::atoi(n));
+  return 1;
+}
+
 namespace {
 
 #if CLOGLB_MPI

@@ -16,6 +16,9 @@ namespace cloglb::parallel {
 
 // Whether this build can run on several ranks.
 bool built_with_mpi();
+// The rank count an MPI launcher announced in the environment (Open MPI, MPICH's PMI, MVAPICH),
+// 1 without one: a build without MPI under mpirun can tell the user instead of running copies.
+int launched_ranks();
 
 // Initialises MPI for the life of the object when the build has it and an MPI launcher started
 // the process (its environment says so, or CLOGLB_MPI=1), and finalises it after; a no-op

@@ -3,6 +3,7 @@
 // factorisation cuts the fewest cell faces.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <stdexcept>
 
 #include "parallel/comm.hpp"
@@ -51,6 +52,14 @@ TEST(Decomposition, NamedBlocksMustFitTheRanksAndTheGrid) {
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("product must equal the rank count"), std::string::npos);
   }
+}
+
+TEST(Comm, ReadsTheLauncherRankCount) {
+  unsetenv("OMPI_COMM_WORLD_SIZE"), unsetenv("PMI_SIZE"), unsetenv("MV2_COMM_WORLD_SIZE");
+  EXPECT_EQ(launched_ranks(), 1);
+  setenv("PMI_SIZE", "3", 1);
+  EXPECT_EQ(launched_ranks(), 3);
+  unsetenv("PMI_SIZE");
 }
 
 TEST(Comm, OneRankExchangesWithItself) {
