@@ -69,8 +69,7 @@ namespace {
 // The block a fluid holds: the one it was given, checked against the grid and its faces, or the
 // whole grid (its periodic faces its own neighbours) on one rank.
 parallel::Block block_of(const FluidConfig& c, const parallel::Comm& comm) {
-  std::array<bool, 3> periodic{};
-  for (int a = 0; a < 3; ++a) periodic[a] = c.faces[2 * a] == FaceKind::periodic;
+  const std::array<bool, 3> periodic = periodic_axes(c.faces);
   if (c.block.whole()) {
     if (comm.size() > 1)
       throw std::invalid_argument("a fluid on " + std::to_string(comm.size()) +

@@ -81,6 +81,11 @@ int find_face(const Faces& faces, FaceKind kind);
 inline bool walled_axis(const Faces& faces, int axis) {
   return faces[2 * axis] == FaceKind::wall && faces[2 * axis + 1] == FaceKind::wall;
 }
+// Which axes are periodic (both faces periodic: validate() pairs them).
+inline std::array<bool, 3> periodic_axes(const Faces& faces) {
+  return {faces[0] == FaceKind::periodic, faces[2] == FaceKind::periodic,
+          faces[4] == FaceKind::periodic};
+}
 // Memory per padded cell: two population arrays, the flags, and the optional moment fields
 // (density + velocity) and force-density field.
 double bytes_per_cell(Precision p, bool moments, bool force_field, bool in_place = false);

@@ -60,9 +60,8 @@ void Simulation::build_fluid() {
     blocks = parallel::choose_blocks(comm_.size(), config.cells);
   }
   if (comm_.size() > 1) {
-    std::array<bool, 3> periodic{};
-    for (int a = 0; a < 3; ++a) periodic[a] = config.faces[2 * a] == lbm::FaceKind::periodic;
-    config.block = parallel::Decomposition{config.cells, blocks, periodic}.block(comm_.rank());
+    config.block = parallel::Decomposition{config.cells, blocks, lbm::periodic_axes(config.faces)}
+                       .block(comm_.rank());
   }
   fluid_ = std::make_unique<lbm::Fluid>(config, comm_);
   if (case_.device) {

@@ -55,9 +55,7 @@ std::int64_t differences(lbm::FluidConfig c, const Solid& solid, int steps,
   const parallel::Comm world = parallel::Comm::world();
   lbm::Fluid one(c);
   build(one, solid);
-  std::array<bool, 3> periodic{};
-  for (int a = 0; a < 3; ++a) periodic[a] = c.faces[2 * a] == FaceKind::periodic;
-  c.block = parallel::Decomposition{c.cells, blocks, periodic}.block(world.rank());
+  c.block = parallel::Decomposition{c.cells, blocks, lbm::periodic_axes(c.faces)}.block(world.rank());
   lbm::Fluid part(c, world);
   build(part, solid);
   for (int s = 0; s < steps; ++s) {

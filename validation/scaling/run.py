@@ -109,39 +109,16 @@ def check_numbers(binary, case):
     return out_numbers
 
 
-# cloglb's choice of blocks (src/parallel/decomposition.cpp, choose_blocks), replicated
-def choose_blocks(ranks, n):
-    best, best_cut = None, float("inf")
-    for bx in range(ranks, 0, -1):
-        if ranks % bx or bx > n[0]:
-            continue
-        for by in range(ranks // bx, 0, -1):
-            if (ranks // bx) % by or by > n[1]:
-                continue
-            bz = ranks // bx // by
-            if bz > n[2]:
-                continue
-            cut = (bx - 1) * n[1] * n[2] + (by - 1) * n[0] * n[2] + (bz - 1) * n[0] * n[1]
-            if cut < best_cut:
-                best, best_cut = (bx, by, bz), cut
-    return best
-
-
-def halo_per_step(ranks, n, real_bytes=8):
-    """Messages and bytes the rank with the largest block sends per fluid step. The AA sweep
-    exchanges twice every second step (before and after its odd step): on average one exchange
-    per step, in which each cut axis sends to both neighbours the 5 populations that cross, over
-    the padded face."""
-    blocks = choose_blocks(ranks, n)
-    side = [-(-n[a] // blocks[a]) for a in range(3)]  # the largest block (ceil)
-    messages, nbytes = 0, 0
-    for a in range(3):
-        if blocks[a] == 1:
-            continue
-        face = (side[(a + 1) % 3] + 2) * (side[(a + 2) % 3] + 2)
-        messages += 2
-        nbytes += 2 * 5 * face * real_bytes
-    return blocks, messages, nbytes
+def halo_per_step(binary, ranks):
+    """The blocks cloglb chooses for the study grid on `ranks` ranks, and the messages and bytes
+    its largest block sends per fluid step, as `cloglb check --ranks` reports them (one exchange
+    per step on average, 5 populations per padded face cell to each neighbour across a cut)."""
+    out = subprocess.run([binary, "check", os.path.join(ROOT, "cases", "connected-flow.toml"),
+                          "--set", "domain.dx=0.625um", "--ranks", str(ranks)],
+                         capture_output=True, text=True).stdout
+    blocks = tuple(int(x) for x in re.search(r"blocks\s+(\d+) x (\d+) x (\d+)", out).groups())
+    nbytes = float(re.search(r"halo per step\s+([\d.e+-]+) MB", out).group(1)) * 1e6
+    return blocks, 2 * sum(1 for b in blocks if b > 1), nbytes
 
 
 def main():
@@ -208,7 +185,7 @@ def main():
     projection = []
     for nodes in (1, 2, 4, 8, 16, 32, 64, 128):
         p = nodes * CORES_PER_NODE
-        blocks, messages, nbytes = halo_per_step(p, study["cells"])
+        blocks, messages, nbytes = halo_per_step(a.binary, p)
         t_comp = w_step / p * (1 + imbalance)
         t_halo = messages * LATENCY_S + nbytes / BANDWIDTH_B_S + nbytes * k_fit
         t = t_comp + t_halo
@@ -313,10 +290,11 @@ def main():
               "2-rank halo time beyond packing over the rest of the step, on the study grid (kept "
               "the same at every rank count) |",
               f"| cores per node | {CORES_PER_NODE} | assumed; one rank per core |", "",
-              "m(P) and s(P) are the messages and bytes of the rank with the largest block, from the "
-              "blocks cloglb chooses (replicated in this script): on average one exchange per step "
-              "(the AA sweep exchanges before and after each odd step), 5 populations of 8 bytes per "
-              "padded face cell, to both neighbours of each cut axis.", "",
+              "m(P) and s(P) are the messages and bytes of the rank with the largest block, as "
+              "`cloglb check cases/connected-flow.toml --set domain.dx=0.625um --ranks P` reports "
+              "them for the study grid: on average one exchange per step (the AA sweep exchanges "
+              "before and after each odd step), 5 populations of 8 bytes per padded face cell, to "
+              "both neighbours of each cut axis.", "",
               f"## The study's scene on a cluster ({SIMULATED_S} s simulated)", "",
               f"`cases/connected.toml`: {study['cells'][0]} x {study['cells'][1]} x {study['cells'][2]} "
               f"= {cells_study:.3g} cells, dt = {study['dt']:.4g} s, so {steps_total:.3g} fluid steps. "
