@@ -49,13 +49,16 @@ int stencil(const MarkerGrid& g, DeltaKernel k, double width, const double x[3],
   int idx[3][kMaxTaps];
   for (int a = 0; a < 3; ++a) {
     // cell centres at c + 0.5; the first cell whose centre lies within the support
-    first[a] = int(std::ceil(x[a] - 0.5 - 0.5 * width * delta_support(k)));
+    first[a] = width == 1.0 ? stencil_first(k, x[a])
+                            : int(std::ceil(x[a] - 0.5 - 0.5 * width * delta_support(k)));
     for (int t = 0; t < support; ++t) {
       const int c = first[a] + t;
       w1[a][t] = width == 1.0 ? delta_weight(k, c + 0.5 - x[a])
                               : delta_weight(k, (c + 0.5 - x[a]) / width) / width;
-      inside[a][t] = g.periodic[a] || (c >= 0 && c < g.n[a]);
-      idx[a][t] = wrap(c, g.n[a], g.periodic[a]) + 1;
+      const int local = g.periodic[a] ? wrap(c - g.origin[a], g.n[a], true) : c - g.origin[a];
+      const int extent = g.extent[a] > 0 ? g.extent[a] : g.n[a];
+      inside[a][t] = (g.periodic[a] || (c >= 0 && c < g.n[a])) && local >= 0 && local < extent;
+      idx[a][t] = local + 1;
     }
   }
   if (axis_out)

@@ -4,6 +4,7 @@
 // (Peskin 2002, Acta Numerica 11:479). Plain functions over plain arrays, lattice units: cell
 // (i, j, k) of the padded grid has its centre at (i - 1/2, j - 1/2, k - 1/2) in interior
 // coordinates measured from the lower domain face, i.e. interior cell 0 is centred at 0.5.
+#include <cmath>
 #include <cstdint>
 
 namespace cloglb::kernels {
@@ -15,6 +16,11 @@ enum class DeltaKernel : int { roma3 = 3, peskin4 = 4 };
 // the lattice for any offset.
 double delta_weight(DeltaKernel k, double r);
 inline int delta_support(DeltaKernel k) { return int(k); }
+// The first cell (along one axis) of the stencil of a marker at x: the first whose centre c + 1/2
+// lies within the support; the stencil has delta_support(k) cells from there.
+inline int stencil_first(DeltaKernel k, double x) {
+  return int(std::ceil(x - 0.5 - 0.5 * delta_support(k)));
+}
 
 struct MarkerGrid {
   std::int64_t ncell;    // padded cells (stride between components)
@@ -26,6 +32,13 @@ struct MarkerGrid {
   // near a wall neither spreads force into the solid nor loses any of it, and interpolation and
   // spreading stay adjoint. A marker whose whole stencil is solid gets no weight at all.
   const std::uint8_t* solid = nullptr;
+  // The grid may hold only a box of the domain (a rank's block and the rim its markers reach):
+  // n is then the domain's interior cells, which the faces and the periodic wrap refer to, and the
+  // grid's interior cell 0 along axis a is the domain's cell origin[a] (along a periodic axis
+  // modulo n[a]), with extent[a] cells (0: n[a], the whole domain). The caller keeps every
+  // stencil inside the box; a cell beyond it would be dropped like one beyond a wall.
+  int origin[3] = {0, 0, 0};
+  int extent[3] = {0, 0, 0};
 };
 
 // Interpolation and spreading run over stencils computed once per set of marker positions (the

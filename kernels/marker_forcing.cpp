@@ -1,5 +1,6 @@
 #include "kernels/marker_forcing.hpp"
 
+#include <array>
 #include <cmath>
 
 #include "kernels/parallel.hpp"
@@ -8,20 +9,29 @@ namespace cloglb::kernels {
 
 namespace {
 
-// sum over the markers of term(m), per sphere in marker order, then over spheres in order (the
-// same sum on any thread count). term may also update marker m's own values first: the solve's
+// The sums over the owned markers of terms(m, out) (which adds `count` terms to out[0 ..
+// count)), exact per thread and merged exactly, then summed over the ranks: the same bits on any
+// thread count and rank count. terms may also update marker m's own values first: the solve's
 // passes over the markers ride along with the sums that follow them.
-template <class Term>
-double sphere_sums(const MarkerForcingProblem& p, double* sphere_sum, Term&& term) {
-#pragma omp parallel for schedule(static) if (p.markers > kParallelMinimum)
-  for (std::int64_t s = 0; s < p.spheres; ++s) {
-    double sum = 0;
-    for (std::size_t m = p.first[s]; m < p.first[s + 1]; ++m) sum += term(std::int64_t(m));
-    sphere_sum[s] = sum;
+template <int count, class Terms>
+std::array<double, count> owned_sums(const MarkerForcingProblem& p, const MarkerForcingRanks& ranks,
+                                     Terms&& terms) {
+  std::array<ExactSum, count> total;
+#pragma omp parallel if (p.markers > kParallelMinimum)
+  {
+    std::array<ExactSum, count> mine;
+#pragma omp for schedule(static) nowait
+    for (std::int64_t m = 0; m < p.markers; ++m)
+      if (!p.owned || p.owned[m]) terms(m, mine.data());
+#pragma omp critical(cloglb_marker_forcing_sums)
+    for (int i = 0; i < count; ++i) total[i] += mine[i];
   }
-  double total = 0;
-  for (std::int64_t s = 0; s < p.spheres; ++s) total += sphere_sum[s];
-  return total;
+  std::array<double, count> out;
+  if (ranks.sum)
+    ranks.sum(ranks.context, total.data(), count, out.data());
+  else
+    for (int i = 0; i < count; ++i) out[i] = total[i].value();
+  return out;
 }
 
 // V_m a_m . b_m
@@ -30,10 +40,16 @@ inline double volume_product(const MarkerForcingProblem& p, double* const a[3],
   return p.volume[m] * (a[0][m] * b[0][m] + a[1][m] * b[1][m] + a[2][m] * b[2][m]);
 }
 
-// sum_m V_m a_m . b_m
-double volume_dot(const MarkerForcingProblem& p, double* sphere_sum, double* const a[3],
-                  double* const b[3]) {
-  return sphere_sums(p, sphere_sum, [&](std::int64_t m) { return volume_product(p, a, b, m); });
+// sum_m V_m a_m . b_m over the owned markers of every rank
+double volume_dot(const MarkerForcingProblem& p, const MarkerForcingRanks& ranks,
+                  double* const a[3], double* const b[3]) {
+  return owned_sums<1>(p, ranks, [&](std::int64_t m, ExactSum* out) {
+    out[0].add(volume_product(p, a, b, m));
+  })[0];
+}
+
+void share(const MarkerForcingRanks& ranks, double* const x[3]) {
+  if (ranks.share) ranks.share(ranks.context, x);
 }
 
 // out += sign c f at marker m, or sign c (I - n n) f with normals (the tangential part)
@@ -83,7 +99,8 @@ void spread_cells(const MarkerForcingProblem& p, const MarkerForcingWork& w,
 }  // namespace
 
 MarkerForcingResult solve_marker_forcing(const MarkerForcingProblem& p, const MarkerForcingWork& w,
-                                         double tolerance, int max_iterations) {
+                                         double tolerance, int max_iterations,
+                                         const MarkerForcingRanks& ranks) {
   const std::int64_t N = p.support_cells, M = p.markers;
   const Layout at = p.interleaved ? Layout{1, 3} : Layout{p.ncell, 1};
   double* const* f = w.force;
@@ -104,15 +121,14 @@ MarkerForcingResult solve_marker_forcing(const MarkerForcingProblem& p, const Ma
     for (int d = 0; d < 3; ++d) G[at(d, x)] = (p.j[d][k] + 0.5 * p.body_force[d]) / p.rho[k];
   }
   interpolate_cells(p, G, img);
-  double volume_sum = 0;
-  for (std::int64_t m = 0; m < M; ++m) volume_sum += p.volume[m];
-  // the slip without forcing, the scale of the stopping test
-#pragma omp parallel for schedule(static) if (M > kParallelMinimum)
-  for (std::int64_t m = 0; m < M; ++m)
+  // the slip without forcing, the scale of the stopping test, and the markers' volume
+  const auto [rr0, volume_sum] = owned_sums<2>(p, ranks, [&](std::int64_t m, ExactSum* out) {
     for (int d = 0; d < 3; ++d)
       // a marker without any fluid cell in its stencil cannot be forced: no equation
       r[d][m] = p.stencils.count[m] > 0 ? p.target[d][m] - img[d][m] : 0.0;
-  const double rr0 = volume_dot(p, w.sphere_sum, r, r);
+    out[0].add(volume_product(p, r, r, m));
+    out[1].add(p.volume[m]);
+  });
   // the slip left with the starting guess
   spread_cells(p, w, f, half_inverse, G);
   interpolate_cells(p, G, img);
@@ -124,15 +140,16 @@ MarkerForcingResult solve_marker_forcing(const MarkerForcingProblem& p, const Ma
       add_compliance(p, f, m, -1.0, r);
     }
     for (int d = 0; d < 3; ++d) dir[d][m] = r[d][m];
-    if (p.interleaved) pack_marker(dir, m, w.packed);
   }
   MarkerForcingResult out;
-  if (M == 0 || volume_sum <= 0) {
+  if (!(volume_sum > 0)) {  // no marker on any rank
     spread_cells(p, w, f, nullptr, F);
     out.converged = true;
     return out;
   }
-  double rr = volume_dot(p, w.sphere_sum, r, r);
+  share(ranks, dir);
+  if (p.interleaved) pack_markers(dir, M, w.packed);
+  double rr = volume_dot(p, ranks, r, r);
   out.unforced_slip = std::sqrt(rr0 / volume_sum);
   out.initial_slip = std::sqrt(rr / volume_sum);
   const double floor = 1e-15 * 1e-15 * volume_sum;
@@ -146,26 +163,28 @@ MarkerForcingResult solve_marker_forcing(const MarkerForcingProblem& p, const Ma
     // the curvature's sum
     spread_cells(p, w, dir, half_inverse, G, true);
     interpolate_cells(p, G, img);
-    const double curvature = sphere_sums(p, w.sphere_sum, [&](std::int64_t m) {
+    const double curvature = owned_sums<1>(p, ranks, [&](std::int64_t m, ExactSum* sum) {
       if (p.compliance != 0) add_compliance(p, dir, m, 1.0, img);
-      return volume_product(p, dir, img, m);
-    });
+      sum[0].add(volume_product(p, dir, img, m));
+    })[0];
     if (!(curvature > 0)) break;  // A is singular along dir: nothing left that forcing can reach
     const double alpha = rr / curvature;
-    const double rr_next = sphere_sums(p, w.sphere_sum, [&](std::int64_t m) {
-      for (int d = 0; d < 3; ++d) {
-        f[d][m] += alpha * dir[d][m];
-        r[d][m] -= alpha * img[d][m];
-      }
-      return volume_product(p, r, r, m);
-    });
+    // the ghosts' forces too: their directions are their owners', so they stay their owners'
+#pragma omp parallel for schedule(static) if (M > kParallelMinimum)
+    for (std::int64_t m = 0; m < M; ++m)
+      for (int d = 0; d < 3; ++d) f[d][m] += alpha * dir[d][m];
+    const double rr_next = owned_sums<1>(p, ranks, [&](std::int64_t m, ExactSum* sum) {
+      for (int d = 0; d < 3; ++d) r[d][m] -= alpha * img[d][m];
+      sum[0].add(volume_product(p, r, r, m));
+    })[0];
     const double beta = rr_next / rr;
     rr = rr_next;
 #pragma omp parallel for schedule(static) if (M > kParallelMinimum)
-    for (std::int64_t m = 0; m < M; ++m) {
-      for (int d = 0; d < 3; ++d) dir[d][m] = r[d][m] + beta * dir[d][m];
-      if (p.interleaved) pack_marker(dir, m, w.packed);
-    }
+    for (std::int64_t m = 0; m < M; ++m)
+      if (!p.owned || p.owned[m])
+        for (int d = 0; d < 3; ++d) dir[d][m] = r[d][m] + beta * dir[d][m];
+    share(ranks, dir);
+    if (p.interleaved) pack_markers(dir, M, w.packed);
     ++out.iterations;
   }
   out.slip = std::sqrt(rr / volume_sum);

@@ -18,11 +18,17 @@
 // acts on the tangential force only, c (I - n n), which is Navier slip: on the normal force it
 // would let fluid through the surface in proportion to the pressure. (I - n n) is symmetric and
 // positive semi-definite per marker, so the system stays self-adjoint and positive.
-// The three components share A and are solved together. Dot products are summed per sphere in
-// marker order, then over spheres in order, so the result does not depend on the thread count.
-// No allocation: the caller passes every array.
+// The three components share A and are solved together. Dot products are exact sums
+// (core/exact_sum.hpp) until their one rounding, so the result depends on neither the thread
+// count nor how the markers are split over ranks.
+// Distributed: a rank holds the markers it owns and the ghost copies of the others whose stencils
+// reach the cells its owned markers' stencils cover. It solves the owned ones; the ghosts' search
+// directions come from their owners (MarkerForcingRanks::share), so the spread field at those cells
+// is the one of a single rank, and the dot products over owned markers are summed over the ranks
+// (MarkerForcingRanks::sum). No allocation: the caller passes every array.
 #include <cstdint>
 
+#include "core/exact_sum.hpp"
 #include "kernels/ibm.hpp"
 
 namespace cloglb::kernels {
@@ -42,8 +48,6 @@ struct MarkerForcingProblem {
   std::int64_t markers = 0;            // M
   const double* volume = nullptr;      // [M] marker volumes
   const double* target[3] = {};        // [3][M] rigid-body velocity at each marker
-  std::int64_t spheres = 0;            // S
-  const std::size_t* first = nullptr;  // [S + 1] sphere s owns markers [first[s], first[s+1])
   std::int64_t support_cells = 0;      // N
   const std::int64_t* support = nullptr;  // [N] the cells any stencil touches, sorted
   const double* rho = nullptr;            // [N] streamed density at the support cells
@@ -53,6 +57,17 @@ struct MarkerForcingProblem {
   // [3][M] unit outward normals, or null. With them the compliance acts on the tangential part
   // of f only (Navier slip without penetration): the system is (A + c (I - n n)) f = t - u*.
   const double* normal[3] = {};
+  // [M] 1 where this rank solves the marker, 0 for a ghost copy; null: every marker is owned.
+  const std::uint8_t* owned = nullptr;
+};
+
+// How the ranks of a distributed solve meet; every member null: one rank.
+struct MarkerForcingRanks {
+  void* context = nullptr;
+  // out[i] = the sum over the ranks of partial[i], i < count (each rank's the same bits).
+  void (*sum)(void* context, const ExactSum* partial, int count, double* out) = nullptr;
+  // Sets the ghost markers' x[3] to their owners' values.
+  void (*share)(void* context, double* const x[3]) = nullptr;
 };
 
 struct MarkerForcingWork {
@@ -66,7 +81,6 @@ struct MarkerForcingWork {
                          // the support cells
   double* packed;        // [4 M] with interleaved fields: the marker field being spread
   double* cell_factor;   // [N] 1 / (2 rho) at the support cells (set by the solve)
-  double* sphere_sum;    // [S] per-sphere partial sums
 };
 
 struct MarkerForcingResult {
@@ -82,7 +96,9 @@ struct MarkerForcingResult {
 // slip without forcing (or below 1e-15, round-off for lattice velocities), at most
 // max_iterations times. Sets the cell force at the support cells to the spread f (spread once,
 // from the final f, rather than summed over the iterations: it then matches f to round-off).
+// The ghost markers' starting guesses must be their owners' (w.force on entry).
 MarkerForcingResult solve_marker_forcing(const MarkerForcingProblem& p, const MarkerForcingWork& w,
-                                         double tolerance, int max_iterations);
+                                         double tolerance, int max_iterations,
+                                         const MarkerForcingRanks& ranks = {});
 
 }  // namespace cloglb::kernels

@@ -141,8 +141,12 @@ void print_decomposition(std::ostream& os, const io::Case& c, int ranks) {
     os << "  " << std::left << std::setw(20) << k << v << "\n";
   };
   os << "distributed on " << ranks << " ranks (mpirun -np " << ranks << ")\n";
-  if (!c.fluid_enabled || c.particles) {
-    row("blocks", "none: a case with particles, or without a fluid, runs on one rank so far");
+  if (!c.fluid_enabled) {
+    row("blocks", "none: a case without a fluid is not split (every rank would run the whole DEM)");
+    return;
+  }
+  if (c.particles && c.coupling && !c.coupling->resolved) {
+    row("blocks", "none: the unresolved coupling runs on one rank so far");
     return;
   }
   const auto& n = c.domain.cells;
@@ -175,6 +179,10 @@ void print_decomposition(std::ostream& os, const io::Case& c, int ranks) {
   row("halo per step", num(bytes / 1e6) + " MB sent by the largest block (" +
                            num(bytes / (padded * 2 * 19 * real) * 100) +
                            " % of its sweep's population traffic)");
+  if (c.particles)
+    row("particles", "on every rank (each moves all of them); each rank forces the markers in its "
+                     "block, and the sums over a sphere are exact, so any rank count gives the "
+                     "one-rank run's bits");
 }
 
 }  // namespace cloglb::app

@@ -11,6 +11,7 @@
 
 #include "core/names.hpp"
 #include "coupling/lubrication.hpp"
+#include "coupling/marker_ranks.hpp"
 #include "coupling/markers.hpp"
 #include "kernels/ibm.hpp"
 #include "kernels/marker_forcing.hpp"
@@ -107,6 +108,7 @@ class ImmersedSpheres {
   Eigen::Vector3d torque(int i) const { return torque_[i]; }
   // The marker force densities of the last step (x, y, z per marker, spheres in order): the next
   // step's starting guess, which a checkpoint holds so that a restart repeats the run bit for bit.
+  // Distributed, every rank calls it: each holds the forces of its own markers.
   std::vector<double> marker_forces() const;
   void set_marker_forces(const std::vector<double>& f);
   // The last step's forcing solve (zero iterations with fixed sweeps), and all of them so far.
@@ -119,7 +121,7 @@ class ImmersedSpheres {
 
  private:
   void collect_support_cells();  // the stencils at the current positions and their union
-  kernels::MarkerGrid marker_grid() const;
+  void take_local_markers();     // this rank's markers (all on one rank) into the solve's arrays
   kernels::Stencils stencils() {
     return {kernels::stencil_size(params_.kernel), stencil_count_.data(), stencil_cells_.data(),
             stencil_weights_.data(), stencil_axis_.data(), stencil_rows_.data()};
@@ -132,16 +134,22 @@ class ImmersedSpheres {
 
   lbm::Fluid& fluid_;
   IbmParams params_;
+  MarkerRanks ranks_;
   std::vector<ImmersedSphere> spheres_;
   std::vector<SphereMarkers> shapes_;      // marker offsets per sphere
   std::vector<std::size_t> first_marker_;  // sphere s owns markers [first_[s], first_[s+1])
-  std::array<std::vector<double>, 3> pos_, u_, dF_;  // all markers, SoA
-  std::array<std::vector<double>, 3> target_, residual_, direction_;  // the forcing solve's
+  std::array<std::vector<double>, 3> pos_, dF_;  // all markers, SoA (forces: of the local ones)
+  std::vector<double> volume_;                   // all markers
+  std::vector<std::uint8_t> owned_;              // all markers: whether this rank solves it
+  // This rank's markers (ranks_.local()), in the arrays the solve works on: each one's sphere,
+  // position, volume and force, and the solve's velocities, targets, residuals, directions
+  std::vector<std::int32_t> local_sphere_;
+  std::vector<double> local_volume_;
+  std::array<std::vector<double>, 3> local_pos_, local_force_, u_;
+  std::array<std::vector<double>, 3> target_, residual_, direction_;
   std::array<std::vector<double>, 3> normal_;  // unit outward normals, with tangential slip
-  std::vector<double> sphere_sum_;
   kernels::MarkerForcingResult last_solve_;
   ForcingStatistics statistics_;
-  std::vector<double> volume_;
   std::vector<Eigen::Vector3d> force_, torque_;
   // Kernel stencils of all markers, rebuilt when they move. Their cells are indices into the
   // support (not the grid): the forcing interpolates and spreads over compact arrays of the
@@ -158,8 +166,9 @@ class ImmersedSpheres {
   std::vector<std::int64_t> cell_counts_;    // [threads][N] the transposition's scratch
   std::vector<double> packed_;               // [4 M] marker forces packed for spreading
   std::vector<std::int64_t> support_chunk_counts_;  // kernels::count_marked's chunk positions
-  std::vector<std::int64_t> support_;        // padded cells that any marker's kernel touches
-  std::vector<std::int32_t> support_index_;  // [ncell] -1, used by collect_support_cells
+  // cells of ranks_.grid() (the fluid's grid on one rank) that any local marker's kernel touches
+  std::vector<std::int64_t> support_;
+  std::vector<std::int32_t> support_index_;  // [its cells] -1, used by collect_support_cells
   std::vector<std::int64_t> support_ids_;    // [N] 0 .. N - 1: the support in its own arrays
   std::vector<double> rho_, j_[3];           // streamed moments at the support cells
   std::vector<double> scratch_;              // [N][3] + 1 velocity at the support cells

@@ -11,10 +11,13 @@
 // Each cell counts with its solid fraction from the signed distance at its eight corners
 // (Kempe & Froehlich 2012, eq. 33): alpha = sum(-phi H(-phi)) / sum |phi|, rescaled so that the
 // fractions of a whole sphere add up to its exact volume.
+// The integrals are exact sums (core/exact_sum.hpp) until their one rounding: each block adds
+// its own cells, and the ranks' partial sums add up to the same bits on any rank count.
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <vector>
 
 #include "lbm/fluid.hpp"
 
@@ -27,11 +30,13 @@ struct InternalFluid {
 };
 
 
-// The padded indices of the fluid cells in the box [lo, hi] (interior coordinates) around a
+// The padded indices of the fluid cells in the box [lo, hi] (global interior coordinates) around a
 // sphere: at(i, j, k) is the cell's index with periodic axes wrapped, or -1 beyond a non-periodic
-// face or where the cell is not fluid. Each coordinate's wrapping is worked out once per box, not
-// once per cell (no integer divisions in the cell loops). Its tables are per thread, so one box at
-// a time per thread.
+// face, in another rank's block, or where the cell is not fluid. counts_row(j, k) and
+// counts_x(i): whether this block counts the cell in a sum over the whole box, cells beyond a
+// non-periodic face included (each is counted by the block next to it, so once over the ranks).
+// Each coordinate's wrapping is worked out once per box, not once per cell (no integer divisions
+// in the cell loops). Its tables are per thread, so one box at a time per thread.
 class BoxFluidCells {
  public:
   BoxFluidCells(const lbm::Fluid& fluid, const int lo[3], const int hi[3]);
@@ -42,11 +47,17 @@ class BoxFluidCells {
     const std::int64_t idx = x + y + z;
     return fluid_.cell_type(idx) == lbm::CellType::fluid ? idx : -1;
   }
+  bool counts_row(int j, int k) const { return own_[1][j - lo_[1]] && own_[2][k - lo_[2]]; }
+  bool counts_x(int i) const { return own_[0][i - lo_[0]]; }
+  // Whether any cell of the box is this block's to count.
+  bool any() const { return any_; }
 
  private:
   const lbm::Fluid& fluid_;
   int lo_[3];
   const std::int64_t* offset_[3];  // [a][c - lo[a]] the padded offset along axis a, or -1
+  const char* own_[3];             // [a][c - lo[a]] whether this block counts the coordinate
+  bool any_ = true;
 };
 
 // The cells i of a grid row whose centres i + 1/2 may lie within h of x, with a cell to spare on
@@ -59,7 +70,13 @@ inline void row_within(double x, double h, int lo, int hi, int& first, int& last
 
 // Integrals over the sphere (interior coordinates, radius in cells) of the fluid's last moments
 // (Fluid::velocity()); periodic axes wrap, cells beyond other faces and non-fluid cells are left
-// out.
-InternalFluid internal_fluid(const lbm::Fluid& fluid, const Eigen::Vector3d& centre, double radius);
+// out. Distributed, every rank calls it with the same spheres.
+std::vector<InternalFluid> internal_fluid(const lbm::Fluid& fluid,
+                                          const std::vector<Eigen::Vector3d>& centres,
+                                          const std::vector<double>& radii);
+inline InternalFluid internal_fluid(const lbm::Fluid& fluid, const Eigen::Vector3d& centre,
+                                    double radius) {
+  return internal_fluid(fluid, std::vector<Eigen::Vector3d>{centre}, std::vector<double>{radius})[0];
+}
 
 }  // namespace cloglb::coupling

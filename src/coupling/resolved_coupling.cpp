@@ -167,6 +167,7 @@ void ResolvedCoupling::spread_drag_reactions() {
     const double clearly_inside = inner * inner * (1 - 1e-9);
     const double clearly_outside = outer * outer * (1 + 1e-9);
     const BoxFluidCells cells(fluid_, lo, hi);
+    if (!cells.any()) continue;  // another block's
     for (int k = lo[2]; k <= hi[2]; ++k)
       for (int j = lo[1]; j <= hi[1]; ++j) {
         const double dy = j + 0.5 - centre[1], dz = k + 0.5 - centre[2];
@@ -196,11 +197,15 @@ void ResolvedCoupling::spread_drag_reactions() {
         }
       }
   }
+  // each shell's cells over every block
+  std::vector<std::int64_t> counts(shells_.size());
+  for (std::size_t s = 0; s < shells_.size(); ++s) counts[s] = std::int64_t(shells_[s].size());
+  counts = fluid_.comm().sum(counts);
   for (std::int64_t s = 0; s < n; ++s) {
     const auto& shell = shells_[s];
     // a sphere walled in on every side keeps its drag's momentum in the walls
     if (shell.empty()) continue;
-    const Vec3 f = reaction_[s] / double(shell.size());
+    const Vec3 f = reaction_[s] / double(counts[s]);
     for (std::int64_t c : shell)
       for (int d = 0; d < 3; ++d) F[d * g.ncell + c] += f[d];
     reaction_cells_.insert(reaction_cells_.end(), shell.begin(), shell.end());
@@ -215,11 +220,23 @@ void ResolvedCoupling::step() {
   // that moves with the particle, Kempe & Froehlich 2012 eq. 19; a fixed volume would add the
   // momentum that the flow carries through the shell, which grows with Re). A new particle starts
   // from the current position.
+  // (the spheres are the same on every rank, and so is which of them are new)
+  std::vector<std::size_t> fresh;
+  std::vector<Vec3> centres;
+  std::vector<double> radii;
   for (std::size_t i = 0; i < n; ++i)
     if (!has_before_[i]) {
-      before_[i] = internal_fluid(fluid_, ibm_.sphere(int(i)).centre, control_radius(i));
-      has_before_[i] = true;
+      fresh.push_back(i);
+      centres.push_back(ibm_.sphere(int(i)).centre);
+      radii.push_back(control_radius(i));
     }
+  if (!fresh.empty()) {
+    const std::vector<InternalFluid> now = internal_fluid(fluid_, centres, radii);
+    for (std::size_t k = 0; k < fresh.size(); ++k) {
+      before_[fresh[k]] = now[k];
+      has_before_[fresh[k]] = true;
+    }
+  }
   fluid_.step(true, [this] {
     clear_drag_reactions();
     ibm_.forcing();
@@ -229,11 +246,14 @@ void ResolvedCoupling::step() {
   const double rho_f = units_.density(), dx = units_.dx();
   const double nu = (fluid_.config().collision.tau - 0.5) / 3 * dx * dx / units_.dt();
   const Vec3 g = dem_.config().gravity;
-  // the control volumes' integrals in parallel, one particle each (the same sums on any count)
-  after_.resize(n);
-#pragma omp parallel for schedule(dynamic) if (n > 1)
-  for (std::int64_t i = 0; i < std::int64_t(n); ++i)
-    after_[i] = internal_fluid(fluid_, ibm_.sphere(int(i)).centre, control_radius(i));
+  // the control volumes' integrals (exact: the same sums on any thread and rank count)
+  centres.clear();
+  radii.clear();
+  for (std::size_t i = 0; i < n; ++i) {
+    centres.push_back(ibm_.sphere(int(i)).centre);
+    radii.push_back(control_radius(i));
+  }
+  after_ = internal_fluid(fluid_, centres, radii);
   for (std::size_t i = 0; i < n; ++i) {
     const double Rc = control_radius(i);
     const InternalFluid& after = after_[i];

@@ -255,21 +255,23 @@ void Comm::abort(int exit_code) const {
 
 namespace {
 enum class Reduction { sum, max };
-// One value reduced over every rank (of a distributed communicator; otherwise the value).
+// Values reduced over every rank in place (of a distributed communicator; otherwise kept).
 template <class T>
-T reduced(bool distributed, T value, Reduction r) {
+void reduce(bool distributed, T* values, std::size_t count, Reduction r) {
 #if CLOGLB_MPI
-  if (distributed) {
-    T out{};
+  if (distributed && count > 0) {
     const MPI_Datatype type = std::is_same_v<T, double> ? MPI_DOUBLE : MPI_INT64_T;
-    check(MPI_Allreduce(&value, &out, 1, type, r == Reduction::sum ? MPI_SUM : MPI_MAX,
-                        MPI_COMM_WORLD),
+    check(MPI_Allreduce(MPI_IN_PLACE, values, int(count), type,
+                        r == Reduction::sum ? MPI_SUM : MPI_MAX, MPI_COMM_WORLD),
           "reduction");
-    return out;
   }
 #else
-  (void)distributed, (void)r;
+  (void)distributed, (void)values, (void)count, (void)r;
 #endif
+}
+template <class T>
+T reduced(bool distributed, T value, Reduction r) {
+  reduce(distributed, &value, 1, r);
   return value;
 }
 }  // namespace
@@ -281,6 +283,11 @@ std::int64_t Comm::max(std::int64_t value) const {
   return reduced(world_ && size_ > 1, value, Reduction::max);
 }
 double Comm::max(double value) const { return reduced(world_ && size_ > 1, value, Reduction::max); }
+std::vector<std::int64_t> Comm::sum(std::span<const std::int64_t> values) const {
+  std::vector<std::int64_t> out(values.begin(), values.end());
+  reduce(world_ && size_ > 1, out.data(), out.size(), Reduction::sum);
+  return out;
+}
 
 std::vector<double> Comm::sum(std::span<const ExactSum> local) const {
   constexpr int D = ExactSum::kDigits;

@@ -108,6 +108,8 @@ class Comm {
   bool any(bool value) const { return max(std::int64_t(value ? 1 : 0)) != 0; }
   std::int64_t min(std::int64_t value) const { return -max(-value); }
   double max(double value) const;
+  // Element-wise integer sums.
+  std::vector<std::int64_t> sum(std::span<const std::int64_t> values) const;
   // Sums over the ranks, each exact until its final rounding: the same bits on any rank count.
   std::vector<double> sum(std::span<const ExactSum> local) const;
   double sum(const ExactSum& local) const { return sum({&local, 1})[0]; }

@@ -23,11 +23,35 @@ bool HealthCheck::due(std::int64_t n, bool last) const {
 }
 
 void HealthCheck::observe(std::int64_t) {
+  check_ranks_agree();
   if (sim_.has_fluid()) {
     check_fluid();
     return;
   }
   check_particles_alone();
+}
+
+// Every rank holds and moves all particles, from the same inputs by the same operations: their
+// states must have the same bits. A difference is a defect (a rank-dependent sum, different
+// thread counts per rank), not a physical instability, and the run stops before it spreads.
+void HealthCheck::check_ranks_agree() const {
+  const parallel::Comm& comm = sim_.comm();
+  if (comm.size() == 1 || !sim_.dem()) return;
+  const auto& p = sim_.dem()->particles();
+  std::uint64_t hash = 1469598103934665603ull;  // FNV-1a over the positions' and velocities' bits
+  for (const auto* field : {&p.position, &p.velocity})
+    for (int d = 0; d < 3; ++d)
+      for (const double x : (*field)[d]) {
+        std::uint64_t bits;
+        std::memcpy(&bits, &x, sizeof bits);
+        hash = (hash ^ bits) * 1099511628211ull;
+      }
+  const auto h = std::int64_t(hash >> 1);
+  if (comm.max(h) != comm.min(h))
+    throw std::logic_error("the ranks' particle states differ at step " +
+                           std::to_string(sim_.steps_done()) +
+                           " (every rank moves all particles and must hold the same bits: run every "
+                           "rank with the same OMP_NUM_THREADS)");
 }
 
 // A pure-DEM run: every position, velocity and spin finite, and every centre inside the box on
@@ -262,6 +286,7 @@ void TrajectoryRecorder::observe(std::int64_t) {
 void TrajectoryRecorder::write() {
   flush_.reset();
   if (every_ <= 0 || !sim_.case_config().output.csv) return;
+  if (!sim_.comm().is_root()) return;  // every rank holds the same particles
   io::write_atomically(sim_.output_path("trajectories.csv"), [&](std::ostream& os) { os << text_; });
   written_ = true;
 }
@@ -285,9 +310,9 @@ void CheckpointWriter::observe(std::int64_t) {
     cp.populations64 = lbm::gather_state<double>(sim_.fluid());
   gather_seconds_ += steady_seconds() - started;
   const std::string path = sim_.output_path("checkpoint.h5");
+  sim_.save_state(cp.state);  // on every rank: the immersed boundary's forces are gathered
   if (sim_.comm().is_root()) {
     cp.diagnostics = sim_.diagnostics();
-    sim_.save_state(cp.state);
     io::write_checkpoint(path, cp);
   }
   sim_.set_last_checkpoint(cp.step, path);

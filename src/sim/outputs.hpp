@@ -29,6 +29,7 @@ class HealthCheck : public Observer {
   std::string last_good_checkpoint() const;
   void check_fluid() const;
   void check_particles_alone() const;
+  void check_ranks_agree() const;
   const Simulation& sim_;
   std::vector<const Observer*> guarded_;
 };

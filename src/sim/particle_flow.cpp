@@ -68,16 +68,31 @@ void ParticleFlow::restore_state(const StateMap& s) {
 void ParticleFlow::apply(coupling::Coupling& coupling, dem::DemSystem& dem, const lbm::Fluid& fluid,
                          const geometry::Geometry& walls) {
   if (inserter_) {
-    // a new particle takes the velocity of the fluid cell it is placed in
+    // a new particle takes the velocity of the fluid cell it is placed in, from the block that
+    // holds the cell (every rank inserts the same particles)
     const auto& g = fluid.grid();
     const auto& u = fluid.velocity();
+    const auto& cells = fluid.config().cells;
+    const auto& offset = fluid.block().offset;
     auto velocity = [&](const Vec3& x) {
       int ijk[3];
-      for (int a = 0; a < 3; ++a)
-        ijk[a] = std::clamp(int(std::floor(x[a] / units_.dx())), 0, g.n[a] - 1);
-      const auto c = g.interior(ijk[0], ijk[1], ijk[2]);
-      return Vec3(units_.velocity_to_si(u[c]), units_.velocity_to_si(u[c + g.ncell]),
-                  units_.velocity_to_si(u[c + 2 * g.ncell]));
+      bool mine = true;
+      for (int a = 0; a < 3; ++a) {
+        ijk[a] = std::clamp(int(std::floor(x[a] / units_.dx())), 0, cells[a] - 1) - offset[a];
+        mine &= ijk[a] >= 0 && ijk[a] < g.n[a];
+      }
+      Vec3 v = Vec3::Zero();
+      if (mine) {
+        const auto c = g.interior(ijk[0], ijk[1], ijk[2]);
+        v = Vec3(units_.velocity_to_si(u[c]), units_.velocity_to_si(u[c + g.ncell]),
+                 units_.velocity_to_si(u[c + 2 * g.ncell]));
+      }
+      if (fluid.comm().size() == 1) return v;
+      const std::vector<double> part = mine ? std::vector<double>{v[0], v[1], v[2]}
+                                            : std::vector<double>{};
+      for (const auto& p : fluid.comm().all_gather(part))
+        if (p.size() == 3) v = Vec3(p[0], p[1], p[2]);
+      return v;
     };
     inserter_->insert(dem, units_.dt(), velocity, &walls);
   }

@@ -88,8 +88,6 @@ struct Scene {
     p.markers = markers();
     p.volume = volume.data();
     for (int d = 0; d < 3; ++d) p.target[d] = target[d].data(), p.j[d] = j[d].data();
-    p.spheres = std::int64_t(first.size()) - 1;
-    p.first = first.data();
     p.support_cells = std::int64_t(support.size());
     p.support = support.data();
     p.rho = rho.data();
@@ -109,7 +107,7 @@ struct Solution {
 Solution solve(const Scene& s, double tolerance, const std::vector<double>* guess = nullptr) {
   const std::int64_t M = s.markers();
   Solution out;
-  std::vector<double> r[3], dir[3], img[3], scratch(3 * s.ncell, 0.0), sums(s.first.size());
+  std::vector<double> r[3], dir[3], img[3], scratch(3 * s.ncell, 0.0);
   out.cell_force.assign(3 * s.ncell, 0.0);
   MarkerForcingWork w;
   for (int d = 0; d < 3; ++d) {
@@ -124,7 +122,6 @@ Solution solve(const Scene& s, double tolerance, const std::vector<double>* gues
   w.cell_scratch = scratch.data();
   std::vector<double> factor(s.ncell);  // room for any support
   w.cell_factor = factor.data();
-  w.sphere_sum = sums.data();
   out.result = solve_marker_forcing(s.problem(), w, tolerance, 1000);
   return out;
 }
@@ -257,7 +254,7 @@ TEST(MarkerForcing, CompactInterleavedFieldsSolveLikeTheGridsFieldsToRoundOff) {
   p.transposed = CellStencils{first.data(), marker.data(), weight.data()};
   std::vector<std::int64_t> counts(2 * n);
   transpose_stencils(compact, M, s.volume.data(), n, 2, counts.data(), p.transposed);
-  std::vector<double> f[3], r[3], dir[3], img[3], sums(s.first.size());
+  std::vector<double> f[3], r[3], dir[3], img[3];
   std::vector<double> cell_force(3 * ids.size(), 0.0), scratch(3 * ids.size() + 1, 0.0);
   std::vector<double> packed(4 * M);
   MarkerForcingWork w;
@@ -271,7 +268,6 @@ TEST(MarkerForcing, CompactInterleavedFieldsSolveLikeTheGridsFieldsToRoundOff) {
   w.packed = packed.data();
   std::vector<double> factor(ids.size());
   w.cell_factor = factor.data();
-  w.sphere_sum = sums.data();
   const MarkerForcingResult result = solve_marker_forcing(p, w, 1e-8, 1000);
   EXPECT_EQ(result.iterations, grid.result.iterations);
   double largest = 0, off = 0;

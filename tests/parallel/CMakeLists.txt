@@ -68,8 +68,8 @@ if(CLOGLB_HAVE_MPI)
                          ENVIRONMENT "OMP_NUM_THREADS=1;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_btl_vader_single_copy_mechanism=none"
                          PROCESSORS 2)
   endfunction()
-  cloglb_mpi_expect(particles_on_two_ranks 2 "a case with particles runs on one rank so far \\(this run has 2\\)"
-                    run ${PROJECT_SOURCE_DIR}/cases/connected-demo.toml --out ${CMAKE_CURRENT_BINARY_DIR}/out-particles)
+  cloglb_mpi_expect(unresolved_on_two_ranks 2 "the unresolved coupling runs on one rank so far \\(this run has 2\\)"
+                    run ${PROJECT_SOURCE_DIR}/cases/sedimentation-unresolved-demo.toml --out ${CMAKE_CURRENT_BINARY_DIR}/out-unresolved)
   cloglb_mpi_expect(blocks_not_the_rank_count 3 "domain.blocks: blocks 3 x 1 x 1 make 3 blocks for 2 ranks; their product must equal the rank count"
                     run ${PROJECT_SOURCE_DIR}/cases/channel-demo.toml --set domain.blocks=[3,1,1]
                     --set run.end_time=1us --out ${CMAKE_CURRENT_BINARY_DIR}/out-blocks)
