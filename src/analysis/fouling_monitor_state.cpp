@@ -3,7 +3,25 @@
 // restarted run logs exactly the events the uninterrupted one would.
 #include "analysis/fouling_monitor.hpp"
 
+#include <algorithm>
+#include <vector>
+
 namespace cloglb::analysis {
+
+namespace {
+
+// A map's ids in ascending order: the checkpoint lists them so, whatever order the hash table
+// holds them in (which depends on its history, so a restarted run's would differ).
+template <class Map>
+std::vector<std::int64_t> sorted_ids(const Map& m) {
+  std::vector<std::int64_t> ids;
+  ids.reserve(m.size());
+  for (const auto& entry : m) ids.push_back(entry.first);
+  std::sort(ids.begin(), ids.end());
+  return ids;
+}
+
+}  // namespace
 
 void FoulingMonitor::save_state(StateMap& s) const {
   auto& wi = s.integer["monitor/wall_keys"];
@@ -21,7 +39,7 @@ void FoulingMonitor::save_state(StateMap& s) const {
   auto& nr = s.real["monitor/near_times"];
   ni.clear();
   nr.clear();
-  for (const auto& [id, t] : last_near_) ni.push_back(id), nr.push_back(t);
+  for (const std::int64_t id : sorted_ids(last_near_)) ni.push_back(id), nr.push_back(last_near_.at(id));
   auto& fl = s.integer["monitor/flags"];  // id, was deposited, attached, glided, confirmed
   fl.clear();
   std::map<std::int64_t, std::array<int, 4>> flags;
@@ -34,8 +52,10 @@ void FoulingMonitor::save_state(StateMap& s) const {
   auto& dr = s.real["monitor/detached_at"];
   di.clear();
   dr.clear();
-  for (const auto& [id, x] : detached_at_)
+  for (const std::int64_t id : sorted_ids(detached_at_)) {
+    const Eigen::Vector3d& x = detached_at_.at(id);
     di.push_back(id), dr.insert(dr.end(), x.data(), x.data() + 3);
+  }
   auto& ei = s.integer["monitor/event_codes"];
   auto& er = s.real["monitor/event_values"];
   ei.clear();
@@ -52,8 +72,10 @@ void FoulingMonitor::save_state(StateMap& s) const {
   auto& mr = s.real["monitor/mean_velocity"];
   mi.clear();
   mr.clear();
-  for (const auto& [id, v] : mean_velocity_)
+  for (const std::int64_t id : sorted_ids(mean_velocity_)) {
+    const Eigen::Vector3d& v = mean_velocity_.at(id);
     mi.push_back(id), mr.insert(mr.end(), v.data(), v.data() + 3);
+  }
 }
 
 void FoulingMonitor::restore_state(const StateMap& s) {

@@ -2,13 +2,18 @@
 """`cloglb run` on several ranks against the same run on one rank.
 
 Reference: the one-rank run of the same case; tolerance: none. Every dataset of run.h5 (the
-diagnostics' time series) and of checkpoint.h5 (the populations, gathered to one grid) must be
-bit-identical, and the last VTK frame read through ParaView's own reader (the parallel .pvti
-index and its pieces) must equal the one-rank .vti array for array. With --restart-on, the run
+diagnostics' time series and the fouling events) and of checkpoint.h5 (the populations, gathered
+to one grid, and the particles' and the coupling's state) must be bit-identical, so must the
+particle files (the last .vtp frame, events.csv, trajectories.csv) byte for byte, and the last
+VTK frame read through ParaView's own reader (the parallel .pvti index and its pieces) must equal
+the one-rank .vti array for array. --require COLUMN makes sure the scene does what the test is
+for: the column of the one-rank run's diagnostics must become nonzero (contacts, for a
+collision). With --restart-on, the run
 stops half-way on the first rank count and continues from its checkpoint on the second, and the
 result must still be the one-rank run's to the bit.
 
 usage: run_on_ranks.py CLOGLB MPIEXEC "FLAGS" WORKDIR NP CASE [--restart-on M] [--set k=v ...]
+                       [--require COLUMN]
 """
 import argparse
 import os
@@ -70,12 +75,29 @@ print("vtk equal:", ", ".join(names), "over", one.GetNumberOfCells(), "cells")
 """
 
 
+def compare_particle_files(one_dir, many_dir, failures):
+    frames = sorted(f for f in os.listdir(one_dir) if f.startswith("particles_") and f.endswith(".vtp"))
+    names = frames[-1:] + [f for f in ("events.csv", "trajectories.csv")
+                           if os.path.exists(os.path.join(one_dir, f))]
+    for name in names:
+        other = os.path.join(many_dir, name)
+        if not os.path.exists(other):
+            failures.append(f"{name} was not written")
+            continue
+        with open(os.path.join(one_dir, name), "rb") as a, open(other, "rb") as b:
+            if a.read() != b.read():
+                failures.append(f"{name} differs")
+    return names
+
+
 def compare_vtk(one_dir, many_dir, failures):
     pvpython = shutil.which("pvpython")
     if not pvpython:
         print("pvpython not found: the VTK comparison is skipped")
         return
     frames = sorted(f for f in os.listdir(many_dir) if f.endswith(".pvti"))
+    if not frames and not any(f.endswith(".vti") for f in os.listdir(one_dir)):
+        return  # no fluid
     if not frames:
         failures.append("no .pvti frame was written")
         return
@@ -105,6 +127,8 @@ def main():
     ap.add_argument("--set", action="append", default=[])
     ap.add_argument("--ranks-set", action="append", default=[],
                     help="a --set for the runs on several ranks only (domain.blocks)")
+    ap.add_argument("--require", default="",
+                    help="a diagnostics column that must become nonzero in the one-rank run")
     a = ap.parse_args()
     env = dict(os.environ, OMP_NUM_THREADS="1")
     sets = [x for s in a.set for x in ("--set", s)]
@@ -114,6 +138,10 @@ def main():
     one, many = os.path.join(a.workdir, "one"), os.path.join(a.workdir, "many")
     mpi = [a.mpiexec] + a.flags.split() + ["-x", "OMP_NUM_THREADS"]
     run([a.cloglb, "run", a.case, *sets, "--out", one], env)
+    if a.require:
+        column = datasets(os.path.join(one, "run.h5"))["diagnostics/" + a.require]
+        if not np.any(column != 0):
+            sys.exit(f"FAILED: the one-rank run's {a.require} stays zero: the scene misses its point")
     if a.restart_on:
         # to half-way on NP ranks, then on the other count from its checkpoint
         first = os.path.join(a.workdir, "first")
@@ -127,13 +155,17 @@ def main():
         what = f"{a.np} ranks"
     failures = []
     n = compare_h5(os.path.join(one, "run.h5"), os.path.join(many, "run.h5"), "run.h5", failures)
-    m = compare_h5(os.path.join(one, "checkpoint.h5"), os.path.join(many, "checkpoint.h5"),
-                   "checkpoint.h5", failures)
+    m = 0
+    if os.path.exists(os.path.join(one, "checkpoint.h5")):
+        m = compare_h5(os.path.join(one, "checkpoint.h5"), os.path.join(many, "checkpoint.h5"),
+                       "checkpoint.h5", failures)
+    files = compare_particle_files(one, many, failures)
     if a.np > 1 or a.restart_on > 1:
         compare_vtk(one, many, failures)
     if failures:
         sys.exit("FAILED: " + what + " against one rank:\n  " + "\n  ".join(failures))
-    print(f"{what}: {n} datasets of run.h5 and {m} of checkpoint.h5 bit-identical to one rank")
+    print(f"{what}: {n} datasets of run.h5, {m} of checkpoint.h5 and {', '.join(files) or 'no particle files'} "
+          "bit-identical to one rank")
     print("all passed")
 
 
