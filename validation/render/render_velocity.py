@@ -1,5 +1,7 @@
 """Renders the velocity magnitude of a cloglb run on the device's mid-depth plane, with the pillar
-geometry, to a PNG. Needs an X server: run as
+geometry and the particles of the last frame (spheres of their radius), to a PNG. A distributed
+run's frames are parallel images (.pvti indices of the ranks' pieces), which the .pvd lists and
+ParaView joins. Needs an X server: run as
 
     xvfb-run -a pvbatch validation/render/render_velocity.py OUT_DIR PNG
 """
@@ -40,6 +42,18 @@ if os.path.exists(geometry_file):
     pillars = ps.Show(ps.XMLPolyDataReader(FileName=geometry_file), view)
     pillars.DiffuseColor = [0.55, 0.55, 0.6]
     pillars.Opacity = 0.35
+particles_file = os.path.join(out_dir, "particles.pvd")
+if os.path.exists(particles_file):
+    particles = ps.PVDReader(FileName=particles_file)
+    particles.UpdatePipeline(t_end)
+    if particles.GetDataInformation().GetNumberOfPoints() > 0:
+        spheres = ps.Glyph(Input=particles, GlyphType="Sphere")
+        spheres.ScaleArray = ["POINTS", "radius_m"]
+        spheres.ScaleFactor = 2.0  # the glyph's unit sphere has diameter 1
+        spheres.GlyphMode = "All Points"
+        shown = ps.Show(spheres, view)
+        ps.ColorBy(shown, None)
+        shown.DiffuseColor = [0.85, 0.2, 0.15]
 view.CameraPosition = [0.5 * (bounds[0] + bounds[1]), 0.5 * (bounds[2] + bounds[3]), bounds[5] + 4 * (bounds[3] - bounds[2])]
 view.CameraFocalPoint = [0.5 * (bounds[0] + bounds[1]), 0.5 * (bounds[2] + bounds[3]), mid_z]
 view.CameraViewUp = [0, 1, 0]
