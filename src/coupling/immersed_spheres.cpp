@@ -328,9 +328,12 @@ namespace {
 struct SolveRanks {
   const parallel::Comm* comm;
   MarkerRanks* ranks;
+  std::int64_t* sums_reduced;
   static void sum(void* c, const ExactSum* partial, int count, double* out) {
-    const auto total = static_cast<SolveRanks*>(c)->comm->sum({partial, std::size_t(count)});
+    auto* self = static_cast<SolveRanks*>(c);
+    const auto total = self->comm->sum({partial, std::size_t(count)});
     std::copy(total.begin(), total.end(), out);
+    *self->sums_reduced += count;
   }
   static void share(void* c, double* const x[3]) { static_cast<SolveRanks*>(c)->ranks->share(x); }
 };
@@ -353,7 +356,7 @@ void ImmersedSpheres::forcing() {
   std::fill(support_force_.begin(), support_force_.end(), 0.0);
   const kernels::Stencils st = stencils();
   const std::int64_t m = std::int64_t(local_volume_.size());
-  SolveRanks meeting{&fluid_.comm(), &ranks_};
+  SolveRanks meeting{&fluid_.comm(), &ranks_, &sums_reduced_};
   kernels::MarkerForcingRanks solve_ranks;
   if (ranks_.distributed()) solve_ranks = {&meeting, &SolveRanks::sum, &SolveRanks::share};
   auto offset = [&](std::int64_t l) {
@@ -442,7 +445,10 @@ void ImmersedSpheres::forcing() {
       sums[6 * s + 3 + d].add(-torque[d]);
     }
   }
-  const std::vector<double> total = fluid_.comm().sum(sums);
+  std::vector<int> owners(ns);
+  for (std::size_t s = 0; s < ns; ++s) owners[s] = owner(int(s));
+  const std::vector<double> total = fluid_.comm().sum_by_owner(sums, 6, owners);
+  if (ranks_.distributed()) sums_by_owner_ += std::int64_t(sums.size());
   for (std::size_t s = 0; s < ns; ++s)
     for (int d = 0; d < 3; ++d) {
       force_[s][d] = total[6 * s + d];

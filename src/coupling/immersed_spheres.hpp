@@ -78,6 +78,8 @@ class ImmersedSpheres {
   // Removes the spheres whose flag is set (map: old index -> new, -1 removed, order kept).
   void remove(const std::vector<int>& map);
   const ImmersedSphere& sphere(int i) const { return spheres_[i]; }
+  // The rank that adds up sphere i's sums (the one whose block holds its centre).
+  int owner(int i) const { return ranks_.owner_of(spheres_[i].centre); }
   // Moves sphere i (the support cells are gathered again at the next step if it moved).
   void set_motion(int i, const Eigen::Vector3d& centre, const Eigen::Vector3d& velocity,
                   const Eigen::Vector3d& omega);
@@ -118,6 +120,12 @@ class ImmersedSpheres {
     int most_iterations = 0;
   };
   const ForcingStatistics& forcing_statistics() const { return statistics_; }
+  // What a distributed run's forcing sent so far: bytes between neighbouring ranks (the moments
+  // beyond the block, the ghost markers' values), the solve's exact sums reduced over all ranks,
+  // and the spheres' load sums added up on their owners.
+  std::int64_t bytes_to_neighbours() const { return ranks_.bytes_sent(); }
+  std::int64_t sums_reduced() const { return sums_reduced_; }
+  std::int64_t sums_by_owner() const { return sums_by_owner_; }
 
  private:
   void collect_support_cells();  // the stencils at the current positions and their union
@@ -175,6 +183,7 @@ class ImmersedSpheres {
   std::vector<double> support_force_;        // [3][N] the forcing's force density there
   std::vector<double> support_factor_;       // [N] the forcing solve's 1 / (2 rho) there
   bool stale_ = true;                  // markers or support must be gathered again
+  std::int64_t sums_reduced_ = 0, sums_by_owner_ = 0;  // (distributed runs)
 };
 
 }  // namespace cloglb::coupling

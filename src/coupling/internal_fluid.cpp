@@ -151,14 +151,16 @@ void add_internal_fluid(const lbm::Fluid& fluid, const Vec3& centre, double radi
 }  // namespace
 
 std::vector<InternalFluid> internal_fluid(const lbm::Fluid& fluid, const std::vector<Vec3>& centres,
-                                          const std::vector<double>& radii) {
-  constexpr int kSums = 8;
+                                          const std::vector<double>& radii,
+                                          const std::vector<int>& owners) {
+  constexpr int kSums = kInternalFluidSums;
   const std::int64_t n = std::int64_t(centres.size());
   std::vector<ExactSum> sums(std::size_t(n) * kSums);
 #pragma omp parallel for schedule(dynamic) if (n > 1)
   for (std::int64_t s = 0; s < n; ++s)
     add_internal_fluid(fluid, centres[s], radii[s], &sums[std::size_t(s) * kSums]);
-  const std::vector<double> total = fluid.comm().sum(sums);
+  const std::vector<double> total =
+      owners.empty() ? fluid.comm().sum(sums) : fluid.comm().sum_by_owner(sums, kSums, owners);
   std::vector<InternalFluid> out(static_cast<std::size_t>(n));
   for (std::int64_t s = 0; s < n; ++s) {
     const double* t = &total[std::size_t(s) * kSums];

@@ -68,12 +68,18 @@ inline void row_within(double x, double h, int lo, int hi, int& first, int& last
   last = std::min(hi, int(std::ceil(x - 0.5 + h)) + 1);
 }
 
+// The exact sums one sphere's integrals reduce over the ranks (momentum, angular momentum,
+// volume, and the fractions the rescaling divides by).
+inline constexpr int kInternalFluidSums = 8;
+
 // Integrals over the sphere (interior coordinates, radius in cells) of the fluid's last moments
 // (Fluid::velocity()); periodic axes wrap, cells beyond other faces and non-fluid cells are left
-// out. Distributed, every rank calls it with the same spheres.
+// out. Distributed, every rank calls it with the same spheres; owners: the rank that adds up each
+// sphere's partial sums (empty: they are summed on every rank).
 std::vector<InternalFluid> internal_fluid(const lbm::Fluid& fluid,
                                           const std::vector<Eigen::Vector3d>& centres,
-                                          const std::vector<double>& radii);
+                                          const std::vector<double>& radii,
+                                          const std::vector<int>& owners = {});
 inline InternalFluid internal_fluid(const lbm::Fluid& fluid, const Eigen::Vector3d& centre,
                                     double radius) {
   return internal_fluid(fluid, std::vector<Eigen::Vector3d>{centre}, std::vector<double>{radius})[0];

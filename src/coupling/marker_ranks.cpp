@@ -131,6 +131,15 @@ int MarkerRanks::owner_of_cell(const std::array<int, 3>& c) const {
   return rank_at_[index];
 }
 
+int MarkerRanks::owner_of(const Eigen::Vector3d& x) const {
+  std::array<int, 3> cell;
+  for (int a = 0; a < 3; ++a) {
+    const int c = int(std::floor(x[a]));
+    cell[a] = periodic_[a] ? wrap(c, n_[a]) : std::clamp(c, 0, n_[a] - 1);
+  }
+  return owner_of_cell(cell);
+}
+
 std::array<int, 3> MarkerRanks::global_cell(std::int64_t box_index) const {
   const auto p = box_.coords(box_index);
   std::array<int, 3> c;
@@ -212,12 +221,7 @@ void MarkerRanks::assign(const double* const position[3], const std::vector<std:
     if (!near) continue;
     for (std::size_t m = first[s]; m < first[s + 1]; ++m) {
       const double x[3] = {position[0][m], position[1][m], position[2][m]};
-      std::array<int, 3> cell;
-      for (int a = 0; a < 3; ++a) {
-        const int c = int(std::floor(x[a]));
-        cell[a] = periodic_[a] ? wrap(c, n_[a]) : std::clamp(c, 0, n_[a] - 1);
-      }
-      const int owner = owner_of_cell(cell);
+      const int owner = owner_of(Eigen::Vector3d(x[0], x[1], x[2]));
       if (owner == me) {
         const auto id = std::int32_t(local_.size());
         local_.push_back(std::int64_t(m));

@@ -32,6 +32,9 @@ class MarkerRanks {
   // distance of sphere s's markers from its centre (cells), to skip the spheres far from the box.
   void assign(const double* const position[3], const std::vector<std::size_t>& first,
               const std::vector<Eigen::Vector3d>& centre, const std::vector<double>& reach);
+  // The rank whose block holds the cell of point x (interior coordinates): a sphere's owner, which
+  // adds up the sums over its markers and cells.
+  int owner_of(const Eigen::Vector3d& x) const;
   // This rank's markers, owned and ghost, in marker order (their global indices).
   const std::vector<std::int64_t>& local() const { return local_; }
   const std::vector<std::uint8_t>& owned() const { return owned_; }

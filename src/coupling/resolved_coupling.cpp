@@ -131,7 +131,23 @@ std::string ResolvedCoupling::summary() const {
                 "slip tolerance %.2g; %lld of %lld steps not converged\n",
                 double(s.iterations) / double(s.solves), s.most_iterations,
                 ibm_.params().slip_tolerance, (long long)s.unconverged, (long long)s.solves);
-  return line;
+  std::string out = line;
+  const parallel::Comm& comm = fluid_.comm();
+  if (comm.size() > 1 && steps_here_ > 0) {
+    // (every rank calls this: the counts are summed over them)
+    const double steps = double(steps_here_);
+    const double neighbours = double(comm.sum(ibm_.bytes_to_neighbours())) / steps;
+    const double reduced = double(ibm_.sums_reduced()) / steps;
+    const double by_owner = double(ibm_.sums_by_owner() + sums_by_owner_) / steps;
+    std::snprintf(line, sizeof line,
+                  "immersed boundary over the ranks: %.3g MB sent per step between neighbours "
+                  "(moments beyond the blocks, ghost markers); per step %.1f exact sums reduced "
+                  "over all ranks (the forcing solve's), %.0f added up on the spheres' owners "
+                  "(loads, control volumes)\n",
+                  neighbours / 1e6, reduced, by_owner);
+    out += line;
+  }
+  return out;
 }
 
 double ResolvedCoupling::control_radius(std::size_t i) const { return ibm_.forcing_radius(int(i)); }
@@ -224,14 +240,16 @@ void ResolvedCoupling::step() {
   std::vector<std::size_t> fresh;
   std::vector<Vec3> centres;
   std::vector<double> radii;
+  std::vector<int> owners;
   for (std::size_t i = 0; i < n; ++i)
     if (!has_before_[i]) {
       fresh.push_back(i);
       centres.push_back(ibm_.sphere(int(i)).centre);
       radii.push_back(control_radius(i));
+      owners.push_back(ibm_.owner(int(i)));
     }
   if (!fresh.empty()) {
-    const std::vector<InternalFluid> now = internal_fluid(fluid_, centres, radii);
+    const std::vector<InternalFluid> now = internal_fluid(fluid_, centres, radii, owners);
     for (std::size_t k = 0; k < fresh.size(); ++k) {
       before_[fresh[k]] = now[k];
       has_before_[fresh[k]] = true;
@@ -249,11 +267,14 @@ void ResolvedCoupling::step() {
   // the control volumes' integrals (exact: the same sums on any thread and rank count)
   centres.clear();
   radii.clear();
+  owners.clear();
   for (std::size_t i = 0; i < n; ++i) {
     centres.push_back(ibm_.sphere(int(i)).centre);
     radii.push_back(control_radius(i));
+    owners.push_back(ibm_.owner(int(i)));
   }
-  after_ = internal_fluid(fluid_, centres, radii);
+  after_ = internal_fluid(fluid_, centres, radii, owners);
+  if (fluid_.comm().size() > 1) sums_by_owner_ += kInternalFluidSums * std::int64_t(n + fresh.size());
   for (std::size_t i = 0; i < n; ++i) {
     const double Rc = control_radius(i);
     const InternalFluid& after = after_[i];
@@ -287,6 +308,7 @@ void ResolvedCoupling::step() {
     for (int d = 0; d < 3; ++d)
       reaction_[i][d] = -units_.force_to_lattice(dem_.drag_impulse(i)[d] / units_.dt());
   ++steps_;
+  ++steps_here_;
 }
 
 }  // namespace cloglb::coupling

@@ -110,6 +110,8 @@ class ResolvedCoupling : public Coupling {
   std::vector<InternalFluid> after_;              // scratch: the control volumes after a step
   std::vector<std::vector<std::int64_t>> shells_;  // scratch: each reaction's shell cells
   std::int64_t steps_ = 0;
+  std::int64_t steps_here_ = 0;     // since this object was built (a restart's too)
+  std::int64_t sums_by_owner_ = 0;  // the control volumes' exact sums added up on their owners
 };
 
 }  // namespace cloglb::coupling

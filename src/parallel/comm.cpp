@@ -1,6 +1,8 @@
 #include "parallel/comm.hpp"
 
 #include <algorithm>
+#include <array>
+#include <cstring>
 #include <cstdlib>
 #include <limits>
 #include <stdexcept>
@@ -315,6 +317,127 @@ std::vector<double> Comm::sum(std::span<const ExactSum> local) const {
     std::copy(digits.begin() + long(i * D), digits.begin() + long((i + 1) * D), d.begin());
     out[i] = ExactSum::from(d, special[i]).value();
   }
+  return out;
+}
+
+#if CLOGLB_MPI
+namespace {
+
+// A sum's digits in compact form: its lowest and highest nonzero digit (after the carries), the
+// digits between them, and its non-finite part. A sum of terms of one magnitude spans a few of
+// the 72 digits.
+void append_compact(const ExactSum& x, std::vector<std::int64_t>& out) {
+  const ExactSum carried = ExactSum::from(x.digits(), x.special());
+  const auto& d = carried.digits();
+  int lo = 0, hi = -1;
+  for (int i = 0; i < ExactSum::kDigits; ++i)
+    if (d[std::size_t(i)] != 0) {
+      if (hi < 0) lo = i;
+      hi = i;
+    }
+  out.push_back(lo);
+  out.push_back(hi - lo + 1);
+  for (int i = lo; i <= hi; ++i) out.push_back(d[std::size_t(i)]);
+  std::int64_t special;
+  const double sp = carried.special();
+  std::memcpy(&special, &sp, sizeof special);
+  out.push_back(special);
+}
+
+// Adds a compact sum at `at` to the digits `into` (and its non-finite part to `special`);
+// returns the position after it.
+std::size_t add_compact(const std::int64_t* at, std::array<std::int64_t, ExactSum::kDigits>& into,
+                        double& special) {
+  const std::int64_t lo = at[0], count = at[1];
+  for (std::int64_t i = 0; i < count; ++i) into[std::size_t(lo + i)] += at[2 + i];
+  double sp;
+  std::memcpy(&sp, &at[2 + count], sizeof sp);
+  special += sp;
+  return std::size_t(3 + count);
+}
+
+}  // namespace
+#endif
+
+std::vector<double> Comm::sum_by_owner(std::span<const ExactSum> local, int group,
+                                       std::span<const int> owner) const {
+  const std::size_t groups = owner.size();
+  if (local.size() != groups * std::size_t(group))
+    throw std::logic_error("sum_by_owner: " + std::to_string(local.size()) + " sums for " +
+                           std::to_string(groups) + " groups of " + std::to_string(group));
+  std::vector<double> out(local.size());
+  if (!world_ || size_ == 1) {
+    for (std::size_t i = 0; i < local.size(); ++i) out[i] = local[i].value();
+    return out;
+  }
+#if CLOGLB_MPI
+  // each nonzero group to its owner: its index, then its sums in compact form
+  const auto P = std::size_t(size_);
+  std::vector<std::vector<std::int64_t>> to(P);
+  for (std::size_t g = 0; g < groups; ++g) {
+    bool nonzero = false;
+    for (int k = 0; k < group && !nonzero; ++k) {
+      const ExactSum& x = local[g * std::size_t(group) + std::size_t(k)];
+      nonzero = x.special() != 0;
+      for (const std::int64_t d : x.digits()) nonzero |= d != 0;
+    }
+    if (!nonzero) continue;
+    auto& buffer = to[std::size_t(owner[g])];
+    buffer.push_back(std::int64_t(g));
+    for (int k = 0; k < group; ++k) append_compact(local[g * std::size_t(group) + std::size_t(k)], buffer);
+  }
+  std::vector<int> send_counts(P), receive_counts(P), send_offsets(P), receive_offsets(P);
+  std::vector<std::int64_t> sent;
+  for (std::size_t r = 0; r < P; ++r) {
+    send_offsets[r] = int(sent.size());
+    send_counts[r] = int(to[r].size());
+    sent.insert(sent.end(), to[r].begin(), to[r].end());
+  }
+  check(MPI_Alltoall(send_counts.data(), 1, MPI_INT, receive_counts.data(), 1, MPI_INT,
+                     MPI_COMM_WORLD),
+        "sum by owner");
+  long total = 0;
+  for (std::size_t r = 0; r < P; ++r) {
+    receive_offsets[r] = int(total);
+    total += receive_counts[r];
+  }
+  std::vector<std::int64_t> received(std::size_t(std::max(total, 1L)));
+  check(MPI_Alltoallv(sent.data(), send_counts.data(), send_offsets.data(), MPI_INT64_T,
+                      received.data(), receive_counts.data(), receive_offsets.data(), MPI_INT64_T,
+                      MPI_COMM_WORLD),
+        "sum by owner");
+  // the owned groups' sums, over every rank that sent a part, in any order (they are exact)
+  std::vector<std::array<std::int64_t, ExactSum::kDigits>> digits;
+  std::vector<double> specials;
+  std::vector<std::int64_t> index(groups, -1);
+  for (std::size_t at = 0; at < std::size_t(total);) {
+    const auto g = std::size_t(received[at++]);
+    if (index[g] < 0) {
+      index[g] = std::int64_t(digits.size() / std::size_t(group));
+      digits.resize(digits.size() + std::size_t(group), {});
+      specials.resize(specials.size() + std::size_t(group), 0.0);
+    }
+    for (int k = 0; k < group; ++k) {
+      const std::size_t slot = std::size_t(index[g]) * std::size_t(group) + std::size_t(k);
+      at += add_compact(&received[at], digits[slot], specials[slot]);
+    }
+  }
+  // every owner's rounded values to every rank (a group no rank sent is zero)
+  std::vector<double> mine;
+  for (std::size_t g = 0; g < groups; ++g) {
+    if (index[g] < 0) continue;
+    mine.push_back(double(g));
+    for (int k = 0; k < group; ++k) {
+      const std::size_t slot = std::size_t(index[g]) * std::size_t(group) + std::size_t(k);
+      mine.push_back(ExactSum::from(digits[slot], specials[slot]).value());
+    }
+  }
+  for (const auto& part : all_gather(mine))
+    for (std::size_t at = 0; at + std::size_t(group) + 1 <= part.size(); at += std::size_t(group) + 1) {
+      const auto g = std::size_t(part[at]);
+      for (int k = 0; k < group; ++k) out[g * std::size_t(group) + std::size_t(k)] = part[at + 1 + std::size_t(k)];
+    }
+#endif
   return out;
 }
 

@@ -113,6 +113,13 @@ class Comm {
   // Sums over the ranks, each exact until its final rounding: the same bits on any rank count.
   std::vector<double> sum(std::span<const ExactSum> local) const;
   double sum(const ExactSum& local) const { return sum({&local, 1})[0]; }
+  // The same for many groups of `group` sums each, where group g is nonzero on a few ranks
+  // only (a sphere's loads, on the blocks its markers fall in): each rank sends its nonzero
+  // groups, in compact form, to the group's owner rank (owner[g]), which adds them up exactly and
+  // rounds; then every rank gets every group's values. The same bits as sum(), with traffic in
+  // proportion to the nonzero partial sums and the groups' values, not to groups x ranks.
+  std::vector<double> sum_by_owner(std::span<const ExactSum> local, int group,
+                                   std::span<const int> owner) const;
   void barrier() const;
 
  private:

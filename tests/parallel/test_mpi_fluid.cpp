@@ -3,6 +3,7 @@
 // tolerance: none. The halo moves populations without arithmetic and every sum the fluid makes
 // over the grid (the inlet's normalisation) is taken in one fixed order, so every population and
 // moment of every cell must be bit-identical, for every way the rank count splits the grid.
+// Also the communicator's owner sums, which the immersed boundary's loads use.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -11,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "core/exact_sum.hpp"
 #include "lbm/diagnostics.hpp"
 #include "lbm/fluid.hpp"
 #include "parallel/comm.hpp"
@@ -188,4 +190,38 @@ TEST(MpiFluid, DiagnosticsAreTheSameBitsOnEveryRank) {
     for (int d = 0; d < 3; ++d) EXPECT_TRUE(same(m1[d], mp[d]));
     EXPECT_TRUE(same(ref.total_mass(), part.total_mass())) << parallel::to_string(blocks);
   }
+}
+
+// Comm::sum_by_owner against one exact sum of every rank's terms, which each rank forms itself
+// (the terms are a function of rank and group). Reference: ExactSum over all terms; tolerance:
+// none. Groups nonzero on some ranks only, zero on all, and terms over 60 decades and both signs.
+TEST(MpiComm, SumByOwnerIsTheExactSumOfEveryRanksTerms) {
+  const parallel::Comm comm = parallel::Comm::world();
+  constexpr int kGroups = 7, kGroup = 3;
+  auto term = [](int rank, int g, int k, int i) {
+    const double magnitude = std::pow(10.0, double((rank * 7 + g * 5 + k * 3 + i) % 60) - 30);
+    return ((rank + g + k + i) % 2 ? -1.0 : 1.0) * magnitude * (1.0 + 0.1 * i);
+  };
+  auto touches = [](int rank, int g) { return g != 3 && (g + rank) % 3 != 0; };
+  std::vector<ExactSum> mine(kGroups * kGroup);
+  std::vector<int> owners(kGroups);
+  for (int g = 0; g < kGroups; ++g) {
+    owners[g] = (g * 2) % comm.size();
+    if (!touches(comm.rank(), g)) continue;
+    for (int k = 0; k < kGroup; ++k)
+      for (int i = 0; i < 5; ++i) mine[g * kGroup + k].add(term(comm.rank(), g, k, i));
+  }
+  const std::vector<double> by_owner = comm.sum_by_owner(mine, kGroup, owners);
+  const std::vector<double> reduced = comm.sum(mine);
+  for (int g = 0; g < kGroups; ++g)
+    for (int k = 0; k < kGroup; ++k) {
+      ExactSum all;
+      for (int r = 0; r < comm.size(); ++r)
+        if (touches(r, g))
+          for (int i = 0; i < 5; ++i) all.add(term(r, g, k, i));
+      const double expected = all.value();
+      EXPECT_EQ(std::memcmp(&by_owner[g * kGroup + k], &expected, sizeof expected), 0)
+          << "group " << g << " sum " << k << ": " << by_owner[g * kGroup + k] << " vs " << expected;
+      EXPECT_EQ(std::memcmp(&reduced[g * kGroup + k], &expected, sizeof expected), 0);
+    }
 }

@@ -1,6 +1,7 @@
 #!/usr/bin/python3
 """Strong scaling of distributed fluid runs on this machine, and a model that projects the study's
-scene onto cluster nodes. Writes validation/scaling/report.md and scaling.png.
+scene (fluid and resolved particles) onto cluster nodes. Writes validation/scaling/report.md and
+scaling.png.
 
 Measured here, each configuration in alternating rounds (median reported):
   ranks x threads = 1 x 1, 1 x 2, 2 x 1 on the fluid of the connected device
@@ -9,18 +10,24 @@ Measured here, each configuration in alternating rounds (median reported):
   the halo exchange's seconds on the slowest rank and the bytes all ranks sent per step.
 
 The model (all terms per fluid step, on P ranks of one core each):
-  T(P) = W / P + t_halo(P),   W = cells * a + particles * c_p (core-seconds per step),
+  T(P) = (W_split / P)(1 + i) + W_dem + t_halo(P) + t_ibm(P),
+  W_split = cells * a + particles * (c_p - c_dem),  W_dem = particles * c_dem,
   t_halo(P) = m(P) * L + s(P) / B + s(P) * k,
 where a is fitted here (one core), c_p is cloglb check's calibrated cost per particle-step
-(validation/speed_accuracy), m and s are the messages and bytes the rank with the largest faces
-sends per step (from the decomposition cloglb chooses, replicated here), k is the packing cost
-per byte fitted here from the measured halo time, and L, B are the network's latency and
+(validation/speed_accuracy) and c_dem its DEM part (the sub-steps), which every rank runs whole
+(the DEM is replicated), m and s are the messages and bytes the rank with the largest faces
+sends per step (cloglb check --ranks), k is the packing cost per byte fitted here from the
+measured halo time, i the 2-rank imbalance fitted here, and L, B are the network's latency and
 bandwidth: stated assumptions with their sources, not measured (this machine has no network).
+t_ibm(P) is the immersed boundary's own messages, counted from what the code sends (see
+ibm_messages): the forcing solve's reductions, the spheres' sums added up on their owners, and
+the ghost markers and moments that cross the cuts.
 
 usage: validation/scaling/run.py [--rounds R] [--steps S] [--binary PATH]
 """
 import argparse
 import datetime
+import math
 import os
 import re
 import statistics
@@ -46,6 +53,9 @@ NETWORK_SOURCE = ("J. Squyres, 'MPI over 40Gb Ethernet', Cisco blog (2014): NetP
                   "http://blogs.cisco.com/performance/mpi-over-40gb-ethernet/ . An InfiniBand "
                   "fabric is faster on both: these are the conservative end")
 CORES_PER_NODE = 32  # an assumed cluster node: one rank per core, as the model's P counts
+EXACT_SUM_BYTES = 72 * 8 + 8  # an ExactSum in a reduction: its digits and its non-finite part
+MARKER_BYTES = 3 * 8  # a ghost marker's value in one share
+MOMENT_BYTES = 4 * 8 + 2 * 8  # a support cell's moments, and its index asked for and kept
 SIMULATED_S = 0.9  # the study's run
 
 
@@ -100,13 +110,62 @@ def check_numbers(binary, case):
     cells = [int(x) for x in re.search(r"grid\s+(\d+) x (\d+) x (\d+)", out).groups()]
     dt = float(re.search(r"\bdt\s+([\d.e+-]+) s", out).group(1))
     out_numbers = {"cells": cells, "dt": dt}
-    row = re.search(r">\s+resolved, 8 cells/D\s+\S+\s+\S+\s+\d+\s+\d+\s+(\S+)\s+(\S+)\s+(\S+)", out)
+    row = re.search(r">\s+resolved, 8 cells/D\s+\S+\s+\S+\s+(\d+)\s+(\d+)\s+(\S+)\s+(\S+)\s+(\S+)", out)
     if row:  # a case with particles: its cost row and the particles it charges
-        out_numbers.update({"fluid_core_s_per_ms": float(row.group(1)),
-                            "particle_core_s_per_ms": float(row.group(2)),
+        ibm = re.search(r"(\d+) markers x \d+ B, (\d+) support cells", out)
+        out_numbers.update({"substeps": int(row.group(1)), "markers": int(row.group(2)),
+                            "fluid_core_s_per_ms": float(row.group(3)),
+                            "particle_core_s_per_ms": float(row.group(4)),
                             "particles": int(re.search(r"for (\d+) particles", out).group(1)),
-                            "total_core_s_per_ms": float(row.group(3))})
+                            "total_core_s_per_ms": float(row.group(5)),
+                            "support_cells": int(ibm.group(2)),
+                            "radius_cells": float(re.search(r"radius ([\d.e+-]+) m", out).group(1))
+                            / float(re.search(r"\bdx\s+([\d.e+-]+) m", out).group(1))})
     return out_numbers
+
+
+def calibrated_constants():
+    """The speed/accuracy study's per-operation costs, from the header it writes."""
+    text = open(os.path.join(ROOT, "src", "sim", "cost_model_constants.hpp")).read()
+    value = lambda name: float(re.search(name + r"\s*=\s*([\d.e+-]+)", text).group(1))
+    return {"per_marker_iteration": value("kPerMarkerIteration"),
+            "per_substep": value("kPerSubstep"),
+            "solved_iterations": value("kSolvedForcingIterations")}
+
+
+def ibm_messages(ranks, blocks, cells, particles, radius_cells, markers, support, iterations):
+    """Seconds per fluid step of the immersed boundary's messages on the rank with the largest
+    block, from what the code sends (coupling/marker_ranks, parallel::Comm::sum_by_owner):
+    - the solve: 3 + 2 n_it reductions over all ranks of one or two exact sums each
+      (recursive doubling: 2 log2 P latencies and twice the bytes);
+    - the loads (6 sums a sphere) and control volumes (8) added up on the spheres' owners: per
+      call one all-to-all of the counts, the compact partial sums (about 8 words a sum, from each
+      block a sphere touches), and an all-gather of the owners' values (7 and 9 doubles a sphere);
+    - across each cut face, for the spheres whose kernel support reaches it (centre within
+      R + 5 cells, the ghost region's reach), half their markers as ghosts in n_it + 2 shares,
+      and half their support cells' moments once a step."""
+    if ranks == 1:
+        return 0.0, 0.0
+    hops = math.ceil(math.log2(ranks))
+    t_solve = (3 + 2 * iterations) * (2 * hops * LATENCY_S + 2 * 2 * EXACT_SUM_BYTES / BANDWIDTH_B_S)
+    side = [cells[a] / blocks[a] for a in range(3)]
+    touched = 1.0  # blocks a sphere's sums come from
+    for a in range(3):
+        if blocks[a] > 1:
+            touched *= 1 + min(1.0, 2 * (radius_cells + 5) / side[a])
+    partial_bytes = particles / ranks * touched * (6 + 8) * 8 * 8
+    gather_bytes = particles * (7 + 9) * 8
+    t_owner = 2 * (2 * hops * LATENCY_S) + (partial_bytes + gather_bytes) / BANDWIDTH_B_S
+    crossing = 0.0
+    for a in range(3):
+        if blocks[a] > 1:
+            crossing += 2 * min(1.0, (radius_cells + 5) / side[a])  # both faces of the block
+    spheres = particles / ranks * crossing
+    neighbour_bytes = spheres * (0.5 * markers * MARKER_BYTES * (iterations + 2) +
+                                 0.5 * support * MOMENT_BYTES)
+    faces = 2 * sum(1 for b in blocks if b > 1)
+    t_neighbours = faces * (iterations + 3) * LATENCY_S + neighbour_bytes / BANDWIDTH_B_S
+    return t_solve + t_owner + t_neighbours, neighbour_bytes
 
 
 def halo_per_step(binary, ranks):
@@ -178,19 +237,26 @@ def main():
     # the study's scene: core-seconds per fluid step with the fluid from the fit and the
     # particles from check's calibrated model
     steps_per_ms = 1e-3 / study["dt"]
+    constants = calibrated_constants()
     w_fluid = cells_study * a_fit
     w_particles = study["particle_core_s_per_ms"] * study["particles"] / steps_per_ms
+    w_dem = study["particles"] * study["substeps"] * constants["per_substep"]
     w_step = w_fluid + w_particles
     steps_total = SIMULATED_S / study["dt"]
+    iterations = 1.5 + constants["solved_iterations"]  # the solve's set-up and its iterations
     projection = []
     for nodes in (1, 2, 4, 8, 16, 32, 64, 128):
         p = nodes * CORES_PER_NODE
         blocks, messages, nbytes = halo_per_step(a.binary, p)
-        t_comp = w_step / p * (1 + imbalance)
+        t_comp = (w_step - w_dem) / p * (1 + imbalance) + w_dem
         t_halo = messages * LATENCY_S + nbytes / BANDWIDTH_B_S + nbytes * k_fit
-        t = t_comp + t_halo
+        t_ibm, ibm_bytes = ibm_messages(p, blocks, study["cells"], study["particles"],
+                                        study["radius_cells"], study["markers"],
+                                        study["support_cells"], constants["solved_iterations"])
+        t = t_comp + t_halo + t_ibm
         projection.append({"nodes": nodes, "ranks": p, "blocks": blocks, "messages": messages,
-                           "bytes": nbytes, "t_comp": t_comp, "t_halo": t_halo, "t": t,
+                           "bytes": nbytes, "t_comp": t_comp, "t_halo": t_halo, "t_ibm": t_ibm,
+                           "ibm_bytes": ibm_bytes, "t": t,
                            "efficiency": w_step / p / t, "wall_h": t * steps_total / 3600,
                            "core_h": t * steps_total * p / 3600})
 
@@ -284,6 +350,9 @@ def main():
               f"{study['particle_core_s_per_ms'] / steps_per_ms:.3e} | `cloglb check cases/connected.toml`'s "
               "calibrated cost (validation/speed_accuracy), for its mean "
               f"{study['particles']} particles in the device |",
+              f"| DEM part of it (every rank runs it whole) | {w_dem / study['particles']:.3e} "
+              f"| {study['substeps']} sub-steps per fluid step x {constants['per_substep']:.3e} s "
+              "(kPerSubstep, the same study) |",
               f"| L, network latency | {LATENCY_S * 1e6:.2f} us | assumed: {NETWORK_SOURCE} |",
               f"| B, network bandwidth | {BANDWIDTH_B_S / 1e9:.2f} GB/s | assumed: the same source |",
               f"| imbalance, fraction of the compute spent waiting | {imbalance:.3f} | fitted here: the "
@@ -294,33 +363,49 @@ def main():
               "`cloglb check cases/connected-flow.toml --set domain.dx=0.625um --ranks P` reports "
               "them for the study grid: on average one exchange per step (the AA sweep exchanges "
               "before and after each odd step), 5 populations of 8 bytes per padded face cell, to "
-              "both neighbours of each cut axis.", "",
+              "both neighbours of each cut axis.",
+              "", "t_ibm(P), the immersed boundary's messages, is counted from what the code sends "
+              "(`ibm_messages` in this script): the forcing solve's "
+              f"{3 + 2 * constants['solved_iterations']:.1f} reductions per step of one or two exact "
+              f"sums ({EXACT_SUM_BYTES} bytes each, recursive doubling), the spheres' load and "
+              "control-volume sums added up on their owners (an all-to-all of counts, compact partial "
+              "sums from each block a sphere touches, an all-gather of 16 doubles a sphere), and "
+              "across each cut face, for the spheres whose support reaches it (centre within R + 5 "
+              f"cells), half of their {study['markers']} markers as ghosts in "
+              f"{constants['solved_iterations'] + 2:.1f} shares and half of their "
+              f"{study['support_cells']} support cells' moments. The halves and the reach are "
+              "estimates of the geometry, not measured.", "",
               f"## The study's scene on a cluster ({SIMULATED_S} s simulated)", "",
               f"`cases/connected.toml`: {study['cells'][0]} x {study['cells'][1]} x {study['cells'][2]} "
               f"= {cells_study:.3g} cells, dt = {study['dt']:.4g} s, so {steps_total:.3g} fluid steps. "
-              f"W = {w_step:.3f} core-seconds per step ({w_fluid:.3f} fluid, {w_particles:.3f} particles).",
-              "", "| nodes | ranks | blocks | compute s/step | halo s/step | efficiency | wall time "
-              "| core-hours |", "|---|---|---|---|---|---|---|---|"]
+              f"W = {w_step:.3f} core-seconds per step ({w_fluid:.3f} fluid, {w_particles:.3f} particles, "
+              f"of which {w_dem:.2e} the DEM that every rank runs).",
+              "", "| nodes | ranks | blocks | compute s/step | halo s/step | immersed boundary's "
+              "messages s/step | efficiency | wall time | core-hours |",
+              "|---|---|---|---|---|---|---|---|---|"]
     for x in projection:
         b = x["blocks"]
         lines.append(f"| {x['nodes']} | {x['ranks']} | {b[0]} x {b[1]} x {b[2]} | {x['t_comp']:.2e} | "
-                     f"{x['t_halo']:.2e} | {100 * x['efficiency']:.0f}% | "
+                     f"{x['t_halo']:.2e} | {x['t_ibm']:.2e} | {100 * x['efficiency']:.0f}% | "
                      f"{x['wall_h']:.3g} h | {x['core_h']:.3g} |")
     best = max((x for x in projection if x["efficiency"] >= 0.7), key=lambda x: x["nodes"],
                default=projection[0])
     lines += ["", "Reading:",
-              f"- The scene costs {projection[0]['core_h']:.3g} core-hours on one node; the halo and the imbalance keep "
+              f"- The scene costs {projection[0]['core_h']:.3g} core-hours on one node; the halo, the "
+              "imbalance, the immersed boundary's messages and the replicated DEM keep "
               f"the efficiency at or above 70% up to {best['nodes']} nodes "
               f"({best['ranks']} ranks, blocks of about "
               f"{cells_study / best['ranks']:.0f} cells, an edge of "
               f"{(cells_study / best['ranks']) ** (1 / 3) / 8:.1f} particle diameters at 8 cells "
-              f"each), where {SIMULATED_S} s take {best['wall_h']:.3g} h. At blocks that small a "
-              "sphere's immersed-boundary support spans several blocks, so the particles' halo, "
-              "which the model does not have yet, would lower the efficiency well before.",
-              "- What the model leaves out: the particles are not yet distributed (a case with "
-              "particles runs on one rank so far); their work is divided by P here as if they were, "
-              "with no messages of their own (the immersed boundary's halo and the DEM's ghosts will "
-              "add some); an imbalance that grows with the rank count (equal blocks around unequal "
+              f"each), where {SIMULATED_S} s take {best['wall_h']:.3g} h.",
+              f"- The replicated DEM costs {w_dem:.2e} s per step on every rank, "
+              f"{100 * w_dem / w_step:.3f}% of one core's step: it alone would cap the speed-up "
+              f"at {w_step / w_dem:.0f} ranks, so it is not what limits the projection.",
+              "- What the model leaves out: an imbalance of the particles (they gather where the "
+              "fouling happens, so some blocks force more markers than others); the immersed "
+              "boundary's per-rank set-up (sorting every sphere's markers into owned and ghost, "
+              "which every rank does for the spheres near its box); an imbalance that grows with "
+              "the rank count (equal blocks around unequal "
               "pillars: the model keeps the 2-rank one); the node's memory bandwidth is taken as P times one core's, which a node's "
               "shared memory bandwidth does not give (the 1 x 2 row above shows what two threads "
               "get here). It charges the whole halo, although half of the exchanges overlap with the "
