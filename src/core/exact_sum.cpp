@@ -7,38 +7,11 @@ namespace cloglb {
 
 namespace {
 
-// Digit d weighs 2^(32 (d - kBias)): 32 kBias must exceed 1074, the lowest bit of a subnormal
-// double being 2^-1074, and the top digits must hold 2^1024 with room for the carries.
-constexpr int kBias = 36;
+constexpr int kBias = ExactSum::kBias;
 // GCC and Clang's 128-bit integer (the extension keyword keeps -Wpedantic quiet).
 __extension__ typedef unsigned __int128 Wide;
 
 }  // namespace
-
-void ExactSum::add(double x) {
-  // x = mant 2^(e - 1075) from its bits (no frexp: this runs for every cell of a diagnostic)
-  std::uint64_t bits;
-  std::memcpy(&bits, &x, sizeof bits);
-  const int e = int((bits >> 52) & 0x7ff);
-  std::uint64_t mant = bits & ((std::uint64_t(1) << 52) - 1);
-  if (e == 0x7ff) {  // infinite or NaN
-    special_ += x;
-    return;
-  }
-  if (e == 0) {
-    if (mant == 0) return;
-  } else {
-    mant |= std::uint64_t(1) << 52;
-  }
-  const int bit = (e == 0 ? 1 : e) - 1075 + 32 * kBias;  // position of mant's lowest bit
-  const int d = bit / 32, shift = bit % 32;
-  const bool negative = bits >> 63;
-  const Wide v = static_cast<Wide>(mant) << shift;
-  const std::int64_t parts[3] = {std::int64_t(v & 0xffffffffu),
-                                 std::int64_t((v >> 32) & 0xffffffffu), std::int64_t(v >> 64)};
-  for (int i = 0; i < 3; ++i) digits_[d + i] += negative ? -parts[i] : parts[i];
-  if (++pending_ == (std::int64_t(1) << 30)) carry();
-}
 
 // Each digit back into [0, 2^32) but the top one, which keeps the sign.
 void ExactSum::carry() {
