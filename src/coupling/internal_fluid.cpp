@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/exact_sum.hpp"
+#include "core/fixed_sum.hpp"
 
 namespace cloglb::coupling {
 
@@ -86,7 +87,7 @@ namespace {
 
 // This block's part of the integrals over one sphere: momentum (3), angular momentum (3), volume
 // and the fractions of every cell of the sphere, in the domain or not (the rescaling's sum).
-void add_internal_fluid(const lbm::Fluid& fluid, const Vec3& centre, double radius, ExactSum* sum) {
+void add_internal_fluid(const lbm::Fluid& fluid, const Vec3& centre, double radius, FixedSum* sum) {
   const auto& g = fluid.grid();
   const auto& u = fluid.velocity();
   const auto& body = fluid.config().body_force;
@@ -157,8 +158,11 @@ std::vector<InternalFluid> internal_fluid(const lbm::Fluid& fluid, const std::ve
   const std::int64_t n = std::int64_t(centres.size());
   std::vector<ExactSum> sums(std::size_t(n) * kSums);
 #pragma omp parallel for schedule(dynamic) if (n > 1)
-  for (std::int64_t s = 0; s < n; ++s)
-    add_internal_fluid(fluid, centres[s], radii[s], &sums[std::size_t(s) * kSums]);
+  for (std::int64_t s = 0; s < n; ++s) {
+    FixedSum part[kSums];
+    add_internal_fluid(fluid, centres[s], radii[s], part);
+    for (int k = 0; k < kSums; ++k) sums[std::size_t(s) * kSums + std::size_t(k)] = part[k].exact();
+  }
   const std::vector<double> total =
       owners.empty() ? fluid.comm().sum(sums) : fluid.comm().sum_by_owner(sums, kSums, owners);
   std::vector<InternalFluid> out(static_cast<std::size_t>(n));

@@ -11,8 +11,9 @@
 // Each cell counts with its solid fraction from the signed distance at its eight corners
 // (Kempe & Froehlich 2012, eq. 33): alpha = sum(-phi H(-phi)) / sum |phi|, rescaled so that the
 // fractions of a whole sphere add up to its exact volume.
-// The integrals are exact sums (core/exact_sum.hpp) until their one rounding: each block adds
-// its own cells, and the ranks' partial sums add up to the same bits on any rank count.
+// The integrals are fixed-point sums (core/fixed_sum.hpp: each term to 2^-80 of a lattice unit),
+// which do not depend on the order of their terms: each block adds its own cells, and the ranks'
+// partial sums add up exactly to the same bits on any rank count.
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>

@@ -10,8 +10,10 @@
 #include <vector>
 
 #include "core/exact_sum.hpp"
+#include "core/fixed_sum.hpp"
 
 using cloglb::ExactSum;
+using cloglb::FixedSum;
 
 namespace {
 
@@ -67,4 +69,45 @@ TEST(ExactSum, CarriesNonFiniteTerms) {
   EXPECT_EQ(sum_of({1.0, std::numeric_limits<double>::infinity()}),
             std::numeric_limits<double>::infinity());
   EXPECT_TRUE(std::isnan(sum_of({1.0, std::nan("")})));
+}
+
+// FixedSum: each term truncated towards zero at 2^-80, then summed exactly. Reference: the exact
+// sum (ExactSum) of the terms truncated by hand (std::trunc of x 2^80, exact for these
+// magnitudes, over 2^80); tolerance: none. Its value must not depend on the order or on a split.
+TEST(FixedSum, IsTheExactSumOfTheTruncatedTermsInAnyOrder) {
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  std::vector<double> xs;
+  for (int i = 0; i < 2000; ++i) xs.push_back(unit(rng) * std::pow(10.0, (i % 30) - 25));
+  xs.push_back(4e6);  // near the bound, 2^23
+  xs.push_back(-3e-24);  // a few units of 2^-80
+  ExactSum truncated;
+  for (double x : xs) truncated.add(std::ldexp(std::trunc(std::ldexp(x, 80)), -80));
+  auto fixed_sum = [](const std::vector<double>& v) {
+    FixedSum s;
+    for (double x : v) s.add(x);
+    return s.value();
+  };
+  EXPECT_EQ(fixed_sum(xs), truncated.value());
+  std::shuffle(xs.begin(), xs.end(), rng);
+  EXPECT_EQ(fixed_sum(xs), truncated.value());
+  FixedSum a, b;
+  for (std::size_t i = 0; i < xs.size(); ++i) (i % 3 ? a : b).add(xs[i]);
+  ExactSum merged = a.exact();
+  merged += b.exact();
+  EXPECT_EQ(merged.value(), truncated.value());
+}
+
+TEST(FixedSum, TermsBelowItsResolutionVanishAndOutOfRangeOnesMakeItNaN) {
+  FixedSum tiny;
+  tiny.add(1e-30);
+  tiny.add(-0x1p-81);
+  EXPECT_EQ(tiny.value(), 0.0);
+  FixedSum big;
+  big.add(1.0);
+  big.add(1e7);  // beyond 2^23
+  EXPECT_TRUE(std::isnan(big.value()));
+  FixedSum nan;
+  nan.add(std::nan(""));
+  EXPECT_TRUE(std::isnan(nan.value()));
 }

@@ -52,7 +52,7 @@ if os.path.exists(particles_file):
         spheres.ScaleFactor = 2.0  # the glyph's unit sphere has diameter 1
         spheres.GlyphMode = "All Points"
         shown = ps.Show(spheres, view)
-        ps.ColorBy(shown, None)
+        shown.ColorArrayName = ["POINTS", ""]  # one colour, not an array's
         shown.DiffuseColor = [0.85, 0.2, 0.15]
 view.CameraPosition = [0.5 * (bounds[0] + bounds[1]), 0.5 * (bounds[2] + bounds[3]), bounds[5] + 4 * (bounds[3] - bounds[2])]
 view.CameraFocalPoint = [0.5 * (bounds[0] + bounds[1]), 0.5 * (bounds[2] + bounds[3]), mid_z]

@@ -5,9 +5,12 @@ several ranks of this machine, opened in ParaView from its parallel files, and i
 per simulated millisecond beside the model's. Writes validation/scaling/connected_case.md and
 connected_case.png.
 
-The model's cost is cloglb check's calibrated one-core cost of this stretch (fluid and particles,
-validation/speed_accuracy) divided by the ranks, with the halo and the imbalance that
-validation/scaling/run.py fitted on this machine left out here and named in the reading.
+The model's cost is the one-core cost of this stretch divided by the ranks: the fluid's from a
+one-rank run of the same case measured here first (100 steps, before the feed's first particle
+arrives: the cost per cell update, validation/scaling/run.py's a), the particles' from cloglb
+check's calibrated cost per particle (validation/speed_accuracy) for the particles the run held.
+What the model leaves out (halo, imbalance, the immersed boundary's messages) is named in the
+reading, with the halo's measured share.
 
 usage: validation/scaling/connected_case.py [--ranks P] [--end T] [--binary PATH]
 """
@@ -58,11 +61,23 @@ def main():
 
     env = dict(os.environ, OMP_NUM_THREADS="1", OMPI_ALLOW_RUN_AS_ROOT="1",
                OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1", OMPI_MCA_btl_vader_single_copy_mechanism="none")
+    # one core's cost per cell update on this grid, from 100 steps on one rank
+    reference_started = time.time()
+    reference = subprocess.run(
+        [a.binary, "run", case, "--threads", "1", "--set", f"run.end_time={100 * dt}s",
+         "--set", "output.vtk_interval=0", "--set", "output.checkpoint_interval=0",
+         "--set", "output.data_files=[]", "--out", out + "-reference"],
+        capture_output=True, text=True, env=env)
+    if reference.returncode != 0:
+        sys.exit(f"the one-rank reference failed:\n{reference.stderr[-3000:]}")
+    reference_seconds = time.time() - reference_started
+    one_core_mlups = number(r"done: \d+ steps in .*?, ([\d.]+) MLUPS", reference.stderr)
+
     cmd = ["mpirun", "--oversubscribe", "--bind-to", "none", "-x", "OMP_NUM_THREADS",
            "-np", str(a.ranks), a.binary, "run", case, *sets, "--out", out]
     started = time.time()
     p = subprocess.run(cmd, capture_output=True, text=True, env=env)
-    wall = time.time() - started
+    wall = time.time() - started + reference_seconds
     if p.returncode != 0:
         sys.exit(f"failed ({p.returncode}): {' '.join(cmd)}\n{p.stderr[-3000:]}")
     err = p.stderr + p.stdout
@@ -79,7 +94,10 @@ def main():
     # the model: check's one-core cost for the particles this stretch held on average, split
     # over the ranks
     mean_particles = float(np.mean(particles))
-    model_one_core = fluid_s_per_ms + particle_s_per_ms * mean_particles
+    # MLUPS count the fluid cells: the run's own figure gives how many there are
+    fluid_cells = mlups * 1e6 * run_s / steps
+    fluid_here_s_per_ms = fluid_cells / (one_core_mlups * 1e6) / (dt * 1e3)
+    model_one_core = fluid_here_s_per_ms + particle_s_per_ms * mean_particles
     model = model_one_core / a.ranks
     measured = run_s / simulated_ms
 
@@ -110,9 +128,11 @@ def main():
         f"({100 * halo_s / run_s:.1f}%) |",
         f"| measured cost | {measured:.0f} s per simulated ms on {a.ranks} ranks, "
         f"{measured * a.ranks:.0f} core-seconds per ms |",
+        f"| one core, 100 steps of the same case | {one_core_mlups:.1f} MLUPS |",
         f"| model's cost | {model:.0f} s per simulated ms on {a.ranks} ranks "
-        f"(check's one-core {model_one_core:.0f} core-seconds per ms: fluid {fluid_s_per_ms:.0f}, "
-        f"particles {particle_s_per_ms:.3g} each for {mean_particles:.1f} particles) |",
+        f"(one core's {model_one_core:.0f} core-seconds per ms: the fluid {fluid_here_s_per_ms:.0f} "
+        f"measured here (check's calibrated {fluid_s_per_ms:.0f}, from the speed/accuracy study's "
+        f"machine), particles {particle_s_per_ms:.3g} each for {mean_particles:.1f} particles) |",
         f"| measured over model | {measured / model:.2f} |",
         "", "Reading:",
         f"- The run is the one-rank run to the bit by construction (tests/parallel: the fouling "
@@ -121,8 +141,9 @@ def main():
         f"- Measured over model, {measured / model:.2f}: the model leaves out the halo "
         f"({100 * halo_s / run_s:.1f}% of this run), the two blocks' imbalance (equal blocks around "
         "unequal pillars), the immersed boundary's exchanges (the moments of the cells beyond each "
-        "block and the ghost markers' directions in every forcing iteration), the exact sums' "
-        "reductions, and the DEM and fouling monitor that every rank runs whole. "
+        "block and the ghost markers' directions in every forcing iteration), the sums reduced "
+        "over the ranks or on the spheres' owners, and the DEM and fouling monitor that every rank "
+        "runs whole. "
         f"check charged {charged} particles for its own estimate of this stretch; the model above "
         "takes the mean the run held instead.",
         f"- Opened in ParaView from its parallel files: `fluid.pvd` lists {len(pieces)} `.pvti` "
