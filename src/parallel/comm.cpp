@@ -386,26 +386,29 @@ std::vector<double> Comm::sum_by_owner(std::span<const ExactSum> local, int grou
     buffer.push_back(std::int64_t(g));
     for (int k = 0; k < group; ++k) append_compact(local[g * std::size_t(group) + std::size_t(k)], buffer);
   }
-  std::vector<int> send_counts(P), receive_counts(P), send_offsets(P), receive_offsets(P);
-  std::vector<std::int64_t> sent;
-  for (std::size_t r = 0; r < P; ++r) {
-    send_offsets[r] = int(sent.size());
-    send_counts[r] = int(to[r].size());
-    sent.insert(sent.end(), to[r].begin(), to[r].end());
-  }
+  // how much each rank sends each (one small all-to-all), then only the nonzero parts, point to
+  // point: a sphere's parts come from the few blocks it touches
+  std::vector<int> send_counts(P), receive_counts(P);
+  for (std::size_t r = 0; r < P; ++r) send_counts[r] = int(to[r].size());
   check(MPI_Alltoall(send_counts.data(), 1, MPI_INT, receive_counts.data(), 1, MPI_INT,
                      MPI_COMM_WORLD),
         "sum by owner");
-  long total = 0;
+  std::vector<std::vector<std::int64_t>> from(P);
+  std::vector<Send> sends;
+  std::vector<Receive> receives;
+  constexpr int kTag = 75;
   for (std::size_t r = 0; r < P; ++r) {
-    receive_offsets[r] = int(total);
-    total += receive_counts[r];
+    if (send_counts[r] > 0)
+      sends.push_back({int(r), kTag, to[r].data(), to[r].size() * sizeof(std::int64_t)});
+    if (receive_counts[r] > 0) {
+      from[r].resize(std::size_t(receive_counts[r]));
+      receives.push_back({int(r), kTag, from[r].data(), from[r].size() * sizeof(std::int64_t)});
+    }
   }
-  std::vector<std::int64_t> received(std::size_t(std::max(total, 1L)));
-  check(MPI_Alltoallv(sent.data(), send_counts.data(), send_offsets.data(), MPI_INT64_T,
-                      received.data(), receive_counts.data(), receive_offsets.data(), MPI_INT64_T,
-                      MPI_COMM_WORLD),
-        "sum by owner");
+  exchange(sends, receives);
+  std::vector<std::int64_t> received;
+  for (const auto& part : from) received.insert(received.end(), part.begin(), part.end());
+  const long total = long(received.size());
   // the owned groups' sums, over every rank that sent a part, in any order (they are exact)
   std::vector<std::array<std::int64_t, ExactSum::kDigits>> digits;
   std::vector<double> specials;

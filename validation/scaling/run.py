@@ -128,7 +128,7 @@ def calibrated_constants():
     """The speed/accuracy study's per-operation costs, from the header it writes."""
     text = open(os.path.join(ROOT, "src", "sim", "cost_model_constants.hpp")).read()
     value = lambda name: float(re.search(name + r"\s*=\s*([\d.e+-]+)", text).group(1))
-    return {"per_marker_iteration": value("kPerMarkerIteration"),
+    return {"per_cell": value("kPerCell"), "per_marker_iteration": value("kPerMarkerIteration"),
             "per_substep": value("kPerSubstep"),
             "solved_iterations": value("kSolvedForcingIterations")}
 
@@ -137,17 +137,18 @@ def ibm_messages(ranks, blocks, cells, particles, radius_cells, markers, support
     """Seconds per fluid step of the immersed boundary's messages on the rank with the largest
     block, from what the code sends (coupling/marker_ranks, parallel::Comm::sum_by_owner):
     - the solve: 3 + 2 n_it reductions over all ranks of one or two exact sums each
-      (recursive doubling: 2 log2 P latencies and twice the bytes);
+      (recursive doubling: log2 P rounds of a latency and the bytes);
     - the loads (6 sums a sphere) and control volumes (8) added up on the spheres' owners: per
-      call one all-to-all of the counts, the compact partial sums (about 8 words a sum, from each
-      block a sphere touches), and an all-gather of the owners' values (7 and 9 doubles a sphere);
+      call one all-to-all of the counts (one int to every rank: log2 P rounds, P ints), the
+      compact partial sums point to point (about 8 words a sum, from each block a sphere
+      touches), and an all-gather of the owners' values (7 and 9 doubles a sphere: log2 P rounds);
     - across each cut face, for the spheres whose kernel support reaches it (centre within
       R + 5 cells, the ghost region's reach), half their markers as ghosts in n_it + 2 shares,
       and half their support cells' moments once a step."""
     if ranks == 1:
         return 0.0, 0.0
     hops = math.ceil(math.log2(ranks))
-    t_solve = (3 + 2 * iterations) * (2 * hops * LATENCY_S + 2 * 2 * EXACT_SUM_BYTES / BANDWIDTH_B_S)
+    t_solve = (3 + 2 * iterations) * hops * (LATENCY_S + 2 * EXACT_SUM_BYTES / BANDWIDTH_B_S)
     side = [cells[a] / blocks[a] for a in range(3)]
     touched = 1.0  # blocks a sphere's sums come from
     for a in range(3):
@@ -155,7 +156,9 @@ def ibm_messages(ranks, blocks, cells, particles, radius_cells, markers, support
             touched *= 1 + min(1.0, 2 * (radius_cells + 5) / side[a])
     partial_bytes = particles / ranks * touched * (6 + 8) * 8 * 8
     gather_bytes = particles * (7 + 9) * 8
-    t_owner = 2 * (2 * hops * LATENCY_S) + (partial_bytes + gather_bytes) / BANDWIDTH_B_S
+    neighbours_touched = touched - 1  # the blocks besides the owner's that send it parts
+    t_owner = (2 * (2 * hops + neighbours_touched) * LATENCY_S +
+               (2 * ranks * 4 + partial_bytes + gather_bytes) / BANDWIDTH_B_S)
     crossing = 0.0
     for a in range(3):
         if blocks[a] > 1:
@@ -239,8 +242,11 @@ def main():
     steps_per_ms = 1e-3 / study["dt"]
     constants = calibrated_constants()
     w_fluid = cells_study * a_fit
-    w_particles = study["particle_core_s_per_ms"] * study["particles"] / steps_per_ms
-    w_dem = study["particles"] * study["substeps"] * constants["per_substep"]
+    # the particles' calibrated costs are the speed/accuracy study's machine's: scaled to this one
+    # by the ratio of the fluid's cost per cell update here to its calibrated one
+    machine_ratio = a_fit / constants["per_cell"]
+    w_particles = study["particle_core_s_per_ms"] * study["particles"] / steps_per_ms * machine_ratio
+    w_dem = study["particles"] * study["substeps"] * constants["per_substep"] * machine_ratio
     w_step = w_fluid + w_particles
     steps_total = SIMULATED_S / study["dt"]
     iterations = 1.5 + constants["solved_iterations"]  # the solve's set-up and its iterations
@@ -347,12 +353,15 @@ def main():
               "2-rank packing and unpacking time per byte sent on the study grid |",
               f"| k on the device grid, for comparison | {halo_fits[g_dev]:.3e} | the same fit there |",
               f"| particle work, core-seconds per particle-step | "
-              f"{study['particle_core_s_per_ms'] / steps_per_ms:.3e} | `cloglb check cases/connected.toml`'s "
-              "calibrated cost (validation/speed_accuracy), for its mean "
-              f"{study['particles']} particles in the device |",
+              f"{w_particles / study['particles']:.3e} | `cloglb check cases/connected.toml`'s "
+              f"calibrated cost ({study['particle_core_s_per_ms'] / steps_per_ms:.3e}, "
+              "validation/speed_accuracy), for its mean "
+              f"{study['particles']} particles in the device, times {machine_ratio:.3f}: a here over "
+              f"the study's calibrated cost per cell update ({constants['per_cell']:.3e} s), as its "
+              "machine differs from this one (assumed: the particles' work scales like the fluid's) |",
               f"| DEM part of it (every rank runs it whole) | {w_dem / study['particles']:.3e} "
               f"| {study['substeps']} sub-steps per fluid step x {constants['per_substep']:.3e} s "
-              "(kPerSubstep, the same study) |",
+              "(kPerSubstep, the same study), times the same ratio |",
               f"| L, network latency | {LATENCY_S * 1e6:.2f} us | assumed: {NETWORK_SOURCE} |",
               f"| B, network bandwidth | {BANDWIDTH_B_S / 1e9:.2f} GB/s | assumed: the same source |",
               f"| imbalance, fraction of the compute spent waiting | {imbalance:.3f} | fitted here: the "
@@ -367,9 +376,10 @@ def main():
               "", "t_ibm(P), the immersed boundary's messages, is counted from what the code sends "
               "(`ibm_messages` in this script): the forcing solve's "
               f"{3 + 2 * constants['solved_iterations']:.1f} reductions per step of one or two exact "
-              f"sums ({EXACT_SUM_BYTES} bytes each, recursive doubling), the spheres' load and "
-              "control-volume sums added up on their owners (an all-to-all of counts, compact partial "
-              "sums from each block a sphere touches, an all-gather of 16 doubles a sphere), and "
+              f"sums ({EXACT_SUM_BYTES} bytes each, recursive doubling: log2 P rounds), the spheres' "
+              "load and control-volume sums added up on their owners (per call an all-to-all of one "
+              "count per rank, compact partial sums point to point from each block a sphere touches, "
+              "an all-gather of 16 doubles a sphere), and "
               "across each cut face, for the spheres whose support reaches it (centre within R + 5 "
               f"cells), half of their {study['markers']} markers as ghosts in "
               f"{constants['solved_iterations'] + 2:.1f} shares and half of their "
