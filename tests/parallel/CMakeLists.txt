@@ -56,7 +56,7 @@ if(CLOGLB_HAVE_MPI)
   cloglb_run_on_ranks(device.restart_3_on_2 3 connected-flow.toml --restart-on 2 --half 21.3us
                       ${device_sets})
   # Resolved particles. The fouling demo for 0.2 ms (576 steps, its first five particles fed in);
-  # a sphere settling across the cuts of 2 x 1 x 2 blocks (ten Cate's E2 scene); two spheres
+  # a sphere settling across the cuts of the blocks (ten Cate's E2 scene); two spheres
   # that settle into contact with their centres, control volumes and gap on the cuts; a restart
   # of the fouling demo from 2 ranks on 3 with its particles; the DEM alone (every rank runs it).
   # (half-way at step 288, a diagnostics step, so the two parts hold the one run's rows)
@@ -69,13 +69,17 @@ if(CLOGLB_HAVE_MPI)
                       ${fouling_sets})
   set(settling_sets --set run.end_time=0.4s --set output.checkpoint_interval=0.2s
                     --set output.vtk_interval=0.2s)
-  cloglb_run_on_ranks(settling.np2 2 settling-demo.toml ${settling_sets})
-  cloglb_run_on_ranks(settling.np4 4 settling-demo.toml ${settling_sets})
+  foreach(np 2 3 4)
+    cloglb_run_on_ranks(settling.np${np} ${np} settling-demo.toml ${settling_sets})
+  endforeach()
   set(collision ../tests/parallel/cases/coupled-collision.toml --require contacts)
   cloglb_run_on_ranks(collision.np2 2 ${collision} --ranks-set domain.blocks=[2,1,1])
   cloglb_run_on_ranks(collision.np3 3 ${collision} --ranks-set domain.blocks=[3,1,1])
   cloglb_run_on_ranks(collision.np4 4 ${collision} --ranks-set domain.blocks=[2,2,1])
-  cloglb_run_on_ranks(dem_gas.np2 2 dem-collisions.toml --set run.diagnostics_every=100 --require contacts)
+  foreach(np 2 3 4)
+    cloglb_run_on_ranks(dem_gas.np${np} ${np} dem-collisions.toml --set run.diagnostics_every=100
+                        --require contacts)
+  endforeach()
 endif()
 
 # What runs on one rank only says so, with its exit code (core/error.hpp: 2, a usage error).

@@ -408,6 +408,13 @@ def main():
               f"{cells_study / best['ranks']:.0f} cells, an edge of "
               f"{(cells_study / best['ranks']) ** (1 / 3) / 8:.1f} particle diameters at 8 cells "
               f"each), where {SIMULATED_S} s take {best['wall_h']:.3g} h.",
+              f"- The immersed boundary's messages outgrow the fluid's halo from "
+              f"{next((x['nodes'] for x in projection if x['t_ibm'] > x['t_halo']), projection[-1]['nodes'])} "
+              "node(s) on: they are mostly latency, the forcing solve's "
+              f"{3 + 2 * constants['solved_iterations']:.1f} reductions over all ranks per step (its "
+              "conjugate gradients' dot products) and the owner sums' collectives. A solve per group "
+              "of spheres whose supports touch (independent systems) would need messages between "
+              "neighbours only; the model says that is the next limit to lift.",
               f"- The replicated DEM costs {w_dem:.2e} s per step on every rank, "
               f"{100 * w_dem / w_step:.3f}% of one core's step: it alone would cap the speed-up "
               f"at {w_step / w_dem:.0f} ranks, so it is not what limits the projection.",
