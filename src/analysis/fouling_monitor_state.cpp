@@ -39,7 +39,8 @@ void FoulingMonitor::save_state(StateMap& s) const {
   auto& nr = s.real["monitor/near_times"];
   ni.clear();
   nr.clear();
-  for (const std::int64_t id : sorted_ids(last_near_)) ni.push_back(id), nr.push_back(last_near_.at(id));
+  for (const std::int64_t id : sorted_ids(last_near_))
+    ni.push_back(id), nr.push_back(last_near_.at(id));
   auto& fl = s.integer["monitor/flags"];  // id, was deposited, attached, glided, confirmed
   fl.clear();
   std::map<std::int64_t, std::array<int, 4>> flags;

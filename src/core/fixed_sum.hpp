@@ -16,6 +16,10 @@
 namespace cloglb {
 
 class FixedSum {
+  // GCC and Clang's 128-bit integers (the extension keyword keeps -Wpedantic quiet)
+  __extension__ typedef __int128 Wide;
+  __extension__ typedef unsigned __int128 UnsignedWide;
+
  public:
   void add(double x) {
     if (!(std::abs(x) < kLimit)) {
@@ -46,8 +50,8 @@ class FixedSum {
     // high 2^-40 + low 2^-80, each split into 32-bit limbs that doubles hold exactly
     for (const auto& [value, scale] : {std::pair{high_, -40}, std::pair{low_, -80}}) {
       const bool negative = value < 0;
-      const unsigned __int128 magnitude =
-          negative ? -static_cast<unsigned __int128>(value) : static_cast<unsigned __int128>(value);
+      const UnsignedWide magnitude =
+          negative ? -static_cast<UnsignedWide>(value) : static_cast<UnsignedWide>(value);
       for (int limb = 0; limb < 4; ++limb) {
         const auto bits = static_cast<std::uint64_t>((magnitude >> (32 * limb)) & 0xffffffffu);
         const double part = std::ldexp(static_cast<double>(bits), scale + 32 * limb);
@@ -62,7 +66,7 @@ class FixedSum {
   static constexpr double kScale = 1099511627776.0;  // 2^40
   static constexpr double kLimit = 8388608.0;        // 2^23: |x| 2^40 < 2^63
   // the terms' parts (each below 2^63) summed in 128 bits: no overflow before 2^64 terms
-  __extension__ __int128 high_ = 0, low_ = 0;
+  Wide high_ = 0, low_ = 0;
   bool invalid_ = false;
 };
 

@@ -1,12 +1,12 @@
 #include "coupling/marker_ranks.hpp"
 
-#include "core/memory.hpp"
-
 #include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <stdexcept>
 #include <string>
+
+#include "core/memory.hpp"
 
 namespace cloglb::coupling {
 
@@ -124,7 +124,8 @@ MarkerRanks::MarkerRanks(const lbm::Fluid& fluid, kernels::DeltaKernel kernel)
 int MarkerRanks::owner_of_cell(const std::array<int, 3>& c) const {
   std::size_t index = 0, stride = 1;
   for (int a = 0; a < 3; ++a) {
-    const int i = int(std::upper_bound(cuts_[a].begin(), cuts_[a].end(), c[a]) - cuts_[a].begin()) - 1;
+    const int i =
+        int(std::upper_bound(cuts_[a].begin(), cuts_[a].end(), c[a]) - cuts_[a].begin()) - 1;
     index += stride * std::size_t(std::max(i, 0));
     stride *= std::size_t(blocks_[a]);
   }
@@ -153,7 +154,11 @@ std::array<int, 3> MarkerRanks::global_cell(std::int64_t box_index) const {
 kernels::MarkerGrid MarkerRanks::grid() {
   const auto& g = fluid_.grid();
   if (identity_)
-    return {g.ncell, g.sx, g.sxy, {n_[0], n_[1], n_[2]}, {periodic_[0], periodic_[1], periodic_[2]},
+    return {g.ncell,
+            g.sx,
+            g.sxy,
+            {n_[0], n_[1], n_[2]},
+            {periodic_[0], periodic_[1], periodic_[2]},
             fluid_.flags()};
   if (flags_.empty()) {
     // every block's interior flags, once: the box takes its cells' from their blocks
@@ -177,11 +182,16 @@ kernels::MarkerGrid MarkerRanks::grid() {
           const auto& b = block_cells_[q];
           flags_[std::size_t(idx)] =
               all[q][std::size_t(c[0] - o[0]) +
-                     std::size_t(b[0]) * (std::size_t(c[1] - o[1]) + std::size_t(b[1]) * (c[2] - o[2]))];
+                     std::size_t(b[0]) *
+                         (std::size_t(c[1] - o[1]) + std::size_t(b[1]) * (c[2] - o[2]))];
         }
   }
-  kernels::MarkerGrid mg{box_.ncell, box_.sx, box_.sxy, {n_[0], n_[1], n_[2]},
-                         {periodic_[0], periodic_[1], periodic_[2]}, flags_.data()};
+  kernels::MarkerGrid mg{box_.ncell,
+                         box_.sx,
+                         box_.sxy,
+                         {n_[0], n_[1], n_[2]},
+                         {periodic_[0], periodic_[1], periodic_[2]},
+                         flags_.data()};
   for (int a = 0; a < 3; ++a) mg.origin[a] = origin_[a], mg.extent[a] = extent_[a];
   return mg;
 }
@@ -242,23 +252,29 @@ void MarkerRanks::assign(const double* const position[3], const std::vector<std:
   }
 }
 
-void MarkerRanks::share(double* const x[3]) {
-  if (partners_.empty()) return;
+void MarkerRanks::exchange_buffers(int tag) {
   std::vector<parallel::Comm::Send> sends;
   std::vector<parallel::Comm::Receive> receives;
-  constexpr int kTag = 71;
+  for (std::size_t i = 0; i < partners_.size(); ++i) {
+    sends.push_back(
+        {partners_[i], tag, send_buffer_[i].data(), send_buffer_[i].size() * sizeof(double)});
+    receives.push_back(
+        {partners_[i], tag, receive_buffer_[i].data(), receive_buffer_[i].size() * sizeof(double)});
+    bytes_sent_ += std::int64_t(send_buffer_[i].size() * sizeof(double));
+  }
+  fluid_.comm().exchange(sends, receives);
+}
+
+void MarkerRanks::share(double* const x[3]) {
+  if (partners_.empty()) return;
   for (std::size_t i = 0; i < partners_.size(); ++i) {
     auto& out = send_buffer_[i];
     out.resize(3 * send_markers_[i].size());
     for (std::size_t k = 0; k < send_markers_[i].size(); ++k)
       for (int d = 0; d < 3; ++d) out[3 * k + d] = x[d][send_markers_[i][k]];
     receive_buffer_[i].resize(3 * receive_markers_[i].size());
-    sends.push_back({partners_[i], kTag, out.data(), out.size() * sizeof(double)});
-    receives.push_back({partners_[i], kTag, receive_buffer_[i].data(),
-                        receive_buffer_[i].size() * sizeof(double)});
-    bytes_sent_ += std::int64_t(out.size() * sizeof(double));
   }
-  fluid_.comm().exchange(sends, receives);
+  exchange_buffers(71);
   for (std::size_t i = 0; i < partners_.size(); ++i)
     for (std::size_t k = 0; k < receive_markers_[i].size(); ++k)
       for (int d = 0; d < 3; ++d) x[d][receive_markers_[i][k]] = receive_buffer_[i][3 * k + d];
@@ -342,9 +358,6 @@ void MarkerRanks::streamed_moments(double* rho, double* const j[3]) {
       for (int d = 0; d < 3; ++d) j[d][k] = sj[d][at];
       ++at;
     }
-  std::vector<parallel::Comm::Send> sends;
-  std::vector<parallel::Comm::Receive> receives;
-  constexpr int kMomentTag = 74;
   at = own;
   for (std::size_t i = 0; i < partners_.size(); ++i) {
     auto& out = send_buffer_[i];
@@ -354,12 +367,8 @@ void MarkerRanks::streamed_moments(double* rho, double* const j[3]) {
       for (int d = 0; d < 3; ++d) out[4 * k + 1 + d] = sj[d][at];
     }
     receive_buffer_[i].resize(4 * wanted_[i].size());
-    sends.push_back({partners_[i], kMomentTag, out.data(), out.size() * sizeof(double)});
-    receives.push_back({partners_[i], kMomentTag, receive_buffer_[i].data(),
-                        receive_buffer_[i].size() * sizeof(double)});
-    bytes_sent_ += std::int64_t(out.size() * sizeof(double));
   }
-  fluid_.comm().exchange(sends, receives);
+  exchange_buffers(74);
   for (std::size_t i = 0; i < partners_.size(); ++i)
     for (std::size_t k = 0; k < wanted_[i].size(); ++k) {
       const std::int64_t s = wanted_[i][k];

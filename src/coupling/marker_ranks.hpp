@@ -58,6 +58,8 @@ class MarkerRanks {
  private:
   int owner_of_cell(const std::array<int, 3>& cell) const;  // of a global interior cell
   std::array<int, 3> global_cell(std::int64_t box_index) const;
+  // Sends send_buffer_[i] to partner i and receives receive_buffer_[i] (sized by the caller).
+  void exchange_buffers(int tag);
   bool stencil_touches(const double x[3], const std::array<int, 3>& lo,
                        const std::array<int, 3>& hi) const;
 

@@ -274,7 +274,8 @@ void ResolvedCoupling::step() {
     owners.push_back(ibm_.owner(int(i)));
   }
   after_ = internal_fluid(fluid_, centres, radii, owners);
-  if (fluid_.comm().size() > 1) sums_by_owner_ += kInternalFluidSums * std::int64_t(n + fresh.size());
+  if (fluid_.comm().size() > 1)
+    sums_by_owner_ += kInternalFluidSums * std::int64_t(n + fresh.size());
   for (std::size_t i = 0; i < n; ++i) {
     const double Rc = control_radius(i);
     const InternalFluid& after = after_[i];

@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <array>
-#include <cstring>
 #include <cstdlib>
+#include <cstring>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -384,7 +384,8 @@ std::vector<double> Comm::sum_by_owner(std::span<const ExactSum> local, int grou
     if (!nonzero) continue;
     auto& buffer = to[std::size_t(owner[g])];
     buffer.push_back(std::int64_t(g));
-    for (int k = 0; k < group; ++k) append_compact(local[g * std::size_t(group) + std::size_t(k)], buffer);
+    for (int k = 0; k < group; ++k)
+      append_compact(local[g * std::size_t(group) + std::size_t(k)], buffer);
   }
   // how much each rank sends each (one small all-to-all), then only the nonzero parts, point to
   // point: a sphere's parts come from the few blocks it touches
@@ -436,9 +437,11 @@ std::vector<double> Comm::sum_by_owner(std::span<const ExactSum> local, int grou
     }
   }
   for (const auto& part : all_gather(mine))
-    for (std::size_t at = 0; at + std::size_t(group) + 1 <= part.size(); at += std::size_t(group) + 1) {
+    for (std::size_t at = 0; at + std::size_t(group) + 1 <= part.size();
+         at += std::size_t(group) + 1) {
       const auto g = std::size_t(part[at]);
-      for (int k = 0; k < group; ++k) out[g * std::size_t(group) + std::size_t(k)] = part[at + 1 + std::size_t(k)];
+      for (int k = 0; k < group; ++k)
+        out[g * std::size_t(group) + std::size_t(k)] = part[at + 1 + std::size_t(k)];
     }
 #endif
   return out;

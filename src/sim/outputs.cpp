@@ -48,10 +48,10 @@ void HealthCheck::check_ranks_agree() const {
       }
   const auto h = std::int64_t(hash >> 1);
   if (comm.max(h) != comm.min(h))
-    throw std::logic_error("the ranks' particle states differ at step " +
-                           std::to_string(sim_.steps_done()) +
-                           " (every rank moves all particles and must hold the same bits: run every "
-                           "rank with the same OMP_NUM_THREADS)");
+    throw std::logic_error(
+        "the ranks' particle states differ at step " + std::to_string(sim_.steps_done()) +
+        " (every rank moves all particles and must hold the same bits: run every "
+        "rank with the same OMP_NUM_THREADS)");
 }
 
 // A pure-DEM run: every position, velocity and spin finite, and every centre inside the box on

@@ -221,7 +221,8 @@ TEST(MpiComm, SumByOwnerIsTheExactSumOfEveryRanksTerms) {
           for (int i = 0; i < 5; ++i) all.add(term(r, g, k, i));
       const double expected = all.value();
       EXPECT_EQ(std::memcmp(&by_owner[g * kGroup + k], &expected, sizeof expected), 0)
-          << "group " << g << " sum " << k << ": " << by_owner[g * kGroup + k] << " vs " << expected;
+          << "group " << g << " sum " << k << ": " << by_owner[g * kGroup + k] << " vs "
+          << expected;
       EXPECT_EQ(std::memcmp(&reduced[g * kGroup + k], &expected, sizeof expected), 0);
     }
 }
