@@ -4,12 +4,13 @@
 
 namespace cloglb::coupling {
 
-double koch_hill_f0(double phi) {
+double koch_hill_f0(double phi, bool integer_division) {
   const double eps = 1.0 - phi;
   if (phi >= 0.4) return 10.0 * phi / (eps * eps * eps);
   // phi ln(phi) -> 0 as phi -> 0: the dilute limit F0 = 1 (Stokes drag)
   const double phi_log_phi = phi > 0 ? phi * std::log(phi) : 0.0;
-  return (1.0 + 3.0 * std::sqrt(phi / 2.0) + (135.0 / 64.0) * phi_log_phi + 16.14 * phi) /
+  const double log_coefficient = integer_division ? double(135 / 64) : 135.0 / 64.0;
+  return (1.0 + 3.0 * std::sqrt(phi / 2.0) + log_coefficient * phi_log_phi + 16.14 * phi) /
          (1.0 + 0.681 * phi - 8.48 * phi * phi + 8.16 * phi * phi * phi);
 }
 
@@ -18,8 +19,8 @@ double koch_hill_f3(double phi) {
   return 0.0673 + 0.212 * phi + 0.0232 / std::pow(eps, 5);
 }
 
-double koch_hill_factor(double phi, double reynolds) {
-  return koch_hill_f0(phi) + 0.5 * koch_hill_f3(phi) * reynolds;
+double koch_hill_factor(double phi, double reynolds, bool integer_division) {
+  return koch_hill_f0(phi, integer_division) + 0.5 * koch_hill_f3(phi) * reynolds;
 }
 
 double hill_koch_ladd_factor(double phi, double reynolds) {

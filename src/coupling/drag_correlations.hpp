@@ -7,22 +7,27 @@
 namespace cloglb::coupling {
 
 // The drag closures of the unresolved coupling (drag_force in unresolved_coupling.hpp).
-enum class DragLaw { koch_hill, hill_koch_ladd, beetstra };
-inline constexpr Named<DragLaw> kDragLawNames[] = {{DragLaw::koch_hill, "koch_hill"},
-                                                   {DragLaw::hill_koch_ladd, "hill_koch_ladd"},
-                                                   {DragLaw::beetstra, "beetstra"}};
+// koch_hill_integer_division: the study's Koch-Hill as a widely used CFD-DEM code evaluates it,
+// with 135/64 written as an integer division (= 2), for comparisons with that code's results.
+enum class DragLaw { koch_hill, koch_hill_integer_division, hill_koch_ladd, beetstra };
+inline constexpr Named<DragLaw> kDragLawNames[] = {
+    {DragLaw::koch_hill, "koch_hill"},
+    {DragLaw::koch_hill_integer_division, "koch_hill_integer_division"},
+    {DragLaw::hill_koch_ladd, "hill_koch_ladd"},
+    {DragLaw::beetstra, "beetstra"}};
 
 // Koch & Hill (2001), Hill, Koch & Ladd (2001), in the reference study's form (docs/formulas.md):
 //   phi < 0.4:  F0 = (1 + 3 sqrt(phi/2) + (135/64) phi ln(phi) + 16.14 phi)
 //                    / (1 + 0.681 phi - 8.48 phi^2 + 8.16 phi^3)
 //   phi >= 0.4: F0 = 10 phi / eps^3
 //   F3 = 0.0673 + 0.212 phi + 0.0232 / eps^5
-// 135/64 is a real division (a widely used implementation writes the integer 2).
-double koch_hill_f0(double phi);
+// 135/64 is a real division; integer_division: the integer 2 a widely used implementation
+// writes (F0 then about 1% higher at phi = 0.05-0.35, where phi ln phi < 0).
+double koch_hill_f0(double phi, bool integer_division = false);
 double koch_hill_f3(double phi);
 // The factor F0 + F3 Re/2 of the drag F_d = 3 pi mu d eps^2 (F0 + F3 Re/2) (u_f - u_p), with
 // Re = d eps |u_f - u_p| / nu (diameter-based: Koch & Hill define Re with the radius).
-double koch_hill_factor(double phi, double reynolds);
+double koch_hill_factor(double phi, double reynolds, bool integer_division = false);
 
 // The full Hill, Koch & Ladd (2001b, J. Fluid Mech. 448:243) fit in the form of Benyahia,
 // Syamlal & O'Brien (2006, Powder Technol. 162:166), which joins its two Reynolds ranges where

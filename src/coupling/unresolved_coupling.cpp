@@ -15,8 +15,9 @@ Vec3 drag_force(DragLaw law, double d, double eps, double mu, double rho, const 
   const Vec3 slip = u_f - v_p;
   const double phi = 1.0 - eps, re = rho * d * eps * slip.norm() / mu;
   // both Hill-Koch-Ladd forms, as the study applies them: 3 pi mu d eps^2 F (docs/formulas.md)
-  if (law == DragLaw::koch_hill)
-    return 3.0 * M_PI * mu * d * eps * eps * koch_hill_factor(phi, re) * slip;
+  if (law == DragLaw::koch_hill || law == DragLaw::koch_hill_integer_division)
+    return 3.0 * M_PI * mu * d * eps * eps *
+           koch_hill_factor(phi, re, law == DragLaw::koch_hill_integer_division) * slip;
   if (law == DragLaw::hill_koch_ladd)
     return 3.0 * M_PI * mu * d * eps * eps * hill_koch_ladd_factor(phi, re) * slip;
   return 3.0 * M_PI * mu * d * eps * beetstra_factor(phi, re) * slip;

@@ -15,8 +15,9 @@ class CaseReader;
 
 struct CouplingSpec {
   bool resolved = true;  // "resolved" (immersed boundary) or "unresolved" (point particles)
-  // unresolved drag law: koch_hill (the study's, default), hill_koch_ladd (the full fit) or
-  // beetstra (coupling/drag_correlations.hpp)
+  // unresolved drag law: koch_hill (the study's, default), koch_hill_integer_division (as a
+  // widely used code evaluates it), hill_koch_ladd (the full fit) or beetstra
+  // (coupling/drag_correlations.hpp)
   coupling::DragLaw drag = coupling::DragLaw::koch_hill;
   double smoothing_cells = 1.0;  // unresolved: smoothing kernel width (1-2 cells)
   kernels::DeltaKernel kernel = kernels::DeltaKernel::roma3;

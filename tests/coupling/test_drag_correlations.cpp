@@ -103,5 +103,24 @@ TEST(HillKochLadd, InertialSlopeIsKochHillF3) {
   }
 }
 
+// The integer-division variant against the formula written out with the coefficient 2 instead
+// of 135/64 (reference: docs/formulas.md's F0; tolerance: round-off), and its size: F0 higher by
+// (135/64 - 2) |phi ln phi| / denominator, about 1% at phi = 0.05-0.35; the dense branch and F3
+// are the same.
+TEST(KochHill, IntegerDivisionVariantWritesTwoForTheLogCoefficient) {
+  for (double phi : {0.05, 0.1, 0.2, 0.35}) {
+    const double den = 1.0 + 0.681 * phi - 8.48 * phi * phi + 8.16 * phi * phi * phi;
+    const double by_hand =
+        (1.0 + 3.0 * std::sqrt(phi / 2.0) + 2.0 * phi * std::log(phi) + 16.14 * phi) / den;
+    EXPECT_NEAR(coupling::koch_hill_f0(phi, true), by_hand, 1e-14 * by_hand) << "phi " << phi;
+    const double excess = coupling::koch_hill_f0(phi, true) / coupling::koch_hill_f0(phi) - 1.0;
+    EXPECT_GT(excess, 0.004) << "phi " << phi;
+    EXPECT_LT(excess, 0.015) << "phi " << phi;
+    EXPECT_NEAR(coupling::koch_hill_factor(phi, 10.0, true) - coupling::koch_hill_f0(phi, true),
+                5.0 * coupling::koch_hill_f3(phi), 1e-12);
+  }
+  EXPECT_EQ(coupling::koch_hill_f0(0.5, true), coupling::koch_hill_f0(0.5));
+}
+
 }  // namespace
 }  // namespace cloglb
