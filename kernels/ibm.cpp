@@ -41,7 +41,7 @@ inline int taps(DeltaKernel k, double width) {
 // The 3-D stencil of one marker: padded cell indices and normalised weights, written to `cell`
 // and `w` (room for taps^3); returns how many.
 int stencil(const MarkerGrid& g, DeltaKernel k, double width, const double x[3],
-            std::int64_t* cell_out, double* w_out, double* axis_out) {
+            std::int64_t* cell_out, double* w_out, double* axis_out, std::uint8_t* crosses_x_face) {
   const int support = taps(k, width);
   int first[3];
   double w1[3][kMaxTaps];
@@ -61,6 +61,8 @@ int stencil(const MarkerGrid& g, DeltaKernel k, double width, const double x[3],
       idx[a][t] = local + 1;
     }
   }
+  if (crosses_x_face)
+    *crosses_x_face = g.periodic[0] && (first[0] < 0 || first[0] + support > g.n[0]);
   if (axis_out)
     for (int a = 0; a < 3; ++a)
       for (int t = 0; t < support; ++t) axis_out[a * support + t] = w1[a][t];
@@ -142,7 +144,7 @@ void find_rows(const Stencils& s, std::int64_t markers) {
     const std::int64_t* cell = s.cells + m * s.size;
     std::int32_t* row = s.rows + m * rows;
     // only the Roma kernel's 3 taps have the unrolled row kernels
-    bool whole = n == 3 && s.count[m] == s.size;
+    bool whole = n == 3 && s.count[m] == s.size && !(s.crosses_x_face && s.crosses_x_face[m]);
     for (int r = 0; whole && r < rows; ++r) {
       for (int a = 1; a < n; ++a) whole = whole && cell[r * n + a] == cell[r * n] + a;
       whole = whole && cell[r * n] <= INT32_MAX;
@@ -167,7 +169,8 @@ void build_stencils(const MarkerGrid& g, DeltaKernel k, double width, const doub
     const double xm[3] = {x[0][m], x[1][m], x[2][m]};
     const int axis = 3 * taps(k, width);
     out.count[m] = stencil(g, k, width, xm, out.cells + m * out.size, out.weights + m * out.size,
-                           out.axis ? out.axis + m * axis : nullptr);
+                           out.axis ? out.axis + m * axis : nullptr,
+                           out.crosses_x_face ? out.crosses_x_face + m : nullptr);
   }
 }
 

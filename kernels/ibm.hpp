@@ -57,6 +57,11 @@ struct Stencils {
   // build_stencils writes when given, and the row form that find_rows derives from them.
   double* axis = nullptr;
   std::int32_t* rows = nullptr;  // [markers * taps^2]
+  // Optional: [markers] 1 where the x taps cross a periodic face, written by build_stencils.
+  // find_rows keeps those markers listed: on a grid of the whole domain their rows break at the
+  // face, and a grid of a box across the face (a rank's, kernels::MarkerGrid::origin) must make
+  // the same choice for the same sums.
+  std::uint8_t* crosses_x_face = nullptr;
 };
 // `width` stretches the kernel to width cells per kernel unit (weights w(r / width) / width per
 // axis, support width * delta_support(k)): 1 for the immersed boundary, 1-2 for the unresolved

@@ -47,7 +47,7 @@ MemoryUse ImmersedSpheres::memory_use(double radius, const IbmParams& params) {
   // transpose's markers and weights, the packed forces, offset
   const int taps = kernels::delta_support(params.kernel);
   const double per_marker = 29 * sizeof(double) + sizeof(std::int64_t) + sizeof(std::int32_t) +
-                            2 * sizeof(std::uint8_t) + sizeof(double) + sizeof(int) +
+                            3 * sizeof(std::uint8_t) + sizeof(double) + sizeof(int) +
                             stencil * (sizeof(std::int64_t) + sizeof(double)) +
                             stencil * (sizeof(std::int32_t) + sizeof(double)) +
                             3 * taps * sizeof(double) + taps * taps * sizeof(std::int32_t) +
@@ -77,7 +77,7 @@ double ImmersedSpheres::held_bytes() const {
              bytes_held(local_sphere_) + bytes_held(local_volume_) + ranks_.held_bytes() +
              bytes_held(stencil_count_) + bytes_held(stencil_cells_) +
              bytes_held(stencil_weights_) + bytes_held(stencil_axis_) +
-             bytes_held(stencil_rows_) + bytes_held(cell_first_) + bytes_held(cell_marker_) +
+             bytes_held(stencil_rows_) + bytes_held(stencil_crosses_x_face_) + bytes_held(cell_first_) + bytes_held(cell_marker_) +
              bytes_held(cell_weight_) + bytes_held(cell_counts_) + bytes_held(packed_) +
              bytes_held(support_) + bytes_held(support_chunk_counts_) +
              bytes_held(support_index_) +
@@ -269,6 +269,7 @@ void ImmersedSpheres::collect_support_cells() {
   const int taps = kernels::delta_support(params_.kernel);
   stencil_axis_.resize(std::size_t(m) * 3 * taps);
   stencil_rows_.resize(std::size_t(m) * taps * taps);
+  stencil_crosses_x_face_.resize(std::size_t(m));
   const double* xp[3] = {local_pos_[0].data(), local_pos_[1].data(), local_pos_[2].data()};
   kernels::build_stencils(grid, params_.kernel, xp, m, stencils());
   // the force of the previous support goes: the spheres may have left those cells

@@ -132,7 +132,8 @@ class ImmersedSpheres {
   void take_local_markers();     // this rank's markers (all on one rank) into the solve's arrays
   kernels::Stencils stencils() {
     return {kernels::stencil_size(params_.kernel), stencil_count_.data(), stencil_cells_.data(),
-            stencil_weights_.data(), stencil_axis_.data(), stencil_rows_.data()};
+            stencil_weights_.data(), stencil_axis_.data(), stencil_rows_.data(),
+            stencil_crosses_x_face_.data()};
   }
   kernels::CellStencils cell_stencils() {
     return {cell_first_.data(), cell_marker_.data(), cell_weight_.data()};
@@ -167,6 +168,7 @@ class ImmersedSpheres {
   std::vector<double> stencil_weights_;
   std::vector<double> stencil_axis_;         // [M][3 taps] 1-D weights
   std::vector<std::int32_t> stencil_rows_;   // [M][taps^2] the row form (kernels::find_rows)
+  std::vector<std::uint8_t> stencil_crosses_x_face_;  // [M] kept listed (kernels::Stencils)
   // the stencils transposed, by support cell, for spreading (kernels::transpose_stencils)
   std::vector<std::int64_t> cell_first_;     // [N + 1]
   std::vector<std::int32_t> cell_marker_;    // [entries]

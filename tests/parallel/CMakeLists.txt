@@ -76,6 +76,13 @@ if(CLOGLB_HAVE_MPI)
   cloglb_run_on_ranks(collision.np2 2 ${collision} --ranks-set domain.blocks=[2,1,1])
   cloglb_run_on_ranks(collision.np3 3 ${collision} --ranks-set domain.blocks=[3,1,1])
   cloglb_run_on_ranks(collision.np4 4 ${collision} --ranks-set domain.blocks=[2,2,1])
+  # the same collision across the periodic x and y faces, split there: the stencils that wrap must
+  # take the same (listed) form on every rank's box as on the whole grid
+  set(across_faces [=[particles.positions=[["0.3 um", "14.8 um", "2.52 um"], ["0.4 um", "14.7 um", "7.9 um"]]]=])
+  cloglb_run_on_ranks(collision_periodic.np2 2 ${collision} --set ${across_faces}
+                      --ranks-set domain.blocks=[2,1,1])
+  cloglb_run_on_ranks(collision_periodic.np4 4 ${collision} --set ${across_faces}
+                      --ranks-set domain.blocks=[2,2,1])
   foreach(np 2 3 4)
     cloglb_run_on_ranks(dem_gas.np${np} ${np} dem-collisions.toml --set run.diagnostics_every=100
                         --require contacts)
