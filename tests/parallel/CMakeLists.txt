@@ -67,6 +67,8 @@ if(CLOGLB_HAVE_MPI)
   endforeach()
   cloglb_run_on_ranks(fouling.restart_2_on_3 2 connected-demo.toml --restart-on 3 --half 0.1ms
                       ${fouling_sets})
+  # hybrid: 2 ranks of 2 threads against 1 rank of 2 threads
+  cloglb_run_on_ranks(fouling.np2_threads2 2 connected-demo.toml --threads 2 ${fouling_sets})
   set(settling_sets --set run.end_time=0.4s --set output.checkpoint_interval=0.2s
                     --set output.vtk_interval=0.2s)
   foreach(np 2 3 4)

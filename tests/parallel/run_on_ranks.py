@@ -8,12 +8,13 @@ particle files (the last .vtp frame, events.csv, trajectories.csv) byte for byte
 VTK frame read through ParaView's own reader (the parallel .pvti index and its pieces) must equal
 the one-rank .vti array for array. --require COLUMN makes sure the scene does what the test is
 for: the column of the one-rank run's diagnostics must become nonzero (contacts, for a
-collision). With --restart-on, the run
+collision). --threads T runs both with T OpenMP threads per rank (hybrid; passive waiting,
+so that the oversubscribed cores of a small machine are not spent spinning). With --restart-on, the run
 stops half-way on the first rank count and continues from its checkpoint on the second, and the
 result must still be the one-rank run's to the bit.
 
 usage: run_on_ranks.py CLOGLB MPIEXEC "FLAGS" WORKDIR NP CASE [--restart-on M] [--set k=v ...]
-                       [--require COLUMN]
+                       [--require COLUMN] [--threads T]
 """
 import argparse
 import os
@@ -127,17 +128,22 @@ def main():
     ap.add_argument("--set", action="append", default=[])
     ap.add_argument("--ranks-set", action="append", default=[],
                     help="a --set for the runs on several ranks only (domain.blocks)")
+    ap.add_argument("--threads", type=int, default=1, help="OpenMP threads per rank")
     ap.add_argument("--require", default="",
                     help="a diagnostics column that must become nonzero in the one-rank run")
     a = ap.parse_args()
-    env = dict(os.environ, OMP_NUM_THREADS="1")
+    env = dict(os.environ, OMP_NUM_THREADS=str(a.threads))
+    if a.threads > 1:
+        env["OMP_WAIT_POLICY"] = "PASSIVE"
     sets = [x for s in a.set for x in ("--set", s)]
     ranks_sets = sets + [x for s in a.ranks_set for x in ("--set", s)]
     if os.path.exists(a.workdir):
         shutil.rmtree(a.workdir)
     one, many = os.path.join(a.workdir, "one"), os.path.join(a.workdir, "many")
     mpi = [a.mpiexec] + a.flags.split() + ["-x", "OMP_NUM_THREADS"]
-    run([a.cloglb, "run", a.case, *sets, "--out", one], env)
+    if a.threads > 1:
+        mpi += ["-x", "OMP_WAIT_POLICY"]
+    run([a.cloglb, "run", a.case, *sets, "--threads", str(a.threads), "--out", one], env)
     if a.require:
         column = datasets(os.path.join(one, "run.h5"))["diagnostics/" + a.require]
         if not np.any(column != 0):
@@ -152,7 +158,7 @@ def main():
         what = f"{a.np} ranks to {a.half}, then {a.restart_on} ranks from its checkpoint"
     else:
         run(mpi + ["-np", str(a.np), a.cloglb, "run", a.case, *ranks_sets, "--out", many], env)
-        what = f"{a.np} ranks"
+        what = f"{a.np} ranks" + (f" x {a.threads} threads" if a.threads > 1 else "")
     failures = []
     n = compare_h5(os.path.join(one, "run.h5"), os.path.join(many, "run.h5"), "run.h5", failures)
     m = 0
