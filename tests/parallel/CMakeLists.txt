@@ -85,6 +85,13 @@ if(CLOGLB_HAVE_MPI)
                       --ranks-set domain.blocks=[2,1,1])
   cloglb_run_on_ranks(collision_periodic.np4 4 ${collision} --set ${across_faces}
                       --ranks-set domain.blocks=[2,2,1])
+  # the other forcing schemes: fixed multi-direct sweeps, and Peskin's 4-point kernel (whose
+  # ghosts reach a cell further) across the periodic faces
+  cloglb_run_on_ranks(collision.sweeps_np3 3 ${collision} --set coupling.forcing_iterations=3
+                      --ranks-set domain.blocks=[3,1,1])
+  cloglb_run_on_ranks(collision_periodic.peskin_np4 4 ${collision} --set ${across_faces}
+                      --set coupling.kernel="peskin4" --set coupling.retraction=0.5
+                      --ranks-set domain.blocks=[2,2,1])
   foreach(np 2 3 4)
     cloglb_run_on_ranks(dem_gas.np${np} ${np} dem-collisions.toml --set run.diagnostics_every=100
                         --require contacts)
