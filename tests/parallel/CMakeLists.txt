@@ -22,8 +22,10 @@ if(CLOGLB_HAVE_MPI)
   cloglb_mpi_test(fluid unit test_mpi_fluid.cpp)
 endif()
 
-# `cloglb run` on ranks against one rank (run_on_ranks.py): run.h5, checkpoint.h5 and the last
-# VTK frame through ParaView's reader, bit for bit; and a restart on another rank count.
+# `cloglb run` on ranks against one rank (run_on_ranks.py): run.h5, checkpoint.h5, the particle
+# files and the last VTK frame through ParaView's reader, bit for bit; and restarts on another
+# rank count. Budget: the whole MPI set (these, mpi.fluid and mpi.app) within 5 minutes of CI's
+# 2 cores; each test takes both (PROCESSORS 2), so they run one after another.
 if(CLOGLB_HAVE_MPI)
   string(REPLACE ";" " " mpi_flags "${CLOGLB_MPIEXEC_FLAGS}")
   set(channel_sets --set run.end_time=20us --set output.vtk_interval=10us
