@@ -113,6 +113,8 @@ MarkerRanks::MarkerRanks(const lbm::Fluid& fluid, kernels::DeltaKernel kernel)
   for (int q = 0; q < ranks; ++q)
     if (q != me && (meet(boxes[me], blocks[q]) || meet(boxes[q], blocks[me])))
       partners_.push_back(q);
+  partner_of_.assign(std::size_t(ranks), -1);
+  for (std::size_t i = 0; i < partners_.size(); ++i) partner_of_[partners_[i]] = int(i);
   send_markers_.resize(partners_.size());
   receive_markers_.resize(partners_.size());
   wanted_.resize(partners_.size());
@@ -217,8 +219,6 @@ void MarkerRanks::assign(const double* const position[3], const std::vector<std:
   for (auto& l : send_markers_) l.clear();
   for (auto& l : receive_markers_) l.clear();
   const int me = fluid_.comm().rank();
-  std::vector<int> partner_of(block_offset_.size(), -1);
-  for (std::size_t i = 0; i < partners_.size(); ++i) partner_of[partners_[i]] = int(i);
   const double margin = kernels::delta_support(kernel_) + 1.0;
   for (std::size_t s = 0; s + 1 < first.size(); ++s) {
     // a sphere whose markers' stencils cannot reach the box has no marker here
@@ -240,11 +240,11 @@ void MarkerRanks::assign(const double* const position[3], const std::vector<std:
           if (stencil_touches(x, valid_lo_[partners_[i]], valid_length_[partners_[i]]))
             send_markers_[i].push_back(id);
       } else if (stencil_touches(x, valid_lo_[me], valid_length_[me])) {
-        if (partner_of[owner] < 0)
+        if (partner_of_[owner] < 0)
           throw std::logic_error("immersed boundary: marker " + std::to_string(m) +
                                  " is owned by rank " + std::to_string(owner) +
                                  ", which does not exchange with rank " + std::to_string(me));
-        receive_markers_[partner_of[owner]].push_back(std::int32_t(local_.size()));
+        receive_markers_[partner_of_[owner]].push_back(std::int32_t(local_.size()));
         local_.push_back(std::int64_t(m));
         owned_.push_back(0);
       }
@@ -287,8 +287,6 @@ void MarkerRanks::set_support(const std::int64_t* cells, std::int64_t n) {
   const auto& o = fluid_.block().offset;
   for (auto& w : wanted_) w.clear();
   std::vector<std::vector<std::int64_t>> ask(partners_.size());
-  std::vector<int> partner_of(block_offset_.size(), -1);
-  for (std::size_t i = 0; i < partners_.size(); ++i) partner_of[partners_[i]] = int(i);
   for (std::int64_t k = 0; k < n; ++k) {
     const std::array<int, 3> c = global_cell(cells[k]);
     const int owner = owner_of_cell(c);
@@ -297,7 +295,7 @@ void MarkerRanks::set_support(const std::int64_t* cells, std::int64_t n) {
       continue;
     }
     in_block_[k] = -1;
-    const int p = partner_of[owner];
+    const int p = partner_of_[owner];
     if (p < 0)
       throw std::logic_error("immersed boundary: a support cell of rank " +
                              std::to_string(fluid_.comm().rank()) + " lies in rank " +

@@ -79,6 +79,7 @@ class MarkerRanks {
   // non-periodic faces), and the ranks this one exchanges with.
   std::vector<std::array<int, 3>> valid_lo_, valid_length_;
   std::vector<int> partners_;
+  std::vector<int> partner_of_;  // [rank] its index in partners_, -1 if it is none
   std::vector<std::int64_t> local_;
   std::vector<std::uint8_t> owned_;
   std::vector<std::vector<std::int32_t>> send_markers_, receive_markers_;  // [partner] local ids
