@@ -1,5 +1,5 @@
 # Hot loops as plain functions over plain arrays: no I/O, no allocation (docs/style.md rule 1).
-add_library(cloglb_kernels STATIC stream_collide.cpp stream_collide_trt.cpp sweep_probes.cpp boundary_links.cpp triad.cpp ibm.cpp marker_forcing.cpp moments.cpp halo.cpp void_fraction.cpp)
+add_library(cloglb_kernels STATIC stream_collide.cpp stream_collide_trt.cpp sweep_probes.cpp boundary_links.cpp triad.cpp ibm.cpp marker_forcing.cpp moments.cpp halo.cpp void_fraction.cpp drag_exchange.cpp)
 target_include_directories(cloglb_kernels PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(cloglb_kernels PUBLIC cloglb_core OpenMP::OpenMP_CXX PRIVATE cloglb_warnings)
 target_compile_options(cloglb_kernels PRIVATE -O3 -fno-math-errno)

@@ -5,11 +5,20 @@
 #include <stdexcept>
 
 #include "coupling/drag_correlations.hpp"
+#include "kernels/drag_exchange.hpp"
 #include "kernels/void_fraction.hpp"
 
 namespace cloglb::coupling {
 
 using Vec3 = Eigen::Vector3d;
+
+namespace {
+// The exchange's solve: a residual at round-off of the momenta (its condition number is below
+// 1 + the particles' mass over the cells' fluid mass), and a bound that a converging solve of
+// this system never reaches.
+constexpr double kExchangeTolerance = 1e-12;
+constexpr int kExchangeMaxIterations = 200;
+}  // namespace
 
 double drag_coefficient(DragLaw law, double d, double eps, double mu, double rho, double slip) {
   const double phi = 1.0 - eps, re = rho * d * eps * slip / mu;
@@ -204,13 +213,26 @@ void UnresolvedCoupling::pressure_terms() {
   double* gp[3] = {grad_[0].data(), grad_[1].data(), grad_[2].data()};
   const double* rho = fluid_.density().data();
   kernels::lattice_gradient(grid_, eps_.data(), nullptr, forced_.data(), n, ge);
+  // The intrinsic pressure p = c_s^2 rho / eps. Where particles entered or left, rho is still the
+  // density before their fluid is displaced (in this step's streaming, displacement_factors), so
+  // it is divided there by the void fraction before the event: rho / eps_b = rho factor / eps.
+  // Without that, a particle fed in would meet a pressure of c_s^2 (eps_b / eps - 1) in its own
+  // cells and be thrown out of them.
+  event_eps_.resize(scaled_cells_.size());
+  for (std::size_t k = 0; k < scaled_cells_.size(); ++k) {
+    event_eps_[k] = eps_[scaled_cells_[k]];
+    eps_[scaled_cells_[k]] /= scale_factors_[k];
+  }
   kernels::lattice_gradient(grid_, rho, eps_.data(), forced_.data(), n, gp);
+  excess_.resize(n);
+  for (std::int64_t i = 0; i < n; ++i)
+    excess_[i] = (rho[forced_[i]] / eps_[forced_[i]] - 1.0) / 3.0;  // p - p_0
+  for (std::size_t k = 0; k < scaled_cells_.size(); ++k) eps_[scaled_cells_[k]] = event_eps_[k];
   const auto& G = fluid_.config().body_force;
   for (std::int64_t i = 0; i < n; ++i) {
     const std::int64_t c = forced_[i];
-    const double excess = (rho[c] / eps_[c] - 1.0) / 3.0;  // p - p_0
     for (int d = 0; d < 3; ++d) {
-      F[d * g.ncell + c] = excess * ge[d][i] + (eps_[c] - 1.0) * G[d];
+      F[d * g.ncell + c] = excess_[i] * ge[d][i] + (eps_[c] - 1.0) * G[d];
       gp[d][i] /= 3.0;
     }
   }
@@ -300,57 +322,121 @@ void UnresolvedCoupling::gather_at_particles() {
   }
 }
 
-// Each touched cell's share of the drag coefficients, K_c = sum_i w_ic K_i, and of their
-// particles' velocities, K_c U_c = sum_i w_ic K_i v_i (lattice units), in slot order.
-void UnresolvedCoupling::cell_coefficients() {
-  const std::size_t m = touched_.size();
-  cell_k_.assign(m, 0.0);
-  for (auto& a : cell_kv_) a.assign(m, 0.0);
+// The exchange's coefficients for the step (kernels/drag_exchange.hpp): each particle's map with
+// each cell once, and its response over the step to the fluid velocity U it will see, held,
+// with its drag coefficient K, mass m and its smooth loads E held as well (the pressure-gradient
+// force, gravity and buoyancy; contacts change within a step, so the DEM's response to them
+// reaches the fluid in the next step, pending_):
+//   m dv/dt = E + K (U - v)  gives the drag impulse  K dt h (U - v^n) - (1 - h) E dt,
+// h = (1 - e^-x) / x, x = K dt / m. So a = K h, which tends to m / dt for a particle whose
+// response time is far below the step, and b = 1 - h (lattice units, dt = 1). The cells' share of
+// a v + b E is the particles' part of the system's right-hand side.
+void UnresolvedCoupling::exchange_coefficients() {
+  const auto& p = dem_.particles();
+  const std::size_t n = count_.size(), m = touched_.size();
+  exchange_start_.assign(n + 1, 0);
+  exchange_slot_.clear();
+  exchange_weight_.clear();
+  entry_of_slot_.assign(m, -1);
+  response_a_.assign(n, 0.0);
+  response_b_.assign(n, 0.0);
+  response_k_.assign(n, 0.0);
+  for (auto& a : particle_rhs_) a.assign(m, 0.0);
   const double k_to_lattice = units_.force_to_lattice(1.0) / units_.velocity_to_lattice(1.0);
-  for (std::size_t i = 0; i < count_.size(); ++i)
+  const Vec3 gravity = dem_.config().gravity;
+  load_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const double d = 2.0 * p.radius[i], volume = M_PI / 6.0 * d * d * d;
+    const Vec3 load = pressure_force_[i] + (p.mass[i] - units_.density() * volume) * gravity;
+    for (int a = 0; a < 3; ++a) load_[i][a] = units_.force_to_lattice(load[a]);
+    const std::int64_t first = std::int64_t(exchange_slot_.size());
     for (int t = 0; t < count_[i]; ++t) {
-      const std::int64_t slot = mark_[cells_[i * map_size_ + t]] - 1;
-      const double k = weights_[i * map_size_ + t] * coefficient_[i] * k_to_lattice;
-      cell_k_[slot] += k;
-      for (int d = 0; d < 3; ++d) cell_kv_[d][slot] += k * units_.velocity_to_lattice(v0_[i][d]);
+      const std::int32_t slot = mark_[cells_[i * map_size_ + t]] - 1;
+      if (entry_of_slot_[slot] < first) {
+        entry_of_slot_[slot] = std::int64_t(exchange_slot_.size());
+        exchange_slot_.push_back(slot);
+        exchange_weight_.push_back(0.0);
+      }
+      exchange_weight_[entry_of_slot_[slot]] += weights_[i * map_size_ + t];
     }
+    exchange_start_[i + 1] = std::int64_t(exchange_slot_.size());
+    if (count_[i] == 0 || coefficient_[i] <= 0) continue;
+    const double x = coefficient_[i] * units_.dt() / p.mass[i];
+    const double h = x > 1e-8 ? -std::expm1(-x) / x : 1.0 - 0.5 * x;
+    response_k_[i] = coefficient_[i] * k_to_lattice;
+    response_a_[i] = response_k_[i] * h;
+    response_b_[i] = 1.0 - h;
+    Vec3 source;
+    for (int d = 0; d < 3; ++d)
+      source[d] =
+          response_a_[i] * units_.velocity_to_lattice(v0_[i][d]) + response_b_[i] * load_[i][d];
+    for (std::int64_t e = first; e < exchange_start_[i + 1]; ++e)
+      for (int d = 0; d < 3; ++d)
+        particle_rhs_[d][exchange_slot_[e]] += exchange_weight_[e] * source[d];
+  }
 }
 
-// Inside the fluid step, once streamed: the drag's reaction on each touched cell, integrated
-// exactly over the step with the cell's other forces F_o held: the cell's fluid (mass rho, the
-// streamed momentum j) obeys rho du/dt = F_o - K_c (u - U_c), which leaves it with j + phi(k)
-// (F_o - K_c (j/rho - U_c)) after one step, k = K_c / rho, phi(k) = (1 - e^-k) / k. That is the
-// study's implicit momentum exchange (its eqs. 2-3): stable for any K_c, and without the sign
-// flip a half-step (Crank-Nicolson) form gives where K_c is many times the cell's fluid mass per
-// step (a cell much smaller than its particle, whose fluid then moves with it). The whole force
-// goes to the collision (F - G in the field: the fluid adds G); the drag part F_d = F - F_o is what
-// the particles receive, shared as their drag coefficients are: it is -K_c (u~ - U_c) with
-// u~ = U_c - F_d / K_c, the velocity at which each particle's drag is evaluated.
+// Inside the fluid step, once streamed: the exchange solved for the touched cells' velocities
+// after the step, with the cells' other forces F_o (the field and G) held, from their streamed
+// mass rho and momentum j: rho u = j + F_o - sum_p w_pc I_p (kernels/drag_exchange.hpp). This is
+// the study's implicit momentum exchange (its eqs. 2-3), which treats the fluid implicitly with
+// the particles' velocities held, made implicit on both sides. Solving the two sides in turn,
+// each held while the other moves, leaves a particle and its cells slipping for many steps where
+// K dt exceeds their masses: for one particle in one cell of equal mass the relative velocity
+// decays by a factor 0.45, 0.82 and 0.96 per step at K dt / m = 2, 10 and 50 instead of at once
+// (e^-4, e^-20, e^-100). The cells' force is made from the particles' impulses at the solution,
+// so that the momentum exchanged balances to round-off whatever the solver's residual:
+// F = F_o - sum_p w_pc I_p (less G: the fluid adds G). Each particle's lump (kernels::lump_masses)
+// is the fluid its sub-steps move with it.
 void UnresolvedCoupling::implicit_reaction() {
   const auto& g = fluid_.grid();
   if (!scaled_cells_.empty())
     fluid_.rescale_streamed(scaled_cells_.data(), std::int64_t(scaled_cells_.size()),
                             scale_factors_.data(), scale_shifts_.data());
   const std::int64_t m = std::int64_t(touched_.size());
+  const std::int64_t n = std::int64_t(count_.size());
   streamed_rho_.resize(m);
-  for (auto& a : streamed_j_) a.resize(m);
+  for (int d = 0; d < 3; ++d) {
+    streamed_j_[d].resize(m);
+    cell_u_[d].resize(m);
+    seen_[d].resize(n);
+    impulse_[d].resize(n);
+  }
   double* j[3] = {streamed_j_[0].data(), streamed_j_[1].data(), streamed_j_[2].data()};
   fluid_.streamed_moments(touched_.data(), m, streamed_rho_.data(), j);
   double* F = fluid_.force_density();
   const auto& G = fluid_.config().body_force;
-  for (std::int64_t s = 0; s < m; ++s) {
-    const std::int64_t c = touched_[s];
-    const double K = cell_k_[s], rho = streamed_rho_[s], k = K / rho;
-    const double phi = k > 1e-6 ? -std::expm1(-k) / k : 1.0 - 0.5 * k;
+  // the right-hand side, into streamed_j_; the fluid's velocity without the exchange as the start
+  for (std::int64_t s = 0; s < m; ++s)
     for (int d = 0; d < 3; ++d) {
-      double& f = F[d * g.ncell + c];
-      const double other = G[d] + f;
-      const double total = phi * (other - K * j[d][s] / rho + cell_kv_[d][s]);
-      f = total - G[d];
-      // the step's drag, and the velocity it is the drag of (lattice)
-      j[d][s] = K > 0 ? (cell_kv_[d][s] - (total - other)) / K : 0.0;
+      const double other = G[d] + F[d * g.ncell + touched_[s]];
+      cell_u_[d][s] = (j[d][s] + other) / streamed_rho_[s];
+      j[d][s] += other + particle_rhs_[d][s];
     }
-  }
+  const kernels::DragExchangeMap map{n, m, exchange_start_.data(), exchange_slot_.data(),
+                                     exchange_weight_.data()};
+  work_.resize(std::size_t(14 * m + 4 * n));
+  double* u[3] = {cell_u_[0].data(), cell_u_[1].data(), cell_u_[2].data()};
+  const double* rhs[3] = {j[0], j[1], j[2]};
+  exchange_iterations_ = kernels::solve_drag_exchange(
+      map, streamed_rho_.data(), response_a_.data(), response_k_.data(), rhs, u, kExchangeTolerance,
+      kExchangeMaxIterations, work_.data());
+  double* U[3] = {seen_[0].data(), seen_[1].data(), seen_[2].data()};
+  kernels::gather_to_particles(map, u, U);
+  for (std::int64_t i = 0; i < n; ++i)
+    for (int d = 0; d < 3; ++d)
+      impulse_[d][i] = response_a_[i] * (U[d][i] - units_.velocity_to_lattice(v0_[i][d])) -
+                       response_b_[i] * load_[i][d];
+  lump_.resize(n);
+  kernels::lump_masses(map, streamed_rho_.data(), response_a_.data(), lump_.data(), work_.data());
+  const double* I[3] = {impulse_[0].data(), impulse_[1].data(), impulse_[2].data()};
+  for (auto& l : loss_) l.resize(m);
+  double* loss[3] = {loss_[0].data(), loss_[1].data(), loss_[2].data()};
+  const double* solved[3] = {u[0], u[1], u[2]};
+  const double* seen[3] = {U[0], U[1], U[2]};
+  kernels::exchange_loss(map, response_k_.data(), solved, seen, I, loss);
+  for (std::int64_t s = 0; s < m; ++s)
+    for (int d = 0; d < 3; ++d) F[d * g.ncell + touched_[s]] -= loss[d][s];
 }
 
 // A particle that enters (the feed) or leaves (an outlet) changes its cells' void fraction at
@@ -401,8 +487,16 @@ void UnresolvedCoupling::step() {
   displacement_factors(known);
   pressure_terms();
   gather_at_particles();
-  cell_coefficients();
-  // last step's sub-step drag, which the particles felt and the fluid has not yet returned
+  // the loads first: the exchange predicts each particle's response to them
+  const double rho = units_.density();
+  const Vec3 gravity = dem_.config().gravity;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double d = 2.0 * p.radius[i], volume = M_PI / 6.0 * d * d * d;
+    dem_.set_external_force(i, pressure_force_[i] - rho * volume * gravity);
+  }
+  exchange_coefficients();
+  // what the exchange mispredicted last step (the particles' contacts changed within it), which
+  // the particles felt and the fluid has not yet returned
   pending_.resize(n, Vec3::Zero());
   double* F = fluid_.force_density();
   for (std::size_t i = 0; i < n; ++i) {
@@ -415,38 +509,35 @@ void UnresolvedCoupling::step() {
     }
   }
   fluid_.step(true, [this] { implicit_reaction(); });
-  // the drag the fluid returned: K_i (u~_i - v_i^n), which is what the cells lost, so that fluid
-  // and particles exchange the same momentum
-  mean_drag_.assign(n, Vec3::Zero());
-  std::vector<Vec3>& drag = mean_drag_;
+  const double lattice_mass = units_.density() * std::pow(units_.dx(), 3);
+  // Sub-steps: the drag K (U - v) toward the velocity U the exchange found, integrated exactly in
+  // every kick (stable however short the particle's response time), U carried by the particle's
+  // lump of fluid, which takes the drag's reaction and the predicted impulse's: it keeps U where
+  // the exchange predicted the step and moves with the particle where a contact pushes it. A
+  // reference held at U instead makes a particle pushed by a contact drag its cells' fluid as if
+  // that fluid were immovable, an impulse K dt / m times the one that moves particle and fluid
+  // together, which the cells then receive in the next step: at K dt / m = 14 (2 cells per
+  // diameter, tau = 2), two particles that meet are thrown apart and the runs went unstable within
+  // 600 steps. The fluid received the impulse the exchange predicted; what the DEM's drag gave
+  // beyond it it receives in the next step (pending_).
   for (std::size_t i = 0; i < n; ++i) {
-    Vec3 v = Vec3::Zero();
-    for (int t = 0; t < count_[i]; ++t) {
-      const std::int64_t slot = mark_[cells_[i * map_size_ + t]] - 1;
-      const double w = weights_[i * map_size_ + t];
-      for (int d = 0; d < 3; ++d) v[d] += w * streamed_j_[d][slot];
-    }
-    if (count_[i] > 0) u_p_[i] = v * units_.dx() / units_.dt();
-    drag[i] = coefficient_[i] * (u_p_[i] - v0_[i]);
-  }
-  // Sub-steps: that drag, and the drag of the particle's own change of velocity since v^n,
-  // -K_i (v - v^n), which the DEM integrates exactly in every kick (stable however short the
-  // particle's response time; the implicit counterpart of the fluid's). The fluid receives the
-  // latter's momentum in the next step (pending_), as the resolved coupling hands on its
-  // sub-step drag.
-  const double rho = units_.density();
-  const Vec3 gravity = dem_.config().gravity;
-  for (std::size_t i = 0; i < n; ++i) {
-    const double d = 2.0 * p.radius[i], volume = M_PI / 6.0 * d * d * d;
-    dem_.set_external_force(i, drag[i] + pressure_force_[i] - rho * volume * gravity);
-    dem_.set_relative_drag(i, coefficient_[i], 0.0, v0_[i], p.w(i));
+    Vec3 seen;
+    for (int d = 0; d < 3; ++d) seen[d] = seen_[d][i] * units_.dx() / units_.dt();
+    if (count_[i] > 0) u_p_[i] = seen;
+    Vec3 predicted;
+    for (int d = 0; d < 3; ++d) predicted[d] = units_.force_to_si(impulse_[d][i]);
+    dem_.set_relative_drag(i, coefficient_[i], 0.0, seen, p.w(i));
+    dem_.set_drag_lump(i, lump_[i] * lattice_mass, predicted);
   }
   dem_.reset_drag_impulse();
   substeps_.run(
       dem_, [](int) {}, [](int) {});
+  mean_drag_.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
-    pending_[i] = dem_.drag_impulse(i) / units_.dt();
-    mean_drag_[i] += pending_[i];
+    mean_drag_[i] = dem_.drag_impulse(i) / units_.dt();
+    Vec3 predicted;
+    for (int d = 0; d < 3; ++d) predicted[d] = units_.force_to_si(impulse_[d][i]);
+    pending_[i] = mean_drag_[i] - predicted;
   }
   ++steps_;
 }

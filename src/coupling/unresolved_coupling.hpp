@@ -40,10 +40,16 @@
 // fluid's, and the drag's reaction is unchanged (momentum stays conserved).
 //
 // One step(): (1) the void fraction of the particles' new positions, with the force field's
-// pressure and body-force terms from it and last step's density; (2) n_sub DEM sub-steps, the
-// drag re-evaluated with the particle's current velocity in each (its response time may be
-// shorter than the fluid step), the fluid state held; (3) the mean drag of the sub-steps,
-// reversed, onto the cells, and one fluid step.
+// pressure and body-force terms from it and last step's density; (2) the fluid step, in which
+// the momentum exchange is solved for the cells and the particles together
+// (kernels/drag_exchange.hpp): each particle's drag, integrated exactly over the step with the
+// fluid velocity it will see and its smooth loads (pressure-gradient force, gravity, buoyancy)
+// held, is one linear response, so that a particle whose response time is far below the step
+// moves with its cells' fluid as one mass, as it does physically; (3) n_sub DEM sub-steps, the
+// drag re-evaluated with the particle's current velocity in every kick, toward a lump of its
+// cells' fluid (dem::DemSystem::set_drag_lump) that moves with the drag's reaction, so that a
+// contact accelerates the particle together with the fluid it is held to. What the sub-steps'
+// drag gave beyond the exchange's prediction (the contacts') reaches the cells in the next step.
 #include <Eigen/Core>
 #include <array>
 #include <vector>
@@ -79,19 +85,12 @@ struct UnresolvedCouplingConfig {
 };
 
 // Satellite points per diameter for a particle of `cells_per_diameter`: a point spacing of at
-// most half a cell, and at least 6 per diameter (136 points; CFDEM's divided model has 29).
-// The choice rests on runs, not on an established cause. On the straight demo device at 2 cells
-// per diameter and tau = 2 (cases/compare with lbm.tau = 2), 4 and 8 points went unstable in 5 of
-// 5 and 2 of 3 feed seeds within 6 ms, 6 points in none of 5 over 10 ms, the smoothed map in none
-// of 6; at the cases' tau = 1, 4 points (one seed, 4 ms) and 6 points (15 runs over the three
-// devices) ran through. The failing runs grow the lowest transverse sound wave of the 4-cell
-// pores (a standing wave of 2 w / c_s = 14 steps, pressure antinodes at the walls), which the
-// particles' pressure-gradient force drives (3 of 3 ran through without it); the weakly
-// compressible lattice has that mode, an incompressible solver would not. The footprint sets the lowest void fraction a particle
-// makes in its own cells: on average over positions 0.24, 0.35 and 0.29 with 4, 6 and 8 points,
-// at least 1 - (pi/6) 2^3 / 8 = 0.48 with the smoothed map (Peskin's kernel is at most 1/2 per
-// axis); that it must stay above c_s^2 = 1/3 (where the sound speed of a drag-locked
-// suspension, c_s / sqrt(eps), would outrun the lattice) fits these runs but is not shown.
+// most half a cell, and at least 6 per diameter (136 points; CFDEM's divided model has 29). With
+// fewer points the void fraction a particle sees in its own map depends on where it sits in its
+// cell: at 2 cells per diameter it spreads by 3% over positions with 4 points and by 0.8% with 6
+// (tests/coupling/test_volume_averaged.cpp), and the drag follows (Koch-Hill's eps^2 F changes by
+// about 2% per 1% of eps there). Stability does not set the choice: on the straight demo device
+// with 4 points per diameter, at tau 1, 2 and 3, 9 of 9 feed runs ran 6 ms through.
 int divided_points_per_diameter(double cells_per_diameter);
 
 // The drag coefficient K (N s/m) of the drag K (u_f - v_p) at a slip speed (m/s), and the drag on
@@ -138,6 +137,8 @@ class UnresolvedCoupling : public Coupling {
   double dropped_volume() const { return dropped_; }
   double particle_volume() const { return particle_volume_; }
   int points_per_diameter() const { return points_per_diameter_; }
+  // Iterations the last step's exchange solve took.
+  int exchange_iterations() const { return exchange_iterations_; }
 
   // Bytes per cell (void fraction, marks) and per particle (map, seen fluid state, forces).
   static MemoryUse memory_use(const UnresolvedCouplingConfig& config, double cells_per_diameter);
@@ -147,7 +148,7 @@ class UnresolvedCoupling : public Coupling {
   void pressure_terms();
   void rescale_fluid_to_void_fraction();
   void gather_at_particles();
-  void cell_coefficients();
+  void exchange_coefficients();
   void implicit_reaction();
   void displacement_factors(std::size_t known);
 
@@ -176,8 +177,17 @@ class UnresolvedCoupling : public Coupling {
   std::vector<double> eps_p_;
   std::vector<Eigen::Vector3d> u_p_, mean_drag_, pressure_force_, v0_, pending_;
   std::vector<double> coefficient_;  // per particle: K_i (N s/m)
-  std::vector<double> cell_k_;       // per touched cell: K_c, K_c U_c (lattice)
-  std::array<std::vector<double>, 3> cell_kv_;
+  // the step's exchange (kernels/drag_exchange.hpp): each particle's cells once, as slots of
+  // touched_; its response a, b; the particles' part of each cell's right-hand side; the cells'
+  // velocities solved for, the velocity each particle sees, its predicted impulse (lattice)
+  std::vector<std::int64_t> exchange_start_, entry_of_slot_;
+  std::vector<std::int32_t> exchange_slot_;
+  std::vector<double> exchange_weight_, response_a_, response_b_, response_k_, work_;
+  std::array<std::vector<double>, 3> particle_rhs_, cell_u_, seen_, impulse_, loss_;
+  std::vector<Eigen::Vector3d> load_;  // per particle: E (lattice)
+  std::vector<double> lump_;
+  std::vector<double> event_eps_, excess_;  // pressure_terms: eps at event cells, p - p_0
+  int exchange_iterations_ = 0;
   std::vector<double> streamed_rho_;
   // cells whose particles entered or left, with the solid fraction that changed (lattice volumes
   // per cell), and the scale factors of their fluid this step

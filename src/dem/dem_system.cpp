@@ -302,6 +302,19 @@ static double drag_inertia(double m, double hc) {
   return m * x / -std::expm1(-x);
 }
 
+// The kick of a body of mass m and velocity v dragged by c toward a lump of mass M and velocity
+// V, with impulses hF on the body and hL on the lump over the kick: exact for the pair, whose
+// centre of mass takes h (F + L) and whose relative velocity relaxes at the rate c (1/m + 1/M).
+static void lump_kick(double m, double M, double hc, double hF, double hL, double& v, double& V) {
+  const double total = m + M, reduced = m * M / total;
+  const double centre = (m * v + M * V + hF + hL) / total;
+  const double x = hc / reduced;  // the relative velocity decays as e^-x over the kick
+  const double response = x > 1e-12 ? -std::expm1(-x) / hc : 1.0 / reduced;
+  const double w = (v - V) * std::exp(-x) + (hF * M - hL * m) / total * response;
+  v = centre + M / total * w;
+  V = centre - m / total * w;
+}
+
 // v += F/m dt/2 and omega += T/I dt/2: the two half steps of velocity Verlet, with a relative drag
 // integrated exactly (drag_inertia).
 // The bodies the pair resistance links get their velocities and angular velocities from the
@@ -326,6 +339,10 @@ void DemSystem::half_kick() {
     drag_c_.resize(p.size(), 0.0);
     drag_cr_.resize(p.size(), 0.0);
     for (int d = 0; d < 3; ++d) drag_v_[d].resize(p.size(), 0.0), drag_w_[d].resize(p.size(), 0.0);
+    if (!drag_lump_.empty()) {
+      drag_lump_.resize(p.size(), 0.0);
+      for (auto& f : drag_lump_force_) f.resize(p.size(), 0.0);
+    }
   }
   const bool dragged = !drag_c_.empty();
   if (dragged)
@@ -395,9 +412,15 @@ void DemSystem::half_kick() {
       }
       const double hc = h * drag_c_[i], hcr = h * drag_cr_[i];
       const double Md = drag_inertia(M, hc), Id = drag_inertia(I, hcr);
+      const double lump = drag_lump_.empty() ? 0.0 : drag_lump_[i];
       for (int d = 0; d < 3; ++d) {
-        p.velocity[d][i] += (h * p.force[d][i] + hc * (drag_v_[d][i] - p.velocity[d][i])) / Md;
         p.omega[d][i] += (h * p.torque[d][i] + hcr * (drag_w_[d][i] - p.omega[d][i])) / Id;
+        if (lump > 0) {
+          lump_kick(M, lump, hc, h * p.force[d][i], h * drag_lump_force_[d][i], p.velocity[d][i],
+                    drag_v_[d][i]);
+          continue;
+        }
+        p.velocity[d][i] += (h * p.force[d][i] + hc * (drag_v_[d][i] - p.velocity[d][i])) / Md;
       }
     }
   }
@@ -524,6 +547,21 @@ void DemSystem::set_relative_drag(std::size_t i, double c, double c_r, const Vec
   drag_cr_[i] = c_r;
 }
 
+void DemSystem::set_drag_lump(std::size_t i, double mass, const Vec3& force) {
+  const std::size_t n = particles_.size();
+  drag_lump_.resize(n, 0.0);
+  for (int d = 0; d < 3; ++d) {
+    drag_lump_force_[d].resize(n, 0.0);
+    drag_lump_force_[d][i] = force[d];
+  }
+  drag_lump_[i] = mass;
+}
+
+Vec3 DemSystem::drag_reference(std::size_t i) const {
+  if (i >= drag_v_[0].size()) return Vec3::Zero();
+  return {drag_v_[0][i], drag_v_[1][i], drag_v_[2][i]};
+}
+
 void DemSystem::set_external_torque(std::size_t i, const Vec3& t) {
   for (int d = 0; d < 3; ++d) {
     external_torque_[d].resize(particles_.size(), 0.0);
@@ -565,6 +603,8 @@ std::vector<int> DemSystem::remove_particles(const std::vector<char>& flags) {
   compact(drag_c_);
   compact(drag_cr_);
   for (int d = 0; d < 3; ++d) compact(drag_v_[d]), compact(drag_w_[d]), compact(drag_impulse_[d]);
+  compact(drag_lump_);
+  for (auto& f : drag_lump_force_) compact(f);
   // The others' forces keep what the removed particles contributed until the next evaluation,
   // half a step later: evaluating them again now would advance the tangential springs twice.
   return map;

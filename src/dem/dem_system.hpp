@@ -84,6 +84,12 @@ class DemSystem {
   // in every kick (a coupling sets it for the part of the motion its fluid step cannot see).
   void set_relative_drag(std::size_t i, double c, double c_r, const Eigen::Vector3d& v_ref,
                          const Eigen::Vector3d& w_ref);
+  // The drag's reference as a lump of fluid of mass M (kg) that moves under the drag's reaction
+  // and a held force L (N), instead of a held velocity: each kick integrates the pair exactly
+  // (drag_reference then reads the lump's velocity). M = 0 holds the reference again. Bodies
+  // that the pair resistance links keep a held reference.
+  void set_drag_lump(std::size_t i, double mass, const Eigen::Vector3d& force);
+  Eigen::Vector3d drag_reference(std::size_t i) const;
   // The momentum that drag gave particle i since reset_drag_impulse (N s): its momentum change
   // (inertial mass) less the impulse of every other force in the kicks, so that a coupling can
   // hand the opposite to the fluid and the total is conserved to round-off.
@@ -163,6 +169,8 @@ class DemSystem {
   // empty until set_relative_drag: c, c_r, v_ref (3), w_ref (3) per particle
   std::vector<double> drag_c_, drag_cr_;
   std::array<std::vector<double>, 3> drag_v_, drag_w_;
+  std::vector<double> drag_lump_;  // empty until set_drag_lump
+  std::array<std::vector<double>, 3> drag_lump_force_;
   std::array<std::vector<double>, 3> drag_impulse_, kick_start_;  // kick_start_: v before a kick
   // the resistance links: local body indices, normals (3 per link), coefficients
   std::vector<int> link_first_, link_second_, linked_, local_of_;

@@ -9,7 +9,13 @@
 //   opposite mean body force, as a hydrostatic pressure gradient would) reaches the Stokes
 //   velocity (rho_p - rho_f) g d^2 / (18 mu) within 5%. The method's known finite-size errors:
 //   the sphere sees its own smoothed force (it falls faster) and its own solid fraction (Koch-Hill
-//   F0 grows as sqrt(phi)), both about 1-2% here.
+//   F0 grows as sqrt(phi)), both about 1-2% here;
+// - stability at the stiff end: a channel 8 cells wide filled with a neutrally buoyant
+//   suspension (phi 0.3, 8 spheres per cell), whose drag holds each sphere to its fluid 80 times
+//   faster than the step (K dt / m = 80), driven by a body force: it flows, with every velocity
+//   finite and below the fastest that model A allows a suspension moving with its fluid,
+//   U_clear / eps (its viscous term is div(eps tau)), after 1000 steps (2.6 viscous times,
+//   w^2 / nu). Solving fluid and particles in turn instead went non-finite here.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -121,6 +127,58 @@ TEST(UnresolvedCoupling, SingleSphereReachesStokesVelocity) {
   std::printf("settling velocity %.4e m/s, Stokes %.4e m/s (%+.2f%%), eps at the particle %.8f\n",
               v, v_stokes, 100 * (v / v_stokes - 1), coupled.void_fraction(0));
   EXPECT_NEAR(v / v_stokes, 1.0, 0.05);
+}
+
+TEST(UnresolvedCoupling, DenseSuspensionHeldByItsDragFlowsStablyThroughAChannel) {
+  const double dx = 10e-6, nu = 1e-6, rho = 1000, mu = rho * nu;
+  const Units units = Units::from_tau(dx, nu, 1.0, rho);
+  const int W = 8;
+  lbm::FluidConfig fc;
+  fc.cells = {W, 4, 4};
+  fc.collision.tau = 1.0;
+  fc.faces[0] = fc.faces[1] = lbm::FaceKind::wall;
+  const double w = W * dx, U = 1e-5, G = 8 * mu * U / (w * w);  // U: the clear channel's peak
+  fc.body_force[1] = units.force_density_to_lattice(-G);
+  lbm::Fluid fluid(fc);
+  fluid.initialize([](int, int, int, double&, double*) {});
+  dem::DemConfig dc;
+  const int substeps = 20;
+  dc.dt = units.dt() / substeps;
+  dc.box.hi = Vector3d(W * dx, 4 * dx, 4 * dx);
+  dc.box.periodic = {false, true, true};
+  dem::DemSystem dem(dc);
+  const double phi = 0.3, d = dx * std::cbrt(phi / (8 * M_PI / 6));
+  for (int k = 0; k < 8; ++k)
+    for (int j = 0; j < 8; ++j)
+      for (int i = 0; i < 2 * W; ++i)
+        dem.particles().add(0.5 * dx * Vector3d(i + 0.5, j + 0.5, k + 0.5), Vector3d::Zero(),
+                            0.5 * d, rho);
+  coupling::UnresolvedCouplingConfig cc;
+  cc.dem_substeps = substeps;
+  coupling::UnresolvedCoupling coupled(fluid, dem, units, cc, mu);
+  const double m = dem.particles().mass[0];
+  const double K = coupling::drag_coefficient(coupling::DragLaw::koch_hill, d, 1 - phi, mu, rho, 0);
+  for (int step = 0; step < 1000; ++step) coupled.step();
+  double fastest = 0, slowest = 1e9;
+  bool finite = true;
+  for (std::size_t i = 0; i < dem.particles().size(); ++i) {
+    const double v = dem.particles().v(i).norm();
+    finite = finite && std::isfinite(v);
+    fastest = std::max(fastest, v);
+    slowest = std::min(slowest, v);
+  }
+  double fluid_fastest = 0;
+  for (double u : fluid.velocity()) {
+    finite = finite && std::isfinite(u);
+    fluid_fastest = std::max(fluid_fastest, std::abs(units.velocity_to_si(u)));
+  }
+  std::printf("K dt / m %.0f: particles %.3f-%.3f U, fluid up to %.3f U (bound 1/eps = %.3f)\n",
+              K * units.dt() / m, slowest / U, fastest / U, fluid_fastest / U, 1 / (1 - phi));
+  ASSERT_TRUE(finite);
+  EXPECT_GT(K * units.dt() / m, 50);
+  EXPECT_LT(fastest, U / (1 - phi));
+  EXPECT_LT(fluid_fastest, U / (1 - phi));
+  EXPECT_GT(slowest, 0.05 * U);  // it flows
 }
 
 }  // namespace

@@ -18,6 +18,16 @@
 // - the same run conserves fluid + particle momentum to round-off (1e-9 of the impulse gravity
 //   gave the particles): gravity and the fluid's body force cancel, and the pressure terms cancel
 //   exactly;
+// - feeding: a particle fed into fluid at rest (after the coupling has stepped, as the feed does)
+//   feels no pressure force and leaves the fluid at rest to round-off: its fluid is displaced
+//   in the step it arrives, so the pressure it meets is divided by the void fraction before its
+//   arrival (with the void fraction after, it met c_s^2 (1 / eps - 1) in its own cells);
+// - a particle whose response time is a twelfth of the step (K dt / m = 12), set moving through
+//   fluid at rest, ends the first step with the velocity it shares with the fluid its cells hold,
+//   m v0 / (m + M), M = 1 / sum_c (w_c^2 / m_c) from its map, within 15% (it measures 0.97e-6
+//   against 0.92e-6 m/s; solving fluid and particle in turn left it at 6.5e-6, draining its
+//   momentum over several steps), behind the velocity it sees by less than 1 / x of its first
+//   slip, with momentum conserved to round-off;
 // - fixed packed bed: the same arrays held still, driven by a body force G (the mean pressure
 //   gradient): the superficial velocity U reproduces the closure's G = 18 mu phi F U / d^2 within
 //   0.1%, which at phi = 0.45 is Carman-Kozeny's 180 mu U phi^2 / (eps^3 d^2) (Koch-Hill's dense
@@ -27,6 +37,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <memory>
 #include <random>
 
@@ -162,6 +173,43 @@ TEST(VoidFractionMap, SatellitePointsKeepVolumeAndCentroidAndMoveContinuously) {
   EXPECT_NEAR(gz, 0.7, 1e-14);
 }
 
+// The void fraction a particle sees in its own map (weights times its cells' eps), over 400
+// random positions in a cell, at 2 cells per diameter: its spread with position, which the drag
+// follows (Koch-Hill's eps^2 F changes by about 2% per 1% of eps near eps = 0.66), shrinks from 3%
+// at 4 points per diameter to below 1% from 5 on.
+TEST(VoidFractionMap, TheVoidFractionAParticleSeesHardlyDependsOnItsPositionFromFivePoints) {
+  lbm::PaddedGrid g({8, 8, 8});
+  kernels::MarkerGrid mg{g.ncell, g.sx, g.sxy, {8, 8, 8}, {false, false, false}, nullptr};
+  std::mt19937 rng(1);
+  std::uniform_real_distribution<double> unit(0, 1);
+  for (int k : {4, 5, 6, 8}) {
+    const int points = kernels::satellite_points(k, nullptr), size = 8 * points;
+    std::vector<double> offsets(3 * points), w(size), eps(g.ncell);
+    std::vector<std::int64_t> cells(size);
+    kernels::satellite_points(k, offsets.data());
+    double sum = 0, sum2 = 0;
+    const int samples = 400;
+    for (int s = 0; s < samples; ++s) {
+      double xs[3] = {4 + unit(rng), 4 + unit(rng), 4 + unit(rng)}, d = 2.0;
+      const double* x[3] = {&xs[0], &xs[1], &xs[2]};
+      int count = 0;
+      kernels::divided_stencils(mg, offsets.data(), points, x, &d, 1,
+                                {size, &count, cells.data(), w.data()});
+      std::fill(eps.begin(), eps.end(), 1.0);
+      for (int t = 0; t < count; ++t) eps[cells[t]] -= M_PI / 6 * d * d * d * w[t];
+      double seen = 0;
+      for (int t = 0; t < count; ++t) seen += w[t] * eps[cells[t]];
+      sum += seen;
+      sum2 += seen * seen;
+    }
+    const double mean = sum / samples, spread = std::sqrt(sum2 / samples - mean * mean) / mean;
+    std::printf("%d points per diameter: seen eps %.4f, spread with position %.2f%%\n", k, mean,
+                100 * spread);
+    if (k == 4) EXPECT_GT(spread, 0.02);
+    if (k >= 5) EXPECT_LT(spread, 0.01);
+  }
+}
+
 TEST(VolumeAveragedFluid, FluidAtRestAroundParticlesStaysAtRest) {
   Scene s(16, Vector3d::Zero(), 1);
   std::mt19937 rng(7);
@@ -173,6 +221,69 @@ TEST(VolumeAveragedFluid, FluidAtRestAroundParticlesStaysAtRest) {
   for (int step = 0; step < 300; ++step) s.coupled->step();
   std::printf("max |u| after 300 steps %.3e (lattice)\n", s.max_speed());
   EXPECT_LT(s.max_speed(), 1e-15);
+}
+
+TEST(VolumeAveragedFluid, AParticleFedIntoFluidAtRestLeavesItAtRest) {
+  Scene s(16, Vector3d::Zero(), 1);
+  s.couple(1);
+  for (int step = 0; step < 3; ++step) s.coupled->step();
+  // fed in after the coupling has stepped: its fluid is displaced within the next step
+  s.dem->particles().add(8 * kDx * Vector3d(1.03, 0.97, 1.01), Vector3d::Zero(), 2.5e-6, kRho);
+  s.coupled->step();
+  const double force = s.coupled->pressure_force(0).norm();
+  for (int step = 0; step < 100; ++step) s.coupled->step();
+  // the scale of a pressure c_s^2 (1 / eps - 1) over a cell on the particle's volume
+  const double scale = s.units.force_to_si(M_PI / 6 * std::pow(5e-6 / kDx, 3));
+  std::printf("pressure force at feeding %.3e N (scale %.3e N); max |u| after 100 steps %.3e\n",
+              force, scale, s.max_speed());
+  EXPECT_LT(force, 1e-12 * scale);
+  EXPECT_LT(s.max_speed(), 1e-15);
+  EXPECT_LT(s.dem->particles().v(0).norm(), 1e-15 * s.units.velocity_to_si(1.0));
+}
+
+TEST(VolumeAveragedFluid, AParticleHeldByAStiffDragMovesWithItsFluidAtOnce) {
+  // d = 5 um in cells of 10 um: K dt / m = 3 pi mu d dt / m, about 12 (the response time is a
+  // twelfth of the step); set moving through fluid at rest
+  Scene s(8, Vector3d::Zero(), 20);
+  const Vector3d at = 4 * kDx * Vector3d(1.03, 0.97, 1.01);
+  const double v0 = 1e-4;
+  s.dem->particles().add(at, Vector3d(v0, 0, 0), 2.5e-6, kRho);
+  s.couple(20);
+  const double p0 = s.momentum(0), m = s.dem->particles().mass[0];
+  const double x = 3 * M_PI * kMu * 5e-6 * s.units.dt() / m;
+  // the fluid its cells hold, M = 1 / sum_c (w_c^2 / m_c), from its map (each cell once)
+  const int k = s.coupled->points_per_diameter(), points = kernels::satellite_points(k, nullptr);
+  std::vector<double> offsets(3 * points), w(8 * points);
+  std::vector<std::int64_t> cells(8 * points);
+  kernels::satellite_points(k, offsets.data());
+  const auto& g = s.fluid->grid();
+  const kernels::MarkerGrid mg{g.ncell, g.sx, g.sxy, {8, 8, 8}, {true, true, true}, nullptr};
+  double xs[3] = {at[0] / kDx, at[1] / kDx, at[2] / kDx}, d = 0.5;
+  const double* xp[3] = {&xs[0], &xs[1], &xs[2]};
+  int count = 0;
+  kernels::divided_stencils(mg, offsets.data(), points, xp, &d, 1,
+                            {8 * points, &count, cells.data(), w.data()});
+  std::map<std::int64_t, double> share;
+  for (int t = 0; t < count; ++t) share[cells[t]] += w[t];
+  const double volume = M_PI / 6 * d * d * d;  // lattice units: the cells' fluid is 1 - V w
+  double mobility = 0;
+  for (const auto& [c, wc] : share) mobility += wc * wc / (1 - volume * wc);
+  const double mass = s.units.density() * std::pow(kDx, 3), M = mass / mobility;
+  s.coupled->step();
+  const double v = s.dem->particles().v(0)[0], seen = s.coupled->fluid_velocity(0)[0];
+  const double pair = m * v0 / (m + M);
+  std::printf("K dt / m %.1f: after one step v %.4e, seen %.4e m/s; the pair's %.4e; slip %.2e "
+              "of the first\n", x, v, seen, pair, (v - seen) / v0);
+  EXPECT_GT(x, 10);
+  // the particle ends with the pair's velocity, as momentum conservation and the drag's decay
+  // (exp(-x (1 + m / M)) < e^-10) have it, within 15% (the fluid's cells are not one body: each
+  // keeps some of its own velocity)
+  EXPECT_NEAR(v, pair, 0.15 * pair);
+  // The DEM's lump holds the impulse the exchange predicted at its mean over the step while the
+  // drag decays, which leaves the particle I m / (K dt (m + M)) behind its lump: below 1 / x of
+  // the first slip.
+  EXPECT_LT(std::abs(v - seen), v0 / x);
+  EXPECT_LT(std::abs(s.momentum(0) - p0), 1e-12 * m * v0);
 }
 
 TEST(VolumeAveragedFluid, HinderedSettlingOfAUniformArrayFollowsTheClosure) {

@@ -1,6 +1,7 @@
 set(CLOGLB_TEST_LIBS cloglb_kernels)
 cloglb_test(test_ibm unit test_ibm.cpp)
 cloglb_test(test_marker_forcing unit test_marker_forcing.cpp)
+cloglb_test(test_drag_exchange unit test_drag_exchange.cpp)
 set(CLOGLB_TEST_LIBS cloglb_dem_kernels)
 cloglb_test(test_dem_pairs unit test_dem_pairs.cpp)
 cloglb_test(test_resistance_solve unit test_resistance_solve.cpp)

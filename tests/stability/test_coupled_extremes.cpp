@@ -7,7 +7,13 @@
 // - a run that goes unstable mid-way: particles 2000 kg/m^3 under a 2e6 m/s^2 body force reach
 //   2.8 m/s (Stokes), far above the lattice's bound: the run stops with a diagnosis that names
 //   the particle, where it is, its speed and the last good checkpoint; that checkpoint is
-//   readable, holds finite, bounded particle velocities, and a run continues from it.
+//   readable, holds finite, bounded particle velocities, and a run continues from it;
+// - the unresolved coupling at its stiffest: the straight compare device
+//   (cases/compare/straight-unresolved.toml, 2 cells per diameter) at tau = 3, where the drag
+//   holds a particle to its fluid about 24 times faster than the step, with 4 satellite points per
+//   diameter (the most concentrated map) and the stability checks at every step, for 6 ms: it
+//   runs through, no particle faster than twice the peak inflow. Before the exchange was solved for
+//   fluid and particles together, this case went unstable in 3 of 3 feed seeds within 4.5 ms.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -25,13 +31,15 @@ namespace cloglb {
 namespace {
 
 const char* kDemo = CLOGLB_SOURCE_DIR "/cases/connected-demo.toml";
+const char* kStraightUnresolved = CLOGLB_SOURCE_DIR "/cases/compare/straight-unresolved.toml";
 
-io::Case demo_case(std::vector<std::string> sets, const std::string& tag) {
+io::Case demo_case(std::vector<std::string> sets, const std::string& tag,
+                   const char* path = kDemo) {
   const auto dir = std::filesystem::temp_directory_path() / ("cloglb-extremes-" + tag);
   std::filesystem::remove_all(dir);
   sets.push_back("output.directory=\"" + dir.string() + "\"");
   sets.push_back("output.vtk_interval=0");
-  io::Case c = io::load_case(kDemo, sets);
+  io::Case c = io::load_case(path, sets);
   io::prepare_output_directory(c.output.directory);
   return c;
 }
@@ -111,6 +119,24 @@ TEST(CoupledExtremes, RunawayStopsWithADiagnosisAndKeepsTheLastGoodCheckpoint) {
   resumed.restore(path);
   EXPECT_NO_THROW(resumed.run());
   EXPECT_EQ(resumed.fluid().steps_done(), rc.steps);
+}
+
+TEST(CoupledExtremes, UnresolvedCouplingAtItsStiffestRunsThrough) {
+  const io::Case c = demo_case({"lbm.tau=3.0", "coupling.points_per_diameter=4",
+                                "run.end_time=\"6 ms\"", "run.diagnostics_every=1"},
+                               "unresolved", kStraightUnresolved);
+  const sim::Setup r = sim::make_setup(c);
+  const sim::Findings findings = sim::check_case(c, r);
+  ASSERT_FALSE(findings.has_error()) << findings.first_error();
+  sim::Simulation sim(c, r);
+  EXPECT_NO_THROW(sim.run());
+  EXPECT_EQ(sim.fluid().steps_done(), r.steps);
+  const auto& p = sim.dem()->particles();
+  double fastest = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) fastest = std::max(fastest, p.v(i).norm());
+  std::printf("%zu particles in the device after 6 ms, fastest %.3g m/s\n", p.size(), fastest);
+  EXPECT_GT(p.size(), 20u);
+  EXPECT_LT(fastest, 2 * 1.5 * c.inlet.mean_velocity);
 }
 
 }  // namespace
