@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 #include "coupling/drag_correlations.hpp"
@@ -13,10 +14,10 @@ namespace cloglb::coupling {
 using Vec3 = Eigen::Vector3d;
 
 namespace {
-// The exchange's solve: a residual at round-off of the momenta (its condition number is below
-// 1 + the particles' mass over the cells' fluid mass), and a bound that a converging solve of
-// this system never reaches.
-constexpr double kExchangeTolerance = 1e-12;
+// The exchange's solve: a residual of 1e-8 of the cells' momenta, far below the closure's own
+// errors (momentum balances to round-off whatever the residual: the cells' force is built from
+// the particles' impulses), and a bound that a converging solve of this system never reaches.
+constexpr double kExchangeTolerance = 1e-8;
 constexpr int kExchangeMaxIterations = 200;
 }  // namespace
 
@@ -277,6 +278,17 @@ void UnresolvedCoupling::restore_state(const StateMap& s) {
   event_volume_.clear();
 }
 
+std::string UnresolvedCoupling::summary() const {
+  if (solves_ == 0) return {};
+  char line[256];
+  std::snprintf(line, sizeof line,
+                "momentum exchange: %.2f iterations per step on average, at most %d, tolerance "
+                "%.2g; %lld of %lld steps not converged\n",
+                double(total_iterations_) / double(solves_), most_iterations_, kExchangeTolerance,
+                (long long)unconverged_, (long long)solves_);
+  return line;
+}
+
 Vec3 UnresolvedCoupling::pending_reaction() const {
   Vec3 sum = Vec3::Zero();
   for (const Vec3& c : pending_) sum += c;
@@ -406,11 +418,13 @@ void UnresolvedCoupling::implicit_reaction() {
   fluid_.streamed_moments(touched_.data(), m, streamed_rho_.data(), j);
   double* F = fluid_.force_density();
   const auto& G = fluid_.config().body_force;
-  // the right-hand side, into streamed_j_; the fluid's velocity without the exchange as the start
+  // the right-hand side, into streamed_j_; the cells' velocity at the end of the last step (the
+  // exchange's solution then) as the start
+  const auto& last = fluid_.velocity();
   for (std::int64_t s = 0; s < m; ++s)
     for (int d = 0; d < 3; ++d) {
       const double other = G[d] + F[d * g.ncell + touched_[s]];
-      cell_u_[d][s] = (j[d][s] + other) / streamed_rho_[s];
+      cell_u_[d][s] = last[d * g.ncell + touched_[s]];
       j[d][s] += other + particle_rhs_[d][s];
     }
   const kernels::DragExchangeMap map{n, m, exchange_start_.data(), exchange_slot_.data(),
@@ -421,6 +435,10 @@ void UnresolvedCoupling::implicit_reaction() {
   exchange_iterations_ = kernels::solve_drag_exchange(
       map, streamed_rho_.data(), response_a_.data(), response_k_.data(), rhs, u, kExchangeTolerance,
       kExchangeMaxIterations, work_.data());
+  ++solves_;
+  total_iterations_ += exchange_iterations_;
+  most_iterations_ = std::max(most_iterations_, exchange_iterations_);
+  if (exchange_iterations_ >= kExchangeMaxIterations) ++unconverged_;
   double* U[3] = {seen_[0].data(), seen_[1].data(), seen_[2].data()};
   kernels::gather_to_particles(map, u, U);
   for (std::int64_t i = 0; i < n; ++i)

@@ -52,6 +52,7 @@
 // drag gave beyond the exchange's prediction (the contacts') reaches the cells in the next step.
 #include <Eigen/Core>
 #include <array>
+#include <string>
 #include <vector>
 
 #include "core/names.hpp"
@@ -139,6 +140,8 @@ class UnresolvedCoupling : public Coupling {
   int points_per_diameter() const { return points_per_diameter_; }
   // Iterations the last step's exchange solve took.
   int exchange_iterations() const { return exchange_iterations_; }
+  // The exchange solve's iterations over the run (mean, most) and the steps it did not converge in.
+  std::string summary() const override;
 
   // Bytes per cell (void fraction, marks) and per particle (map, seen fluid state, forces).
   static MemoryUse memory_use(const UnresolvedCouplingConfig& config, double cells_per_diameter);
@@ -187,7 +190,8 @@ class UnresolvedCoupling : public Coupling {
   std::vector<Eigen::Vector3d> load_;  // per particle: E (lattice)
   std::vector<double> lump_;
   std::vector<double> event_eps_, excess_;  // pressure_terms: eps at event cells, p - p_0
-  int exchange_iterations_ = 0;
+  int exchange_iterations_ = 0, most_iterations_ = 0;
+  std::int64_t total_iterations_ = 0, solves_ = 0, unconverged_ = 0;
   std::vector<double> streamed_rho_;
   // cells whose particles entered or left, with the solid fraction that changed (lattice volumes
   // per cell), and the scale factors of their fluid this step

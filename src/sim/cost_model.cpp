@@ -67,7 +67,7 @@ std::vector<RungCost> ladder_costs(const io::Case& c, const Setup& s) {
           k.drag_error = e.dense, k.drag_error_known = true;
     } else {
       k.particle_core_s_per_ms =
-          (kPerStencilCell * map_cells(cs, cpd) + kPerSubstep * k.substeps) * k.steps_per_ms;
+          (kPerMapEntry * map_cells(cs, cpd) + kPerSubstep * k.substeps) * k.steps_per_ms;
     }
     char name[64];
     std::snprintf(name, sizeof name, "%s, %.3g cells/D", resolved ? "resolved" : "unresolved", cpd);

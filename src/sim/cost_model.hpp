@@ -3,7 +3,7 @@
 // (`cloglb check` prints them). The model is the one fitted on the measured demo runs of
 // validation/speed_accuracy (report.md, "Cost model"): CPU seconds per fluid step on one core =
 //   a cells + N (b markers x forcing sweeps + c DEM sub-steps)   (resolved)
-//   a cells + N (d smoothing-stencil cells + c DEM sub-steps)        (unresolved)
+//   a cells + N (d map entries + c DEM sub-steps)                  (unresolved)
 // with N particles. A finer rung keeps tau (so dt scales with dx^2) and the case's DEM step.
 #include <ostream>
 #include <string>

@@ -3,11 +3,11 @@
 // (tests/sim/check_cost_constants.py recomputes them and fails when they disagree).
 // CPU seconds on one core of the project's 2-core machine: per cell update, per marker and
 // forcing iteration (a proxy for all the per-particle work of a resolved step), per particle
-// and DEM sub-step (the DEM benchmark), per particle and smoothing-stencil cell.
+// and DEM sub-step (the DEM benchmark), per particle and entry of its unresolved map.
 namespace cloglb::sim {
 
 constexpr double kPerCell = 3.208e-08, kPerMarkerIteration = 6.968e-07,
-                 kPerSubstep = 1.697e-07, kPerStencilCell = 2.809e-07;
+                 kPerSubstep = 1.697e-07, kPerMapEntry = 3.744e-08;
 
 // The solved forcing's mean conjugate-gradient iterations per fluid step on the base rung's
 // demo (6 cells per diameter, 5 ms); its set-up costs another 1.5 sweeps.

@@ -21,7 +21,7 @@ if len(sys.argv) > 1:
 results = json.load(open(os.path.join(root, "validation", "speed_accuracy", "results.json")))
 fit = report.fit_cost(results)
 expected = {"kPerCell": fit["a"], "kPerMarkerIteration": fit["b"], "kPerSubstep": fit["c"],
-            "kPerStencilCell": fit.get("d", 0.0)}
+            "kPerMapEntry": fit.get("d", 0.0)}
 if "solved_iterations" in fit:
     expected["kSolvedForcingIterations"] = fit["solved_iterations"]
 header = open(os.path.join(root, "src", "sim", "cost_model_constants.hpp")).read()

@@ -47,7 +47,7 @@ TEST(CostModel, NeighboursOfTheDemoScaleWithTheResolution) {
   EXPECT_EQ(map, 8 * 912);
   EXPECT_NEAR(
       rungs[3].particle_core_s_per_ms,
-      (sim::kPerStencilCell * map + sim::kPerSubstep * rungs[3].substeps) * rungs[3].steps_per_ms,
+      (sim::kPerMapEntry * map + sim::kPerSubstep * rungs[3].substeps) * rungs[3].steps_per_ms,
       1e-9 * rungs[3].particle_core_s_per_ms);
   EXPECT_TRUE(rungs[2].drag_error_known);
 }

@@ -4,7 +4,7 @@ Also fits the cost model that `cloglb check` prints (src/sim/cost_model.cpp) and
 constants to src/sim/cost_model_constants.hpp (tests/sim/check_cost_constants.py fails when the
 compiled-in constants and this fit disagree): CPU seconds per
 fluid step = a * cells + N * (b * markers * forcing iterations + c * DEM sub-steps) for the
-resolved rungs and a * cells + N * (d * stencil cells + c * sub-steps) for the unresolved one,
+resolved rungs and a * cells + N * (d * map entries + c * sub-steps) for the unresolved one,
 N the mean number of particles: c from the DEM benchmark, a, b and d by least squares over the
 measured demo runs in double precision.
 """
@@ -77,7 +77,10 @@ def check_numbers(sets, case="cases/connected-demo.toml"):
     dt = float(re.search(r"^\s+dt\s+([0-9.e+-]+) s", out, re.M).group(1))
     sub = re.search(r"DEM substeps\s+([0-9]+)", out)
     markers = re.search(r"([0-9]+) markers x", out)
-    stencil = re.search(r"smoothing stencil of ([0-9]+) cells", out)
+    # the unresolved map's entries per particle: satellite-point weights (divided) or smoothing
+    # cells, as `check` states them (older runs: "smoothing stencil of N cells")
+    stencil = (re.search(r"([0-9]+) (?:satellite-point weights|smoothing cells) per particle", out)
+               or re.search(r"smoothing stencil of ([0-9]+) cells", out))
     mean = re.search(r"in the domain ([0-9.e+]+) on average", out)
     simulated = re.search(r"^\s+steps\s+[0-9]+ \(([0-9.e+-]+) s simulated\)", out, re.M)
     return dict(cells=cells, steps_per_ms=1e-3 / dt, substeps=int(sub.group(1)) if sub else 1,
@@ -325,11 +328,11 @@ def constants_header(fit, drags):
         "// (tests/sim/check_cost_constants.py recomputes them and fails when they disagree).",
         "// CPU seconds on one core of the project's 2-core machine: per cell update, per marker and",
         "// forcing iteration (a proxy for all the per-particle work of a resolved step), per particle",
-        "// and DEM sub-step (the DEM benchmark), per particle and smoothing-stencil cell.",
+        "// and DEM sub-step (the DEM benchmark), per particle and entry of its unresolved map.",
         "namespace cloglb::sim {",
         "",
         "constexpr double kPerCell = %.3e, kPerMarkerIteration = %.3e," % (fit["a"], fit["b"]),
-        "                 kPerSubstep = %.3e, kPerStencilCell = %.3e;" % (fit["c"], fit.get("d", 0.0)),
+        "                 kPerSubstep = %.3e, kPerMapEntry = %.3e;" % (fit["c"], fit.get("d", 0.0)),
         "",
         "// The solved forcing's mean conjugate-gradient iterations per fluid step on the base rung's",
         "// demo (6 cells per diameter, 5 ms); its set-up costs another 1.5 sweeps.",
@@ -467,7 +470,7 @@ windows enter (below); their reference errors are measured.
               "per cell)\n- b = %.3e s per marker and forcing iteration\n- c = %.3e s per "
               "particle and DEM sub-step (the DEM benchmark)" % (fit["a"], 1e-6 / fit["a"], fit["b"], fit["c"]))
     if "d" in fit:
-        md.append("- d = %.3e s per particle and smoothing-stencil cell (unresolved, from its one "
+        md.append("- d = %.3e s per particle and entry of its map (unresolved, from its one "
                   "run)" % fit["d"])
     md.append("\n| run | measured s per step | model | error |\n|---|---|---|---|")
     for name, y, p in fit["runs"]:
