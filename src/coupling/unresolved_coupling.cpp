@@ -110,8 +110,15 @@ MemoryUse UnresolvedCoupling::memory_use(const UnresolvedCouplingConfig& config,
   m.part = "unresolved coupling";
   m.per_cell = sizeof(double) + sizeof(std::int32_t);
   const int cells = map_size(config, cells_per_diameter);
+  // the map; the exchange's map with each cell once, at most the cells the particle's footprint
+  // spans (its diameter plus a cell of cloud-in-cell spread each side), and per such cell the
+  // exchange's slot, right-hand side, solution, loss and solver vectors (1 + 3 x 3 + 14 doubles);
+  // per particle the seen state, forces, response, lump and solver entries
+  const double span = std::ceil(cells_per_diameter) + 2.0;
+  const double unique = std::min(double(cells), span * span * span);
   m.per_particle = sizeof(int) + cells * (sizeof(std::int64_t) + sizeof(double)) +
-                   4 * sizeof(double) + 3 * sizeof(Vec3);
+                   unique * (sizeof(std::int32_t) + sizeof(double) + 24.0 * sizeof(double)) +
+                   12 * sizeof(double) + 7 * sizeof(Vec3);
   m.detail =
       "void fraction and cell marks 12 B per cell; " + std::to_string(cells) +
       (config.map == VoidFractionMap::divided ? " satellite-point weights" : " smoothing cells") +

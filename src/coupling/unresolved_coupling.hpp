@@ -122,8 +122,9 @@ class UnresolvedCoupling : public Coupling {
   void restore_state(const StateMap& s) override;
   std::int64_t steps_done() const override { return steps_; }
 
-  // The sub-step drag the particles felt in the last step and the fluid receives in the next
-  // (N, summed over the particles): fluid + particle momentum - dt x this is conserved.
+  // The drag the particles felt in the last step beyond what the exchange gave the fluid (N,
+  // summed over the particles), which the fluid receives in the next: fluid + particle momentum
+  // - dt x this is conserved.
   Eigen::Vector3d pending_reaction() const;
   // SI drag and pressure-gradient force on particle i, over the last step's sub-steps.
   Eigen::Vector3d drag(std::size_t i) const { return mean_drag_[i]; }

@@ -652,13 +652,14 @@ MemoryUse DemSystem::memory_use(int threads, bool external_loads, bool springs) 
   const double lists = sizeof(std::vector<std::pair<std::size_t, ContactHistory>>) +
                        3 * sizeof(double) + 3 * sizeof(std::uint32_t);
   // coupled: the fluid's loads (external and applied force and torque, 9), the sub-steps' drag
-  // (c, c_r, reference velocities, impulse, kick start: 14) and added inertia (2), and the pair
+  // (c, c_r, reference velocities, impulse, kick start: 14; its lump, mass and force: 4) and
+  // added inertia (2), and the pair
   // resistance's implicit solve: its force (6), each body's mass, right-hand side and velocities
   // (14), indices (4 ints), and a workspace per thread for the largest cluster, at most every
   // particle (kernels::resistance_workspace)
   const double loads =
       external_loads
-          ? (9.0 + 16.0 + 6.0 + 14.0) * sizeof(double) + 4.0 * sizeof(int) +
+          ? (9.0 + 20.0 + 6.0 + 14.0) * sizeof(double) + 4.0 * sizeof(int) +
                 double(kernels::resistance_workspace(1)) * sizeof(double) * threads
           : 0.0;
   m.per_particle = columns + buffers + lists + loads;
@@ -689,7 +690,8 @@ double DemSystem::held_bytes() const {
        bytes_held(p.type);
   for (int d = 0; d < 3; ++d)
     b += bytes_held(drag_v_[d]) + bytes_held(drag_w_[d]) + bytes_held(drag_impulse_[d]) +
-         bytes_held(kick_start_[d]);
+         bytes_held(kick_start_[d]) + bytes_held(drag_lump_force_[d]);
+  b += bytes_held(drag_lump_);
   for (const auto& r : resistance_force_) b += bytes_held(r);
   b += bytes_held(added_mass_) + bytes_held(added_moment_) + bytes_held(drag_c_) +
        bytes_held(drag_cr_) + bytes_held(link_first_) + bytes_held(link_second_) +
