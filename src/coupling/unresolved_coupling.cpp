@@ -535,6 +535,7 @@ void UnresolvedCoupling::step() {
   }
   fluid_.step(true, [this] { implicit_reaction(); });
   const double lattice_mass = units_.density() * std::pow(units_.dx(), 3);
+  predicted_.resize(n);
   // Sub-steps: the drag K (U - v) toward the velocity U the exchange found, integrated exactly in
   // every kick (stable however short the particle's response time), U carried by the particle's
   // lump of fluid, which takes the drag's reaction and the predicted impulse's: it keeps U where
@@ -549,10 +550,9 @@ void UnresolvedCoupling::step() {
     Vec3 seen;
     for (int d = 0; d < 3; ++d) seen[d] = seen_[d][i] * units_.dx() / units_.dt();
     if (count_[i] > 0) u_p_[i] = seen;
-    Vec3 predicted;
-    for (int d = 0; d < 3; ++d) predicted[d] = units_.force_to_si(impulse_[d][i]);
+    for (int d = 0; d < 3; ++d) predicted_[i][d] = units_.force_to_si(impulse_[d][i]);
     dem_.set_relative_drag(i, coefficient_[i], 0.0, seen, p.w(i));
-    dem_.set_drag_lump(i, lump_[i] * lattice_mass, predicted);
+    dem_.set_drag_lump(i, lump_[i] * lattice_mass, predicted_[i]);
   }
   dem_.reset_drag_impulse();
   substeps_.run(
@@ -560,9 +560,7 @@ void UnresolvedCoupling::step() {
   mean_drag_.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
     mean_drag_[i] = dem_.drag_impulse(i) / units_.dt();
-    Vec3 predicted;
-    for (int d = 0; d < 3; ++d) predicted[d] = units_.force_to_si(impulse_[d][i]);
-    pending_[i] = mean_drag_[i] - predicted;
+    pending_[i] = mean_drag_[i] - predicted_[i];
   }
   ++steps_;
 }

@@ -188,7 +188,8 @@ class UnresolvedCoupling : public Coupling {
   std::vector<std::int32_t> exchange_slot_;
   std::vector<double> exchange_weight_, response_a_, response_b_, response_k_, work_;
   std::array<std::vector<double>, 3> particle_rhs_, cell_u_, seen_, impulse_, loss_;
-  std::vector<Eigen::Vector3d> load_;  // per particle: E (lattice)
+  std::vector<Eigen::Vector3d> load_;       // per particle: E (lattice)
+  std::vector<Eigen::Vector3d> predicted_;  // per particle: the exchange's impulse / dt (SI)
   std::vector<double> lump_;
   std::vector<double> event_eps_, excess_;  // pressure_terms: eps at event cells, p - p_0
   int exchange_iterations_ = 0, most_iterations_ = 0;

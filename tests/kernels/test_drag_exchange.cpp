@@ -10,6 +10,12 @@
 //   response time far below the step) and whose drag holds its cells (k = 1e6 their masses) ends
 //   with them at one velocity, the mixture's momentum over its mass (momentum conservation), to
 //   1e-8 (the residual of the drag's finite k);
+// - why the sides are solved together: for one particle in one cell of equal mass, the step of
+//   the scheme that solved them in turn (the cell relaxed exactly toward the particle's velocity
+//   held, the particle toward the cell's, the rest handed on a step late) leaves their relative
+//   velocity decaying by its slowest eigenvalue, 0.45, 0.82 and 0.96 per step at K dt / m = 2, 10
+//   and 50 (to 0.005), where the exact pair decays by e^-4, e^-20 and e^-100; the joint solve
+//   leaves below 1 / (1 + K dt (1/m + 1/M)) of it (its backward-Euler cell);
 // - the lumps: a particle over N cells of mass m with equal weights has the lump N m; two
 //   particles sharing a cell see it less the other's response, 1 / (w^2 / (m + w a_other)).
 #include <gtest/gtest.h>
@@ -142,6 +148,46 @@ TEST(DragExchange, LockedParticleMovesWithItsCellsAsOneMass) {
               u[0], u[1], u[2], u[3]);
   EXPECT_NEAR(seen, mixture, 1e-8);
   for (int c = 0; c < s.cells; ++c) EXPECT_NEAR(u[c], mixture, 1e-8);
+}
+
+TEST(DragExchange, SolvingTheSidesInTurnStallsWhereTheJointSolveLocks) {
+  const double m = 1.0;  // the cell's fluid and the particle, lattice units (dt = 1)
+  const double expected[] = {0.45, 0.82, 0.96};
+  int c = 0;
+  for (double K : {2.0, 10.0, 50.0}) {
+    // the split's step on (u, v, P): P the particle's relative drag handed to the cell next step
+    auto split = [&](const Eigen::Vector3d& x) {
+      const double u = x[0], v = x[1], P = x[2], k = K / m;
+      const double total = -std::expm1(-k) / k * (P + K * (v - u));  // the cell, v held
+      const double D = P - total;                                    // the drag the particle gets
+      const double v1 = v + D / K * -std::expm1(-K / m);               // v^n held as its reference
+      return Eigen::Vector3d(u + total / m, v1, D - m * (v1 - v));
+    };
+    Eigen::Matrix3d A;
+    for (int j = 0; j < 3; ++j) A.col(j) = split(Eigen::Vector3d::Unit(j));
+    const Eigen::Vector3cd ev = A.eigenvalues();
+    double slowest = 0;  // the largest below the conserved momentum's 1
+    for (int j = 0; j < 3; ++j)
+      if (std::abs(std::abs(ev[j]) - 1.0) > 1e-9) slowest = std::max(slowest, std::abs(ev[j]));
+    // the joint solve from u = 1, v = 0: a = K h, k = K, the particle's response to U held
+    System s;
+    s.cells = 1;
+    s.mass = {m};
+    s.slot = {0};
+    s.weight = {1.0};
+    s.start.push_back(1);
+    const double h = -std::expm1(-K / m) / (K / m);
+    s.a = {K * h};
+    s.k = {K};
+    std::vector<double> rhs[3] = {{m * 1.0 + s.a[0] * 0.0}, {0.0}, {0.0}};
+    int iterations = 0;
+    const double U = solve(s, rhs, iterations)[0];
+    const double v = U + (0.0 - U) * std::exp(-K / m);
+    std::printf("K dt / m %.0f: split decays by %.4f per step (exact e^%.0f); joint leaves %.2e\n",
+                K, slowest, -2 * K / m, std::abs(U - v));
+    EXPECT_NEAR(slowest, expected[c++], 5e-3);
+    EXPECT_LT(std::abs(U - v), 1.0 / (1.0 + 2 * K / m));
+  }
 }
 
 TEST(DragExchange, LumpsAreTheFluidTheirCellsOffer) {
