@@ -158,10 +158,6 @@ void print_decomposition(std::ostream& os, const io::Case& c, int ranks) {
     row("blocks", "none: a case without a fluid is not split (every rank would run the whole DEM)");
     return;
   }
-  if (c.particles && c.coupling && !c.coupling->resolved) {
-    row("blocks", "none: the unresolved coupling runs on one rank so far");
-    return;
-  }
   const auto& n = c.domain.cells;
   std::array<int, 3> blocks = c.domain.blocks;
   std::string how = "(domain.blocks)";

@@ -69,16 +69,14 @@ UnresolvedCoupling::UnresolvedCoupling(lbm::Fluid& fluid, dem::DemSystem& dem, c
       units_(units),
       config_(config),
       substeps_(dem, units.dt(), config.dem_substeps),
-      mu_(dynamic_viscosity) {
+      mu_(dynamic_viscosity),
+      domain_(fluid) {
   if (!(config.smoothing_cells >= 1.0 && config.smoothing_cells <= 2.0))
     throw std::invalid_argument("the smoothing width must be between 1 and 2 cells");
   if (!(config.void_fraction_min > 0.0 && config.void_fraction_min < 1.0))
     throw std::invalid_argument("the void fraction floor must lie between 0 and 1");
-  const auto& g = fluid.grid();
   fluid.prepare_boundaries();
-  grid_ = kernels::MarkerGrid{g.ncell, g.sx, g.sxy, {g.n[0], g.n[1], g.n[2]}, {}, fluid.flags()};
-  for (int a = 0; a < 3; ++a)
-    grid_.periodic[a] = fluid.config().faces[2 * a] == lbm::FaceKind::periodic;
+  grid_ = domain_.marker_grid();
   const double cells_per_diameter = largest_diameter(config, dem) / units.dx();
   map_size_ = map_size(config, cells_per_diameter);
   if (config.map == VoidFractionMap::divided) {
@@ -90,8 +88,9 @@ UnresolvedCoupling::UnresolvedCoupling(lbm::Fluid& fluid, dem::DemSystem& dem, c
     kernels::satellite_points(points_per_diameter_, offsets_.data());
   }
   // held from the start, so that the memory a run reports at its start is what it holds
-  eps_.assign(g.ncell, 1.0);
-  mark_.assign(g.ncell, 0);
+  eps_.assign(std::size_t(grid_.ncell), 1.0);
+  rho_.assign(std::size_t(grid_.ncell), 1.0);
+  mark_.assign(std::size_t(grid_.ncell), 0);
   fluid.force_density();
   if (fluid.config().collision.model == lbm::CollisionModel::mrt)
     throw std::invalid_argument(
@@ -108,7 +107,7 @@ MemoryUse UnresolvedCoupling::memory_use(const UnresolvedCouplingConfig& config,
                                          double cells_per_diameter) {
   MemoryUse m;
   m.part = "unresolved coupling";
-  m.per_cell = sizeof(double) + sizeof(std::int32_t);
+  m.per_cell = 2 * sizeof(double) + sizeof(std::int32_t) + 1;
   const int cells = map_size(config, cells_per_diameter);
   // the map; the exchange's map with each cell once, at most the cells the particle's footprint
   // spans (its diameter plus a cell of cloud-in-cell spread each side), and per such cell the
@@ -120,7 +119,8 @@ MemoryUse UnresolvedCoupling::memory_use(const UnresolvedCouplingConfig& config,
                    unique * (sizeof(std::int32_t) + sizeof(double) + 24.0 * sizeof(double)) +
                    12 * sizeof(double) + 7 * sizeof(Vec3);
   m.detail =
-      "void fraction and cell marks 12 B per cell; " + std::to_string(cells) +
+      "void fraction, density, cell marks and flags 21 B per cell of the domain on every rank; " +
+      std::to_string(cells) +
       (config.map == VoidFractionMap::divided ? " satellite-point weights" : " smoothing cells") +
       " per particle";
   return m;
@@ -150,7 +150,10 @@ void UnresolvedCoupling::map_particles() {
   else
     kernels::build_stencils(grid_, kernels::DeltaKernel::peskin4, config_.smoothing_cells, x,
                             std::int64_t(n), out);
-  for (std::int64_t c : touched_) eps_[c] = 1.0, shift_[c] = 0.0;
+  for (std::int64_t c : touched_) {
+    eps_[c] = 1.0;
+    if (const std::int64_t l = domain_.local(c); l >= 0) shift_[l] = 0.0;
+  }
   touched_.clear();
   particle_volume_ = 0;
   for (std::size_t i = 0; i < n; ++i) {
@@ -176,7 +179,8 @@ void UnresolvedCoupling::map_particles() {
       eps_[c] = config_.void_fraction_min;
     }
   }
-  for (std::int64_t c : touched_) shift_[c] = 1.0 - eps_[c];
+  for (std::int64_t c : touched_)
+    if (const std::int64_t l = domain_.local(c); l >= 0) shift_[l] = 1.0 - eps_[c];
   const double cell_volume = std::pow(units_.dx(), 3);
   dropped_ = dropped * cell_volume;
   particle_volume_ *= cell_volume;
@@ -188,9 +192,11 @@ void UnresolvedCoupling::rescale_fluid_to_void_fraction() {
   if (touched_.empty()) return;
   const auto& g = fluid_.grid();
   const std::vector<double> rho = fluid_.density(), u = fluid_.velocity();
+  const auto& o = fluid_.block().offset;
+  // the callback gets the domain's interior coordinates
   fluid_.initialize([&](int i, int j, int k, double& r, double* v) {
-    const std::int64_t x = g.interior(i, j, k);
-    r = rho[x] * eps_[x];
+    const std::int64_t x = g.interior(i - o[0], j - o[1], k - o[2]);
+    r = rho[x] * eps_[domain_.grid().interior(i, j, k)];
     for (int d = 0; d < 3; ++d) v[d] = u[d * g.ncell + x];
   });
 }
@@ -202,24 +208,27 @@ void UnresolvedCoupling::rescale_fluid_to_void_fraction() {
 // eps does; the force (p - p_0) grad(eps) turns -grad P into -eps grad p, and (eps - 1) G makes
 // the fluid's body force eps G (the fluid adds G itself).
 void UnresolvedCoupling::pressure_terms() {
-  const auto& g = fluid_.grid();
+  const std::int64_t ncell = fluid_.grid().ncell;
   double* F = fluid_.force_density();
   for (std::int64_t c : forced_) {
-    for (int d = 0; d < 3; ++d) F[d * g.ncell + c] = 0.0;
+    if (const std::int64_t l = domain_.local(c); l >= 0)
+      for (int d = 0; d < 3; ++d) F[d * ncell + l] = 0.0;
     mark_[c] = 0;
   }
   forced_.resize(19 * touched_.size());
   forced_.resize(std::size_t(kernels::list_with_neighbours(
       grid_, touched_.data(), std::int64_t(touched_.size()), mark_.data(), forced_.data())));
-  const std::int64_t n = std::int64_t(forced_.size());
+  gather_fluid_state();
+  const std::int64_t n = std::int64_t(forced_.size()), m = std::int64_t(touched_.size());
   std::array<std::vector<double>, 3> grad_eps;
   for (int a = 0; a < 3; ++a) {
-    grad_[a].resize(n);
+    grad_[a].resize(m);
     grad_eps[a].resize(n);
+    field_[a].resize(n);
   }
   double* ge[3] = {grad_eps[0].data(), grad_eps[1].data(), grad_eps[2].data()};
   double* gp[3] = {grad_[0].data(), grad_[1].data(), grad_[2].data()};
-  const double* rho = fluid_.density().data();
+  const double* rho = rho_.data();
   kernels::lattice_gradient(grid_, eps_.data(), nullptr, forced_.data(), n, ge);
   // The intrinsic pressure p = c_s^2 rho / eps. Where particles entered or left, rho is still the
   // density before their fluid is displaced (in this step's streaming, displacement_factors), so
@@ -231,7 +240,8 @@ void UnresolvedCoupling::pressure_terms() {
     event_eps_[k] = eps_[scaled_cells_[k]];
     eps_[scaled_cells_[k]] /= scale_factors_[k];
   }
-  kernels::lattice_gradient(grid_, rho, eps_.data(), forced_.data(), n, gp);
+  // at the touched cells, the particles' (forced_ lists them first)
+  kernels::lattice_gradient(grid_, rho, eps_.data(), forced_.data(), m, gp);
   excess_.resize(n);
   for (std::int64_t i = 0; i < n; ++i)
     excess_[i] = (rho[forced_[i]] / eps_[forced_[i]] - 1.0) / 3.0;  // p - p_0
@@ -239,11 +249,42 @@ void UnresolvedCoupling::pressure_terms() {
   const auto& G = fluid_.config().body_force;
   for (std::int64_t i = 0; i < n; ++i) {
     const std::int64_t c = forced_[i];
-    for (int d = 0; d < 3; ++d) {
-      F[d * g.ncell + c] = excess_[i] * ge[d][i] + (eps_[c] - 1.0) * G[d];
-      gp[d][i] /= 3.0;
-    }
+    for (int d = 0; d < 3; ++d) field_[d][i] = excess_[i] * ge[d][i] + (eps_[c] - 1.0) * G[d];
   }
+  for (int d = 0; d < 3; ++d)
+    for (std::int64_t i = 0; i < m; ++i) gp[d][i] /= 3.0;
+}
+
+// The fluid's density at the listed cells and its velocity u^n at the touched ones, from the
+// blocks holding them.
+void UnresolvedCoupling::gather_fluid_state() {
+  const std::int64_t n = std::int64_t(forced_.size()), m = std::int64_t(touched_.size());
+  const std::int64_t ncell = fluid_.grid().ncell;
+  const double* rho = fluid_.density().data();
+  const double* u = fluid_.velocity().data();
+  gathered_.resize(std::size_t(std::max(n, 3 * m)));
+  domain_.gather(
+      forced_.data(), n, 1, [rho](std::int64_t l, double* v) { v[0] = rho[l]; }, gathered_.data());
+  for (std::int64_t i = 0; i < n; ++i) rho_[forced_[i]] = gathered_[i];
+  domain_.gather(
+      touched_.data(), m, 3,
+      [u, ncell](std::int64_t l, double* v) {
+        for (int d = 0; d < 3; ++d) v[d] = u[d * ncell + l];
+      },
+      gathered_.data());
+  for (int d = 0; d < 3; ++d) {
+    start_u_[d].resize(m);
+    for (std::int64_t s = 0; s < m; ++s) start_u_[d][s] = gathered_[3 * s + d];
+  }
+}
+
+// The force field of the first `slots` listed cells, into the cells of this rank's block.
+void UnresolvedCoupling::write_force_field(std::int64_t slots) const {
+  const std::int64_t ncell = fluid_.grid().ncell;
+  double* F = fluid_.force_density();
+  for (std::int64_t i = 0; i < slots; ++i)
+    if (const std::int64_t l = domain_.local(forced_[i]); l >= 0)
+      for (int d = 0; d < 3; ++d) F[d * ncell + l] = field_[d][i];
 }
 
 std::vector<int> UnresolvedCoupling::remove_particles(const std::vector<char>& remove) {
@@ -305,7 +346,6 @@ Vec3 UnresolvedCoupling::pending_reaction() const {
 // What each particle sees at the step's start: void fraction, fluid velocity u^n, the pressure
 // force, and the drag coefficient at its slip.
 void UnresolvedCoupling::gather_at_particles() {
-  const auto& g = fluid_.grid();
   const auto& p = dem_.particles();
   const std::size_t n = p.size();
   eps_p_.assign(n, 1.0);
@@ -313,7 +353,6 @@ void UnresolvedCoupling::gather_at_particles() {
   pressure_force_.assign(n, Vec3::Zero());
   coefficient_.assign(n, 0.0);
   v0_.resize(n);
-  const auto& u = fluid_.velocity();
   const auto& G = fluid_.config().body_force;
   for (std::size_t i = 0; i < n; ++i) {
     v0_[i] = p.v(i);
@@ -328,7 +367,7 @@ void UnresolvedCoupling::gather_at_particles() {
       const double share = w * solid_kept_[slot];
       e += w * eps_[c];
       for (int d = 0; d < 3; ++d) {
-        v[d] += w * u[d * g.ncell + c];
+        v[d] += w * start_u_[d][slot];
         pressure[d] += share * (G[d] - grad_[d][slot]);
       }
     }
@@ -408,10 +447,7 @@ void UnresolvedCoupling::exchange_coefficients() {
 // F = F_o - sum_p w_pc I_p (less G: the fluid adds G). Each particle's lump (kernels::lump_masses)
 // is the fluid its sub-steps move with it.
 void UnresolvedCoupling::implicit_reaction() {
-  const auto& g = fluid_.grid();
-  if (!scaled_cells_.empty())
-    fluid_.rescale_streamed(scaled_cells_.data(), std::int64_t(scaled_cells_.size()),
-                            scale_factors_.data(), scale_shifts_.data());
+  rescale_displaced();
   const std::int64_t m = std::int64_t(touched_.size());
   const std::int64_t n = std::int64_t(count_.size());
   streamed_rho_.resize(m);
@@ -422,16 +458,14 @@ void UnresolvedCoupling::implicit_reaction() {
     impulse_[d].resize(n);
   }
   double* j[3] = {streamed_j_[0].data(), streamed_j_[1].data(), streamed_j_[2].data()};
-  fluid_.streamed_moments(touched_.data(), m, streamed_rho_.data(), j);
-  double* F = fluid_.force_density();
+  streamed_moments(j);
   const auto& G = fluid_.config().body_force;
   // the right-hand side, into streamed_j_; the cells' velocity at the end of the last step (the
   // exchange's solution then) as the start
-  const auto& last = fluid_.velocity();
   for (std::int64_t s = 0; s < m; ++s)
     for (int d = 0; d < 3; ++d) {
-      const double other = G[d] + F[d * g.ncell + touched_[s]];
-      cell_u_[d][s] = last[d * g.ncell + touched_[s]];
+      const double other = G[d] + field_[d][s];
+      cell_u_[d][s] = start_u_[d][s];
       j[d][s] += other + particle_rhs_[d][s];
     }
   const kernels::DragExchangeMap map{n, m, exchange_start_.data(), exchange_slot_.data(),
@@ -461,7 +495,53 @@ void UnresolvedCoupling::implicit_reaction() {
   const double* seen[3] = {U[0], U[1], U[2]};
   kernels::exchange_loss(map, response_k_.data(), solved, seen, I, loss);
   for (std::int64_t s = 0; s < m; ++s)
-    for (int d = 0; d < 3; ++d) F[d * g.ncell + touched_[s]] -= loss[d][s];
+    for (int d = 0; d < 3; ++d) field_[d][s] -= loss[d][s];
+  write_force_field(m);
+}
+
+// The displaced cells of this rank's block rescaled (displacement_factors).
+void UnresolvedCoupling::rescale_displaced() {
+  local_cells_.clear();
+  local_values_.clear();
+  for (std::size_t k = 0; k < scaled_cells_.size(); ++k)
+    if (const std::int64_t l = domain_.local(scaled_cells_[k]); l >= 0) {
+      local_cells_.push_back(l);
+      local_values_.push_back(scale_factors_[k]);
+    }
+  const std::size_t n = local_cells_.size();
+  if (n == 0) return;
+  for (std::size_t k = 0; k < scaled_cells_.size(); ++k)
+    if (domain_.local(scaled_cells_[k]) >= 0) local_values_.push_back(scale_shifts_[k]);
+  fluid_.rescale_streamed(local_cells_.data(), std::int64_t(n), local_values_.data(),
+                          local_values_.data() + n);
+}
+
+// The streamed density (into streamed_rho_) and momentum of the touched cells, from the blocks
+// holding them.
+void UnresolvedCoupling::streamed_moments(double* const j[3]) {
+  const std::int64_t m = std::int64_t(touched_.size());
+  local_cells_.clear();
+  for (std::int64_t c : touched_)
+    if (const std::int64_t l = domain_.local(c); l >= 0) local_cells_.push_back(l);
+  const std::int64_t n = std::int64_t(local_cells_.size());
+  local_values_.resize(std::size_t(4 * n));
+  double* const local_j[3] = {local_values_.data() + n, local_values_.data() + 2 * n,
+                              local_values_.data() + 3 * n};
+  fluid_.streamed_moments(local_cells_.data(), n, local_values_.data(), local_j);
+  gathered_.resize(std::size_t(4 * m));
+  std::int64_t next = 0;
+  domain_.gather(
+      touched_.data(), m, 4,
+      [&](std::int64_t, double* v) {
+        v[0] = local_values_[std::size_t(next)];
+        for (int d = 0; d < 3; ++d) v[1 + d] = local_j[d][next];
+        ++next;
+      },
+      gathered_.data());
+  for (std::int64_t s = 0; s < m; ++s) {
+    streamed_rho_[s] = gathered_[4 * s];
+    for (int d = 0; d < 3; ++d) j[d][s] = gathered_[4 * s + 1 + d];
+  }
 }
 
 // A particle that enters (the feed) or leaves (an outlet) changes its cells' void fraction at
@@ -504,7 +584,6 @@ void UnresolvedCoupling::displacement_factors(std::size_t known) {
 }
 
 void UnresolvedCoupling::step() {
-  const auto& g = fluid_.grid();
   auto& p = dem_.particles();
   const std::size_t n = p.size();
   const std::size_t known = pending_.size();  // the particles before this step's new ones
@@ -523,16 +602,16 @@ void UnresolvedCoupling::step() {
   // what the exchange mispredicted last step (the particles' contacts changed within it), which
   // the particles felt and the fluid has not yet returned
   pending_.resize(n, Vec3::Zero());
-  double* F = fluid_.force_density();
   for (std::size_t i = 0; i < n; ++i) {
     Vec3 f;
     for (int d = 0; d < 3; ++d) f[d] = units_.force_to_lattice(pending_[i][d]);
     for (int t = 0; t < count_[i]; ++t) {
-      const std::int64_t c = cells_[i * map_size_ + t];
+      const std::int32_t slot = mark_[cells_[i * map_size_ + t]] - 1;
       const double w = weights_[i * map_size_ + t];
-      for (int d = 0; d < 3; ++d) F[d * g.ncell + c] -= w * f[d];
+      for (int d = 0; d < 3; ++d) field_[d][slot] -= w * f[d];
     }
   }
+  write_force_field(std::int64_t(forced_.size()));
   fluid_.step(true, [this] { implicit_reaction(); });
   const double lattice_mass = units_.density() * std::pow(units_.dx(), 3);
   predicted_.resize(n);

@@ -50,6 +50,13 @@
 // cells' fluid (dem::DemSystem::set_drag_lump) that moves with the drag's reaction, so that a
 // contact accelerates the particle together with the fluid it is held to. What the sub-steps'
 // drag gave beyond the exchange's prediction (the contacts') reaches the cells in the next step.
+//
+// On several ranks every rank runs all of this on its copy of all particles, over the domain's
+// cells (coupling/domain_cells.hpp), as it runs the whole DEM: the fluid's state at the particles'
+// cells comes from the blocks holding them twice per step (the density and velocity at the start,
+// the streamed moments in the exchange), and each rank writes the force field and the fluid's
+// displacement into its own block. The distributed run has the one-rank run's bits; the
+// coupling's work does not shrink with the ranks (the fluid's does).
 #include <Eigen/Core>
 #include <array>
 #include <string>
@@ -58,6 +65,7 @@
 #include "core/names.hpp"
 #include "core/units.hpp"
 #include "coupling/coupling.hpp"
+#include "coupling/domain_cells.hpp"
 #include "coupling/drag_correlations.hpp"
 #include "dem/dem_system.hpp"
 #include "kernels/ibm.hpp"
@@ -132,7 +140,8 @@ class UnresolvedCoupling : public Coupling {
   // Void fraction and fluid velocity (SI) seen by particle i in the last step.
   double void_fraction(std::size_t i) const { return eps_p_[i]; }
   Eigen::Vector3d fluid_velocity(std::size_t i) const { return u_p_[i]; }
-  // Void fraction of every padded cell (1 where no particle is near), as the fluid sees it.
+  // Void fraction of every padded cell of the domain (1 where no particle is near), as the fluid
+  // sees it (on one rank the domain's grid is the fluid's).
   const std::vector<double>& void_fraction_field() const { return eps_; }
   // Particle volume (m^3) the void-fraction floor dropped in the last step, and the particles'
   // whole volume then.
@@ -144,7 +153,8 @@ class UnresolvedCoupling : public Coupling {
   // The exchange solve's iterations over the run (mean, most) and the steps it did not converge in.
   std::string summary() const override;
 
-  // Bytes per cell (void fraction, marks) and per particle (map, seen fluid state, forces).
+  // Bytes per cell of the domain, on every rank (void fraction, marks, density, flags), and per
+  // particle (map, seen fluid state, forces).
   static MemoryUse memory_use(const UnresolvedCouplingConfig& config, double cells_per_diameter);
 
  private:
@@ -155,6 +165,10 @@ class UnresolvedCoupling : public Coupling {
   void exchange_coefficients();
   void implicit_reaction();
   void displacement_factors(std::size_t known);
+  void gather_fluid_state();
+  void write_force_field(std::int64_t slots) const;
+  void rescale_displaced();
+  void streamed_moments(double* const j[3]);
 
   lbm::Fluid& fluid_;
   dem::DemSystem& dem_;
@@ -162,15 +176,22 @@ class UnresolvedCoupling : public Coupling {
   UnresolvedCouplingConfig config_;
   SubCycler substeps_;
   double mu_;
+  DomainCells domain_;
   kernels::MarkerGrid grid_{};
   int points_per_diameter_ = 0, points_ = 0;
   std::vector<double> offsets_;        // satellite points, [3 * points] in diameters
-  std::vector<double> eps_;            // [ncell]
-  double* shift_ = nullptr;            // the fluid's pressure shift, 1 - eps
+  std::vector<double> eps_;            // [domain's ncell]
+  std::vector<double> rho_;            // [domain's ncell] the fluid's density, valid at forced_
+  double* shift_ = nullptr;            // the fluid's pressure shift, 1 - eps (its block)
   std::vector<std::int64_t> touched_;  // cells with eps < 1
   std::vector<double> solid_kept_;     // per touched cell: share of its solid the floor keeps
   std::vector<std::int64_t> forced_;   // cells whose force field this coupling wrote
-  std::vector<std::int32_t> mark_;     // [ncell] 1 + index in forced_, 0 if not listed
+  std::vector<std::int32_t> mark_;     // [domain's ncell] 1 + index in forced_, 0 if not listed
+  std::array<std::vector<double>, 3> field_;  // per forced cell: the force field written
+  std::array<std::vector<double>, 3> start_u_;  // per touched cell: the fluid velocity u^n
+  std::vector<double> gathered_;              // the gathers' values
+  std::vector<std::int64_t> local_cells_;     // cells of this block (the fluid's indices)
+  std::vector<double> local_values_;          // their values
   std::vector<int> count_;             // per particle: cells and weights of its map
   std::vector<std::int64_t> cells_;
   std::vector<double> weights_;

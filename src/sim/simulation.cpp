@@ -17,11 +17,6 @@ namespace cloglb::sim {
 
 Simulation::Simulation(const io::Case& c, const Setup& s, parallel::Comm comm)
     : case_(c), setup_(s), comm_(comm) {
-  if (comm_.size() > 1 && c.particles && c.coupling && !c.coupling->resolved)
-    throw UsageError("the unresolved coupling runs on one rank so far (this run has " +
-                     std::to_string(comm_.size()) +
-                     "); distributed runs take the fluid alone or resolved particles: run it "
-                     "without mpirun, or with -np 1");
   if (c.fluid_enabled) build_fluid();
   if (c.particles) build_particles();
   auto diagnostics = std::make_unique<Diagnostics>(c.run.diagnostics_every);

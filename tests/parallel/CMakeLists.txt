@@ -98,6 +98,27 @@ if(CLOGLB_HAVE_MPI)
     cloglb_run_on_ranks(dem_gas.np${np} ${np} dem-collisions.toml --set run.diagnostics_every=100
                         --require contacts)
   endforeach()
+  # Unresolved particles (every rank runs the coupling over the domain's cells). The straight
+  # compare device for 1.6 ms (1536 steps: the feed, its first contacts), cut along the flow and
+  # across it; the connected one in four blocks; the sedimentation demo, whose particles are in
+  # the fluid from the start (its rescaling to the void fraction), cut through them; and two
+  # spheres that settle into contact on the corner of the periodic faces, split on both.
+  set(unresolved_sets --set run.end_time=1.6ms --set output.vtk_interval=0.8ms
+                      --set output.checkpoint_interval=0.8ms --set run.diagnostics_every=67
+                      --require contacts)
+  foreach(np 2 3 4)
+    cloglb_run_on_ranks(unresolved_straight.np${np} ${np} compare/straight-unresolved.toml
+                        ${unresolved_sets})
+  endforeach()
+  cloglb_run_on_ranks(unresolved_straight.blocks_2x1x1 2 compare/straight-unresolved.toml
+                      --ranks-set domain.blocks=[2,1,1] ${unresolved_sets})
+  cloglb_run_on_ranks(unresolved_connected.blocks_2x2x1 4 compare/connected-unresolved.toml
+                      --ranks-set domain.blocks=[2,2,1] ${unresolved_sets})
+  cloglb_run_on_ranks(unresolved_sedimentation.np2 2 sedimentation-unresolved-demo.toml
+                      --set run.end_time=1ms --set output.vtk_interval=0.5ms
+                      --set output.checkpoint_interval=0.5ms --ranks-set domain.blocks=[2,1,1])
+  cloglb_run_on_ranks(unresolved_periodic.np4 4 ../tests/parallel/cases/unresolved-periodic.toml
+                      --require contacts --ranks-set domain.blocks=[2,2,1])
 endif()
 
 # What runs on one rank only says so, with its exit code (core/error.hpp: 2, a usage error).
@@ -111,8 +132,6 @@ if(CLOGLB_HAVE_MPI)
                          ENVIRONMENT "OMP_NUM_THREADS=1;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_btl_vader_single_copy_mechanism=none"
                          PROCESSORS 2)
   endfunction()
-  cloglb_mpi_expect(unresolved_on_two_ranks 2 "the unresolved coupling runs on one rank so far \\(this run has 2\\)"
-                    run ${PROJECT_SOURCE_DIR}/cases/sedimentation-unresolved-demo.toml --out ${CMAKE_CURRENT_BINARY_DIR}/out-unresolved)
   cloglb_mpi_expect(blocks_not_the_rank_count 3 "domain.blocks: blocks 3 x 1 x 1 make 3 blocks for 2 ranks; their product must equal the rank count"
                     run ${PROJECT_SOURCE_DIR}/cases/channel-demo.toml --set domain.blocks=[3,1,1]
                     --set run.end_time=1us --out ${CMAKE_CURRENT_BINARY_DIR}/out-blocks)
