@@ -306,24 +306,34 @@ std::vector<int> UnresolvedCoupling::remove_particles(const std::vector<char>& r
   return dem_.remove_particles(remove);
 }
 
+// The pending reaction is held for the particles the last step moved; a particle fed in since
+// (the checkpoint's DEM holds it) is new to the next step, which displaces its fluid. Cells
+// whose particles left since are given their fluid back in the next step too (event cells, in
+// the domain's indices: the same on any rank count).
 void UnresolvedCoupling::save_state(StateMap& s) const {
   auto& r = s.real["coupling/pending_reaction"];
   r.clear();
   for (const Vec3& v : pending_) r.insert(r.end(), v.data(), v.data() + 3);
   s.integer["coupling/steps"] = {steps_};
+  s.integer["coupling/event_cells"] = event_cells_;
+  s.real["coupling/event_volume"] = event_volume_;
 }
 
-// The restored particles are known ones: their fluid was displaced before the checkpoint.
 void UnresolvedCoupling::restore_state(const StateMap& s) {
   const auto& r = s.get_real("coupling/pending_reaction");
-  if (r.size() != 3 * dem_.particles().size())
+  if (r.size() % 3 != 0 || r.size() > 3 * dem_.particles().size())
     throw std::runtime_error("checkpoint state 'coupling/pending_reaction' has a wrong size");
   pending_.resize(r.size() / 3);
   for (std::size_t i = 0; i < pending_.size(); ++i)
     pending_[i] = Vec3(r[3 * i], r[3 * i + 1], r[3 * i + 2]);
   steps_ = s.scalar("coupling/steps");
-  event_cells_.clear();
-  event_volume_.clear();
+  event_cells_ = s.get_integer("coupling/event_cells");
+  event_volume_ = s.get_real("coupling/event_volume");
+  if (event_volume_.size() != event_cells_.size())
+    throw std::runtime_error("checkpoint states 'coupling/event_cells' and 'event_volume' differ in size");
+  for (std::int64_t c : event_cells_)
+    if (c < 0 || c >= grid_.ncell)
+      throw std::runtime_error("checkpoint state 'coupling/event_cells' lies outside the grid");
 }
 
 std::string UnresolvedCoupling::summary() const {

@@ -123,7 +123,8 @@ class UnresolvedCoupling : public Coupling {
   void step() override;
   // Removes them from the DEM and their pending reaction with them.
   std::vector<int> remove_particles(const std::vector<char>& remove) override;
-  // The checkpoint holds the pending reaction and the step count. The fluid's force field and
+  // The checkpoint holds the pending reaction, the step count and the cells whose particles left
+  // since the last step (their fluid is given back in the next). The fluid's force field and
   // pressure shift are rebuilt in the first step, from the moments of the restored populations
   // rather than the last step's (a restart is not bit for bit; resolved runs restart exactly).
   void save_state(StateMap& s) const override;

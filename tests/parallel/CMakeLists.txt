@@ -117,6 +117,10 @@ if(CLOGLB_HAVE_MPI)
   cloglb_run_on_ranks(unresolved_sedimentation.np2 2 sedimentation-unresolved-demo.toml
                       --set run.end_time=1ms --set output.vtk_interval=0.5ms
                       --set output.checkpoint_interval=0.5ms --ranks-set domain.blocks=[2,1,1])
+  # a restart from 2 ranks on 3, half-way at step 768, just after the feed brought a particle
+  # (its fluid is displaced in the next step, after the checkpoint); the reference restarts there
+  cloglb_run_on_ranks(unresolved_straight.restart_2_on_3 2 compare/straight-unresolved.toml
+                      --restart-on 3 --half 0.8ms --restarted-reference ${unresolved_sets})
   cloglb_run_on_ranks(unresolved_periodic.np4 4 ../tests/parallel/cases/unresolved-periodic.toml
                       --require contacts --ranks-set domain.blocks=[2,2,1])
 endif()
