@@ -121,6 +121,11 @@ if(CLOGLB_HAVE_MPI)
   # (its fluid is displaced in the next step, after the checkpoint); the reference restarts there
   cloglb_run_on_ranks(unresolved_straight.restart_2_on_3 2 compare/straight-unresolved.toml
                       --restart-on 3 --half 0.8ms --restarted-reference ${unresolved_sets})
+  # the study-scale connected device (91,000 cells of 2 um) for 0.3 ms, its first particles fed
+  cloglb_run_on_ranks(unresolved_full_connected.np2 2 compare/full/connected-unresolved.toml
+                      --set run.end_time=0.3ms --set output.vtk_interval=0.15ms
+                      --set output.checkpoint_interval=0.15ms --set run.diagnostics_every=625
+                      --require particles)
   cloglb_run_on_ranks(unresolved_periodic.np4 4 ../tests/parallel/cases/unresolved-periodic.toml
                       --require contacts --ranks-set domain.blocks=[2,2,1])
 endif()

@@ -27,6 +27,10 @@ def fmt(x, digits=3):
 
 
 def threads_of(log):
-    """The thread count a run's log says it ran on."""
-    m = re.search(r"running on (\d+) thread", open(log).read())
+    """The cores a run's log says it ran on: its threads, times its ranks on several."""
+    text = open(log).read()
+    m = re.search(r"running on (\d+) ranks x (\d+) thread", text)
+    if m:
+        return int(m.group(1)) * int(m.group(2))
+    m = re.search(r"running on (\d+) thread", text)
     return int(m.group(1)) if m else 1

@@ -9,8 +9,13 @@ writes beside this script
                  findings - all written by this script, with the command and the machine.
 
     /usr/bin/python3 validation/compare/run.py [--seeds 4] [--end-time "3 ms"] [--reuse]
+    /usr/bin/python3 validation/compare/run.py --scale full --ranks 64 [--mpiexec mpirun] ...
 
---reuse reads the runs already in validation/compare/out/ without running them again. The last
+--reuse reads the runs already in validation/compare/out/ without running them again. --scale full
+takes the study-scale pairs of cases/compare/full/ (the study's pores, 5% feed and 100 ms; a
+cluster's ensemble: the demo report states their cost) and writes report-full.md, pressure-full.png
+and events-full.png from runs in out-full/; --ranks runs each case on that many MPI ranks (any
+rank count gives the one-rank run's bits). The last
 particle snapshot of each run is read with ParaView's pvpython (validation/fouling/extract.py).
 
 Statistics: a quantity's ensemble mean m over n seeds has the standard error s / sqrt(n); a change
@@ -22,6 +27,7 @@ import csv
 import datetime
 import math
 import os
+import re
 import subprocess
 import sys
 import time
@@ -44,7 +50,14 @@ parser.add_argument("--devices", default="straight,connected,staggered")
 parser.add_argument("--reuse", action="store_true")
 parser.add_argument("--resume", action="store_true",
                     help="run only the runs that have no output yet (an interrupted ensemble)")
+parser.add_argument("--scale", choices=["demo", "full"], default="demo")
+parser.add_argument("--ranks", type=int, default=1)
+parser.add_argument("--mpiexec", default="mpirun")
 args = parser.parse_args()
+full = args.scale == "full"
+suffix = "-full" if full else ""
+cases_dir = os.path.join(root, "cases", "compare", *(["full"] if full else []))
+outputs = os.path.join(here, "out" + suffix)
 
 devices = args.devices.split(",")
 methods = ["resolved", "unresolved"]
@@ -54,19 +67,33 @@ EVENTS = ["wall_primary", "collision_assisted", "edge_adsorption", "glide", "gli
 
 
 def out_dir(device, method, seed):
-    return os.path.join(here, "out", f"{device}-{method}-seed{seed}")
+    return os.path.join(outputs, f"{device}-{method}-seed{seed}")
+
+
+def marked_cost(case):
+    """cloglb check's estimate for a case (its marked rung): core-s per simulated ms, and the
+    simulated ms the case runs."""
+    text = subprocess.run([cloglb, "check", case], check=True, capture_output=True,
+                          text=True).stdout
+    row = next(line for line in text.splitlines() if line.lstrip().startswith(">"))
+    steps = re.search(r"steps +\d+ \(([0-9.e+-]+) s simulated\)", text)
+    return float(row.split()[-2]), 1e3 * float(steps.group(1))
 
 
 def run(device, method, seed):
     out = out_dir(device, method, seed)
     log = out + ".log"
-    cmd = [cloglb, "run", os.path.join(root, "cases", "compare", f"{device}-{method}.toml"),
+    cmd = [cloglb, "run", os.path.join(cases_dir, f"{device}-{method}.toml"),
            "--set", f"feed.seed={seed}", "--set", f'run.end_time="{args.end_time}"',
            "--set", 'output.vtk_interval="1 ms"', "--out", out]
-    # the same sampling in simulated time: the resolved case's 200 steps of 0.347 us are 67 of
-    # the unresolved case's 1.04 us steps
-    if method == "unresolved":
-        cmd += ["--set", "run.diagnostics_every=67"]
+    if args.ranks > 1:
+        cmd = [args.mpiexec, "-np", str(args.ranks)] + cmd
+    # the same sampling in simulated time: the demo resolved case's 200 steps of 0.347 us are 67
+    # of the unresolved case's 1.04 us steps; the study-scale case's 2000 of 39.1 ns are 625 of
+    # 0.125 us
+    every = {"resolved": 2000, "unresolved": 625} if full else {"unresolved": 67}
+    if method in every:
+        cmd += ["--set", f"run.diagnostics_every={every[method]}"]
     start = time.time()
     with open(log, "w") as f:
         subprocess.run(cmd, check=True, stdout=f, stderr=subprocess.STDOUT)
@@ -77,7 +104,7 @@ def run(device, method, seed):
                    check=True, capture_output=True)
 
 
-os.makedirs(os.path.join(here, "out"), exist_ok=True)
+os.makedirs(outputs, exist_ok=True)
 if not args.reuse:
     for device in devices:
         for method in methods:
@@ -174,7 +201,7 @@ axes[0].set_ylabel("pressure drop (Pa)")
 axes[0].legend(fontsize=8)
 fig.suptitle(f"mean over {len(seeds)} feed seeds, band: one standard error", fontsize=9)
 fig.tight_layout()
-fig.savefig(os.path.join(here, "pressure.png"), dpi=120)
+fig.savefig(os.path.join(here, f"pressure{suffix}.png"), dpi=120)
 
 # counts side by side
 shown = ["deposits upstream", "deposits inner", "deposits downstream",
@@ -195,7 +222,7 @@ axes[-1].set_xticks(x)
 axes[-1].set_xticklabels([q.replace("events: ", "") for q in shown], rotation=40, ha="right",
                          fontsize=8)
 fig.tight_layout()
-fig.savefig(os.path.join(here, "events.png"), dpi=110)
+fig.savefig(os.path.join(here, f"events{suffix}.png"), dpi=110)
 
 
 def binomial_excess(dv, me):
@@ -235,22 +262,31 @@ lines.append("# Resolved against the study's CFD-DEM on the same scenes")
 lines.append("")
 lines.append("Written by `validation/compare/run.py`; every number below comes from its runs.")
 lines.append("")
-lines.append(f"- command: `/usr/bin/python3 validation/compare/run.py --seeds {args.seeds} "
+scale_args = f" --scale full --ranks {args.ranks}" if full else ""
+lines.append(f"- command: `/usr/bin/python3 validation/compare/run.py{scale_args} --seeds {args.seeds} "
              f"--end-time \"{args.end_time}\"{' --devices ' + args.devices if args.devices != 'straight,connected,staggered' else ''}`")
 lines.append(f"- machine: {machine.describe()}")
 lines.append(f"- date: {datetime.date.today().isoformat()}")
-lines.append(f"- cases: cases/compare/<device>-resolved.toml (immersed-boundary spheres at 6 cells "
-             f"per diameter, lubrication) and <device>-unresolved.toml (volume-averaged fluid, "
-             f"Koch-Hill drag, divided volume fraction, cells of 2.5 um: 2 per diameter), "
-             f"identical otherwise (the demo devices: pores and pillars of 10 um, 40% feed), "
-             f"run to {args.end_time} with feed seeds {seeds[0]}..{seeds[-1]}.")
+if full:
+    lines.append(f"- cases: cases/compare/full/<device>-resolved.toml (immersed-boundary spheres at 8 "
+                 f"cells per diameter, lubrication) and <device>-unresolved.toml (volume-averaged "
+                 f"fluid, Koch-Hill drag, divided volume fraction, cells of 2 um: 2.5 per "
+                 f"diameter), identical otherwise (the study-scale devices: pores and pillars of "
+                 f"20 um, the study's 5% feed), on {args.ranks} ranks, run to {args.end_time} "
+                 f"with feed seeds {seeds[0]}..{seeds[-1]}.")
+else:
+    lines.append(f"- cases: cases/compare/<device>-resolved.toml (immersed-boundary spheres at 6 cells "
+                 f"per diameter, lubrication) and <device>-unresolved.toml (volume-averaged fluid, "
+                 f"Koch-Hill drag, divided volume fraction, cells of 2.5 um: 2 per diameter), "
+                 f"identical otherwise (the demo devices: pores and pillars of 10 um, 40% feed), "
+                 f"run to {args.end_time} with feed seeds {seeds[0]}..{seeds[-1]}.")
 lines.append("- statistics: ensemble mean +- standard error over the seeds; a change is "
              "*changed* when it exceeds twice its standard error, else *not resolved*, with "
              "the smallest change this ensemble detects (twice the standard error).")
 lines.append("")
-lines.append("![pressure drop](pressure.png)")
+lines.append(f"![pressure drop](pressure{suffix}.png)")
 lines.append("")
-lines.append("![counts](events.png)")
+lines.append(f"![counts](events{suffix}.png)")
 lines.append("")
 for dv in devices:
     lines.append(f"## {dv}")
@@ -308,10 +344,27 @@ lines.append("The unresolved method's sensitivity to its cell size, on the study
              "is meant to hold), is in [sensitivity.md](sensitivity.md) "
              "(`validation/compare/sensitivity.py`).")
 lines.append("")
-lines.append("Scope: the demo devices and the first milliseconds of the study's fouling, at its "
-             "40% feed; the full devices wait for distributed unresolved runs. Events are those "
-             "the fouling monitor detects (analysis/fouling_monitor.hpp); the chance share is "
-             "the share of the time wall particles spent in the secondary minimum with a "
-             "neighbour near anyway.")
-open(os.path.join(here, "report.md"), "w").write("\n".join(lines) + "\n")
+if full:
+    lines.append(f"Scope: the study-scale devices over the first {args.end_time} of the study's "
+                 f"fouling at its 5% feed.")
+else:
+    # the study-scale ensemble's cost, from cloglb check's model (validation/speed_accuracy)
+    budget = {}
+    for me in methods:
+        total = 0.0
+        for dv in devices:
+            per_ms, length_ms = marked_cost(os.path.join(root, "cases", "compare", "full",
+                                                         f"{dv}-{me}.toml"))
+            total += per_ms * length_ms * args.seeds / 3600.0
+        budget[me] = total
+    lines.append(f"Scope: the demo devices and the first milliseconds of the study's fouling, at its "
+                 f"40% feed. The study-scale pairs are cases/compare/full/ (`run.py --scale full "
+                 f"--ranks N`; both methods run on ranks with the one-rank run's bits): their "
+                 f"ensemble of {args.seeds} seeds over the study's 100 ms costs about "
+                 f"{fmt(budget['resolved'])} core-hours resolved and {fmt(budget['unresolved'])} "
+                 f"unresolved by `cloglb check`'s cost model, a cluster's allocation rather than this "
+                 f"machine's. Events are those the fouling monitor detects "
+                 f"(analysis/fouling_monitor.hpp); the chance share is the share of the time wall "
+                 f"particles spent in the secondary minimum with a neighbour near anyway.")
+open(os.path.join(here, f"report{suffix}.md"), "w").write("\n".join(lines) + "\n")
 print("\n".join(lines))
