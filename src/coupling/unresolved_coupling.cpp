@@ -444,15 +444,24 @@ void UnresolvedCoupling::exchange_coefficients() {
   }
 }
 
-// Inside the fluid step, once streamed: the exchange solved for the touched cells' velocities
-// after the step, with the cells' other forces F_o (the field and G) held, from their streamed
-// mass rho and momentum j: rho u = j + F_o - sum_p w_pc I_p (kernels/drag_exchange.hpp). This is
+// Inside the fluid step, once streamed: the exchange solved for the touched cells' velocity over
+// the step, the lattice's (j + F / 2) / rho of Guo's forcing, with the cells' other forces F_o
+// (the field and G) held, from their streamed mass rho and momentum j:
+// rho u = j + (F_o - sum_p w_pc I_p) / 2, given to kernels/drag_exchange.hpp as the cells' mass
+// 2 rho and momentum 2 j + F_o. That is the velocity the collision relaxes to, so that in a
+// steady state a particle's drag sees the flow the lattice has; solved for the post-collision
+// velocity (j + F) / rho, a particle saw its cells' fluid F / (2 rho) faster where its drag loads
+// them, a bias growing with tau: a free sphere of 2 cells in a slit of 4 ran at 1.05, 1.06, 1.13
+// and 1.20 of the slit's peak at tau 0.8, 1, 2 and 3, and runs at 1.048-1.066 now
+// (tests/coupling/test_volume_averaged.cpp). This is
 // the study's implicit momentum exchange (its eqs. 2-3), which treats the fluid implicitly with
 // the particles' velocities held, made implicit on both sides. Solving the two sides in turn,
 // each held while the other moves, leaves a particle and its cells slipping for many steps where
 // K dt exceeds their masses: for one particle in one cell of equal mass the relative velocity
 // decays by a factor 0.45, 0.82 and 0.96 per step at K dt / m = 2, 10 and 50 instead of at once
-// (e^-4, e^-20, e^-100). The cells' force is made from the particles' impulses at the solution,
+// (the joint solve locks them: the particle ends at its cells' velocity over the step, and the
+// fluid, holding the step's whole impulse, at twice that offset from where it started, which the
+// next step's solve closes). The cells' force is made from the particles' impulses at the solution,
 // so that the momentum exchanged balances to round-off whatever the solver's residual:
 // F = F_o - sum_p w_pc I_p (less G: the fluid adds G). Each particle's lump (kernels::lump_masses)
 // is the fluid its sub-steps move with it.
@@ -470,21 +479,24 @@ void UnresolvedCoupling::implicit_reaction() {
   double* j[3] = {streamed_j_[0].data(), streamed_j_[1].data(), streamed_j_[2].data()};
   streamed_moments(j);
   const auto& G = fluid_.config().body_force;
-  // the right-hand side, into streamed_j_; the cells' velocity at the end of the last step (the
-  // exchange's solution then) as the start
-  for (std::int64_t s = 0; s < m; ++s)
+  // the right-hand side, into streamed_j_; the cells' velocity of the last step (the exchange's
+  // solution then) as the start
+  exchange_mass_.resize(m);
+  for (std::int64_t s = 0; s < m; ++s) {
+    exchange_mass_[s] = 2.0 * streamed_rho_[s];
     for (int d = 0; d < 3; ++d) {
       const double other = G[d] + field_[d][s];
       cell_u_[d][s] = start_u_[d][s];
-      j[d][s] += other + particle_rhs_[d][s];
+      j[d][s] = 2.0 * j[d][s] + other + particle_rhs_[d][s];
     }
+  }
   const kernels::DragExchangeMap map{n, m, exchange_start_.data(), exchange_slot_.data(),
                                      exchange_weight_.data()};
   work_.resize(std::size_t(14 * m + 4 * n));
   double* u[3] = {cell_u_[0].data(), cell_u_[1].data(), cell_u_[2].data()};
   const double* rhs[3] = {j[0], j[1], j[2]};
   exchange_iterations_ = kernels::solve_drag_exchange(
-      map, streamed_rho_.data(), response_a_.data(), response_k_.data(), rhs, u, kExchangeTolerance,
+      map, exchange_mass_.data(), response_a_.data(), response_k_.data(), rhs, u, kExchangeTolerance,
       kExchangeMaxIterations, work_.data());
   ++solves_;
   total_iterations_ += exchange_iterations_;

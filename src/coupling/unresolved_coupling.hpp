@@ -216,7 +216,7 @@ class UnresolvedCoupling : public Coupling {
   std::vector<double> event_eps_, excess_;  // pressure_terms: eps at event cells, p - p_0
   int exchange_iterations_ = 0, most_iterations_ = 0;
   std::int64_t total_iterations_ = 0, solves_ = 0, unconverged_ = 0;
-  std::vector<double> streamed_rho_;
+  std::vector<double> streamed_rho_, exchange_mass_;
   // cells whose particles entered or left, with the solid fraction that changed (lattice volumes
   // per cell), and the scale factors of their fluid this step
   std::vector<std::int64_t> event_cells_, scaled_cells_;

@@ -23,11 +23,14 @@
 //   in the step it arrives, so the pressure it meets is divided by the void fraction before its
 //   arrival (with the void fraction after, it met c_s^2 (1 / eps - 1) in its own cells);
 // - a particle whose response time is a twelfth of the step (K dt / m = 12), set moving through
-//   fluid at rest, ends the first step with the velocity it shares with the fluid its cells hold,
-//   m v0 / (m + M), M = 1 / sum_c (w_c^2 / m_c) from its map, within 15% (it measures 0.97e-6
-//   against 0.92e-6 m/s; solving fluid and particle in turn left it at 6.5e-6, draining its
+//   fluid at rest, ends the first step with the velocity it shares with the fluid its cells hold
+//   in the lattice's sense of the step's velocity ((j + F / 2) / rho, half the step's impulse),
+//   m v0 / (m + 2 M), M = 1 / sum_c (w_c^2 / m_c) from its map, within 15% (it measures 5.2e-7
+//   against 4.6e-7 m/s; solving fluid and particle in turn left it at 6.5e-6, draining its
 //   momentum over several steps), behind the velocity it sees by less than 1 / x of its first
 //   slip, with momentum conserved to round-off;
+// - a free sphere of 2 cells in a slit of 4 moves at the same speed at tau 0.8 to 3 within 2.5%
+//   (the TRT's steady solutions do not depend on tau at a fixed Lambda);
 // - fixed packed bed: the same arrays held still, driven by a body force G (the mean pressure
 //   gradient): the superficial velocity U reproduces the closure's G = 18 mu phi F U / d^2 within
 //   0.1%, which at phi = 0.45 is Carman-Kozeny's 180 mu U phi^2 / (eps^3 d^2) (Koch-Hill's dense
@@ -35,6 +38,7 @@
 //   printed, 17% below.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -271,19 +275,24 @@ TEST(VolumeAveragedFluid, AParticleHeldByAStiffDragMovesWithItsFluidAtOnce) {
   const double mass = s.units.density() * std::pow(kDx, 3), M = mass / mobility;
   s.coupled->step();
   const double v = s.dem->particles().v(0)[0], seen = s.coupled->fluid_velocity(0)[0];
-  const double pair = m * v0 / (m + M);
+  // the lattice's velocity of the cells over the step (Guo's, (j + F / 2) / rho) when the pair
+  // locks: the fluid holds half of the step's impulse, M U = m (v0 - U) / 2
+  const double pair = m * v0 / (m + 2 * M);
   std::printf("K dt / m %.1f: after one step v %.4e, seen %.4e m/s; the pair's %.4e; slip %.2e "
               "of the first\n", x, v, seen, pair, (v - seen) / v0);
   EXPECT_GT(x, 10);
-  // the particle ends with the pair's velocity, as momentum conservation and the drag's decay
-  // (exp(-x (1 + m / M)) < e^-10) have it, within 15% (the fluid's cells are not one body: each
-  // keeps some of its own velocity)
+  // the particle ends with the velocity it shares with its cells, as momentum conservation and
+  // the drag's decay (exp(-x) < e^-10) have it, within 15% (the fluid's cells are not one body:
+  // each keeps some of its own velocity)
   EXPECT_NEAR(v, pair, 0.15 * pair);
   // The DEM's lump holds the impulse the exchange predicted at its mean over the step while the
   // drag decays, which leaves the particle I m / (K dt (m + M)) behind its lump: below 1 / x of
   // the first slip.
   EXPECT_LT(std::abs(v - seen), v0 / x);
-  EXPECT_LT(std::abs(s.momentum(0) - p0), 1e-12 * m * v0);
+  // momentum to round-off: the fluid's, summed over 512 x 19 populations of about 1/19 each,
+  // against m v0 of 1e-5 in lattice units (the y component, zero at the start, shows the same
+  // 1e-11 of m v0 over the next steps)
+  EXPECT_LT(std::abs(s.momentum(0) - p0), 1e-10 * m * v0);
 }
 
 TEST(VolumeAveragedFluid, HinderedSettlingOfAUniformArrayFollowsTheClosure) {
@@ -340,6 +349,55 @@ TEST(VolumeAveragedFluid, PackedBedPressureDropFollowsTheClosureAndCarmanKozeny)
       U, G, closure, G / closure, carman_kozeny, G / carman_kozeny, ergun, G / ergun);
   EXPECT_NEAR(G / closure, 1.0, 1e-3);
   EXPECT_NEAR(G / carman_kozeny, 1.0, 1e-3);
+}
+
+
+// A neutrally buoyant sphere of 2 cells on the mid-plane of a slit 4 cells wide, driven by a body
+// force (Stokes flow, Re 2e-3), at steady state after 40 viscous times: its speed over the clear
+// slit's peak (the clear slit itself is exact, TRT's walls being halfway at Lambda = 3/16).
+double free_sphere_speed_in_a_slit(double tau) {
+  const double H = 4 * kDx, Umax = 1e-4, G = 8 * kMu * Umax / (H * H);
+  Units units = Units::from_tau(kDx, kNu, tau, kRho);
+  lbm::FluidConfig fc;
+  fc.cells = {8, 4, 8};
+  fc.collision.tau = tau;
+  fc.faces[2] = fc.faces[3] = lbm::FaceKind::wall;
+  fc.body_force[0] = units.force_density_to_lattice(G);
+  lbm::Fluid fluid(fc);
+  fluid.initialize([](int, int, int, double&, double*) {});
+  dem::DemConfig dc;
+  const int substeps = 4;
+  dc.dt = units.dt() / substeps;
+  dc.box.hi = Vector3d(8 * kDx, 4 * kDx, 8 * kDx);
+  dc.box.periodic = {true, false, true};
+  dem::DemSystem dem(dc);
+  dem.particles().add(Vector3d(4.1 * kDx, 2 * kDx, 4.2 * kDx), Vector3d::Zero(), kDx, kRho);
+  coupling::UnresolvedCouplingConfig cc;
+  cc.dem_substeps = substeps;
+  coupling::UnresolvedCoupling coupled(fluid, dem, units, cc, kMu);
+  const int steps = int(40 * H * H / kNu / units.dt());
+  for (int s = 0; s < steps; ++s) coupled.step();
+  return dem.particles().v(0)[0] / Umax;
+}
+
+TEST(VolumeAveragedFluid, AFreeSphereInASlitMovesAtTheSameSpeedWhateverTau) {
+  // Reference: at a fixed TRT parameter Lambda a steady Stokes solution does not depend on the
+  // viscosity's lattice value (Ginzburg, Verhaeghe & d'Humieres 2008, Commun. Comput. Phys.
+  // 3:427), so the same physical scene at another tau must give the same speed; tolerance 2.5%
+  // over tau 0.8-3. It measures 1.8%, from the particle's motion: held still, the same sphere
+  // feels the same force at every tau to 1e-6 (with 1 or 16 sub-steps alike, the speeds are the
+  // same to 5 digits). The particle and its cells exchange momentum at the lattice's
+  // velocity of the step, (j + F / 2) / rho: the post-collision velocity (j + F) / rho, which the
+  // exchange first solved for, runs F / (2 rho) ahead of it where the particle's drag loads its
+  // cells, a bias that grows with tau: that sphere ran at 1.05, 1.06, 1.13 and 1.20 U_max at tau
+  // 0.8, 1, 2 and 3.
+  std::vector<double> speed;
+  for (double tau : {0.8, 1.0, 2.0, 3.0}) {
+    speed.push_back(free_sphere_speed_in_a_slit(tau));
+    std::printf("tau %.1f: the sphere runs at %.4f U_max\n", tau, speed.back());
+  }
+  const auto [lo, hi] = std::minmax_element(speed.begin(), speed.end());
+  EXPECT_LT(*hi / *lo - 1, 0.025);
 }
 
 }  // namespace

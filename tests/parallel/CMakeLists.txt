@@ -99,12 +99,12 @@ if(CLOGLB_HAVE_MPI)
                         --require contacts)
   endforeach()
   # Unresolved particles (every rank runs the coupling over the domain's cells). The straight
-  # compare device for 1.6 ms (1536 steps: the feed, its first contacts), cut along the flow and
+  # compare device for 2.4 ms (2304 steps: the feed, its first contacts), cut along the flow and
   # across it; the connected one in four blocks; the sedimentation demo, whose particles are in
   # the fluid from the start (its rescaling to the void fraction), cut through them; and two
   # spheres that settle into contact on the corner of the periodic faces, split on both.
-  set(unresolved_sets --set run.end_time=1.6ms --set output.vtk_interval=0.8ms
-                      --set output.checkpoint_interval=0.8ms --set run.diagnostics_every=67
+  set(unresolved_sets --set run.end_time=2.4ms --set output.vtk_interval=1.2ms
+                      --set output.checkpoint_interval=1.2ms --set run.diagnostics_every=64
                       --require contacts)
   foreach(np 2 3 4)
     cloglb_run_on_ranks(unresolved_straight.np${np} ${np} compare/straight-unresolved.toml
@@ -120,7 +120,9 @@ if(CLOGLB_HAVE_MPI)
   # a restart from 2 ranks on 3, half-way at step 768, just after the feed brought a particle
   # (its fluid is displaced in the next step, after the checkpoint); the reference restarts there
   cloglb_run_on_ranks(unresolved_straight.restart_2_on_3 2 compare/straight-unresolved.toml
-                      --restart-on 3 --half 0.8ms --restarted-reference ${unresolved_sets})
+                      --restart-on 3 --half 0.8ms --restarted-reference --set run.end_time=1.6ms
+                      --set output.vtk_interval=0.8ms --set output.checkpoint_interval=0.8ms
+                      --set run.diagnostics_every=64)
   # the study-scale connected device (91,000 cells of 2 um) for 0.3 ms, its first particles fed
   cloglb_run_on_ranks(unresolved_full_connected.np2 2 compare/full/connected-unresolved.toml
                       --set run.end_time=0.3ms --set output.vtk_interval=0.15ms
