@@ -105,7 +105,8 @@ int DomainCells::owner(std::int64_t c) const {
 
 // Every rank's values in list order, each cell's from the rank whose block holds it: every rank
 // knows the list and the blocks, so the values travel without their cells.
-void DomainCells::exchange(std::int64_t n, int width, const std::int64_t* cells, double* out) {
+void DomainCells::exchange(std::int64_t n, int width, const std::int64_t* cells,
+                           double* out) const {
   const auto all = fluid_.comm().all_gather(mine_);
   bytes_sent_ += std::int64_t(mine_.size() * sizeof(double));
   std::fill(cursor_.begin(), cursor_.end(), 0);

@@ -33,7 +33,7 @@ class DomainCells {
   // on every rank: read(l, v) writes the width values of the fluid's padded cell l to v, on the
   // rank whose block holds it.
   template <class Read>
-  void gather(const std::int64_t* cells, std::int64_t n, int width, Read read, double* out);
+  void gather(const std::int64_t* cells, std::int64_t n, int width, Read read, double* out) const;
 
   // Bytes the domain's flags and the gather's buffers hold, and bytes sent so far.
   double held_bytes() const;
@@ -41,7 +41,7 @@ class DomainCells {
 
  private:
   int owner(std::int64_t c) const;
-  void exchange(std::int64_t n, int width, const std::int64_t* cells, double* out);
+  void exchange(std::int64_t n, int width, const std::int64_t* cells, double* out) const;
 
   const lbm::Fluid& fluid_;
   lbm::PaddedGrid grid_;
@@ -52,14 +52,15 @@ class DomainCells {
   std::array<int, 3> blocks_{};
   std::vector<int> rank_at_;           // [block index] the rank
   std::vector<std::uint8_t> flags_;    // the domain's cell flags (distributed runs)
-  std::vector<double> mine_;           // this block's values, in list order
-  std::vector<std::size_t> cursor_;    // [rank] the next value of its part
-  std::int64_t bytes_sent_ = 0;
+  // the gather's scratch (a const gather serves a checkpoint's const save)
+  mutable std::vector<double> mine_;         // this block's values, in list order
+  mutable std::vector<std::size_t> cursor_;  // [rank] the next value of its part
+  mutable std::int64_t bytes_sent_ = 0;
 };
 
 template <class Read>
 void DomainCells::gather(const std::int64_t* cells, std::int64_t n, int width, Read read,
-                         double* out) {
+                         double* out) const {
   if (!distributed()) {
     for (std::int64_t k = 0; k < n; ++k) read(cells[k], out + k * width);
     return;

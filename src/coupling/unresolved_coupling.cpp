@@ -259,6 +259,14 @@ void UnresolvedCoupling::pressure_terms() {
 // blocks holding them.
 void UnresolvedCoupling::gather_fluid_state() {
   const std::int64_t n = std::int64_t(forced_.size()), m = std::int64_t(touched_.size());
+  for (int d = 0; d < 3; ++d) start_u_[d].resize(m);
+  if (!restored_.empty()) {  // the first step after a restart: the checkpoint's moments
+    for (std::int64_t i = 0; i < n; ++i) rho_[forced_[i]] = restored_[4 * forced_[i]];
+    for (int d = 0; d < 3; ++d)
+      for (std::int64_t s = 0; s < m; ++s) start_u_[d][s] = restored_[4 * touched_[s] + 1 + d];
+    restored_ = {};
+    return;
+  }
   const std::int64_t ncell = fluid_.grid().ncell;
   const double* rho = fluid_.density().data();
   const double* u = fluid_.velocity().data();
@@ -272,10 +280,19 @@ void UnresolvedCoupling::gather_fluid_state() {
         for (int d = 0; d < 3; ++d) v[d] = u[d * ncell + l];
       },
       gathered_.data());
-  for (int d = 0; d < 3; ++d) {
-    start_u_[d].resize(m);
+  for (int d = 0; d < 3; ++d)
     for (std::int64_t s = 0; s < m; ++s) start_u_[d][s] = gathered_[3 * s + d];
-  }
+}
+
+// The domain's interior cells, in the order of their padded index.
+std::vector<std::int64_t> UnresolvedCoupling::interior_cells() const {
+  const auto& g = domain_.grid();
+  std::vector<std::int64_t> cells;
+  cells.reserve(std::size_t(g.interior_cells()));
+  for (int k = 0; k < g.n[2]; ++k)
+    for (int j = 0; j < g.n[1]; ++j)
+      for (int i = 0; i < g.n[0]; ++i) cells.push_back(g.interior(i, j, k));
+  return cells;
 }
 
 // The force field of the first `slots` listed cells, into the cells of this rank's block.
@@ -317,6 +334,19 @@ void UnresolvedCoupling::save_state(StateMap& s) const {
   s.integer["coupling/steps"] = {steps_};
   s.integer["coupling/event_cells"] = event_cells_;
   s.real["coupling/event_volume"] = event_volume_;
+  const std::vector<std::int64_t> cells = interior_cells();
+  const std::int64_t ncell = fluid_.grid().ncell;
+  const double* rho = fluid_.density().data();
+  const double* u = fluid_.velocity().data();
+  auto& moments = s.real["coupling/fluid_moments"];
+  moments.resize(4 * cells.size());
+  domain_.gather(
+      cells.data(), std::int64_t(cells.size()), 4,
+      [rho, u, ncell](std::int64_t l, double* v) {
+        v[0] = rho[l];
+        for (int d = 0; d < 3; ++d) v[1 + d] = u[d * ncell + l];
+      },
+      moments.data());
 }
 
 void UnresolvedCoupling::restore_state(const StateMap& s) {
@@ -334,6 +364,13 @@ void UnresolvedCoupling::restore_state(const StateMap& s) {
   for (std::int64_t c : event_cells_)
     if (c < 0 || c >= grid_.ncell)
       throw std::runtime_error("checkpoint state 'coupling/event_cells' lies outside the grid");
+  const auto& moments = s.get_real("coupling/fluid_moments");
+  const std::vector<std::int64_t> cells = interior_cells();
+  if (moments.size() != 4 * cells.size())
+    throw std::runtime_error("checkpoint state 'coupling/fluid_moments' has a wrong size");
+  restored_.assign(4 * std::size_t(grid_.ncell), 0.0);
+  for (std::size_t k = 0; k < cells.size(); ++k)
+    std::copy_n(moments.data() + 4 * k, 4, restored_.data() + 4 * cells[k]);
 }
 
 std::string UnresolvedCoupling::summary() const {

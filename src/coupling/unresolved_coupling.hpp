@@ -123,10 +123,12 @@ class UnresolvedCoupling : public Coupling {
   void step() override;
   // Removes them from the DEM and their pending reaction with them.
   std::vector<int> remove_particles(const std::vector<char>& remove) override;
-  // The checkpoint holds the pending reaction, the step count and the cells whose particles left
-  // since the last step (their fluid is given back in the next). The fluid's force field and
-  // pressure shift are rebuilt in the first step, from the moments of the restored populations
-  // rather than the last step's (a restart is not bit for bit; resolved runs restart exactly).
+  // The checkpoint holds the pending reaction, the step count, the cells whose particles left
+  // since the last step (their fluid is given back in the next) and the fluid's density and
+  // velocity over the domain (the moments of the last step, which the next one reads at the
+  // particles' cells: the populations alone do not give them, the velocity holding half the step's
+  // force). The fluid's force field and pressure shift are rebuilt in the first step from the
+  // particles' map, as every step rebuilds them: a restart continues the run to the bit.
   void save_state(StateMap& s) const override;
   void restore_state(const StateMap& s) override;
   std::int64_t steps_done() const override { return steps_; }
@@ -170,6 +172,7 @@ class UnresolvedCoupling : public Coupling {
   void write_force_field(std::int64_t slots) const;
   void rescale_displaced();
   void streamed_moments(double* const j[3]);
+  std::vector<std::int64_t> interior_cells() const;
 
   lbm::Fluid& fluid_;
   dem::DemSystem& dem_;
@@ -191,6 +194,7 @@ class UnresolvedCoupling : public Coupling {
   std::array<std::vector<double>, 3> field_;  // per forced cell: the force field written
   std::array<std::vector<double>, 3> start_u_;  // per touched cell: the fluid velocity u^n
   std::vector<double> gathered_;              // the gathers' values
+  std::vector<double> restored_;  // [4 x domain's ncell] a checkpoint's moments, until read
   std::vector<std::int64_t> local_cells_;     // cells of this block (the fluid's indices)
   std::vector<double> local_values_;          // their values
   std::vector<int> count_;             // per particle: cells and weights of its map

@@ -117,12 +117,17 @@ if(CLOGLB_HAVE_MPI)
   cloglb_run_on_ranks(unresolved_sedimentation.np2 2 sedimentation-unresolved-demo.toml
                       --set run.end_time=1ms --set output.vtk_interval=0.5ms
                       --set output.checkpoint_interval=0.5ms --ranks-set domain.blocks=[2,1,1])
-  # a restart from 2 ranks on 3, half-way at step 768, just after the feed brought a particle
-  # (its fluid is displaced in the next step, after the checkpoint); the reference restarts there
+  # restarts on another rank count, to the bit: the straight device from 2 ranks on 3, half-way
+  # at step 768, just after the feed brought a particle (its fluid is displaced in the next step,
+  # after the checkpoint); the sedimentation demo from 2 on 3, cut through its particles
   cloglb_run_on_ranks(unresolved_straight.restart_2_on_3 2 compare/straight-unresolved.toml
-                      --restart-on 3 --half 0.8ms --restarted-reference --set run.end_time=1.6ms
+                      --restart-on 3 --half 0.8ms --set run.end_time=1.6ms
                       --set output.vtk_interval=0.8ms --set output.checkpoint_interval=0.8ms
                       --set run.diagnostics_every=64)
+  cloglb_run_on_ranks(unresolved_sedimentation.restart_2_on_3 2 sedimentation-unresolved-demo.toml
+                      --restart-on 3 --half 0.5ms --set run.end_time=1ms
+                      --set output.vtk_interval=0.5ms --set output.checkpoint_interval=0.5ms
+                      --set run.diagnostics_every=10 --ranks-set domain.blocks=[2,1,1])
   # the study-scale connected device (91,000 cells of 2 um) for 0.3 ms, its first particles fed
   cloglb_run_on_ranks(unresolved_full_connected.np2 2 compare/full/connected-unresolved.toml
                       --set run.end_time=0.3ms --set output.vtk_interval=0.15ms

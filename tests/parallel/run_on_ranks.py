@@ -11,13 +11,10 @@ for: the column of the one-rank run's diagnostics must become nonzero (contacts,
 collision). --threads T runs both with T OpenMP threads per rank (hybrid; passive waiting,
 so that the oversubscribed cores of a small machine are not spent spinning). With --restart-on, the run
 stops half-way on the first rank count and continues from its checkpoint on the second, and the
-result must still be the one-rank run's to the bit. With --restarted-reference as well, the
-one-rank reference stops and restarts at the same point (for a coupling whose restart does not
-continue an uninterrupted run to the bit, the unresolved one: its restart must still give the
-same bits on any rank count).
+result must still be the one-rank run's to the bit.
 
-usage: run_on_ranks.py CLOGLB MPIEXEC "FLAGS" WORKDIR NP CASE [--restart-on M [--restarted-reference]]
-                       [--set k=v ...] [--require COLUMN] [--threads T]
+usage: run_on_ranks.py CLOGLB MPIEXEC "FLAGS" WORKDIR NP CASE [--restart-on M] [--set k=v ...]
+                       [--require COLUMN] [--threads T]
 """
 import argparse
 import os
@@ -128,7 +125,6 @@ def main():
     ap.add_argument("case")
     ap.add_argument("--restart-on", type=int, default=0)
     ap.add_argument("--half", default="")
-    ap.add_argument("--restarted-reference", action="store_true")
     ap.add_argument("--set", action="append", default=[])
     ap.add_argument("--ranks-set", action="append", default=[],
                     help="a --set for the runs on several ranks only (domain.blocks)")
@@ -147,14 +143,7 @@ def main():
     mpi = [a.mpiexec] + a.flags.split() + ["-x", "OMP_NUM_THREADS"]
     if a.threads > 1:
         mpi += ["-x", "OMP_WAIT_POLICY"]
-    if a.restarted_reference:
-        one_first = os.path.join(a.workdir, "one-first")
-        run([a.cloglb, "run", a.case, *sets, "--threads", str(a.threads),
-             "--set", f"run.end_time={a.half}", "--out", one_first], env)
-        run([a.cloglb, "run", a.case, *sets, "--threads", str(a.threads), "--out", one,
-             "--restart", os.path.join(one_first, "checkpoint.h5")], env)
-    else:
-        run([a.cloglb, "run", a.case, *sets, "--threads", str(a.threads), "--out", one], env)
+    run([a.cloglb, "run", a.case, *sets, "--threads", str(a.threads), "--out", one], env)
     if a.require:
         column = datasets(os.path.join(one, "run.h5"))["diagnostics/" + a.require]
         if not np.any(column != 0):
@@ -167,8 +156,6 @@ def main():
         run(mpi + ["-np", str(a.restart_on), a.cloglb, "run", a.case, *sets, "--out", many,
                    "--restart", os.path.join(first, "checkpoint.h5")], env)
         what = f"{a.np} ranks to {a.half}, then {a.restart_on} ranks from its checkpoint"
-        if a.restarted_reference:
-            what += " (the reference restarted there too)"
     else:
         run(mpi + ["-np", str(a.np), a.cloglb, "run", a.case, *ranks_sets, "--out", many], env)
         what = f"{a.np} ranks" + (f" x {a.threads} threads" if a.threads > 1 else "")
