@@ -35,18 +35,33 @@ inline std::int64_t padded(const MarkerGrid& g, const int c[3]) {
   return (c[0] + 1) + g.sx * (c[1] + 1) + g.sxy * (c[2] + 1);
 }
 
-// The padded index of padded cell x's neighbour along c_q, across periodic faces; -1 beyond a
-// closed face.
-inline std::int64_t neighbour(const MarkerGrid& g, std::int64_t x, int q) {
+// The padded indices of padded cell x's neighbours along c_q, q = 1..18, into y[q] (y[0] = x),
+// across periodic faces; -1 beyond a closed face. The cell's coordinates are found once (three
+// integer divisions), and a cell a cell away from every face takes the strides alone: found per
+// link, the divisions cost as much as the gradient's arithmetic.
+inline void neighbours(const MarkerGrid& g, std::int64_t x, std::int64_t y[d3q19::Q]) {
   using namespace d3q19;
   const int c[3] = {int(x % g.sx) - 1, int((x / g.sx) % (g.n[1] + 2)) - 1, int(x / g.sxy) - 1};
-  const int e[3] = {cx[q], cy[q], cz[q]};
-  int y[3];
-  for (int a = 0; a < 3; ++a) {
-    y[a] = inside(c[a] + e[a], g.n[a], g.periodic[a]);
-    if (y[a] < 0) return -1;
+  const std::int64_t stride[3] = {1, g.sx, g.sxy};
+  bool away = true;
+  for (int a = 0; a < 3; ++a) away = away && c[a] >= 1 && c[a] <= g.n[a] - 2;
+  y[0] = x;
+  if (away) {
+    for (int q = 1; q < Q; ++q) y[q] = x + cx[q] + cy[q] * g.sx + cz[q] * g.sxy;
+    return;
   }
-  return padded(g, y);
+  // per axis the padded offset of the coordinate one below, at and one above (-1: beyond)
+  std::int64_t offset[3][3];
+  for (int a = 0; a < 3; ++a)
+    for (int e = -1; e <= 1; ++e) {
+      const int t = inside(c[a] + e, g.n[a], g.periodic[a]);
+      offset[a][e + 1] = t < 0 ? -1 : (t + 1) * stride[a];
+    }
+  for (int q = 1; q < Q; ++q) {
+    const std::int64_t ox = offset[0][cx[q] + 1], oy = offset[1][cy[q] + 1],
+                       oz = offset[2][cz[q] + 1];
+    y[q] = ox < 0 || oy < 0 || oz < 0 ? -1 : ox + oy + oz;
+  }
 }
 
 }  // namespace
@@ -94,12 +109,14 @@ void divided_stencils(const MarkerGrid& g, const double* offsets, int points,
 void lattice_gradient(const MarkerGrid& g, const double* value, const double* divisor,
                       const std::int64_t* cells, std::int64_t n, double* const grad[3]) {
   using namespace d3q19;
+  std::int64_t around[Q];
   for (std::int64_t i = 0; i < n; ++i) {
     const std::int64_t x = cells[i];
     const double own = divisor ? value[x] / divisor[x] : value[x];
     double s[3] = {0, 0, 0};
+    neighbours(g, x, around);
     for (int q = 1; q < Q; ++q) {
-      const std::int64_t y = neighbour(g, x, q);
+      const std::int64_t y = around[q];
       double v = own;
       if (y >= 0 && (!g.solid || g.solid[y] == 0)) v = divisor ? value[y] / divisor[y] : value[y];
       const int e[3] = {cx[q], cy[q], cz[q]};
@@ -119,10 +136,11 @@ std::int64_t list_with_neighbours(const MarkerGrid& g, const std::int64_t* cells
       slot[cells[i]] = std::int32_t(listed);
     }
   const std::int64_t own = listed;
+  std::int64_t around[Q];
   for (std::int64_t i = 0; i < own; ++i) {
-    const std::int64_t x = list[i];
+    neighbours(g, list[i], around);
     for (int q = 1; q < Q; ++q) {
-      const std::int64_t y = neighbour(g, x, q);
+      const std::int64_t y = around[q];
       if (y < 0 || (g.solid && g.solid[y] != 0) || slot[y] != 0) continue;
       list[listed++] = y;
       slot[y] = std::int32_t(listed);

@@ -12,6 +12,7 @@
 //   build/release/tests/bench/bench_drag_exchange --benchmark_counters_tabular=true
 #include <benchmark/benchmark.h>
 
+#include <array>
 #include <cmath>
 #include <map>
 #include <random>
@@ -116,6 +117,61 @@ void exchange(benchmark::State& state) {
   state.counters["MB_per_iteration"] = (2 * 64 * entries + 240 * double(e.cells)) / 1e6;
 }
 
+// The lists and gradients the coupling forms every step before the exchange
+// (kernels/void_fraction.hpp): the particles' cells with their neighbours, the void fraction's
+// gradient there and the pressure's at the particles' cells, over the same scene. They read 18
+// neighbours per listed cell: 8 B of the field (and 8 of the divisor) and a flag byte each, and
+// the slot marks (4 B) once more for the list.
+void neighbour_lists(benchmark::State& state) {
+  const int n = int(state.range(0));
+  const double phi = double(state.range(1)) / 100;
+  cloglb::lbm::PaddedGrid g({n, n, n});
+  const std::vector<std::uint8_t> flags(g.ncell, 0);
+  const cloglb::kernels::MarkerGrid mg{g.ncell, g.sx, g.sxy, {n, n, n}, {true, true, true},
+                                       flags.data()};
+  const int points = cloglb::kernels::satellite_points(6, nullptr);
+  std::vector<double> offsets(3 * points), w(8 * points);
+  std::vector<std::int64_t> cells(8 * points), touched;
+  cloglb::kernels::satellite_points(6, offsets.data());
+  const double d = 2.0, volume = M_PI / 6 * d * d * d;
+  const int particles = int(phi * n * n * n / volume);
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> at(0, n);
+  std::vector<double> eps(g.ncell, 1.0), rho(g.ncell, 1.0);
+  for (int p = 0; p < particles; ++p) {
+    double xs[3] = {at(rng), at(rng), at(rng)};
+    const double* x[3] = {&xs[0], &xs[1], &xs[2]};
+    int count = 0;
+    cloglb::kernels::divided_stencils(mg, offsets.data(), points, x, &d, 1,
+                                      {8 * points, &count, cells.data(), w.data()});
+    for (int t = 0; t < count; ++t) {
+      if (eps[cells[t]] == 1.0) touched.push_back(cells[t]);
+      eps[cells[t]] -= volume * w[t];
+    }
+  }
+  for (auto& r : rho) r = 1.0 + 1e-3 * at(rng) / n;
+  const std::int64_t m = std::int64_t(touched.size());
+  std::vector<std::int32_t> slot(g.ncell, 0);
+  std::vector<std::int64_t> listed(19 * m);
+  std::array<std::vector<double>, 6> grad;
+  for (auto& v : grad) v.resize(19 * m);
+  std::int64_t forced = 0;
+  for (auto _ : state) {
+    for (std::int64_t i = 0; i < forced; ++i) slot[listed[i]] = 0;
+    forced = cloglb::kernels::list_with_neighbours(mg, touched.data(), m, slot.data(),
+                                                   listed.data());
+    double* ge[3] = {grad[0].data(), grad[1].data(), grad[2].data()};
+    double* gp[3] = {grad[3].data(), grad[4].data(), grad[5].data()};
+    cloglb::kernels::lattice_gradient(mg, eps.data(), nullptr, listed.data(), forced, ge);
+    cloglb::kernels::lattice_gradient(mg, rho.data(), eps.data(), listed.data(), m, gp);
+    benchmark::DoNotOptimize(grad[0].data());
+  }
+  state.counters["touched_cells"] = double(m);
+  state.counters["listed_cells"] = double(forced);
+  state.counters["MB_read"] = (18 * (4 + 1) * double(m) + 18 * (8 + 1) * double(forced) +
+                               18 * (16 + 1) * double(m)) / 1e6;
+}
+
 // the fluid step over the same box, for the ratio
 void sweep(benchmark::State& state) {
   const int n = int(state.range(0));
@@ -128,6 +184,7 @@ void sweep(benchmark::State& state) {
 }
 
 BENCHMARK(exchange)->Args({32, 10})->Args({32, 30})->Unit(benchmark::kMillisecond);
+BENCHMARK(neighbour_lists)->Args({32, 10})->Args({32, 30})->Unit(benchmark::kMillisecond);
 BENCHMARK(sweep)->Arg(32)->Unit(benchmark::kMillisecond);
 
 }  // namespace

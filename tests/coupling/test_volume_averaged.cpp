@@ -4,7 +4,9 @@
 // - the divided map: 32 and 81 satellite points for 4 and 5 per diameter (counted by hand); its
 //   weights sum to one and their centroid is the particle's centre to round-off (cloud-in-cell
 //   keeps the first moment); a shift of 1e-6 cells moves no weight by more than 1e-5 (continuous
-//   in the position); the lattice gradient of a linear field is its slope to round-off;
+//   in the position); the lattice gradient of a linear field is its slope to round-off; the
+//   gradient and the neighbour list at every cell of a grid with periodic and closed faces and a
+//   solid cell are their link-by-link definitions to the bit;
 // - rest: a fluid at rest around fixed particles stays at rest to round-off (1e-15 lattice
 //   units; with the plain equilibrium and the force p grad(eps) alone it flowed at 7e-4);
 // - hindered settling: a periodic array of 8 spheres per cell (every cell the same void
@@ -175,6 +177,54 @@ TEST(VoidFractionMap, SatellitePointsKeepVolumeAndCentroidAndMoveContinuously) {
   EXPECT_NEAR(gx, 0.3, 1e-14);
   EXPECT_NEAR(gy, -0.2, 1e-14);
   EXPECT_NEAR(gz, 0.7, 1e-14);
+}
+
+// The lattice gradient and the neighbour list at every cell of a small grid whose faces are
+// periodic along x and z and closed along y, with a solid cell, against their definitions link
+// by link (a neighbour beyond a closed face or solid gives the cell's own value; periodic faces
+// wrap): the same bits at the cells a cell away from every face, which take the strides alone,
+// and at those next to a face.
+TEST(VoidFractionMap, LatticeGradientAndNeighbourListFollowTheirDefinitionsAtEveryCell) {
+  const int n[3] = {5, 4, 3};
+  lbm::PaddedGrid g({n[0], n[1], n[2]});
+  std::vector<std::uint8_t> solid(g.ncell, 0);
+  solid[g.interior(2, 1, 1)] = 1;
+  const kernels::MarkerGrid mg{g.ncell, g.sx, g.sxy, {n[0], n[1], n[2]}, {true, false, true},
+                               solid.data()};
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(0.5, 1.5);
+  std::vector<double> v(g.ncell), e(g.ncell);
+  for (auto& x : v) x = u(rng);
+  for (auto& x : e) x = u(rng);
+  auto wrap = [](int c, int m) { return ((c % m) + m) % m; };
+  for (int k = 0; k < n[2]; ++k)
+    for (int j = 0; j < n[1]; ++j)
+      for (int i = 0; i < n[0]; ++i) {
+        const std::int64_t x = g.interior(i, j, k);
+        if (solid[x]) continue;
+        double gr[3];
+        double* grad[3] = {&gr[0], &gr[1], &gr[2]};
+        kernels::lattice_gradient(mg, v.data(), e.data(), &x, 1, grad);
+        std::vector<std::int32_t> slot(g.ncell, 0);
+        std::vector<std::int64_t> list(19);
+        const std::int64_t listed = kernels::list_with_neighbours(mg, &x, 1, slot.data(), list.data());
+        double s[3] = {0, 0, 0};
+        std::vector<std::int64_t> expected = {x};
+        for (int q = 1; q < 19; ++q) {
+          const int c[3] = {d3q19::cx[q], d3q19::cy[q], d3q19::cz[q]};
+          const int y = j + c[1];
+          std::int64_t to = -1;
+          if (y >= 0 && y < n[1]) to = g.interior(wrap(i + c[0], n[0]), y, wrap(k + c[2], n[2]));
+          const bool fluid = to >= 0 && solid[to] == 0;
+          const double value = fluid ? v[to] / e[to] : v[x] / e[x];
+          for (int a = 0; a < 3; ++a) s[a] += d3q19::w[q] * c[a] * value;
+          if (fluid && std::find(expected.begin(), expected.end(), to) == expected.end())
+            expected.push_back(to);
+        }
+        for (int a = 0; a < 3; ++a) EXPECT_EQ(gr[a], s[a] / d3q19::cs2) << i << " " << j << " " << k;
+        EXPECT_EQ(std::vector<std::int64_t>(list.begin(), list.begin() + listed), expected)
+            << i << " " << j << " " << k;
+      }
 }
 
 // The void fraction a particle sees in its own map (weights times its cells' eps), over 400
