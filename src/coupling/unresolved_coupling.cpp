@@ -228,7 +228,6 @@ void UnresolvedCoupling::pressure_terms() {
   }
   double* ge[3] = {grad_eps[0].data(), grad_eps[1].data(), grad_eps[2].data()};
   double* gp[3] = {grad_[0].data(), grad_[1].data(), grad_[2].data()};
-  const double* rho = rho_.data();
   kernels::lattice_gradient(grid_, eps_.data(), nullptr, forced_.data(), n, ge);
   // The intrinsic pressure p = c_s^2 rho / eps. Where particles entered or left, rho is still the
   // density before their fluid is displaced (in this step's streaming, displacement_factors), so
@@ -240,11 +239,12 @@ void UnresolvedCoupling::pressure_terms() {
     event_eps_[k] = eps_[scaled_cells_[k]];
     eps_[scaled_cells_[k]] /= scale_factors_[k];
   }
-  // at the touched cells, the particles' (forced_ lists them first)
-  kernels::lattice_gradient(grid_, rho, eps_.data(), forced_.data(), m, gp);
+  // rho / eps at the listed cells, in place of rho (each once: its gradient at the touched cells,
+  // the particles' (forced_ lists them first), reads 18 neighbours of each)
+  for (std::int64_t c : forced_) rho_[c] /= eps_[c];
+  kernels::lattice_gradient(grid_, rho_.data(), nullptr, forced_.data(), m, gp);
   excess_.resize(n);
-  for (std::int64_t i = 0; i < n; ++i)
-    excess_[i] = (rho[forced_[i]] / eps_[forced_[i]] - 1.0) / 3.0;  // p - p_0
+  for (std::int64_t i = 0; i < n; ++i) excess_[i] = (rho_[forced_[i]] - 1.0) / 3.0;  // p - p_0
   for (std::size_t k = 0; k < scaled_cells_.size(); ++k) eps_[scaled_cells_[k]] = event_eps_[k];
   const auto& G = fluid_.config().body_force;
   for (std::int64_t i = 0; i < n; ++i) {

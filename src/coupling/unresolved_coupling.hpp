@@ -185,7 +185,7 @@ class UnresolvedCoupling : public Coupling {
   int points_per_diameter_ = 0, points_ = 0;
   std::vector<double> offsets_;        // satellite points, [3 * points] in diameters
   std::vector<double> eps_;            // [domain's ncell]
-  std::vector<double> rho_;            // [domain's ncell] the fluid's density, valid at forced_
+  std::vector<double> rho_;  // [domain's ncell] the fluid's density, then rho / eps, at forced_
   double* shift_ = nullptr;            // the fluid's pressure shift, 1 - eps (its block)
   std::vector<std::int64_t> touched_;  // cells with eps < 1
   std::vector<double> solid_kept_;     // per touched cell: share of its solid the floor keeps
