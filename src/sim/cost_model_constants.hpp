@@ -7,7 +7,7 @@
 namespace cloglb::sim {
 
 constexpr double kPerCell = 3.208e-08, kPerMarkerIteration = 6.968e-07,
-                 kPerSubstep = 1.697e-07, kPerMapEntry = 3.086e-08;
+                 kPerSubstep = 1.697e-07, kPerMapEntry = 2.930e-08;
 
 // The solved forcing's mean conjugate-gradient iterations per fluid step on the base rung's
 // demo (6 cells per diameter, 5 ms); its set-up costs another 1.5 sweeps.
