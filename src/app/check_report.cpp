@@ -190,13 +190,13 @@ void print_decomposition(std::ostream& os, const io::Case& c, int ranks) {
                            num(bytes / (padded * 2 * 19 * real) * 100) +
                            " % of its sweep's population traffic)");
   if (c.particles && c.coupling && !c.coupling->resolved)
-    row("particles", "on every rank (each moves all of them and runs the unresolved coupling over "
-                     "the domain's cells, " +
-                         num(double(c.domain.cells[0] + 2) * (c.domain.cells[1] + 2) *
-                             (c.domain.cells[2] + 2) *
-                             coupling::UnresolvedCoupling::memory_use({}, 2.0).per_cell / 1e6) +
-                         " MB on every rank); the fluid's state at their cells comes from the "
-                         "blocks holding them, so any rank count gives the one-rank run's bits");
+    row("particles",
+        "on every rank (each moves all of them and runs the unresolved coupling over "
+        "the domain's cells, " +
+            num(double(c.domain.cells[0] + 2) * (c.domain.cells[1] + 2) * (c.domain.cells[2] + 2) *
+                coupling::UnresolvedCoupling::memory_use({}, 2.0).per_cell / 1e6) +
+            " MB on every rank); the fluid's state at their cells comes from the "
+            "blocks holding them, so any rank count gives the one-rank run's bits");
   else if (c.particles)
     row("particles", "on every rank (each moves all of them); each rank forces the markers in its "
                      "block, and the sums over a sphere are exact, so any rank count gives the "

@@ -5,8 +5,7 @@
 
 namespace cloglb::coupling {
 
-DomainCells::DomainCells(const lbm::Fluid& fluid)
-    : fluid_(fluid), grid_(fluid.config().cells) {
+DomainCells::DomainCells(const lbm::Fluid& fluid) : fluid_(fluid), grid_(fluid.config().cells) {
   periodic_ = lbm::periodic_axes(fluid.config().faces);
   if (!distributed()) {
     grid_ = fluid.grid();
@@ -35,9 +34,9 @@ DomainCells::DomainCells(const lbm::Fluid& fluid)
   for (int q = 0; q < ranks; ++q) {
     std::size_t index = 0, stride = 1;
     for (int a = 0; a < 3; ++a) {
-      index += stride * std::size_t(std::lower_bound(cuts_[a].begin(), cuts_[a].end(),
-                                                     block_offset_[q][a]) -
-                                    cuts_[a].begin());
+      index += stride *
+               std::size_t(std::lower_bound(cuts_[a].begin(), cuts_[a].end(), block_offset_[q][a]) -
+                           cuts_[a].begin());
       stride *= std::size_t(blocks_[a]);
     }
     rank_at_[index] = q;

@@ -50,8 +50,8 @@ class DomainCells {
   std::vector<std::array<int, 3>> block_offset_, block_cells_;  // every rank's block
   std::array<std::vector<int>, 3> cuts_;  // block starts along each axis, ascending
   std::array<int, 3> blocks_{};
-  std::vector<int> rank_at_;           // [block index] the rank
-  std::vector<std::uint8_t> flags_;    // the domain's cell flags (distributed runs)
+  std::vector<int> rank_at_;         // [block index] the rank
+  std::vector<std::uint8_t> flags_;  // the domain's cell flags (distributed runs)
   // the gather's scratch (a const gather serves a checkpoint's const save)
   mutable std::vector<double> mine_;         // this block's values, in list order
   mutable std::vector<std::size_t> cursor_;  // [rank] the next value of its part

@@ -360,7 +360,8 @@ void UnresolvedCoupling::restore_state(const StateMap& s) {
   event_cells_ = s.get_integer("coupling/event_cells");
   event_volume_ = s.get_real("coupling/event_volume");
   if (event_volume_.size() != event_cells_.size())
-    throw std::runtime_error("checkpoint states 'coupling/event_cells' and 'event_volume' differ in size");
+    throw std::runtime_error(
+        "checkpoint states 'coupling/event_cells' and 'event_volume' differ in size");
   for (std::int64_t c : event_cells_)
     if (c < 0 || c >= grid_.ncell)
       throw std::runtime_error("checkpoint state 'coupling/event_cells' lies outside the grid");
@@ -533,8 +534,8 @@ void UnresolvedCoupling::implicit_reaction() {
   double* u[3] = {cell_u_[0].data(), cell_u_[1].data(), cell_u_[2].data()};
   const double* rhs[3] = {j[0], j[1], j[2]};
   exchange_iterations_ = kernels::solve_drag_exchange(
-      map, exchange_mass_.data(), response_a_.data(), response_k_.data(), rhs, u, kExchangeTolerance,
-      kExchangeMaxIterations, work_.data());
+      map, exchange_mass_.data(), response_a_.data(), response_k_.data(), rhs, u,
+      kExchangeTolerance, kExchangeMaxIterations, work_.data());
   ++solves_;
   total_iterations_ += exchange_iterations_;
   most_iterations_ = std::max(most_iterations_, exchange_iterations_);

@@ -186,17 +186,17 @@ class UnresolvedCoupling : public Coupling {
   std::vector<double> offsets_;        // satellite points, [3 * points] in diameters
   std::vector<double> eps_;            // [domain's ncell]
   std::vector<double> rho_;  // [domain's ncell] the fluid's density, then rho / eps, at forced_
-  double* shift_ = nullptr;            // the fluid's pressure shift, 1 - eps (its block)
+  double* shift_ = nullptr;  // the fluid's pressure shift, 1 - eps (its block)
   std::vector<std::int64_t> touched_;  // cells with eps < 1
   std::vector<double> solid_kept_;     // per touched cell: share of its solid the floor keeps
   std::vector<std::int64_t> forced_;   // cells whose force field this coupling wrote
   std::vector<std::int32_t> mark_;     // [domain's ncell] 1 + index in forced_, 0 if not listed
-  std::array<std::vector<double>, 3> field_;  // per forced cell: the force field written
+  std::array<std::vector<double>, 3> field_;    // per forced cell: the force field written
   std::array<std::vector<double>, 3> start_u_;  // per touched cell: the fluid velocity u^n
-  std::vector<double> gathered_;              // the gathers' values
+  std::vector<double> gathered_;                // the gathers' values
   std::vector<double> restored_;  // [4 x domain's ncell] a checkpoint's moments, until read
-  std::vector<std::int64_t> local_cells_;     // cells of this block (the fluid's indices)
-  std::vector<double> local_values_;          // their values
+  std::vector<std::int64_t> local_cells_;  // cells of this block (the fluid's indices)
+  std::vector<double> local_values_;       // their values
   std::vector<int> count_;             // per particle: cells and weights of its map
   std::vector<std::int64_t> cells_;
   std::vector<double> weights_;

@@ -127,7 +127,7 @@ void neighbour_lists(benchmark::State& state) {
   const double phi = double(state.range(1)) / 100;
   cloglb::lbm::PaddedGrid g({n, n, n});
   const std::vector<std::uint8_t> flags(g.ncell, 0);
-  const cloglb::kernels::MarkerGrid mg{g.ncell, g.sx, g.sxy, {n, n, n}, {true, true, true},
+  const cloglb::kernels::MarkerGrid mg{g.ncell,     g.sx, g.sxy, {n, n, n}, {true, true, true},
                                        flags.data()};
   const int points = cloglb::kernels::satellite_points(6, nullptr);
   std::vector<double> offsets(3 * points), w(8 * points);
@@ -158,8 +158,8 @@ void neighbour_lists(benchmark::State& state) {
   std::int64_t forced = 0;
   for (auto _ : state) {
     for (std::int64_t i = 0; i < forced; ++i) slot[listed[i]] = 0;
-    forced = cloglb::kernels::list_with_neighbours(mg, touched.data(), m, slot.data(),
-                                                   listed.data());
+    forced =
+        cloglb::kernels::list_with_neighbours(mg, touched.data(), m, slot.data(), listed.data());
     double* ge[3] = {grad[0].data(), grad[1].data(), grad[2].data()};
     double* gp[3] = {grad[3].data(), grad[4].data(), grad[5].data()};
     cloglb::kernels::lattice_gradient(mg, eps.data(), nullptr, listed.data(), forced, ge);
@@ -168,8 +168,8 @@ void neighbour_lists(benchmark::State& state) {
   }
   state.counters["touched_cells"] = double(m);
   state.counters["listed_cells"] = double(forced);
-  state.counters["MB_read"] = (18 * (4 + 1) * double(m) + 18 * (8 + 1) * double(forced) +
-                               18 * (16 + 1) * double(m)) / 1e6;
+  state.counters["MB_read"] =
+      (18 * (4 + 1) * double(m) + 18 * (8 + 1) * double(forced) + 18 * (16 + 1) * double(m)) / 1e6;
 }
 
 // the fluid step over the same box, for the ratio

@@ -189,7 +189,7 @@ TEST(VoidFractionMap, LatticeGradientAndNeighbourListFollowTheirDefinitionsAtEve
   lbm::PaddedGrid g({n[0], n[1], n[2]});
   std::vector<std::uint8_t> solid(g.ncell, 0);
   solid[g.interior(2, 1, 1)] = 1;
-  const kernels::MarkerGrid mg{g.ncell, g.sx, g.sxy, {n[0], n[1], n[2]}, {true, false, true},
+  const kernels::MarkerGrid mg{g.ncell,     g.sx, g.sxy, {n[0], n[1], n[2]}, {true, false, true},
                                solid.data()};
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> u(0.5, 1.5);
@@ -207,7 +207,8 @@ TEST(VoidFractionMap, LatticeGradientAndNeighbourListFollowTheirDefinitionsAtEve
         kernels::lattice_gradient(mg, v.data(), e.data(), &x, 1, grad);
         std::vector<std::int32_t> slot(g.ncell, 0);
         std::vector<std::int64_t> list(19);
-        const std::int64_t listed = kernels::list_with_neighbours(mg, &x, 1, slot.data(), list.data());
+        const std::int64_t listed =
+            kernels::list_with_neighbours(mg, &x, 1, slot.data(), list.data());
         double s[3] = {0, 0, 0};
         std::vector<std::int64_t> expected = {x};
         for (int q = 1; q < 19; ++q) {
@@ -221,7 +222,8 @@ TEST(VoidFractionMap, LatticeGradientAndNeighbourListFollowTheirDefinitionsAtEve
           if (fluid && std::find(expected.begin(), expected.end(), to) == expected.end())
             expected.push_back(to);
         }
-        for (int a = 0; a < 3; ++a) EXPECT_EQ(gr[a], s[a] / d3q19::cs2) << i << " " << j << " " << k;
+        for (int a = 0; a < 3; ++a)
+          EXPECT_EQ(gr[a], s[a] / d3q19::cs2) << i << " " << j << " " << k;
         EXPECT_EQ(std::vector<std::int64_t>(list.begin(), list.begin() + listed), expected)
             << i << " " << j << " " << k;
       }
@@ -400,7 +402,6 @@ TEST(VolumeAveragedFluid, PackedBedPressureDropFollowsTheClosureAndCarmanKozeny)
   EXPECT_NEAR(G / closure, 1.0, 1e-3);
   EXPECT_NEAR(G / carman_kozeny, 1.0, 1e-3);
 }
-
 
 // A neutrally buoyant sphere of 2 cells on the mid-plane of a slit 4 cells wide, driven by a body
 // force (Stokes flow, Re 2e-3), at steady state after 40 viscous times: its speed over the clear
