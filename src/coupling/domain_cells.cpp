@@ -1,47 +1,21 @@
 #include "coupling/domain_cells.hpp"
 
 #include <algorithm>
-#include <cstring>
+
+#include "lbm/block_state.hpp"
 
 namespace cloglb::coupling {
 
-DomainCells::DomainCells(const lbm::Fluid& fluid) : fluid_(fluid), grid_(fluid.config().cells) {
+DomainCells::DomainCells(const lbm::Fluid& fluid)
+    : fluid_(fluid), grid_(fluid.config().cells) {
   periodic_ = lbm::periodic_axes(fluid.config().faces);
   if (!distributed()) {
     grid_ = fluid.grid();
     return;
   }
   offset_ = fluid.block().offset;
-  struct Extent {
-    std::array<int, 3> offset, cells;
-  };
-  const Extent mine{offset_, fluid.grid().n};
-  const auto all = fluid.comm().all_gather(&mine, sizeof mine);
-  const int ranks = fluid.comm().size();
-  for (int q = 0; q < ranks; ++q) {
-    Extent e;
-    std::memcpy(&e, all[q].data(), sizeof e);
-    block_offset_.push_back(e.offset);
-    block_cells_.push_back(e.cells);
-  }
-  for (int a = 0; a < 3; ++a) {
-    for (int q = 0; q < ranks; ++q) cuts_[a].push_back(block_offset_[q][a]);
-    std::sort(cuts_[a].begin(), cuts_[a].end());
-    cuts_[a].erase(std::unique(cuts_[a].begin(), cuts_[a].end()), cuts_[a].end());
-    blocks_[a] = int(cuts_[a].size());
-  }
-  rank_at_.assign(std::size_t(blocks_[0]) * blocks_[1] * blocks_[2], -1);
-  for (int q = 0; q < ranks; ++q) {
-    std::size_t index = 0, stride = 1;
-    for (int a = 0; a < 3; ++a) {
-      index += stride *
-               std::size_t(std::lower_bound(cuts_[a].begin(), cuts_[a].end(), block_offset_[q][a]) -
-                           cuts_[a].begin());
-      stride *= std::size_t(blocks_[a]);
-    }
-    rank_at_[index] = q;
-  }
-  cursor_.resize(std::size_t(ranks));
+  blocks_.emplace(fluid.comm(), offset_, fluid.grid().n);
+  cursor_.resize(std::size_t(blocks_->ranks()));
 }
 
 kernels::MarkerGrid DomainCells::marker_grid() {
@@ -54,18 +28,12 @@ kernels::MarkerGrid DomainCells::marker_grid() {
                                   fluid_.flags()};
   if (!distributed()) return plain;
   if (flags_.empty()) {
-    const auto& g = fluid_.grid();
-    std::vector<std::uint8_t> interior;
-    interior.reserve(std::size_t(g.interior_cells()));
-    for (int k = 0; k < g.n[2]; ++k)
-      for (int j = 0; j < g.n[1]; ++j)
-        for (int i = 0; i < g.n[0]; ++i) interior.push_back(fluid_.flags()[g.interior(i, j, k)]);
-    const auto all = fluid_.comm().all_gather(interior);
+    const auto all = lbm::gather_interior_flags(fluid_);
     // the domain's padding is never in a map or a gradient (the kernels wrap or drop there)
     flags_.assign(std::size_t(grid_.ncell), 1);
     for (std::size_t q = 0; q < all.size(); ++q) {
-      const auto& o = block_offset_[q];
-      const auto& b = block_cells_[q];
+      const auto& o = blocks_->offset(int(q));
+      const auto& b = blocks_->cells(int(q));
       std::size_t t = 0;
       for (int k = 0; k < b[2]; ++k)
         for (int j = 0; j < b[1]; ++j)
@@ -92,14 +60,7 @@ std::int64_t DomainCells::local(std::int64_t c) const {
 
 int DomainCells::owner(std::int64_t c) const {
   const auto p = grid_.coords(c);
-  std::size_t index = 0, stride = 1;
-  for (int a = 0; a < 3; ++a) {
-    const auto& cut = cuts_[a];
-    const int i = int(std::upper_bound(cut.begin(), cut.end(), p[a] - 1) - cut.begin()) - 1;
-    index += stride * std::size_t(std::max(i, 0));
-    stride *= std::size_t(blocks_[a]);
-  }
-  return rank_at_[index];
+  return blocks_->owner({p[0] - 1, p[1] - 1, p[2] - 1});
 }
 
 // Every rank's values in list order, each cell's from the rank whose block holds it: every rank

@@ -9,10 +9,12 @@
 // one-rank run's bits.
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "kernels/ibm.hpp"
 #include "lbm/fluid.hpp"
+#include "parallel/block_map.hpp"
 
 namespace cloglb::coupling {
 
@@ -47,10 +49,7 @@ class DomainCells {
   lbm::PaddedGrid grid_;
   std::array<int, 3> offset_{};  // this block's first interior cell in the domain
   std::array<bool, 3> periodic_{};
-  std::vector<std::array<int, 3>> block_offset_, block_cells_;  // every rank's block
-  std::array<std::vector<int>, 3> cuts_;  // block starts along each axis, ascending
-  std::array<int, 3> blocks_{};
-  std::vector<int> rank_at_;         // [block index] the rank
+  std::optional<parallel::BlockMap> blocks_;  // every rank's block (distributed runs)
   std::vector<std::uint8_t> flags_;  // the domain's cell flags (distributed runs)
   // the gather's scratch (a const gather serves a checkpoint's const save)
   mutable std::vector<double> mine_;         // this block's values, in list order

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "core/memory.hpp"
+#include "lbm/block_state.hpp"
 
 namespace cloglb::coupling {
 
@@ -52,7 +53,7 @@ Span widened(int offset, int cells, int rim, int n, bool periodic) {
 }  // namespace
 
 MarkerRanks::MarkerRanks(const lbm::Fluid& fluid, kernels::DeltaKernel kernel)
-    : fluid_(fluid), kernel_(kernel) {
+    : fluid_(fluid), kernel_(kernel), blocks_(fluid.comm(), fluid.block().offset, fluid.grid().n) {
   const auto& config = fluid.config();
   const parallel::Comm& comm = fluid.comm();
   n_ = config.cells;
@@ -60,39 +61,15 @@ MarkerRanks::MarkerRanks(const lbm::Fluid& fluid, kernels::DeltaKernel kernel)
   const int taps = kernels::delta_support(kernel);
   // the ghosts' stencils touch the valid region and reach taps - 1 cells beyond it
   const int box_rim = kValidRim + taps - 1;
-  struct Extent {
-    std::array<int, 3> offset, cells;
-  };
-  const Extent mine{fluid.block().offset, fluid.grid().n};
-  const auto all = comm.all_gather(&mine, sizeof mine);
   const int ranks = comm.size();
-  for (int q = 0; q < ranks; ++q) {
-    Extent e;
-    std::memcpy(&e, all[q].data(), sizeof e);
-    block_offset_.push_back(e.offset);
-    block_cells_.push_back(e.cells);
-  }
-  for (int a = 0; a < 3; ++a) {
-    for (int q = 0; q < ranks; ++q) cuts_[a].push_back(block_offset_[q][a]);
-    std::sort(cuts_[a].begin(), cuts_[a].end());
-    cuts_[a].erase(std::unique(cuts_[a].begin(), cuts_[a].end()), cuts_[a].end());
-    blocks_[a] = int(cuts_[a].size());
-  }
-  rank_at_.assign(std::size_t(blocks_[0]) * blocks_[1] * blocks_[2], -1);
   auto box_of = [&](int q, int rim) {
     std::array<Span, 3> s;
     for (int a = 0; a < 3; ++a)
-      s[a] = widened(block_offset_[q][a], block_cells_[q][a], rim, n_[a], periodic_[a]);
+      s[a] = widened(blocks_.offset(q)[a], blocks_.cells(q)[a], rim, n_[a], periodic_[a]);
     return s;
   };
   std::vector<std::array<Span, 3>> boxes, blocks;
   for (int q = 0; q < ranks; ++q) {
-    int index[3];
-    for (int a = 0; a < 3; ++a)
-      index[a] = int(std::lower_bound(cuts_[a].begin(), cuts_[a].end(), block_offset_[q][a]) -
-                     cuts_[a].begin());
-    rank_at_[std::size_t(index[0]) + blocks_[0] * (index[1] + std::size_t(blocks_[1]) * index[2])] =
-        q;
     const auto valid = box_of(q, kValidRim);
     std::array<int, 3> lo, hi;
     for (int a = 0; a < 3; ++a) lo[a] = valid[a].lo, hi[a] = valid[a].length;
@@ -123,16 +100,7 @@ MarkerRanks::MarkerRanks(const lbm::Fluid& fluid, kernels::DeltaKernel kernel)
   receive_buffer_.resize(partners_.size());
 }
 
-int MarkerRanks::owner_of_cell(const std::array<int, 3>& c) const {
-  std::size_t index = 0, stride = 1;
-  for (int a = 0; a < 3; ++a) {
-    const int i =
-        int(std::upper_bound(cuts_[a].begin(), cuts_[a].end(), c[a]) - cuts_[a].begin()) - 1;
-    index += stride * std::size_t(std::max(i, 0));
-    stride *= std::size_t(blocks_[a]);
-  }
-  return rank_at_[index];
-}
+int MarkerRanks::owner_of_cell(const std::array<int, 3>& c) const { return blocks_.owner(c); }
 
 int MarkerRanks::owner_of(const Eigen::Vector3d& x) const {
   std::array<int, 3> cell;
@@ -164,12 +132,7 @@ kernels::MarkerGrid MarkerRanks::grid() {
             fluid_.flags()};
   if (flags_.empty()) {
     // every block's interior flags, once: the box takes its cells' from their blocks
-    std::vector<std::uint8_t> interior;
-    interior.reserve(std::size_t(g.interior_cells()));
-    for (int k = 0; k < g.n[2]; ++k)
-      for (int j = 0; j < g.n[1]; ++j)
-        for (int i = 0; i < g.n[0]; ++i) interior.push_back(fluid_.flags()[g.interior(i, j, k)]);
-    const auto all = fluid_.comm().all_gather(interior);
+    const auto all = lbm::gather_interior_flags(fluid_);
     flags_.assign(std::size_t(box_.ncell), 1);  // the box's own padding: never in a stencil
     for (int k = 0; k < extent_[2]; ++k)
       for (int j = 0; j < extent_[1]; ++j)
@@ -180,8 +143,8 @@ kernels::MarkerGrid MarkerRanks::grid() {
           for (int a = 0; a < 3; ++a) beyond |= c[a] < 0 || c[a] >= n_[a];
           if (beyond) continue;
           const int q = owner_of_cell(c);
-          const auto& o = block_offset_[q];
-          const auto& b = block_cells_[q];
+          const auto& o = blocks_.offset(q);
+          const auto& b = blocks_.cells(q);
           flags_[std::size_t(idx)] =
               all[q][std::size_t(c[0] - o[0]) +
                      std::size_t(b[0]) *

@@ -16,6 +16,7 @@
 
 #include "kernels/ibm.hpp"
 #include "lbm/fluid.hpp"
+#include "parallel/block_map.hpp"
 
 namespace cloglb::coupling {
 
@@ -71,10 +72,7 @@ class MarkerRanks {
   std::array<int, 3> origin_{}, extent_{};  // the box (global cell of its interior cell 0)
   lbm::PaddedGrid box_;
   std::vector<std::uint8_t> flags_;    // the box's cell flags (unless identity_)
-  std::vector<std::array<int, 3>> block_offset_, block_cells_;  // every rank's block
-  std::array<std::vector<int>, 3> cuts_;  // block starts along each axis, ascending
-  std::array<int, 3> blocks_{};
-  std::vector<int> rank_at_;           // [block index] the rank
+  parallel::BlockMap blocks_;          // every rank's block
   // The valid region of each rank (its block widened by the owned stencils' reach, clipped to
   // non-periodic faces), and the ranks this one exchanges with.
   std::vector<std::array<int, 3>> valid_lo_, valid_length_;

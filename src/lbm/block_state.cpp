@@ -96,4 +96,14 @@ template std::vector<float> gather_state<float>(const Fluid&);
 template std::vector<double> block_part<double>(const Fluid&, const std::vector<double>&);
 template std::vector<float> block_part<float>(const Fluid&, const std::vector<float>&);
 
+std::vector<std::vector<std::uint8_t>> gather_interior_flags(const Fluid& fluid) {
+  const auto& g = fluid.grid();
+  std::vector<std::uint8_t> interior;
+  interior.reserve(std::size_t(g.interior_cells()));
+  for (int k = 0; k < g.n[2]; ++k)
+    for (int j = 0; j < g.n[1]; ++j)
+      for (int i = 0; i < g.n[0]; ++i) interior.push_back(fluid.flags()[g.interior(i, j, k)]);
+  return fluid.comm().all_gather(interior);
+}
+
 }  // namespace cloglb::lbm

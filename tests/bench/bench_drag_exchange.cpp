@@ -32,26 +32,40 @@ struct Exchange {
   std::int64_t cells = 0;
 };
 
-Exchange scene(int n, double phi) {
-  cloglb::lbm::PaddedGrid g({n, n, n});
-  const cloglb::kernels::MarkerGrid mg{g.ncell, g.sx, g.sxy, {n, n, n}, {true, true, true},
-                                       nullptr};
+constexpr double kDiameter = 2.0, kVolume = M_PI / 6 * kDiameter * kDiameter * kDiameter;
+
+// Particles of kDiameter cells at random places in the periodic box of n^3 cells, at solid
+// fraction phi, each mapped by 6 satellite points per diameter: map(count, cells, weights) per
+// particle; returns the random stream for the caller's values.
+template <class Map>
+std::mt19937 random_particles(const cloglb::kernels::MarkerGrid& mg, int n, double phi, Map map) {
   const int points = cloglb::kernels::satellite_points(6, nullptr);
   std::vector<double> offsets(3 * points), w(8 * points);
   std::vector<std::int64_t> cells(8 * points);
   cloglb::kernels::satellite_points(6, offsets.data());
-  const double d = 2.0, volume = M_PI / 6 * d * d * d, m = volume;  // neutrally buoyant
-  const int particles = int(phi * n * n * n / volume);
+  const int particles = int(phi * n * n * n / kVolume);
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> at(0, n);
-  Exchange e;
-  std::map<std::int64_t, std::int32_t> slot_of;
   for (int p = 0; p < particles; ++p) {
     double xs[3] = {at(rng), at(rng), at(rng)};
     const double* x[3] = {&xs[0], &xs[1], &xs[2]};
     int count = 0;
-    cloglb::kernels::divided_stencils(mg, offsets.data(), points, x, &d, 1,
+    cloglb::kernels::divided_stencils(mg, offsets.data(), points, x, &kDiameter, 1,
                                       {8 * points, &count, cells.data(), w.data()});
+    map(count, cells.data(), w.data());
+  }
+  return rng;
+}
+
+Exchange scene(int n, double phi) {
+  cloglb::lbm::PaddedGrid g({n, n, n});
+  const cloglb::kernels::MarkerGrid mg{g.ncell, g.sx, g.sxy, {n, n, n}, {true, true, true},
+                                       nullptr};
+  const double m = kVolume;  // neutrally buoyant
+  Exchange e;
+  std::map<std::int64_t, std::int32_t> slot_of;
+  std::mt19937 rng = random_particles(mg, n, phi, [&](int count, const std::int64_t* cells,
+                                                      const double* w) {
     std::map<std::int32_t, double> mine;
     for (int t = 0; t < count; ++t) {
       const auto found = slot_of.emplace(cells[t], std::int32_t(slot_of.size())).first;
@@ -61,7 +75,8 @@ Exchange scene(int n, double phi) {
     e.start.push_back(std::int64_t(e.slot.size()));
     e.a.push_back(m);
     e.k.push_back(14 * m);
-  }
+  });
+  std::uniform_real_distribution<double> at(0, n);
   e.cells = std::int64_t(slot_of.size());
   e.mass.assign(e.cells, 0.7);
   // the right-hand side of a solution near the last step's (the coupling's start): a mean flow
@@ -90,7 +105,7 @@ Exchange scene(int n, double phi) {
     for (std::int64_t x = e.start[p]; x < e.start[p + 1]; ++x) own[e.slot[x]] += e.weight[x] * e.k[p];
   for (int c = 0; c < 3; ++c)
     for (std::int64_t x = 0; x < e.cells; ++x) e.rhs[c][x] += own[x] * truth[c][x];
-  e.work.resize(14 * e.cells + 4 * particles);
+  e.work.resize(14 * e.cells + 4 * np);
   return e;
 }
 
@@ -129,26 +144,16 @@ void neighbour_lists(benchmark::State& state) {
   const std::vector<std::uint8_t> flags(g.ncell, 0);
   const cloglb::kernels::MarkerGrid mg{g.ncell,     g.sx, g.sxy, {n, n, n}, {true, true, true},
                                        flags.data()};
-  const int points = cloglb::kernels::satellite_points(6, nullptr);
-  std::vector<double> offsets(3 * points), w(8 * points);
-  std::vector<std::int64_t> cells(8 * points), touched;
-  cloglb::kernels::satellite_points(6, offsets.data());
-  const double d = 2.0, volume = M_PI / 6 * d * d * d;
-  const int particles = int(phi * n * n * n / volume);
-  std::mt19937 rng(5);
-  std::uniform_real_distribution<double> at(0, n);
+  std::vector<std::int64_t> touched;
   std::vector<double> eps(g.ncell, 1.0), rho(g.ncell, 1.0);
-  for (int p = 0; p < particles; ++p) {
-    double xs[3] = {at(rng), at(rng), at(rng)};
-    const double* x[3] = {&xs[0], &xs[1], &xs[2]};
-    int count = 0;
-    cloglb::kernels::divided_stencils(mg, offsets.data(), points, x, &d, 1,
-                                      {8 * points, &count, cells.data(), w.data()});
-    for (int t = 0; t < count; ++t) {
-      if (eps[cells[t]] == 1.0) touched.push_back(cells[t]);
-      eps[cells[t]] -= volume * w[t];
-    }
-  }
+  std::mt19937 rng =
+      random_particles(mg, n, phi, [&](int count, const std::int64_t* cells, const double* w) {
+        for (int t = 0; t < count; ++t) {
+          if (eps[cells[t]] == 1.0) touched.push_back(cells[t]);
+          eps[cells[t]] -= kVolume * w[t];
+        }
+      });
+  std::uniform_real_distribution<double> at(0, n);
   for (auto& r : rho) r = 1.0 + 1e-3 * at(rng) / n;
   const std::int64_t m = std::int64_t(touched.size());
   std::vector<std::int32_t> slot(g.ncell, 0);

@@ -261,8 +261,12 @@ TEST(VoidFractionMap, TheVoidFractionAParticleSeesHardlyDependsOnItsPositionFrom
     const double mean = sum / samples, spread = std::sqrt(sum2 / samples - mean * mean) / mean;
     std::printf("%d points per diameter: seen eps %.4f, spread with position %.2f%%\n", k, mean,
                 100 * spread);
-    if (k == 4) EXPECT_GT(spread, 0.02);
-    if (k >= 5) EXPECT_LT(spread, 0.01);
+    if (k == 4) {
+      EXPECT_GT(spread, 0.02);
+    }
+    if (k >= 5) {
+      EXPECT_LT(spread, 0.01);
+    }
   }
 }
 
