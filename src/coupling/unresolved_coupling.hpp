@@ -43,8 +43,8 @@
 // pressure and body-force terms from it and last step's density; (2) the fluid step, in which
 // the momentum exchange is solved for the cells and the particles together
 // (kernels/drag_exchange.hpp): each particle's drag, integrated exactly over the step with the
-// fluid velocity it will see and its smooth loads (pressure-gradient force, gravity, buoyancy)
-// held, is one linear response, so that a particle whose response time is far below the step
+// fluid velocity it sees (the lattice's velocity of the step, (j + F / 2) / rho) and its smooth
+// loads (pressure-gradient force, gravity, buoyancy) held, is one linear response, so that a particle whose response time is far below the step
 // moves with its cells' fluid as one mass, as it does physically; (3) n_sub DEM sub-steps, the
 // drag re-evaluated with the particle's current velocity in every kick, toward a lump of its
 // cells' fluid (dem::DemSystem::set_drag_lump) that moves with the drag's reaction, so that a
