@@ -68,17 +68,12 @@ int DomainCells::owner(std::int64_t c) const {
 void DomainCells::exchange(std::int64_t n, int width, const std::int64_t* cells,
                            double* out) const {
   const auto all = fluid_.comm().all_gather(mine_);
-  bytes_sent_ += std::int64_t(mine_.size() * sizeof(double));
   std::fill(cursor_.begin(), cursor_.end(), 0);
   for (std::int64_t k = 0; k < n; ++k) {
     const int q = owner(cells[k]);
     std::copy_n(all[std::size_t(q)].data() + cursor_[std::size_t(q)], width, out + k * width);
     cursor_[std::size_t(q)] += std::size_t(width);
   }
-}
-
-double DomainCells::held_bytes() const {
-  return double(flags_.capacity()) + double(mine_.capacity() * sizeof(double));
 }
 
 }  // namespace cloglb::coupling

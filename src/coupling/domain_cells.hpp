@@ -33,13 +33,9 @@ class DomainCells {
 
   // width values per cell at the domain's interior cells cells[0 .. n), into out[k * width ..],
   // on every rank: read(l, v) writes the width values of the fluid's padded cell l to v, on the
-  // rank whose block holds it.
+  // rank whose block holds it, called for that rank's cells in list order.
   template <class Read>
   void gather(const std::int64_t* cells, std::int64_t n, int width, Read read, double* out) const;
-
-  // Bytes the domain's flags and the gather's buffers hold, and bytes sent so far.
-  double held_bytes() const;
-  std::int64_t bytes_sent() const { return bytes_sent_; }
 
  private:
   int owner(std::int64_t c) const;
@@ -54,7 +50,6 @@ class DomainCells {
   // the gather's scratch (a const gather serves a checkpoint's const save)
   mutable std::vector<double> mine_;         // this block's values, in list order
   mutable std::vector<std::size_t> cursor_;  // [rank] the next value of its part
-  mutable std::int64_t bytes_sent_ = 0;
 };
 
 template <class Read>

@@ -561,19 +561,18 @@ void UnresolvedCoupling::implicit_reaction() {
 
 // The displaced cells of this rank's block rescaled (displacement_factors).
 void UnresolvedCoupling::rescale_displaced() {
+  const std::size_t events = scaled_cells_.size();
   local_cells_.clear();
-  local_values_.clear();
-  for (std::size_t k = 0; k < scaled_cells_.size(); ++k)
+  local_values_.resize(2 * events);  // this block's factors, then its shifts
+  for (std::size_t k = 0; k < events; ++k)
     if (const std::int64_t l = domain_.local(scaled_cells_[k]); l >= 0) {
+      local_values_[local_cells_.size()] = scale_factors_[k];
+      local_values_[events + local_cells_.size()] = scale_shifts_[k];
       local_cells_.push_back(l);
-      local_values_.push_back(scale_factors_[k]);
     }
-  const std::size_t n = local_cells_.size();
-  if (n == 0) return;
-  for (std::size_t k = 0; k < scaled_cells_.size(); ++k)
-    if (domain_.local(scaled_cells_[k]) >= 0) local_values_.push_back(scale_shifts_[k]);
-  fluid_.rescale_streamed(local_cells_.data(), std::int64_t(n), local_values_.data(),
-                          local_values_.data() + n);
+  if (local_cells_.empty()) return;
+  fluid_.rescale_streamed(local_cells_.data(), std::int64_t(local_cells_.size()),
+                          local_values_.data(), local_values_.data() + events);
 }
 
 // The streamed density (into streamed_rho_) and momentum of the touched cells, from the blocks
